@@ -1,0 +1,21 @@
+# Helpers shared by every module's CMakeLists.txt.
+
+# Warnings are errors for project code; third-party headers come in as SYSTEM includes.
+function(depthcue_set_warnings target)
+  target_compile_options(${target} PRIVATE
+    -Wall -Wextra -Wpedantic -Werror -Wshadow -Wnon-virtual-dtor -Wold-style-cast
+    -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wimplicit-fallthrough)
+endfunction()
+
+# depthcue_add_module(<folder> [DEPS <targets>...])
+# Builds depthcue_<folder> from <folder>/src/*.cpp with public headers in <folder>/include,
+# aliased as depthcue::<folder>.
+function(depthcue_add_module name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+  add_library(depthcue_${name} STATIC ${sources})
+  add_library(depthcue::${name} ALIAS depthcue_${name})
+  target_include_directories(depthcue_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(depthcue_${name} PUBLIC ${ARG_DEPS})
+  depthcue_set_warnings(depthcue_${name})
+endfunction()

@@ -1,0 +1,49 @@
+#include "depthcue/app/bench_support.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <fstream>
+#include <thread>
+#include <unistd.h>
+
+namespace depthcue::app {
+
+double Timing::medianMs() const {
+  if (runsMs.empty()) {
+    return 0.0;
+  }
+  std::vector<double> sorted = runsMs;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t n = sorted.size();
+  return n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+}
+
+double Timing::minMs() const {
+  return runsMs.empty() ? 0.0 : *std::min_element(runsMs.begin(), runsMs.end());
+}
+
+double Timing::maxMs() const {
+  return runsMs.empty() ? 0.0 : *std::max_element(runsMs.begin(), runsMs.end());
+}
+
+std::string machineDescription() {
+  std::string model = "unknown CPU";
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);) {
+    if (line.starts_with("model name")) {
+      auto colon = line.find(':');
+      if (colon != std::string::npos) {
+        model = line.substr(line.find_first_not_of(' ', colon + 1));
+      }
+      break;
+    }
+  }
+  char host[256] = {};
+  if (gethostname(host, sizeof host - 1) != 0) {
+    host[0] = '\0';
+  }
+  return fmt::format("{}, {} logical cores, host {}", model, std::thread::hardware_concurrency(),
+                     host[0] != '\0' ? host : "unknown");
+}
+
+} // namespace depthcue::app

@@ -1,0 +1,12 @@
+#include "benchmark_list.hpp"
+
+#include <vector>
+
+namespace depthcue::app {
+
+std::span<const Benchmark> benchmarks() {
+  static const std::vector<Benchmark> list = {};
+  return list;
+}
+
+} // namespace depthcue::app

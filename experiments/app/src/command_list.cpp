@@ -1,0 +1,15 @@
+#include "command_list.hpp"
+
+#include <vector>
+
+namespace depthcue::app {
+
+std::span<const Command> commands() {
+  // The one readable list of subcommands, in the order --help shows them.
+  static const std::vector<Command> list = {
+      benchCommand(),
+  };
+  return list;
+}
+
+} // namespace depthcue::app

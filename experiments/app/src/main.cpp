@@ -1,0 +1,13 @@
+#include "depthcue/app/command.hpp"
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+int main(int argc, char** argv) {
+  std::vector<std::string> argvStrings(argv, argv + argc);
+  depthcue::app::Streams io{std::cout, std::cerr};
+  const int code = depthcue::app::runMain(argvStrings, io);
+  std::cout.flush();
+  return code;
+}

@@ -1,0 +1,49 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+# Catch2's main, compiled once and shared by every test executable.
+add_library(depthcue_catch_main STATIC support/catch_main.cpp support/run_command.cpp)
+target_link_libraries(depthcue_catch_main PUBLIC Catch2::Catch2)
+target_include_directories(depthcue_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(depthcue_catch_main PUBLIC
+  DEPTHCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DEPTHCUE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  DEPTHCUE_BINARY="$<TARGET_FILE:depthcue>")
+
+# One executable per module folder under tests/. Catch tags choose the ctest tier:
+# [gl] needs an EGL context, [gui] needs an X display (Xvfb); everything else is "cpu".
+function(depthcue_add_module_tests module target)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  set(exe depthcue_tests_${module})
+  add_executable(${exe} ${sources})
+  target_link_libraries(${exe} PRIVATE depthcue_catch_main ${target})
+  depthcue_set_warnings(${exe})
+  # Test binaries read the `depthcue` executable for end-to-end checks.
+  add_dependencies(${exe} depthcue)
+  catch_discover_tests(${exe} TEST_SPEC "~[gl]~[gui]" TEST_PREFIX "${module}: "
+    PROPERTIES LABELS "cpu;${module}")
+  # Discover a tier only where a source carries its tag, so no empty discovery warns.
+  foreach(tier gl gui)
+    set(tagged FALSE)
+    foreach(source IN LISTS sources)
+      file(STRINGS ${source} hits REGEX "\\[${tier}\\]")
+      if(hits)
+        set(tagged TRUE)
+      endif()
+    endforeach()
+    if(tagged)
+      catch_discover_tests(${exe} TEST_SPEC "[${tier}]" TEST_PREFIX "${module}: "
+        PROPERTIES LABELS "${tier};${module}")
+    endif()
+  endforeach()
+endfunction()
+
+foreach(module analysis results stimuli protocols renderer)
+  if(TARGET depthcue_${module})
+    depthcue_add_module_tests(${module} depthcue::${module})
+  endif()
+endforeach()
+depthcue_add_module_tests(app depthcue::app)
