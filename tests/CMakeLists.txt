@@ -21,8 +21,10 @@ function(depthcue_add_module_tests module target)
   add_executable(${exe} ${sources})
   target_link_libraries(${exe} PRIVATE depthcue_catch_main ${target})
   depthcue_set_warnings(${exe})
-  # Test binaries read the `depthcue` executable for end-to-end checks.
-  add_dependencies(${exe} depthcue)
+  # The command-line tests run the real `depthcue` executable.
+  if(module STREQUAL "app")
+    add_dependencies(${exe} depthcue)
+  endif()
   catch_discover_tests(${exe} TEST_SPEC "~[gl]~[gui]" TEST_PREFIX "${module}: "
     PROPERTIES LABELS "cpu;${module}")
   # Discover a tier only where a source carries its tag, so no empty discovery warns.

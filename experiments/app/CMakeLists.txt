@@ -12,19 +12,23 @@ add_custom_target(depthcue_build_info
   BYPRODUCTS ${version_cpp}
   COMMENT "Recording depthcue version and git SHA")
 
+find_package(Qt6 REQUIRED COMPONENTS Widgets Charts Svg)
+
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 add_library(depthcue_app STATIC ${app_sources} ${version_cpp})
 add_dependencies(depthcue_app depthcue_build_info)
 add_library(depthcue::app ALIAS depthcue_app)
 target_include_directories(depthcue_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(depthcue_app PUBLIC depthcue::core fmt::fmt)
+target_link_libraries(depthcue_app PUBLIC depthcue::core fmt::fmt Qt6::Widgets Qt6::Charts Qt6::Svg)
 foreach(optional analysis results stimuli protocols renderer)
   if(TARGET depthcue_${optional})
     target_link_libraries(depthcue_app PUBLIC depthcue::${optional})
   endif()
 endforeach()
 depthcue_set_warnings(depthcue_app)
+# Benchmarks find the bundled display files in the source tree.
+target_compile_definitions(depthcue_app PRIVATE DEPTHCUE_SOURCE_DIR_FOR_BENCH="${PROJECT_SOURCE_DIR}")
 
 add_executable(depthcue src/main.cpp)
 target_link_libraries(depthcue PRIVATE depthcue::app)

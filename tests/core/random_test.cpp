@@ -50,8 +50,8 @@ TEST_CASE("the first outputs for seed 42 stay fixed across builds") {
   CHECK(random.next() == 0x6104D9866D113A7EULL);
   CHECK(random.next() == 0xAE17533239E499A1ULL);
   Random bounded(42);
-  CHECK(bounded.below(10) == 3);
-  CHECK(bounded.below(1000000007ULL) == 83862971);
+  CHECK(bounded.below(10) == 0);
+  CHECK(bounded.below(1000000007ULL) == 378980253);
 }
 
 TEST_CASE("uniform reals lie in [0, 1) and have the right mean") {

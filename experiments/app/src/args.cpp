@@ -181,6 +181,31 @@ double Args::toDouble(std::string_view text, std::string_view what) const {
   return *value;
 }
 
+std::vector<double> Args::toNumberList(std::string_view text, std::size_t count,
+                                       std::string_view what, std::string_view shape) const {
+  std::vector<double> values;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = text.find(',', start);
+    const std::string_view piece = text.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+    const auto value = parseDouble(piece);
+    if (!value) {
+      values.clear();
+      break;
+    }
+    values.push_back(*value);
+    if (comma == std::string_view::npos) {
+      break;
+    }
+    start = comma + 1;
+  }
+  if (values.size() != count) {
+    fail(fmt::format("{}: '{}' is not {}", what, text, shape));
+  }
+  return values;
+}
+
 long long Args::toInteger(std::string_view text, std::string_view what) const {
   auto value = parseInteger(text);
   if (!value) {

@@ -5,7 +5,14 @@
 namespace depthcue::app {
 
 std::span<const Benchmark> benchmarks() {
-  static const std::vector<Benchmark> list = {};
+  static const std::vector<Benchmark> list = {
+      analyzeBenchmark(),
+      displayBenchmark(),
+      raycastBenchmark(),
+      stimuliBenchmark(),
+      tableBenchmark(),
+      volumesBenchmark(),
+  };
   return list;
 }
 

@@ -18,5 +18,11 @@ struct Benchmark {
 std::span<const Benchmark> benchmarks();
 
 // Each benchmark's definition, one per src/bench_<name>.cpp.
+const Benchmark& analyzeBenchmark();
+const Benchmark& displayBenchmark();
+const Benchmark& raycastBenchmark();
+const Benchmark& stimuliBenchmark();
+const Benchmark& tableBenchmark();
+const Benchmark& volumesBenchmark();
 
 } // namespace depthcue::app

@@ -7,7 +7,8 @@ namespace depthcue::app {
 std::span<const Command> commands() {
   // The one readable list of subcommands, in the order --help shows them.
   static const std::vector<Command> list = {
-      benchCommand(),
+      analyzeCommand(),     benchCommand(), displayCommand(),
+      renderSceneCommand(), statsCommand(), stimulusCommand(),
   };
   return list;
 }

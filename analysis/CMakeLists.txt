@@ -1,0 +1,1 @@
+depthcue_add_module(analysis DEPS depthcue::core fmt::fmt Boost::headers)

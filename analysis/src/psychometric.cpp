@@ -1,0 +1,882 @@
+#include "depthcue/analysis/psychometric.hpp"
+
+#include "depthcue/analysis/optimize.hpp"
+#include "depthcue/core/error.hpp"
+#include "depthcue/core/random.hpp"
+
+#include <algorithm>
+#include <array>
+#include <boost/math/special_functions/erf.hpp>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <numbers>
+#include <utility>
+
+namespace depthcue::analysis {
+namespace {
+
+// Internal parameters: location m and log scale ls of the standard F on u (u = x, or log x
+// for the Weibull), guess g and lapse l. Index order of gradients and Hessians.
+enum Param : std::size_t { M = 0, LS = 1, G = 2, L = 3 };
+using Vec = std::array<double, 4>;
+using Mat = std::array<Vec, 4>;
+
+constexpr double probabilityFloor = 1e-300; // see the header: keeps log() finite
+constexpr double sigmaLowFactor = 1e-6;     // sigma bounds, times the level range
+constexpr double sigmaHighFactor = 1e3;
+constexpr double muRangeFactor = 100.0; // m within 100 level ranges of the data
+constexpr double guessMargin = 1e-6;    // keeps guess + lapse below 1
+
+// The standard F at z with its complement, density f and density derivative f'.
+struct Standard {
+  double cdf, complement, density, densitySlope;
+};
+
+Standard standard(PsychometricShape shape, double z) {
+  switch (shape) {
+  case PsychometricShape::Gauss: {
+    const double density = std::exp(-0.5 * z * z) / std::sqrt(2.0 * std::numbers::pi);
+    return {0.5 * std::erfc(-z / std::numbers::sqrt2), 0.5 * std::erfc(z / std::numbers::sqrt2),
+            density, -z * density};
+  }
+  case PsychometricShape::Logistic: {
+    const double cdf = 1.0 / (1.0 + std::exp(-z));
+    const double complement = 1.0 / (1.0 + std::exp(z));
+    const double density = cdf * complement;
+    return {cdf, complement, density, density * (complement - cdf)};
+  }
+  case PsychometricShape::Weibull: {
+    // Gumbel (complementary log-log) on log x: F = 1 - exp(-e^z).
+    const double t = std::exp(z);
+    if (!std::isfinite(t)) {
+      return {1.0, 0.0, 0.0, 0.0};
+    }
+    const double complement = std::exp(-t);
+    const double density = t * complement;
+    return {-std::expm1(-t), complement, density, density * (1.0 - t)};
+  }
+  }
+  return {0.0, 1.0, 0.0, 0.0};
+}
+
+// Standard quantile: F(z) = q, 0 < q < 1.
+double standardQuantile(PsychometricShape shape, double q) {
+  switch (shape) {
+  case PsychometricShape::Gauss:
+    return -std::numbers::sqrt2 * boost::math::erfc_inv(2.0 * q);
+  case PsychometricShape::Logistic:
+    return std::log(q) - std::log1p(-q);
+  case PsychometricShape::Weibull:
+    return std::log(-std::log1p(-q));
+  }
+  return 0.0;
+}
+
+struct Row {
+  double level; // x as given
+  double u;     // x, or log x for the Weibull (-inf at x = 0)
+  double k, n;
+};
+
+struct Evaluation {
+  double negLogLik = 0.0;
+  Vec gradient{};
+  Mat hessian{};
+};
+
+// Negative log-likelihood and (optionally) its analytic gradient and Hessian.
+Evaluation evaluate(std::span<const Row> rows, PsychometricShape shape, const Vec& p,
+                    bool derivatives) {
+  Evaluation e;
+  const double s = std::exp(p[LS]);
+  const double a = 1.0 - p[G] - p[L];
+  double logLik = 0.0;
+  Vec grad{};
+  Mat hess{};
+  for (const Row& row : rows) {
+    const double z = (row.u - p[M]) / s;
+    const Standard st = standard(shape, z);
+    const double psi = std::max(p[G] + a * st.cdf, probabilityFloor);
+    const double miss = std::max(p[L] + a * st.complement, probabilityFloor); // 1 - psi
+    const double k = row.k;
+    const double wrong = row.n - row.k;
+    if (k > 0) {
+      logLik += k * std::log(psi);
+    }
+    if (wrong > 0) {
+      logLik += wrong * std::log(miss);
+    }
+    if (!derivatives) {
+      continue;
+    }
+    const double w1 = k / psi - wrong / miss;
+    const double w2 = -k / (psi * psi) - wrong / (miss * miss);
+    // Derivatives of F in (m, ls); zero where z is infinite (Weibull level 0).
+    double fm = 0.0, fls = 0.0, fmm = 0.0, fmls = 0.0, flsls = 0.0;
+    if (std::isfinite(z)) {
+      fm = -st.density / s;
+      fls = -st.density * z;
+      fmm = st.densitySlope / (s * s);
+      fmls = (st.densitySlope * z + st.density) / s;
+      flsls = st.densitySlope * z * z + st.density * z;
+    }
+    const Vec d1 = {a * fm, a * fls, st.complement, -st.cdf};
+    Mat d2{};
+    d2[M][M] = a * fmm;
+    d2[M][LS] = d2[LS][M] = a * fmls;
+    d2[LS][LS] = a * flsls;
+    d2[M][G] = d2[G][M] = -fm;
+    d2[M][L] = d2[L][M] = -fm;
+    d2[LS][G] = d2[G][LS] = -fls;
+    d2[LS][L] = d2[L][LS] = -fls;
+    for (std::size_t i = 0; i < 4; ++i) {
+      grad[i] += w1 * d1[i];
+      for (std::size_t j = 0; j < 4; ++j) {
+        hess[i][j] += w2 * d1[i] * d1[j] + w1 * d2[i][j];
+      }
+    }
+  }
+  e.negLogLik = -logLik;
+  for (std::size_t i = 0; i < 4; ++i) {
+    e.gradient[i] = -grad[i];
+    for (std::size_t j = 0; j < 4; ++j) {
+      e.hessian[i][j] = -hess[i][j];
+    }
+  }
+  return e;
+}
+
+// Solves A x = b (A symmetric, dimension n <= 4) by Cholesky; false if A is not positive
+// definite.
+bool choleskySolve(std::vector<std::vector<double>> a, std::vector<double>& b) {
+  const std::size_t n = b.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    double d = a[j][j];
+    for (std::size_t k = 0; k < j; ++k) {
+      d -= a[j][k] * a[j][k];
+    }
+    if (!(d > 0.0)) {
+      return false;
+    }
+    a[j][j] = std::sqrt(d);
+    for (std::size_t i = j + 1; i < n; ++i) {
+      double v = a[i][j];
+      for (std::size_t k = 0; k < j; ++k) {
+        v -= a[i][k] * a[j][k];
+      }
+      a[i][j] = v / a[j][j];
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k < i; ++k) {
+      b[i] -= a[i][k] * b[k];
+    }
+    b[i] /= a[i][i];
+  }
+  for (std::size_t i = n; i-- > 0;) {
+    for (std::size_t k = i + 1; k < n; ++k) {
+      b[i] -= a[k][i] * b[k];
+    }
+    b[i] /= a[i][i];
+  }
+  return true;
+}
+
+struct Problem {
+  std::vector<Row> rows;
+  PsychometricShape shape = PsychometricShape::Gauss;
+  std::array<bool, 4> free{true, true, false, false};
+  Vec low{}, high{};
+  double uMin = 0.0, uMax = 0.0; // informative (finite u) levels
+  double trials = 0.0;
+};
+
+struct CoreResult {
+  Vec p{};
+  double negLogLik = 0.0;
+  bool converged = false;
+  int iterations = 0;
+  std::string note;
+};
+
+double logit(double t) {
+  return std::log(t) - std::log1p(-t);
+}
+double logistic(double w) {
+  return 1.0 / (1.0 + std::exp(-w));
+}
+
+// Nelder-Mead coordinates: m and ls directly (clamped, with a penalty outside the box so
+// the simplex returns), guess and lapse as logits of their share of the allowed range.
+struct Transform {
+  const Problem& problem;
+  Vec fixedValues;
+
+  std::vector<double> toSearch(const Vec& p) const {
+    std::vector<double> w = {p[M], p[LS]};
+    for (std::size_t i : {G, L}) {
+      if (problem.free[i]) {
+        const double range = problem.high[i] - problem.low[i];
+        const double share = std::clamp((p[i] - problem.low[i]) / range, 1e-3, 1.0 - 1e-3);
+        w.push_back(logit(share));
+      }
+    }
+    return w;
+  }
+  // The parameters of search point w, and the squared distance it lay outside the box.
+  Vec fromSearch(std::span<const double> w, double& outside) const {
+    Vec p = fixedValues;
+    outside = 0.0;
+    for (std::size_t i : {M, LS}) {
+      const double clamped = std::clamp(w[i], problem.low[i], problem.high[i]);
+      outside += (w[i] - clamped) * (w[i] - clamped);
+      p[i] = clamped;
+    }
+    std::size_t next = 2;
+    for (std::size_t i : {G, L}) {
+      if (problem.free[i]) {
+        p[i] = problem.low[i] + (problem.high[i] - problem.low[i]) * logistic(w[next++]);
+      }
+    }
+    return p;
+  }
+};
+
+CoreResult optimise(const Problem& problem, Vec start) {
+  CoreResult result;
+  const double spread = problem.uMax - problem.uMin;
+  const Transform transform{problem, start};
+  const auto objective = [&](std::span<const double> w) {
+    double outside = 0.0;
+    const Vec p = transform.fromSearch(w, outside);
+    const double v = evaluate(problem.rows, problem.shape, p, false).negLogLik;
+    return std::isfinite(v) ? v + outside : std::numeric_limits<double>::infinity();
+  };
+  std::vector<double> w = transform.toSearch(start);
+  std::vector<double> step = {0.1 * spread, 0.5};
+  step.resize(w.size(), 0.5);
+  double best = objective(w);
+  for (int restart = 0; restart < 6; ++restart) {
+    const NelderMeadResult nm = nelderMead(objective, w, step);
+    result.iterations += nm.iterations;
+    const bool improved = nm.value < best - 1e-10 * (1.0 + std::abs(best));
+    if (nm.value <= best) {
+      w = nm.x;
+      best = nm.value;
+    }
+    if (!improved && restart > 0) {
+      break;
+    }
+  }
+  double outside = 0.0;
+  Vec p = transform.fromSearch(w, outside);
+
+  // Projected Newton on (m, ls, g, l) with the analytic Hessian. A parameter at a bound
+  // whose gradient points out of the box is held there (active); the rest take a Newton
+  // step (Levenberg-damped where the Hessian is not positive definite), projected into the
+  // box and backtracked until the objective decreases.
+  Evaluation e = evaluate(problem.rows, problem.shape, p, true);
+  bool positiveDefinite = false;
+  bool smallStep = false;
+  double lastNewton = std::numeric_limits<double>::infinity(); // relative size of the last step
+  std::vector<std::size_t> freeSet;
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    ++result.iterations;
+    // Bertsekas' epsilon-active set: a parameter within eps of a bound that its gradient
+    // pushes against is put onto the bound and held; eps shrinks with the projected-gradient
+    // step, so an optimum just inside the box is not mistaken for one on its edge.
+    double projectedStep = 0.0;
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (problem.free[i]) {
+        const double moved =
+            p[i] - std::clamp(p[i] - e.gradient[i], problem.low[i], problem.high[i]);
+        projectedStep += moved * moved;
+      }
+    }
+    projectedStep = std::sqrt(projectedStep);
+    bool snapped = false;
+    freeSet.clear();
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (!problem.free[i]) {
+        continue;
+      }
+      const double eps = std::min(1e-4 * (problem.high[i] - problem.low[i]), projectedStep);
+      if (p[i] - problem.low[i] <= eps && e.gradient[i] > 0.0) {
+        snapped = snapped || p[i] != problem.low[i];
+        p[i] = problem.low[i];
+      } else if (problem.high[i] - p[i] <= eps && e.gradient[i] < 0.0) {
+        snapped = snapped || p[i] != problem.high[i];
+        p[i] = problem.high[i];
+      } else {
+        freeSet.push_back(i);
+      }
+    }
+    if (snapped) {
+      e = evaluate(problem.rows, problem.shape, p, true);
+    }
+    if (freeSet.empty()) {
+      positiveDefinite = true;
+      smallStep = true;
+      break;
+    }
+    const std::size_t n = freeSet.size();
+    std::vector<std::vector<double>> h(n, std::vector<double>(n));
+    double maxDiagonal = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < n; ++j) {
+        h[i][j] = e.hessian[freeSet[i]][freeSet[j]];
+      }
+      maxDiagonal = std::max(maxDiagonal, std::abs(h[i][i]));
+    }
+    std::vector<double> d;
+    double damping = 0.0;
+    for (int attempt = 0; attempt < 60; ++attempt) {
+      auto damped = h;
+      for (std::size_t i = 0; i < n; ++i) {
+        damped[i][i] += damping;
+      }
+      d.assign(n, 0.0);
+      for (std::size_t i = 0; i < n; ++i) {
+        d[i] = -e.gradient[freeSet[i]];
+      }
+      if (choleskySolve(damped, d)) {
+        break;
+      }
+      damping = damping == 0.0 ? std::max(1e-10 * maxDiagonal, 1e-12) : damping * 10.0;
+      d.clear();
+    }
+    positiveDefinite = damping == 0.0 && !d.empty();
+    if (d.empty()) {
+      break;
+    }
+    // A (damped) Newton direction descends; truncate it where it would leave the box, so
+    // the parameter that limits it lands exactly on its bound.
+    Vec newton{};
+    double reach = 1.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t k = freeSet[i];
+      newton[k] = d[i];
+      if (p[k] + d[i] < problem.low[k]) {
+        reach = std::min(reach, (problem.low[k] - p[k]) / d[i]);
+      } else if (p[k] + d[i] > problem.high[k]) {
+        reach = std::min(reach, (problem.high[k] - p[k]) / d[i]);
+      }
+    }
+    lastNewton = 0.0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      newton[k] *= reach;
+      lastNewton = std::max(lastNewton, std::abs(newton[k]) / (1.0 + std::abs(p[k])));
+    }
+    const double gradientNorm = [&] {
+      double sum = 0.0;
+      for (std::size_t i : freeSet) {
+        sum += e.gradient[i] * e.gradient[i];
+      }
+      return std::sqrt(sum);
+    }();
+    bool accepted = false;
+    double t = 1.0;
+    Vec candidate = p;
+    Evaluation ce;
+    for (int halving = 0; halving < 60; ++halving, t *= 0.5) {
+      for (std::size_t k = 0; k < 4; ++k) {
+        candidate[k] = std::clamp(p[k] + t * newton[k], problem.low[k], problem.high[k]);
+      }
+      ce = evaluate(problem.rows, problem.shape, candidate, true);
+      if (ce.negLogLik < e.negLogLik) {
+        accepted = true;
+        break;
+      }
+      // Near the optimum the objective changes below its rounding; an undamped full step
+      // is then judged by the gradient it leaves instead.
+      if (halving == 0 && positiveDefinite && reach == 1.0) {
+        double sum = 0.0;
+        for (std::size_t i : freeSet) {
+          sum += ce.gradient[i] * ce.gradient[i];
+        }
+        if (std::sqrt(sum) < gradientNorm &&
+            ce.negLogLik <= e.negLogLik + 1e-13 * (1.0 + std::abs(e.negLogLik))) {
+          accepted = true;
+          break;
+        }
+      }
+    }
+    if (!accepted) {
+      smallStep = true; // no decrease left in floating point
+      break;
+    }
+    double largest = 0.0;
+    for (std::size_t i = 0; i < 4; ++i) {
+      largest = std::max(largest, std::abs(candidate[i] - p[i]) / (1.0 + std::abs(p[i])));
+    }
+    p = candidate;
+    e = ce;
+    if (largest < 1e-14) {
+      smallStep = true;
+      break;
+    }
+  }
+  // A minimum must also be well determined: the Hessian on the free set, scaled to level
+  // ranges, must have every eigenvalue above 1e-6 per trial. Flat optima (a step function,
+  // or a function pushed beyond the data) fail this.
+  bool wellDetermined = positiveDefinite;
+  if (wellDetermined && !freeSet.empty()) {
+    const std::size_t n = freeSet.size();
+    std::vector<std::vector<double>> scaled(n, std::vector<double>(n));
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < n; ++j) {
+        const double di = freeSet[i] == M ? spread : 1.0;
+        const double dj = freeSet[j] == M ? spread : 1.0;
+        scaled[i][j] = e.hessian[freeSet[i]][freeSet[j]] * di * dj;
+      }
+      scaled[i][i] -= 1e-6 * problem.trials;
+    }
+    std::vector<double> rhs(n, 1.0);
+    wellDetermined = choleskySolve(scaled, rhs);
+  }
+  if (!wellDetermined) {
+    // Where the optimum is flat, see whether a steeper function fits at least as well: then
+    // the supremum lies at sigma -> 0, which is reported as the bound it reaches.
+    Vec steep = p;
+    steep[LS] = problem.low[LS];
+    const Evaluation se = evaluate(problem.rows, problem.shape, steep, true);
+    if (se.negLogLik <= e.negLogLik + 1e-12 * (1.0 + std::abs(e.negLogLik))) {
+      p = steep;
+      e = se;
+    }
+  }
+  result.p = p;
+  result.negLogLik = e.negLogLik;
+  const bool weibull = problem.shape == PsychometricShape::Weibull;
+  const double logTolerance = 1e-6;
+  if (p[LS] <= problem.low[LS] + logTolerance) {
+    result.note = weibull
+                      ? "beta reached its upper bound (1e6 / range of log levels): the data are "
+                        "perfectly separable (a step fits them as well as any slope), so alpha "
+                        "is not identified and beta is only a bound"
+                      : "sigma reached its lower bound (1e-6 x level range): the data are "
+                        "perfectly separable (a step fits them as well as any slope), so mu is "
+                        "not identified and sigma is only a bound";
+  } else if (p[LS] >= problem.high[LS] - logTolerance) {
+    result.note =
+        fmt::format("{} reached its {} bound: proportion correct does not rise with level",
+                    weibull ? "beta" : "sigma", weibull ? "lower" : "upper");
+  } else if (p[M] <= problem.low[M] + 1e-9 * (1.0 + std::abs(p[M])) ||
+             p[M] >= problem.high[M] - 1e-9 * (1.0 + std::abs(p[M]))) {
+    result.note = fmt::format("{} reached its bound (100 level ranges beyond the data): the "
+                              "data do not locate the function",
+                              weibull ? "alpha" : "mu");
+  } else if (!smallStep || !wellDetermined || lastNewton > 1e-10) {
+    result.note = "the optimiser stopped before the Hessian was positive definite at a "
+                  "stationary point";
+  }
+  result.converged = result.note.empty();
+  return result;
+}
+
+// The best grid points over (m, ls) across the data's range, and over guess and lapse
+// where they are free (three values each), at most `count` of them, best first.
+std::vector<Vec> gridStarts(const Problem& problem, const Vec& initial, std::size_t count) {
+  const double spread = problem.uMax - problem.uMin;
+  constexpr int mSteps = 41;
+  constexpr int sSteps = 25;
+  const double mLow = problem.uMin - 0.25 * spread;
+  const double mHigh = problem.uMax + 0.25 * spread;
+  const double sLow = std::log(1e-3 * spread);
+  const double sHigh = std::log(10.0 * spread);
+  const auto levels = [&](std::size_t i) {
+    if (!problem.free[i]) {
+      return std::vector<double>{initial[i]};
+    }
+    const double range = problem.high[i] - problem.low[i];
+    return std::vector<double>{problem.low[i] + 0.05 * range, problem.low[i] + 0.3 * range,
+                               problem.low[i] + 0.6 * range};
+  };
+  std::vector<std::pair<double, Vec>> scored;
+  for (double g : levels(G)) {
+    for (double l : levels(L)) {
+      for (int i = 0; i < mSteps; ++i) {
+        for (int j = 0; j < sSteps; ++j) {
+          const Vec p = {mLow + (mHigh - mLow) * i / (mSteps - 1),
+                         sLow + (sHigh - sLow) * j / (sSteps - 1), g, l};
+          const double v = evaluate(problem.rows, problem.shape, p, false).negLogLik;
+          if (std::isfinite(v)) {
+            scored.emplace_back(v, p);
+          }
+        }
+      }
+    }
+  }
+  // Stable, so ties keep grid order and the result does not depend on the sort.
+  std::stable_sort(scored.begin(), scored.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Vec> starts;
+  for (const auto& [v, p] : scored) {
+    if (starts.size() == count) {
+      break;
+    }
+    // Skip near neighbours of a start already taken: they lead to the same optimum.
+    bool distinct = true;
+    for (const Vec& q : starts) {
+      if (std::abs(q[M] - p[M]) <= 0.15 * spread && std::abs(q[LS] - p[LS]) <= 0.5 &&
+          q[G] == p[G] && q[L] == p[L]) {
+        distinct = false;
+      }
+    }
+    if (distinct) {
+      starts.push_back(p);
+    }
+  }
+  if (starts.empty()) {
+    starts.push_back(initial);
+  }
+  return starts;
+}
+
+double toU(PsychometricShape shape, double x) {
+  return shape == PsychometricShape::Weibull ? std::log(x) : x;
+}
+
+// Public (mu, sigma) to internal (m, s).
+std::pair<double, double> internalLocationScale(PsychometricShape shape, double mu, double sigma) {
+  if (shape == PsychometricShape::Weibull) {
+    if (!(mu > 0.0) || !(sigma > 0.0) || !std::isfinite(mu) || !std::isfinite(sigma)) {
+      throw DomainError(fmt::format(
+          "Weibull parameters must be positive and finite, got alpha {} and beta {}", mu, sigma));
+    }
+    return {std::log(mu), 1.0 / sigma};
+  }
+  if (!(sigma > 0.0) || !std::isfinite(sigma) || !std::isfinite(mu)) {
+    throw DomainError(fmt::format(
+        "psychometric sigma must be positive and finite and mu finite, got mu {} and sigma {}", mu,
+        sigma));
+  }
+  return {mu, sigma};
+}
+
+double quantile7(std::vector<double> values, double probability) {
+  std::sort(values.begin(), values.end());
+  const double h = static_cast<double>(values.size() - 1) * probability;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  if (lo + 1 >= values.size()) {
+    return values.back();
+  }
+  return values[lo] + (h - static_cast<double>(lo)) * (values[lo + 1] - values[lo]);
+}
+
+void checkProportion(double p) {
+  if (!(p > 0.0 && p < 1.0)) {
+    throw DomainError(
+        fmt::format("psychometric fit: threshold proportion must lie in (0, 1), got {}", p));
+  }
+}
+
+} // namespace
+
+std::vector<LevelCount> countTrials(std::span<const double> levels,
+                                    std::span<const int> correct01) {
+  if (levels.size() != correct01.size()) {
+    throw DomainError(fmt::format("countTrials: {} levels but {} correct values", levels.size(),
+                                  correct01.size()));
+  }
+  std::vector<LevelCount> counts;
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    if (!std::isfinite(levels[i])) {
+      throw DomainError(fmt::format("countTrials: trial {}: level is not finite", i + 1));
+    }
+    if (correct01[i] != 0 && correct01[i] != 1) {
+      throw DomainError(fmt::format("countTrials: trial {}: correct must be 0 or 1, got {}", i + 1,
+                                    correct01[i]));
+    }
+    counts.push_back({levels[i], static_cast<std::size_t>(correct01[i]), 1});
+  }
+  std::sort(counts.begin(), counts.end(),
+            [](const LevelCount& a, const LevelCount& b) { return a.level < b.level; });
+  std::vector<LevelCount> merged;
+  for (const LevelCount& c : counts) {
+    if (!merged.empty() && merged.back().level == c.level) {
+      merged.back().correct += c.correct;
+      merged.back().total += c.total;
+    } else {
+      merged.push_back(c);
+    }
+  }
+  return merged;
+}
+
+double psychometricValue(PsychometricShape shape, double x, double mu, double sigma, double guess,
+                         double lapse) {
+  const auto [m, s] = internalLocationScale(shape, mu, sigma);
+  if (shape == PsychometricShape::Weibull && x <= 0.0) {
+    return guess;
+  }
+  return guess + (1.0 - guess - lapse) * standard(shape, (toU(shape, x) - m) / s).cdf;
+}
+
+double psychometricSlope(PsychometricShape shape, double x, double mu, double sigma, double guess,
+                         double lapse) {
+  const auto [m, s] = internalLocationScale(shape, mu, sigma);
+  if (shape == PsychometricShape::Weibull) {
+    if (x <= 0.0) {
+      // d/dx of 1 - exp(-(x/alpha)^beta) at 0: infinite for beta < 1, 1/alpha at 1, else 0.
+      const double a0 = (1.0 - guess - lapse);
+      return sigma < 1.0 ? std::numeric_limits<double>::infinity() : (sigma == 1.0 ? a0 / mu : 0.0);
+    }
+    return (1.0 - guess - lapse) * standard(shape, (std::log(x) - m) / s).density / (s * x);
+  }
+  return (1.0 - guess - lapse) * standard(shape, (x - m) / s).density / s;
+}
+
+double psychometricThreshold(PsychometricShape shape, double p, double mu, double sigma,
+                             double guess, double lapse) {
+  checkProportion(p);
+  if (!(p > guess && p < 1.0 - lapse)) {
+    throw DomainError(fmt::format("threshold proportion {} is unreachable: psi spans ({}, {}) "
+                                  "with guess {} and lapse {}",
+                                  p, guess, 1.0 - lapse, guess, lapse));
+  }
+  const auto [m, s] = internalLocationScale(shape, mu, sigma);
+  const double q = (p - guess) / (1.0 - guess - lapse);
+  const double u = m + s * standardQuantile(shape, q);
+  return shape == PsychometricShape::Weibull ? std::exp(u) : u;
+}
+
+double psychometricLogLikelihood(std::span<const LevelCount> data, PsychometricShape shape,
+                                 double mu, double sigma, double guess, double lapse) {
+  const auto [m, s] = internalLocationScale(shape, mu, sigma);
+  std::vector<Row> rows;
+  for (const LevelCount& c : data) {
+    const double u = shape == PsychometricShape::Weibull && c.level <= 0.0
+                         ? -std::numeric_limits<double>::infinity()
+                         : toU(shape, c.level);
+    rows.push_back({c.level, u, static_cast<double>(c.correct), static_cast<double>(c.total)});
+  }
+  return -evaluate(rows, shape, {m, std::log(s), guess, lapse}, false).negLogLik;
+}
+
+PsychometricFit fitPsychometric(std::span<const LevelCount> data,
+                                const PsychometricOptions& options) {
+  const PsychometricShape shape = options.shape;
+  const bool weibull = shape == PsychometricShape::Weibull;
+  // Options first: they do not depend on the data.
+  if (!(options.guess >= 0.0 && options.guess < 1.0)) {
+    throw DomainError(
+        fmt::format("psychometric fit: guess rate must lie in [0, 1), got {}", options.guess));
+  }
+  if (!(options.lapse >= 0.0 && options.lapse < 1.0)) {
+    throw DomainError(
+        fmt::format("psychometric fit: lapse rate must lie in [0, 1), got {}", options.lapse));
+  }
+  if (options.lapseFree && !(options.lapseMax > 0.0 && options.lapseMax < 1.0)) {
+    throw DomainError(
+        fmt::format("psychometric fit: lapseMax must lie in (0, 1) for a free lapse, got {}",
+                    options.lapseMax));
+  }
+  const double lapseUpper = options.lapseFree ? options.lapseMax : options.lapse;
+  if (!options.guessFree && options.guess + lapseUpper >= 1.0) {
+    throw DomainError(fmt::format("psychometric fit: guess {} + {} {} must be below 1",
+                                  options.guess, options.lapseFree ? "lapseMax" : "lapse",
+                                  lapseUpper));
+  }
+  if (options.guessFree && lapseUpper + guessMargin >= 1.0) {
+    throw DomainError(fmt::format("psychometric fit: {} {} leaves no room for a free guess rate",
+                                  options.lapseFree ? "lapseMax" : "lapse", lapseUpper));
+  }
+  checkProportion(options.thresholdProportion);
+  if (!options.guessFree && !options.lapseFree) {
+    // Fixed asymptotes: an unreachable threshold is known before fitting.
+    if (!(options.thresholdProportion > options.guess &&
+          options.thresholdProportion < 1.0 - options.lapse)) {
+      throw DomainError(fmt::format("threshold proportion {} is unreachable: psi spans ({}, {}) "
+                                    "with guess {} and lapse {}",
+                                    options.thresholdProportion, options.guess, 1.0 - options.lapse,
+                                    options.guess, options.lapse));
+    }
+  }
+  if (!(options.ciLevel > 0.0 && options.ciLevel < 1.0)) {
+    throw DomainError(
+        fmt::format("psychometric fit: ciLevel must lie in (0, 1), got {}", options.ciLevel));
+  }
+  if (options.bootstrapSamples == 1) {
+    throw DomainError("psychometric fit: bootstrapSamples must be 0 or at least 2, got 1");
+  }
+
+  // Data: validated, merged per distinct level and sorted, so row order cannot matter.
+  if (data.empty()) {
+    throw DomainError("psychometric fit: no data");
+  }
+  std::vector<LevelCount> counts(data.begin(), data.end());
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    const LevelCount& c = counts[i];
+    if (!std::isfinite(c.level)) {
+      throw DomainError(fmt::format("psychometric fit: row {}: level is not finite", i + 1));
+    }
+    if (c.total == 0) {
+      throw DomainError(
+          fmt::format("psychometric fit: level {} (row {}): total is 0", c.level, i + 1));
+    }
+    if (c.correct > c.total) {
+      throw DomainError(fmt::format("psychometric fit: level {} (row {}): {} correct of {} trials",
+                                    c.level, i + 1, c.correct, c.total));
+    }
+    if (weibull && c.level < 0.0) {
+      throw DomainError(fmt::format(
+          "psychometric fit: level {} (row {}) is negative; the Weibull needs levels >= 0", c.level,
+          i + 1));
+    }
+  }
+  std::sort(counts.begin(), counts.end(),
+            [](const LevelCount& a, const LevelCount& b) { return a.level < b.level; });
+  Problem problem;
+  problem.shape = shape;
+  std::size_t trials = 0;
+  for (const LevelCount& c : counts) {
+    trials += c.total;
+    if (!problem.rows.empty() && problem.rows.back().level == c.level) {
+      problem.rows.back().k += static_cast<double>(c.correct);
+      problem.rows.back().n += static_cast<double>(c.total);
+      continue;
+    }
+    const double u =
+        weibull && c.level == 0.0 ? -std::numeric_limits<double>::infinity() : toU(shape, c.level);
+    problem.rows.push_back(
+        {c.level, u, static_cast<double>(c.correct), static_cast<double>(c.total)});
+  }
+  std::size_t informative = 0;
+  problem.uMin = std::numeric_limits<double>::infinity();
+  problem.uMax = -std::numeric_limits<double>::infinity();
+  for (const Row& row : problem.rows) {
+    if (std::isfinite(row.u)) {
+      ++informative;
+      problem.uMin = std::min(problem.uMin, row.u);
+      problem.uMax = std::max(problem.uMax, row.u);
+    }
+  }
+  if (informative < 2) {
+    throw DomainError(
+        weibull ? fmt::format("psychometric fit: fewer than two distinct positive levels, so "
+                              "the Weibull's alpha and beta are not identifiable")
+                : fmt::format("psychometric fit: all trials are at one level ({}), so sigma is "
+                              "not identifiable; need at least two distinct levels",
+                              problem.rows.front().level));
+  }
+  const double spread = problem.uMax - problem.uMin;
+  problem.trials = static_cast<double>(trials);
+  problem.free = {true, true, options.guessFree, options.lapseFree};
+  problem.low = {problem.uMin - muRangeFactor * spread, std::log(sigmaLowFactor * spread), 0.0,
+                 0.0};
+  problem.high = {problem.uMax + muRangeFactor * spread, std::log(sigmaHighFactor * spread),
+                  1.0 - lapseUpper - guessMargin, lapseUpper};
+  if (!options.guessFree) {
+    problem.low[G] = problem.high[G] = options.guess;
+  }
+  if (!options.lapseFree) {
+    problem.low[L] = problem.high[L] = options.lapse;
+  }
+
+  Vec start = {0.0, 0.0, std::clamp(options.guess, problem.low[G], problem.high[G]),
+               std::clamp(options.lapse, problem.low[L], problem.high[L])};
+  if (options.start) {
+    if (weibull && !(options.start->mu > 0.0 && std::isfinite(options.start->mu))) {
+      throw DomainError(fmt::format(
+          "psychometric fit: start alpha must be positive and finite, got {}", options.start->mu));
+    }
+    if (!(options.start->sigma > 0.0 && std::isfinite(options.start->sigma)) ||
+        !std::isfinite(options.start->mu)) {
+      throw DomainError(fmt::format("psychometric fit: start sigma must be positive and finite "
+                                    "and mu finite, got mu {} and sigma {}",
+                                    options.start->mu, options.start->sigma));
+    }
+    const auto [m, s] = internalLocationScale(shape, options.start->mu, options.start->sigma);
+    start[M] = std::clamp(m, problem.low[M], problem.high[M]);
+    start[LS] = std::clamp(std::log(s), problem.low[LS], problem.high[LS]);
+  }
+  // Without a given start, the optimiser runs from the three best distinct grid points and
+  // keeps the best optimum: with a free guess and lapse the likelihood can have several.
+  CoreResult core;
+  if (options.start) {
+    core = optimise(problem, start);
+  } else {
+    bool first = true;
+    int iterations = 0;
+    for (const Vec& gridPoint : gridStarts(problem, start, 3)) {
+      CoreResult candidate = optimise(problem, gridPoint);
+      iterations += candidate.iterations;
+      if (first || candidate.negLogLik < core.negLogLik) {
+        core = std::move(candidate);
+        first = false;
+      }
+    }
+    core.iterations = iterations;
+  }
+
+  const auto publish = [&](const Vec& p, double& mu, double& sigma) {
+    mu = weibull ? std::exp(p[M]) : p[M];
+    sigma = weibull ? std::exp(-p[LS]) : std::exp(p[LS]);
+  };
+  PsychometricFit fit;
+  publish(core.p, fit.mu, fit.sigma);
+  fit.guess = core.p[G];
+  fit.lapse = core.p[L];
+  fit.threshold = psychometricThreshold(shape, options.thresholdProportion, fit.mu, fit.sigma,
+                                        fit.guess, fit.lapse);
+  fit.slopeAtThreshold =
+      psychometricSlope(shape, fit.threshold, fit.mu, fit.sigma, fit.guess, fit.lapse);
+  fit.logLikelihood = -core.negLogLik;
+  double saturated = 0.0;
+  for (const Row& row : problem.rows) {
+    if (row.k > 0) {
+      saturated += row.k * std::log(row.k / row.n);
+    }
+    if (row.n - row.k > 0) {
+      saturated += (row.n - row.k) * std::log((row.n - row.k) / row.n);
+    }
+  }
+  fit.deviance = std::max(0.0, 2.0 * (saturated - fit.logLikelihood));
+  fit.trials = trials;
+  fit.converged = core.converged;
+  fit.iterations = core.iterations;
+  fit.note = core.note;
+
+  if (options.bootstrapSamples > 0) {
+    std::vector<double> fitted;
+    for (const Row& row : problem.rows) {
+      fitted.push_back(
+          psychometricValue(shape, row.level, fit.mu, fit.sigma, fit.guess, fit.lapse));
+    }
+    Random random(options.bootstrapSeed);
+    std::vector<double> mus, sigmas, thresholds;
+    Problem resample = problem;
+    for (std::size_t b = 0; b < options.bootstrapSamples; ++b) {
+      for (std::size_t i = 0; i < resample.rows.size(); ++i) {
+        std::size_t k = 0;
+        const auto n = static_cast<std::size_t>(resample.rows[i].n);
+        for (std::size_t t = 0; t < n; ++t) {
+          k += random.chance(fitted[i]) ? 1 : 0;
+        }
+        resample.rows[i].k = static_cast<double>(k);
+      }
+      const CoreResult r = optimise(resample, core.p);
+      double mu = 0.0, sigma = 0.0;
+      publish(r.p, mu, sigma);
+      mus.push_back(mu);
+      sigmas.push_back(sigma);
+      const double p = options.thresholdProportion;
+      if (p > r.p[G] && p < 1.0 - r.p[L]) {
+        thresholds.push_back(psychometricThreshold(shape, p, mu, sigma, r.p[G], r.p[L]));
+      } else {
+        ++fit.bootstrapDropped;
+      }
+    }
+    const double tail = 0.5 * (1.0 - options.ciLevel);
+    fit.muCi = Interval{quantile7(mus, tail), quantile7(mus, 1.0 - tail)};
+    fit.sigmaCi = Interval{quantile7(sigmas, tail), quantile7(sigmas, 1.0 - tail)};
+    if (thresholds.size() >= 2) {
+      fit.thresholdCi = Interval{quantile7(thresholds, tail), quantile7(thresholds, 1.0 - tail)};
+    }
+  }
+  return fit;
+}
+
+} // namespace depthcue::analysis

@@ -1,0 +1,304 @@
+#include "display_rendering.hpp"
+
+#include "command_list.hpp"
+
+#include "depthcue/app/scene_json.hpp"
+#include "depthcue/core/error.hpp"
+#include "depthcue/protocols/display_description.hpp"
+#include "depthcue/renderer/display_analytics.hpp"
+#include "depthcue/renderer/display_renderer.hpp"
+#include "depthcue/renderer/gl_context.hpp"
+#include "depthcue/renderer/light_field_simulator.hpp"
+#include "depthcue/stimuli/digest.hpp"
+#include "depthcue/stimuli/export.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <ostream>
+
+namespace depthcue::app {
+
+namespace fs = std::filesystem;
+
+const char* const kDisplaySimulateUsage =
+    "usage: depthcue display simulate FILE --scene SCENE.json --eye X,Y,Z --out FILE.png\n"
+    "                                 [--eye-separation-mm S] [--width W] [--height H]\n\n"
+    "Renders the scene's geometry into every projector view of light field display FILE and\n"
+    "computes the image of the screen that an eye at (X,Y,Z) mm sees. With\n"
+    "--eye-separation-mm, two eyes at X -/+ S/2 give FILE-left.png, FILE-right.png and a\n"
+    "red-cyan anaglyph FILE.png.\n";
+
+const char* const kDisplayDistortionTestUsage =
+    "usage: depthcue display distortion-test FILE --viewer Y,Z --out DIR [--cube-mm A]\n"
+    "                                        [--depth-mm Z]\n\n"
+    "The study's distortion test: the front faces of two wireframe cubes of side A (default\n"
+    "100 mm) at depth Z (default 50 mm), one (white) projected for the display's design viewer,\n"
+    "one (yellow) for a viewer at height Y and distance Z; the gap between them is the\n"
+    "fixed-viewer distortion. Writes the light field views and framelets, and what the viewer\n"
+    "at (0, Y, Z) sees through the simulator.\n";
+
+namespace {
+
+const protocols::LightFieldDisplay& requireLightField(const protocols::DisplayDescription& d,
+                                                      const Args& args) {
+  if (d.lightField() == nullptr) {
+    args.fail(fmt::format("{}: is a {} display; this needs a light field display", d.sourceName(),
+                          protocols::displayKindName(d.kind())));
+  }
+  return *d.lightField();
+}
+
+glm::dvec3 vec3Option(Args& args, std::string_view name, std::string_view shape) {
+  const auto text = args.option(name);
+  if (!text) {
+    args.fail(fmt::format("--{} is required", name));
+  }
+  const auto v = args.toNumberList(*text, 3, fmt::format("--{}", name), shape);
+  return {v[0], v[1], v[2]};
+}
+
+fs::path requireOutDir(Args& args) {
+  const auto out = args.option("out");
+  if (!out) {
+    args.fail("--out DIR is required");
+  }
+  std::error_code ec;
+  fs::create_directories(*out, ec);
+  if (ec) {
+    throw IoError(fmt::format("{}: cannot create directory: {}", *out, ec.message()));
+  }
+  return *out;
+}
+
+void writeViews(const fs::path& dir, const renderer::LightFieldFrame& frame) {
+  fs::create_directories(dir / "views");
+  fs::create_directories(dir / "framelets");
+  for (std::size_t p = 0; p < frame.views.size(); ++p) {
+    renderer::writePng(dir / "views" / fmt::format("view_{:03d}.png", p), frame.views[p]);
+  }
+  for (std::size_t f = 0; f < frame.framelets.size(); ++f) {
+    renderer::writePng(dir / "framelets" / fmt::format("framelet_{}.png", f), frame.framelets[f]);
+  }
+}
+
+std::string jsonEscape(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+    }
+    out += c;
+  }
+  return out;
+}
+
+std::string glInfoJson(const renderer::GlInfo& info) {
+  return fmt::format("{{\"vendor\": \"{}\", \"renderer\": \"{}\", \"version\": \"{}\"}}",
+                     jsonEscape(info.vendor), jsonEscape(info.renderer), jsonEscape(info.version));
+}
+
+int runRenderScene(Args& args, Streams& io) {
+  const auto displayPath = args.option("display");
+  const auto scenePath = args.option("scene");
+  if (!displayPath) {
+    args.fail("--display FILE is required");
+  }
+  if (!scenePath) {
+    args.fail("--scene FILE.json is required");
+  }
+  renderer::RenderOptions options;
+  if (auto yaw = args.number("orbit-yaw-deg")) {
+    options.orbit.yawRad = *yaw * M_PI / 180.0;
+  }
+  if (auto pitch = args.number("orbit-pitch-deg")) {
+    options.orbit.pitchRad = *pitch * M_PI / 180.0;
+  }
+  const fs::path out = requireOutDir(args);
+  args.finish();
+
+  const protocols::DisplayDescription display = protocols::loadDisplay(*displayPath);
+  const LoadedScene loaded = readSceneJson(*scenePath);
+  if (loaded.volumesWithoutVoxels > 0) {
+    io.err << fmt::format("note: {} volume(s) in {} carry no voxels in JSON and are not drawn\n",
+                          loaded.volumesWithoutVoxels, *scenePath);
+  }
+  renderer::GlContext context;
+  std::vector<std::string> files;
+  if (const auto* lightField = display.lightField()) {
+    const auto frame = renderer::renderLightField(*lightField, loaded.scene, options);
+    writeViews(out, frame);
+    const glm::dvec3 eye(0.0, lightField->viewer.yMm, lightField->viewer.zMm);
+    renderer::writePng(
+        out / "simulated_design_viewer.png",
+        renderer::toImage8(renderer::simulateLightFieldView(*lightField, frame.views, eye)));
+    files = {"views/view_000.png ...", "framelets/framelet_0.png ...",
+             "simulated_design_viewer.png"};
+    io.out << fmt::format("{} views, {} framelets, simulated design-viewer image\n",
+                          frame.views.size(), frame.framelets.size());
+  } else if (const auto* monitor = display.monitor2d()) {
+    renderer::writePng(out / "monitor.png",
+                       renderer::renderMonitor(*monitor, loaded.scene, options));
+    files = {"monitor.png"};
+  } else if (const auto* stereo = display.stereoMonitor()) {
+    const auto frame = renderer::renderStereo(*stereo, loaded.scene, options);
+    renderer::writePng(out / "left.png", frame.left);
+    renderer::writePng(out / "right.png", frame.right);
+    renderer::writePng(out / "composed.png", frame.composed);
+    files = {"left.png", "right.png", "composed.png"};
+  }
+  const std::string digest = stimuli::digestHex(stimuli::sceneDigest(loaded.scene));
+  std::string fileList;
+  for (const auto& f : files) {
+    fileList += fmt::format("{}\"{}\"", fileList.empty() ? "" : ", ", f);
+  }
+  // The manifest goes last: a folder with a manifest holds a complete rendering.
+  stimuli::writeFileAtomically(
+      out / "manifest.json",
+      fmt::format("{{\n  \"display\": \"{}\",\n  \"scene\": \"{}\",\n  \"digest\": \"{}\",\n"
+                  "  \"digest_verified\": {},\n  \"gl\": {},\n  \"files\": [{}]\n}}\n",
+                  jsonEscape(display.sourceName()), jsonEscape(*scenePath), digest,
+                  loaded.digestVerified, glInfoJson(context.info()), fileList));
+  io.out << fmt::format("digest {}\nwrote {}\n", digest, out.string());
+  return 0;
+}
+
+} // namespace
+
+int runDisplaySimulate(Args& args, Streams& io) {
+  const std::string file = args.positional("display FILE");
+  const auto scenePath = args.option("scene");
+  if (!scenePath) {
+    args.fail("--scene FILE.json is required");
+  }
+  const glm::dvec3 eye = vec3Option(args, "eye", "X,Y,Z (numbers in mm)");
+  const auto outText = args.option("out");
+  if (!outText) {
+    args.fail("--out FILE.png is required");
+  }
+  const auto separation = args.number("eye-separation-mm");
+  renderer::SimulatorOptions sim;
+  if (auto w = args.integer("width")) {
+    sim.widthPx = static_cast<int>(*w);
+  }
+  if (auto h = args.integer("height")) {
+    sim.heightPx = static_cast<int>(*h);
+  }
+  args.finish();
+  if (sim.widthPx < 16 || sim.widthPx > 8192 || sim.heightPx < 16 || sim.heightPx > 8192) {
+    args.fail("--width and --height must be between 16 and 8192 pixels");
+  }
+  if (eye.z <= 0.0) {
+    args.fail(fmt::format("--eye: z = {} mm is not in front of the screen (z > 0)", eye.z));
+  }
+  if (separation && *separation <= 0.0) {
+    args.fail("--eye-separation-mm must be positive");
+  }
+  const protocols::DisplayDescription display = protocols::loadDisplay(file);
+  const auto& lightField = requireLightField(display, args);
+  const LoadedScene loaded = readSceneJson(*scenePath);
+  renderer::GlContext context;
+  const auto frame = renderer::renderLightField(lightField, loaded.scene);
+  const fs::path out(*outText);
+  if (!separation) {
+    renderer::writePng(out, renderer::toImage8(renderer::simulateLightFieldView(
+                                lightField, frame.views, eye, sim)));
+    io.out << fmt::format("wrote {} (eye at {}, {}, {} mm)\n", out.string(), eye.x, eye.y, eye.z);
+    return 0;
+  }
+  const glm::dvec3 left = eye - glm::dvec3(0.5 * *separation, 0.0, 0.0);
+  const glm::dvec3 right = eye + glm::dvec3(0.5 * *separation, 0.0, 0.0);
+  const auto leftImage =
+      renderer::toImage8(renderer::simulateLightFieldView(lightField, frame.views, left, sim));
+  const auto rightImage =
+      renderer::toImage8(renderer::simulateLightFieldView(lightField, frame.views, right, sim));
+  const fs::path stem = out.parent_path() / out.stem();
+  renderer::writePng(stem.string() + "-left.png", leftImage);
+  renderer::writePng(stem.string() + "-right.png", rightImage);
+  renderer::writePng(out, renderer::composeStereo(leftImage, rightImage,
+                                                  protocols::StereoOutput::AnaglyphRedCyan));
+  io.out << fmt::format("wrote {}-left.png, {}-right.png and the anaglyph {}\n", stem.string(),
+                        stem.string(), out.string());
+  return 0;
+}
+
+int runDisplayDistortionTest(Args& args, Streams& io) {
+  const std::string file = args.positional("display FILE");
+  const auto viewerText = args.option("viewer");
+  if (!viewerText) {
+    args.fail("--viewer Y,Z is required");
+  }
+  const auto yz = args.toNumberList(*viewerText, 2, "--viewer", "Y,Z (numbers in mm)");
+  const double cubeMm = args.number("cube-mm").value_or(100.0);
+  const double depthMm = args.number("depth-mm").value_or(50.0);
+  const fs::path out = requireOutDir(args);
+  args.finish();
+  if (cubeMm <= 0.0) {
+    args.fail("--cube-mm must be positive");
+  }
+  if (yz[1] <= depthMm) {
+    args.fail(fmt::format("--viewer: distance {} mm must be beyond the cube's front face at {} mm",
+                          yz[1], depthMm));
+  }
+  const protocols::DisplayDescription display = protocols::loadDisplay(file);
+  const auto& design = requireLightField(display, args);
+  // The same front face drawn twice: white through the display as described (vertical from
+  // the design viewer), yellow through a copy whose design viewer is the given position.
+  auto frontFace = [&](const glm::vec4& colour) {
+    stimuli::Scene scene;
+    scene.kind = "distortion-test";
+    stimuli::Polyline square;
+    const double h = 0.5 * cubeMm;
+    square.pointsMm = {{-h, -h, depthMm}, {h, -h, depthMm}, {h, h, depthMm}, {-h, h, depthMm}};
+    square.closed = true;
+    square.colour = colour;
+    scene.polylines.push_back(square);
+    return scene;
+  };
+  protocols::LightFieldDisplay moved = design;
+  moved.viewer.yMm = yz[0];
+  moved.viewer.zMm = yz[1];
+  renderer::GlContext context;
+  const auto white = renderer::renderLightField(design, frontFace({1, 1, 1, 1}));
+  const auto yellow = renderer::renderLightField(moved, frontFace({1, 1, 0, 1}));
+  renderer::LightFieldFrame combined = white;
+  for (std::size_t p = 0; p < combined.views.size(); ++p) {
+    auto& pixels = combined.views[p].pixels;
+    const auto& other = yellow.views[p].pixels;
+    for (std::size_t i = 0; i < pixels.size(); ++i) {
+      pixels[i] = std::max(pixels[i], other[i]);
+    }
+  }
+  combined.framelets = renderer::packFramelets(combined.views, renderer::frameletLayoutOf(design));
+  writeViews(out, combined);
+  const glm::dvec3 eye(0.0, yz[0], yz[1]);
+  renderer::writePng(
+      out / "simulated_viewer.png",
+      renderer::toImage8(renderer::simulateLightFieldView(design, combined.views, eye)));
+  // The numbers behind the picture: the error at the top corners of the face.
+  const auto distortion =
+      renderer::fixedViewerDistortion(design.viewer, yz[0], yz[1], 0.5 * cubeMm, depthMm);
+  io.out << fmt::format("viewer at y {} mm, z {} mm; design viewer at y {} mm, z {} mm\n", yz[0],
+                        yz[1], design.viewer.yMm, design.viewer.zMm);
+  io.out << fmt::format("top edge of the face: screen error {:.3f} mm, angle {:.4f} deg\n",
+                        distortion.screenErrorMm, distortion.angleRad * 180.0 / M_PI);
+  io.out << fmt::format("wrote {} (views/, framelets/, simulated_viewer.png)\n", out.string());
+  return 0;
+}
+
+const Command& renderSceneCommand() {
+  static const Command command{
+      "render-scene", "render a scene JSON through a display: views, framelets, composed output",
+      "usage: depthcue render-scene --display FILE --scene FILE.json --out DIR\n"
+      "                             [--orbit-yaw-deg Y] [--orbit-pitch-deg P]\n\n"
+      "Renders the geometry of a scene written by 'depthcue stimulus ...' through the display:\n"
+      "a light field gives every projector view (views/), the framelets of the video signal\n"
+      "(framelets/) and what the design viewer sees (simulated_design_viewer.png); a 2D monitor\n"
+      "gives monitor.png; a stereo monitor left.png, right.png and composed.png. manifest.json,\n"
+      "written last, records the scene digest and the GL driver.\n",
+      runRenderScene};
+  return command;
+}
+
+} // namespace depthcue::app

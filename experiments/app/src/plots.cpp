@@ -1,0 +1,170 @@
+#include "depthcue/app/plots.hpp"
+
+#include "depthcue/core/error.hpp"
+
+#include <QApplication>
+#include <QBuffer>
+#include <QFile>
+#include <QPainter>
+#include <QSvgGenerator>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QValueAxis>
+#include <cmath>
+#include <fmt/format.h>
+#include <memory>
+#include <unistd.h>
+
+namespace depthcue::app {
+
+namespace {
+
+// Qt Charts needs a QApplication; plots are files, so without one an offscreen one is made
+// and kept for the life of the process.
+void ensureApplication() {
+  if (QCoreApplication::instance() != nullptr) {
+    return;
+  }
+  static int argc = 3;
+  static char arg0[] = "depthcue";
+  static char arg1[] = "-platform";
+  static char arg2[] = "offscreen";
+  static char* argv[] = {arg0, arg1, arg2, nullptr};
+  static QApplication application(argc, argv);
+}
+
+void replaceAtomically(const QByteArray& bytes, const std::filesystem::path& path) {
+  const std::filesystem::path temporary =
+      path.parent_path() / fmt::format(".{}.{}.partial", path.filename().string(), getpid());
+  QFile file(QString::fromStdString(temporary.string()));
+  if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.flush()) {
+    throw IoError(fmt::format("{}: cannot write", path.string()));
+  }
+  fsync(file.handle());
+  file.close();
+  std::error_code ec;
+  std::filesystem::rename(temporary, path, ec);
+  if (ec) {
+    std::filesystem::remove(temporary);
+    throw IoError(fmt::format("{}: cannot rename into place: {}", path.string(), ec.message()));
+  }
+}
+
+std::unique_ptr<QChartView> makeView(const LineChart& spec, int widthPx, int heightPx) {
+  auto* chart = new QChart();
+  chart->setTitle(QString::fromStdString(spec.title));
+  auto* xAxis = new QValueAxis();
+  auto* yAxis = new QValueAxis();
+  xAxis->setTitleText(QString::fromStdString(spec.xTitle));
+  yAxis->setTitleText(QString::fromStdString(spec.yTitle));
+  chart->addAxis(xAxis, Qt::AlignBottom);
+  chart->addAxis(yAxis, Qt::AlignLeft);
+  double xMin = INFINITY, xMax = -INFINITY, yMin = INFINITY, yMax = -INFINITY;
+  for (const LineSeries& s : spec.series) {
+    auto* series = new QLineSeries();
+    series->setName(QString::fromStdString(s.name));
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      series->append(s.x[i], s.y[i]);
+      xMin = std::min(xMin, s.x[i]);
+      xMax = std::max(xMax, s.x[i]);
+      yMin = std::min(yMin, s.y[i]);
+      yMax = std::max(yMax, s.y[i]);
+    }
+    chart->addSeries(series);
+    series->attachAxis(xAxis);
+    series->attachAxis(yAxis);
+  }
+  if (std::isfinite(xMin)) {
+    xAxis->setRange(xMin, xMax > xMin ? xMax : xMin + 1.0);
+    const double pad = yMax > yMin ? 0.05 * (yMax - yMin) : 1.0;
+    yAxis->setRange(std::min(0.0, yMin), yMax + pad);
+  }
+  auto view = std::make_unique<QChartView>(chart);
+  view->setRenderHint(QPainter::Antialiasing);
+  view->resize(widthPx, heightPx);
+  return view;
+}
+
+} // namespace
+
+std::vector<std::filesystem::path> writeLineChart(const LineChart& chart,
+                                                  const std::filesystem::path& directory,
+                                                  const std::string& stem, int widthPx,
+                                                  int heightPx) {
+  ensureApplication();
+  std::error_code ec;
+  std::filesystem::create_directories(directory, ec);
+  if (ec) {
+    throw IoError(fmt::format("{}: cannot create directory: {}", directory.string(), ec.message()));
+  }
+  auto view = makeView(chart, widthPx, heightPx);
+  const QRect area(0, 0, widthPx, heightPx);
+
+  QImage image(widthPx, heightPx, QImage::Format_ARGB32);
+  image.fill(Qt::white);
+  {
+    QPainter painter(&image);
+    painter.setRenderHint(QPainter::Antialiasing);
+    view->render(&painter, QRectF(area), area);
+  }
+  QByteArray png;
+  QBuffer pngBuffer(&png);
+  pngBuffer.open(QIODevice::WriteOnly);
+  image.save(&pngBuffer, "PNG");
+
+  QByteArray svg;
+  QBuffer svgBuffer(&svg);
+  QSvgGenerator generator;
+  generator.setOutputDevice(&svgBuffer);
+  generator.setSize(QSize(widthPx, heightPx));
+  generator.setViewBox(area);
+  generator.setTitle(QString::fromStdString(chart.title));
+  {
+    QPainter painter(&generator);
+    view->render(&painter, QRectF(area), area);
+  }
+
+  const auto pngPath = directory / (stem + ".png");
+  const auto svgPath = directory / (stem + ".svg");
+  replaceAtomically(png, pngPath);
+  replaceAtomically(svg, svgPath);
+  return {pngPath, svgPath};
+}
+
+LineChart distortionChart(const renderer::DistortionGrid& grid) {
+  LineChart chart;
+  chart.title = fmt::format("Fixed-viewer distortion at P = (y {:.0f} mm, z {:.0f} mm)",
+                            grid.budget.usableHeightMm, grid.budget.depthMm);
+  chart.xTitle = "viewer height y (mm)";
+  chart.yTitle = "distortion angle ε (degrees)";
+  for (std::size_t iz = 0; iz < grid.viewerZMm.size(); ++iz) {
+    LineSeries series;
+    series.name = fmt::format("viewer z = {:.0f} mm", grid.viewerZMm[iz]);
+    for (std::size_t iy = 0; iy < grid.viewerYMm.size(); ++iy) {
+      series.x.push_back(grid.viewerYMm[iy]);
+      series.y.push_back(grid.cell(iy, iz).angleRad * 180.0 / M_PI);
+    }
+    chart.series.push_back(std::move(series));
+  }
+  return chart;
+}
+
+LineChart pointSizeChart(const protocols::LightFieldDisplay& display, double maxDepthMm) {
+  LineChart chart;
+  chart.title = "Point size over depth";
+  chart.xTitle = "depth z (mm; > 0 in front of the screen)";
+  chart.yTitle = "point size s(z) (mm)";
+  LineSeries series;
+  series.name = "s(z) = s0 + 2|z| tan(Φ/2)";
+  const int steps = 200;
+  for (int i = 0; i <= steps; ++i) {
+    const double z = -maxDepthMm + 2.0 * maxDepthMm * i / steps;
+    series.x.push_back(z);
+    series.y.push_back(renderer::pointSizeMm(display, z));
+  }
+  chart.series.push_back(std::move(series));
+  return chart;
+}
+
+} // namespace depthcue::app

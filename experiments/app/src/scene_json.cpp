@@ -1,0 +1,214 @@
+#include "depthcue/app/scene_json.hpp"
+
+#include "depthcue/core/error.hpp"
+#include "depthcue/stimuli/digest.hpp"
+
+#include <fmt/format.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace depthcue::app {
+
+namespace {
+
+using nlohmann::json;
+
+class SceneParser {
+public:
+  SceneParser(std::string file, std::string text)
+      : file_(std::move(file)), text_(std::move(text)) {}
+
+  LoadedScene parse() {
+    json root;
+    try {
+      root = json::parse(text_);
+    } catch (const json::parse_error& e) {
+      throw InputError(
+          fmt::format("{}:{}: not valid JSON: {}", file_, lineOf(e.byte), shortMessage(e.what())));
+    }
+    const json* sceneNode = &root;
+    if (root.is_object() && root.contains("scene")) {
+      sceneNode = &root["scene"];
+    }
+    if (!sceneNode->is_object()) {
+      fail("scene", "must be an object");
+    }
+    LoadedScene loaded;
+    const json& s = *sceneNode;
+    loaded.scene.kind = string(s, "kind", "kind");
+    if (s.contains("digest")) {
+      loaded.digestInFile = string(s, "digest", "digest");
+    }
+    for (const auto& [i, v] : indexed(s, "volumes")) {
+      // Voxels are not in the JSON; keep the shape so the scene's extent is known.
+      stimuli::VolumeInstance instance;
+      const std::string at = fmt::format("volumes[{}]", i);
+      const auto dims = vec3(v, "dims", at + ".dims");
+      instance.volume.dims = glm::u32vec3(dims);
+      instance.volume.spacingMm = vec3(v, "spacingMm", at + ".spacingMm");
+      instance.centreMm = vec3(v, "centreMm", at + ".centreMm");
+      instance.spinAxis = vec3(v, "spinAxis", at + ".spinAxis");
+      instance.spinDegPerS = number(v, "spinDegPerS", at + ".spinDegPerS");
+      loaded.scene.volumes.push_back(std::move(instance));
+      ++loaded.volumesWithoutVoxels;
+    }
+    for (const auto& [i, p] : indexed(s, "polylines")) {
+      const std::string at = fmt::format("polylines[{}]", i);
+      stimuli::Polyline line;
+      const json& points = member(p, "pointsMm", at + ".pointsMm");
+      if (!points.is_array()) {
+        fail(at + ".pointsMm", "must be an array of [x, y, z]");
+      }
+      for (std::size_t k = 0; k < points.size(); ++k) {
+        line.pointsMm.push_back(vec3Value(points[k], fmt::format("{}.pointsMm[{}]", at, k)));
+      }
+      line.colour = colour(p, "colour", at + ".colour");
+      line.widthMm = number(p, "widthMm", at + ".widthMm");
+      line.closed = boolean(p, "closed", at + ".closed");
+      loaded.scene.polylines.push_back(std::move(line));
+    }
+    for (const auto& [i, b] : indexed(s, "boxes")) {
+      const std::string at = fmt::format("boxes[{}]", i);
+      loaded.scene.boxes.push_back({vec3(b, "centreMm", at + ".centreMm"),
+                                    vec3(b, "sizeMm", at + ".sizeMm"),
+                                    colour(b, "colour", at + ".colour")});
+    }
+    for (const auto& [i, r] : indexed(s, "rectangles")) {
+      const std::string at = fmt::format("rectangles[{}]", i);
+      loaded.scene.rectangles.push_back(
+          {vec3(r, "centreMm", at + ".centreMm"), number(r, "widthMm", at + ".widthMm"),
+           number(r, "heightMm", at + ".heightMm"), colour(r, "colour", at + ".colour"),
+           boolean(r, "filled", at + ".filled")});
+    }
+    for (const auto& [i, m] : indexed(s, "markers")) {
+      const std::string at = fmt::format("markers[{}]", i);
+      loaded.scene.markers.push_back(
+          {vec3(m, "positionMm", at + ".positionMm"), number(m, "sizeMm", at + ".sizeMm"),
+           colour(m, "colour", at + ".colour"), string(m, "label", at + ".label")});
+    }
+    if (!loaded.digestInFile.empty() && loaded.scene.volumes.empty()) {
+      const std::string actual = stimuli::digestHex(stimuli::sceneDigest(loaded.scene));
+      if (actual != loaded.digestInFile) {
+        throw InputError(fmt::format(
+            "{}: field 'digest': the file says {} but its content hashes to {} (edited by hand?)",
+            file_, loaded.digestInFile, actual));
+      }
+      loaded.digestVerified = true;
+    }
+    return loaded;
+  }
+
+private:
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw InputError(fmt::format("{}: field '{}': {}", file_, field, what));
+  }
+
+  static std::string shortMessage(const std::string& what) {
+    // "[json.exception.parse_error.101] parse error at line 3, column 1: syntax error ..."
+    const auto colon = what.find(": ");
+    return colon == std::string::npos ? what : what.substr(colon + 2);
+  }
+
+  std::size_t lineOf(std::size_t byte) const {
+    std::size_t line = 1;
+    for (std::size_t i = 0; i + 1 < byte && i < text_.size(); ++i) {
+      line += text_[i] == '\n' ? 1 : 0;
+    }
+    return line;
+  }
+
+  const json& member(const json& object, const char* key, const std::string& field) const {
+    if (!object.is_object()) {
+      fail(field.substr(0, field.rfind('.')), "must be an object");
+    }
+    const auto it = object.find(key);
+    if (it == object.end()) {
+      fail(field, "required");
+    }
+    return *it;
+  }
+
+  std::vector<std::pair<std::size_t, const json&>> indexed(const json& object, const char* key) {
+    std::vector<std::pair<std::size_t, const json&>> items;
+    const auto it = object.find(key);
+    if (it == object.end()) {
+      return items; // an absent list is an empty one
+    }
+    if (!it->is_array()) {
+      fail(key, "must be an array");
+    }
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      items.emplace_back(i, (*it)[i]);
+    }
+    return items;
+  }
+
+  double number(const json& object, const char* key, const std::string& field) const {
+    const json& v = member(object, key, field);
+    if (!v.is_number()) {
+      fail(field, "must be a number");
+    }
+    return v.get<double>();
+  }
+
+  bool boolean(const json& object, const char* key, const std::string& field) const {
+    const json& v = member(object, key, field);
+    if (!v.is_boolean()) {
+      fail(field, "must be true or false");
+    }
+    return v.get<bool>();
+  }
+
+  std::string string(const json& object, const char* key, const std::string& field) const {
+    const json& v = member(object, key, field);
+    if (!v.is_string()) {
+      fail(field, "must be a string");
+    }
+    return v.get<std::string>();
+  }
+
+  glm::dvec3 vec3Value(const json& v, const std::string& field) const {
+    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
+        !v[2].is_number()) {
+      fail(field, "must be [x, y, z] numbers");
+    }
+    return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+  }
+
+  glm::dvec3 vec3(const json& object, const char* key, const std::string& field) const {
+    return vec3Value(member(object, key, field), field);
+  }
+
+  glm::vec4 colour(const json& object, const char* key, const std::string& field) const {
+    const json& v = member(object, key, field);
+    if (!v.is_array() || v.size() != 4) {
+      fail(field, "must be [r, g, b, a]");
+    }
+    glm::vec4 c;
+    for (int i = 0; i < 4; ++i) {
+      if (!v[static_cast<std::size_t>(i)].is_number()) {
+        fail(field, "must be [r, g, b, a] numbers");
+      }
+      c[i] = static_cast<float>(v[static_cast<std::size_t>(i)].get<double>());
+    }
+    return c;
+  }
+
+  std::string file_;
+  std::string text_;
+};
+
+} // namespace
+
+LoadedScene readSceneJson(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw IoError(fmt::format("{}: cannot open scene file", path.string()));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return SceneParser(path.string(), text.str()).parse();
+}
+
+} // namespace depthcue::app

@@ -1,0 +1,220 @@
+#include "command_list.hpp"
+
+#include "depthcue/analysis/distributions.hpp"
+#include "depthcue/analysis/power.hpp"
+#include "depthcue/analysis/tests.hpp"
+#include "depthcue/core/error.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace depthcue::app {
+
+namespace {
+
+namespace an = depthcue::analysis;
+
+// A statistics error gets the command's prefix, like every other line the CLI prints.
+[[noreturn]] void rethrow(const std::string& what, const DomainError& e) {
+  throw DomainError(fmt::format("depthcue stats {}: {}", what, e.what()));
+}
+
+std::size_t toCount(Args& args, const std::string& text, std::string_view what) {
+  const long long value = args.toInteger(text, what);
+  if (value < 0) {
+    args.fail(fmt::format("{} must be >= 0, got {}", what, value));
+  }
+  return static_cast<std::size_t>(value);
+}
+
+int fPValue(Args& args, Streams& io) {
+  const std::string fText = args.positional("F (usage: depthcue stats f-pvalue F DF1 DF2)");
+  const std::string df1Text = args.positional("DF1 (usage: depthcue stats f-pvalue F DF1 DF2)");
+  const std::string df2Text = args.positional("DF2 (usage: depthcue stats f-pvalue F DF1 DF2)");
+  args.finish();
+  const double f = args.toDouble(fText, "F");
+  const double df1 = args.toDouble(df1Text, "DF1");
+  const double df2 = args.toDouble(df2Text, "DF2");
+  try {
+    io.out << fmt::format("{:.17g}\n", an::fUpperTailP(f, df1, df2));
+  } catch (const DomainError& e) {
+    rethrow("f-pvalue", e);
+  }
+  return 0;
+}
+
+// "F,DF1,DF2" as three numbers.
+std::vector<double> parseTriple(Args& args, const std::string& text) {
+  std::vector<double> values;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string part = text.substr(start, comma == std::string::npos ? comma : comma - start);
+    const auto value = Args::parseDouble(part);
+    if (!value) {
+      args.fail(fmt::format("--from-anova: '{}' is not F,DF1,DF2 (e.g. 2.485,1,17)", text));
+    }
+    values.push_back(*value);
+    if (comma == std::string::npos) {
+      break;
+    }
+    start = comma + 1;
+  }
+  if (values.size() != 3) {
+    args.fail(fmt::format("--from-anova: '{}' is not F,DF1,DF2 (e.g. 2.485,1,17)", text));
+  }
+  return values;
+}
+
+int power(Args& args, Streams& io) {
+  const auto cohenF = args.number("f");
+  const auto fromAnova = args.option("from-anova");
+  auto groups = args.integer("groups");
+  const auto n = args.integer("n");
+  auto wanted = args.number("power");
+  const double alpha = args.number("alpha").value_or(0.05);
+  args.finish();
+  if (cohenF && fromAnova) {
+    args.fail("give either --f or --from-anova, not both");
+  }
+  if (!cohenF && !fromAnova) {
+    args.fail("the effect size is required: --f COHEN_F or --from-anova F,DF1,DF2");
+  }
+  if (n && wanted) {
+    args.fail("give either --n (power for that n) or --power (n for that power), not both");
+  }
+  try {
+    double f = 0.0;
+    std::string effect;
+    if (fromAnova) {
+      const auto v = parseTriple(args, *fromAnova);
+      const double eta2 = an::eta2FromF(v[0], v[1], v[2]);
+      f = an::cohenFFromEta2(eta2);
+      effect = fmt::format("Cohen's f = {:.6g} (from F({:g}, {:g}) = {:g}: partial eta^2 = {:.6g})",
+                           f, v[1], v[2], v[0], eta2);
+      // A one-way ANOVA of k groups has df1 = k - 1.
+      if (v[1] != std::floor(v[1])) {
+        args.fail(fmt::format("--from-anova: DF1 must be a whole number for a one-way design, "
+                              "got {:g}",
+                              v[1]));
+      }
+      const auto k = static_cast<long long>(v[1]) + 1;
+      if (groups && *groups != k) {
+        args.fail(fmt::format("--groups {} does not match --from-anova DF1 = {:g} (a one-way "
+                              "ANOVA of k groups has DF1 = k - 1)",
+                              *groups, v[1]));
+      }
+      groups = k;
+      if (!n && !wanted) {
+        wanted = 0.8; // the question users ask: how many would have made it conclusive?
+      }
+    } else {
+      f = *cohenF;
+      effect = fmt::format("Cohen's f = {:.6g}", f);
+      if (!groups) {
+        args.fail("--groups K is required");
+      }
+      if (!n && !wanted) {
+        args.fail("give --n N (power for that n) or --power P (n for that power)");
+      }
+    }
+    if (*groups < 0) {
+      args.fail(fmt::format("--groups must be >= 0, got {}", *groups));
+    }
+    const auto k = static_cast<std::size_t>(*groups);
+    io.out << fmt::format("effect: {}\n", effect);
+    if (n) {
+      if (*n < 0) {
+        args.fail(fmt::format("--n must be >= 0, got {}", *n));
+      }
+      const auto perGroup = static_cast<std::size_t>(*n);
+      const double p = an::anovaPower(f, alpha, k, perGroup);
+      io.out << fmt::format("design: one-way ANOVA, {} groups of {}, alpha = {:g}\n", k, perGroup,
+                            alpha);
+      io.out << fmt::format("power: {:.4f}\n", p);
+    } else {
+      const std::size_t perGroup = an::anovaSampleSize(f, alpha, k, *wanted);
+      const double reached = an::anovaPower(f, alpha, k, perGroup);
+      io.out << fmt::format("design: one-way ANOVA, {} groups, alpha = {:g}\n", k, alpha);
+      io.out << fmt::format("n per group for {:g}% power: {} ({} in total; power {:.4f})\n",
+                            *wanted * 100.0, perGroup, perGroup * k, reached);
+    }
+  } catch (const DomainError& e) {
+    rethrow("power", e);
+  }
+  return 0;
+}
+
+int binomial(Args& args, Streams& io) {
+  const auto p0 = args.number("p0");
+  const std::string alternative = args.option("alternative").value_or("two-sided");
+  const double confidence = args.number("confidence").value_or(0.95);
+  const std::string kText = args.positional("K (usage: depthcue stats binomial K N --p0 P)");
+  const std::string nText = args.positional("N (usage: depthcue stats binomial K N --p0 P)");
+  args.finish();
+  const std::size_t k = toCount(args, kText, "K");
+  const std::size_t n = toCount(args, nText, "N");
+  if (!p0) {
+    args.fail("--p0 P is required (the chance rate, e.g. 0.5 for two alternatives)");
+  }
+  an::Alternative alt = an::Alternative::TwoSided;
+  if (alternative == "greater") {
+    alt = an::Alternative::Greater;
+  } else if (alternative == "less") {
+    alt = an::Alternative::Less;
+  } else if (alternative != "two-sided") {
+    args.fail(
+        fmt::format("--alternative: '{}' is not one of two-sided, greater, less", alternative));
+  }
+  try {
+    const an::BinomialTest b = an::binomialTest(k, n, *p0, alt, confidence);
+    io.out << fmt::format("binomial test: {} of {} (estimate {:.6g}) against p0 = {:g}, {}\n", k, n,
+                          b.estimate, *p0, alternative);
+    io.out << fmt::format("p = {:.17g}\n", b.p);
+    io.out << fmt::format("{:g}% Clopper-Pearson interval: [{:.6g}, {:.6g}]\n", confidence * 100.0,
+                          b.ciLow, b.ciHigh);
+  } catch (const DomainError& e) {
+    rethrow("binomial", e);
+  }
+  return 0;
+}
+
+int runStats(Args& args, Streams& io) {
+  const std::string what = args.positional("computation (f-pvalue, power or binomial)");
+  if (what == "f-pvalue") {
+    return fPValue(args, io);
+  }
+  if (what == "power") {
+    return power(args, io);
+  }
+  if (what == "binomial") {
+    return binomial(args, io);
+  }
+  args.fail(fmt::format("unknown computation '{}' (known: f-pvalue, power, binomial)", what));
+}
+
+} // namespace
+
+const Command& statsCommand() {
+  static const Command command{
+      "stats", "p-values, power and sample size, exact binomial tests",
+      "usage: depthcue stats f-pvalue F DF1 DF2\n"
+      "       depthcue stats power (--f COHEN_F --groups K | --from-anova F,DF1,DF2)\n"
+      "                            [--n N | --power P] [--alpha A]\n"
+      "       depthcue stats binomial K N --p0 P [--alternative two-sided|greater|less]\n"
+      "                            [--confidence C]\n\n"
+      "f-pvalue  upper-tail p of F(DF1, DF2) at F, 17 significant digits (non-integer df ok).\n"
+      "power     power of a balanced one-way ANOVA with N per group (--n), or the smallest N\n"
+      "          per group reaching power P (--power). --from-anova takes Cohen's f from an\n"
+      "          observed result (partial eta^2 = F DF1 / (F DF1 + DF2)) with K = DF1 + 1 and,\n"
+      "          unless --n or --power is given, answers for 80 % power. alpha defaults to 0.05.\n"
+      "binomial  exact test of K successes in N trials against the rate P (as R's binom.test),\n"
+      "          with the Clopper-Pearson interval (confidence 0.95 unless --confidence).\n",
+      runStats};
+  return command;
+}
+
+} // namespace depthcue::app

@@ -1,0 +1,84 @@
+#pragma once
+
+// Renders a scene's geometry through a whole display: every projector of a light field
+// (packed into framelets, with the per-projector correction pass), the 2D monitor's camera,
+// or both eyes of a stereo monitor composed into its output format. Needs a current GlContext.
+
+#include "depthcue/protocols/display_description.hpp"
+#include "depthcue/renderer/framelets.hpp"
+#include "depthcue/renderer/geometry_renderer.hpp"
+#include "depthcue/renderer/image.hpp"
+#include "depthcue/renderer/monitor_camera.hpp"
+#include "depthcue/stimuli/scene.hpp"
+
+#include <glm/vec4.hpp>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace depthcue::renderer {
+
+struct RenderOptions {
+  glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};
+  // Light field: largest screen error of a split edge, in projector pixels.
+  double maxSplitErrorPx = 0.25;
+  // 2D / stereo: the mouse-rotation orbit, and the clip range around the screen.
+  OrbitRotation orbit;
+  ClipRangeMm clip{10.0, 10000.0};
+};
+
+// The display-independent framelet layout of a light field display file.
+FrameletLayout frameletLayoutOf(const protocols::LightFieldDisplay& display);
+
+struct LightFieldFrame {
+  std::vector<Image8> views;     // one per projector, top row first, corrected
+  std::vector<Image8> framelets; // the video signal: views packed under headers
+};
+
+// Holds what rendering a light field needs across frames: the programs, the framelet-sized
+// target, the projectors' parameters and their correction tables (read once, here).
+class LightFieldRenderer {
+public:
+  LightFieldRenderer(const protocols::LightFieldDisplay& display, const RenderOptions& options);
+  ~LightFieldRenderer();
+  LightFieldRenderer(const LightFieldRenderer&) = delete;
+  LightFieldRenderer& operator=(const LightFieldRenderer&) = delete;
+
+  // Tessellates (with the light field's edge splitting) and uploads the scene's geometry.
+  void setScene(const stimuli::Scene& scene);
+  // Draws every projector's view, applies the corrections and packs the framelets.
+  LightFieldFrame render() const;
+
+  const FrameletLayout& layout() const { return layout_; }
+
+private:
+  struct State;
+  std::unique_ptr<State> state_;
+  FrameletLayout layout_;
+  RenderOptions options_;
+};
+
+// One-shot convenience: a LightFieldRenderer for one scene and one frame.
+LightFieldFrame renderLightField(const protocols::LightFieldDisplay& display,
+                                 const stimuli::Scene& scene, const RenderOptions& options = {});
+
+Image8 renderMonitor(const protocols::MonitorDisplay& display, const stimuli::Scene& scene,
+                     const RenderOptions& options = {});
+
+struct StereoFrame {
+  Image8 left;
+  Image8 right;
+  Image8 composed; // in the display's output format
+};
+
+StereoFrame renderStereo(const protocols::StereoMonitorDisplay& display,
+                         const stimuli::Scene& scene, const RenderOptions& options = {});
+
+// Combines two eye images (same size, RGBA) into the stereo output format:
+//   anaglyph red–cyan: red from the left eye, green and blue from the right;
+//   side-by-side / top-bottom: each eye squeezed to half the width / height (nearest
+//     column / row pairs averaged), left or top first;
+//   row-interleaved: even rows (0, 2, …) from the left eye, odd rows from the right.
+Image8 composeStereo(const Image8& left, const Image8& right, protocols::StereoOutput output);
+
+} // namespace depthcue::renderer

@@ -1,0 +1,40 @@
+#version 450 core
+// X-ray: the weighted sum of the colour along the ray (order independent).
+#include "raycast_common.glsl"
+#include "raycast_classify.glsl"
+out vec4 fragColour;
+void main() {
+  Ray r;
+  if (!setupRay(r)) {
+    fragColour = background;
+    return;
+  }
+  float step = stepMm();
+  float tStart = r.t0 + jitterFraction() * step;
+  int n = int(ceil((r.t1 - tStart) / step));
+  vec3 sum = vec3(0.0);
+  ivec3 lastCell = ivec3(-1);
+  bool cellActive = true;
+  for (int k = 0; k < n; ++k) {
+    vec3 p = r.o + r.d * (tStart + float(k) * step);
+    if (flags.z != 0) {
+      ivec3 c = cellOf(p);
+      if (c != lastCell) {
+        lastCell = c;
+        cellActive = texelFetch(cellTex, c, 0).b > 0.5;
+      }
+      if (!cellActive) {
+        k = indexAfterCell(c, r, tStart, k) - 1;
+        continue;
+      }
+    }
+    float v = sampleValue(p);
+    if (flags.y == kClassWhite) {
+      sum += vec3(v);
+    } else {
+      vec4 c = tableColour(v);
+      sum += c.rgb * c.a;
+    }
+  }
+  fragColour = vec4(background.rgb + sum * step * params1.x, 1.0);
+}

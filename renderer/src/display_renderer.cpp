@@ -1,0 +1,234 @@
+#include "depthcue/renderer/display_renderer.hpp"
+
+#include "depthcue/renderer/framebuffer.hpp"
+#include "depthcue/renderer/gl_context.hpp"
+#include "depthcue/renderer/line_splitting.hpp"
+#include "depthcue/renderer/projector_correction.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+
+namespace depthcue::renderer {
+
+namespace {
+
+void clearViewport(const glm::vec4& background, int x, int y, int w, int h) {
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x, y, w, h);
+  glClearColor(background.r, background.g, background.b, background.a);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+Image8 cropTopDown(const Image8& frame, int x, int y, int w, int h) {
+  Image8 out(w, h, frame.channels);
+  for (int row = 0; row < h; ++row) {
+    std::copy_n(&frame.at(x, y + row, 0), static_cast<std::size_t>(w) * frame.channels,
+                &out.at(0, row, 0));
+  }
+  return out;
+}
+
+void prepareDepth() {
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+}
+
+Image8 renderCamera(const glm::dmat4& viewProjection, int widthPx, int heightPx,
+                    const GeometryRenderer& geometry, const RenderOptions& options) {
+  Framebuffer target(widthPx, heightPx);
+  target.bind();
+  clearViewport(options.background, 0, 0, widthPx, heightPx);
+  prepareDepth();
+  geometry.drawCamera(viewProjection);
+  GlContext::checkErrors("camera rendering");
+  return target.readRgba8();
+}
+
+} // namespace
+
+FrameletLayout frameletLayoutOf(const protocols::LightFieldDisplay& display) {
+  const protocols::FrameletLayout& f = display.framelets;
+  FrameletLayout layout;
+  layout.frameWidthPx = f.widthPx;
+  layout.frameHeightPx = f.heightPx;
+  layout.viewWidthPx = f.viewWidthPx;
+  layout.viewHeightPx = f.viewHeightPx;
+  layout.viewColumns = f.columns;
+  layout.viewRows = f.rows;
+  layout.headerRows = f.headerHeightPx();
+  return layout;
+}
+
+struct LightFieldRenderer::State {
+  std::vector<LightFieldProjectionParams> projectors;
+  std::vector<std::optional<CorrectionTable>> corrections;
+  double maxErrorMm = 0.0;
+  GeometryRenderer geometry;
+  Framebuffer target;
+
+  State(const FrameletLayout& layout) : target(layout.frameWidthPx, layout.frameHeightPx) {}
+};
+
+LightFieldRenderer::LightFieldRenderer(const protocols::LightFieldDisplay& display,
+                                       const RenderOptions& options)
+    : layout_(frameletLayoutOf(display)), options_(options) {
+  layout_.validate();
+  state_ = std::make_unique<State>(layout_);
+  for (int p = 0; p < static_cast<int>(display.projectors.size()); ++p) {
+    const auto params = lightFieldProjectionParams(display, p);
+    if (params.widthPx != layout_.viewWidthPx || params.heightPx != layout_.viewHeightPx) {
+      throw InputError(fmt::format("projector {} is {}x{} px, the framelet views {}x{}", p,
+                                   params.widthPx, params.heightPx, layout_.viewWidthPx,
+                                   layout_.viewHeightPx));
+    }
+    state_->projectors.push_back(params);
+    const auto& table = display.projectors[static_cast<std::size_t>(p)].correctionTable;
+    state_->corrections.push_back(
+        table ? std::optional(loadCorrectionTable(*table, params.widthPx, params.heightPx))
+              : std::nullopt);
+  }
+  state_->maxErrorMm = screenErrorMmFromPixels(state_->projectors, options.maxSplitErrorPx);
+}
+
+LightFieldRenderer::~LightFieldRenderer() = default;
+
+void LightFieldRenderer::setScene(const stimuli::Scene& scene) {
+  state_->geometry.upload(
+      buildGeometryMesh(scene, lightFieldSegments(state_->projectors, state_->maxErrorMm)));
+}
+
+LightFieldFrame LightFieldRenderer::render() const {
+  const FrameletLayout& layout = layout_;
+  const auto& projectors = state_->projectors;
+  const Framebuffer& target = state_->target;
+  // Each view is drawn straight into its tile of a framelet-sized target; one readback per
+  // framelet instead of one per projector.
+  LightFieldFrame frame;
+  frame.views.resize(projectors.size());
+  const int perFramelet = layout.viewsPerFramelet();
+  const int framelets = (static_cast<int>(projectors.size()) + perFramelet - 1) / perFramelet;
+  for (int f = 0; f < framelets; ++f) {
+    target.bind();
+    clearViewport({0, 0, 0, 1}, 0, 0, layout.frameWidthPx, layout.frameHeightPx);
+    prepareDepth();
+    for (int slot = 0; slot < perFramelet; ++slot) {
+      const int p = f * perFramelet + slot;
+      if (p >= static_cast<int>(projectors.size())) {
+        break;
+      }
+      const int x = (slot % layout.viewColumns) * layout.viewWidthPx;
+      const int yTop = layout.headerRows + (slot / layout.viewColumns) * layout.viewHeightPx;
+      const int yGl = layout.frameHeightPx - yTop - layout.viewHeightPx;
+      clearViewport(options_.background, x, yGl, layout.viewWidthPx, layout.viewHeightPx);
+      target.bindViewport(x, yGl, layout.viewWidthPx, layout.viewHeightPx);
+      state_->geometry.drawLightField(projectors[static_cast<std::size_t>(p)]);
+    }
+    GlContext::checkErrors("light field rendering");
+    const Image8 image = target.readRgba8();
+    for (int slot = 0; slot < perFramelet; ++slot) {
+      const int p = f * perFramelet + slot;
+      if (p >= static_cast<int>(projectors.size())) {
+        break;
+      }
+      const int x = (slot % layout.viewColumns) * layout.viewWidthPx;
+      const int yTop = layout.headerRows + (slot / layout.viewColumns) * layout.viewHeightPx;
+      Image8 view = cropTopDown(image, x, yTop, layout.viewWidthPx, layout.viewHeightPx);
+      if (const auto& table = state_->corrections[static_cast<std::size_t>(p)]) {
+        view = applyCorrection(view, *table);
+      }
+      frame.views[static_cast<std::size_t>(p)] = std::move(view);
+    }
+  }
+  frame.framelets = packFramelets(frame.views, layout);
+  return frame;
+}
+
+LightFieldFrame renderLightField(const protocols::LightFieldDisplay& display,
+                                 const stimuli::Scene& scene, const RenderOptions& options) {
+  LightFieldRenderer renderer(display, options);
+  renderer.setScene(scene);
+  return renderer.render();
+}
+
+Image8 renderMonitor(const protocols::MonitorDisplay& display, const stimuli::Scene& scene,
+                     const RenderOptions& options) {
+  GeometryRenderer geometry;
+  geometry.upload(buildGeometryMesh(scene, straightSegments()));
+  const CameraMatrices camera = monitorCamera(display, options.orbit, options.clip);
+  return renderCamera(camera.projection * camera.view, display.widthPx, display.heightPx, geometry,
+                      options);
+}
+
+StereoFrame renderStereo(const protocols::StereoMonitorDisplay& display,
+                         const stimuli::Scene& scene, const RenderOptions& options) {
+  GeometryRenderer geometry;
+  geometry.upload(buildGeometryMesh(scene, straightSegments()));
+  const StereoCameras cameras = stereoCameras(display, options.orbit, options.clip);
+  const int w = display.monitor.widthPx;
+  const int h = display.monitor.heightPx;
+  StereoFrame frame;
+  frame.left = renderCamera(cameras.left.projection * cameras.left.view, w, h, geometry, options);
+  frame.right =
+      renderCamera(cameras.right.projection * cameras.right.view, w, h, geometry, options);
+  frame.composed = composeStereo(frame.left, frame.right, display.output);
+  return frame;
+}
+
+Image8 composeStereo(const Image8& left, const Image8& right, protocols::StereoOutput output) {
+  if (left.width != right.width || left.height != right.height || left.channels != 4 ||
+      right.channels != 4) {
+    throw Error("stereo: the two eye images differ in size or are not RGBA");
+  }
+  const int w = left.width;
+  const int h = left.height;
+  Image8 out(w, h, 4);
+  switch (output) {
+  case protocols::StereoOutput::AnaglyphRedCyan:
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        out.at(x, y, 0) = left.at(x, y, 0);
+        out.at(x, y, 1) = right.at(x, y, 1);
+        out.at(x, y, 2) = right.at(x, y, 2);
+        out.at(x, y, 3) = 255;
+      }
+    }
+    break;
+  case protocols::StereoOutput::SideBySide:
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const Image8& eye = x < w / 2 ? left : right;
+        const int sx = 2 * (x < w / 2 ? x : x - w / 2);
+        const int sx1 = std::min(sx + 1, w - 1);
+        for (int c = 0; c < 4; ++c) {
+          out.at(x, y, c) =
+              static_cast<std::uint8_t>((eye.at(sx, y, c) + eye.at(sx1, y, c) + 1) / 2);
+        }
+      }
+    }
+    break;
+  case protocols::StereoOutput::TopBottom:
+    for (int y = 0; y < h; ++y) {
+      const Image8& eye = y < h / 2 ? left : right;
+      const int sy = 2 * (y < h / 2 ? y : y - h / 2);
+      const int sy1 = std::min(sy + 1, h - 1);
+      for (int x = 0; x < w; ++x) {
+        for (int c = 0; c < 4; ++c) {
+          out.at(x, y, c) =
+              static_cast<std::uint8_t>((eye.at(x, sy, c) + eye.at(x, sy1, c) + 1) / 2);
+        }
+      }
+    }
+    break;
+  case protocols::StereoOutput::RowInterleaved:
+    for (int y = 0; y < h; ++y) {
+      const Image8& eye = y % 2 == 0 ? left : right;
+      std::copy_n(&eye.at(0, y, 0), static_cast<std::size_t>(w) * 4, &out.at(0, y, 0));
+    }
+    break;
+  }
+  return out;
+}
+
+} // namespace depthcue::renderer

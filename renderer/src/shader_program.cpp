@@ -1,0 +1,201 @@
+#include "depthcue/renderer/shader_program.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fmt/format.h>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <utility>
+
+namespace depthcue::renderer {
+
+// Generated at build time from renderer/shaders/ (cmake/EmbedShaders.cmake).
+namespace embedded {
+const std::unordered_map<std::string, std::string_view>& shaderFiles();
+}
+
+namespace {
+
+std::string rawSource(std::string_view fileName) {
+  if (const char* dir = std::getenv("DEPTHCUE_SHADER_DIR"); dir != nullptr && *dir != '\0') {
+    const std::string path = fmt::format("{}/{}", dir, fileName);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+      throw ShaderError(fmt::format("{}: cannot read shader (DEPTHCUE_SHADER_DIR is set)", path));
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+  const auto& files = embedded::shaderFiles();
+  const auto it = files.find(std::string(fileName));
+  if (it == files.end()) {
+    throw ShaderError(fmt::format("shader '{}' is not among the embedded shaders", fileName));
+  }
+  return std::string(it->second);
+}
+
+void resolveIncludes(std::string_view fileName, std::set<std::string>& included, std::string& out) {
+  std::istringstream lines(rawSource(fileName));
+  int lineNumber = 0;
+  for (std::string line; std::getline(lines, line);) {
+    ++lineNumber;
+    const auto first = line.find_first_not_of(" \t");
+    if (first != std::string::npos && line.compare(first, 8, "#include") == 0) {
+      const auto open = line.find('"', first);
+      const auto close = open == std::string::npos ? open : line.find('"', open + 1);
+      if (close == std::string::npos) {
+        throw ShaderError(fmt::format("{}:{}: malformed #include", fileName, lineNumber));
+      }
+      const std::string name = line.substr(open + 1, close - open - 1);
+      if (included.insert(name).second) {
+        resolveIncludes(name, included, out);
+      }
+      continue;
+    }
+    out += line;
+    out += '\n';
+  }
+}
+
+GLenum stageOf(std::string_view fileName) {
+  if (fileName.ends_with(".vert")) {
+    return GL_VERTEX_SHADER;
+  }
+  if (fileName.ends_with(".frag")) {
+    return GL_FRAGMENT_SHADER;
+  }
+  if (fileName.ends_with(".geom")) {
+    return GL_GEOMETRY_SHADER;
+  }
+  if (fileName.ends_with(".comp")) {
+    return GL_COMPUTE_SHADER;
+  }
+  throw ShaderError(
+      fmt::format("shader '{}': unknown stage (use .vert .frag .geom .comp)", fileName));
+}
+
+std::string shaderLog(GLuint shader) {
+  GLint length = 0;
+  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+  std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+  glGetShaderInfoLog(shader, length, nullptr, log.data());
+  return log.c_str();
+}
+
+std::string programLog(GLuint program) {
+  GLint length = 0;
+  glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+  std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+  glGetProgramInfoLog(program, length, nullptr, log.data());
+  return log.c_str();
+}
+
+} // namespace
+
+std::string shaderSource(std::string_view fileName) {
+  std::set<std::string> included{std::string(fileName)};
+  std::string out;
+  resolveIncludes(fileName, included, out);
+  return out;
+}
+
+std::vector<std::string> embeddedShaderNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, source] : embedded::shaderFiles()) {
+    names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+ShaderProgram::ShaderProgram(std::initializer_list<std::string_view> files,
+                             std::initializer_list<std::string_view> uniforms) {
+  for (std::string_view f : files) {
+    if (!label_.empty()) {
+      label_ += '+';
+    }
+    label_ += f;
+  }
+  program_ = glCreateProgram();
+  std::vector<GLuint> shaders;
+  for (std::string_view file : files) {
+    const std::string source = shaderSource(file);
+    const GLuint shader = glCreateShader(stageOf(file));
+    const char* text = source.c_str();
+    glShaderSource(shader, 1, &text, nullptr);
+    glCompileShader(shader);
+    GLint ok = GL_FALSE;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (ok != GL_TRUE) {
+      const std::string log = shaderLog(shader);
+      glDeleteShader(shader);
+      for (GLuint s : shaders) {
+        glDeleteShader(s);
+      }
+      glDeleteProgram(program_);
+      program_ = 0;
+      throw ShaderError(fmt::format("shader {} failed to compile: {}", file, log));
+    }
+    glAttachShader(program_, shader);
+    shaders.push_back(shader);
+  }
+  glLinkProgram(program_);
+  for (GLuint s : shaders) {
+    glDetachShader(program_, s);
+    glDeleteShader(s);
+  }
+  GLint linked = GL_FALSE;
+  glGetProgramiv(program_, GL_LINK_STATUS, &linked);
+  if (linked != GL_TRUE) {
+    const std::string log = programLog(program_);
+    glDeleteProgram(program_);
+    program_ = 0;
+    throw ShaderError(fmt::format("program {} failed to link: {}", label_, log));
+  }
+  for (std::string_view name : uniforms) {
+    const std::string key(name);
+    const GLint location = glGetUniformLocation(program_, key.c_str());
+    if (location < 0) {
+      glDeleteProgram(program_);
+      program_ = 0;
+      throw ShaderError(
+          fmt::format("program {} has no active uniform '{}' (misspelt or unused?)", label_, key));
+    }
+    uniforms_.emplace(key, location);
+  }
+}
+
+ShaderProgram::~ShaderProgram() {
+  if (program_ != 0) {
+    glDeleteProgram(program_);
+  }
+}
+
+ShaderProgram::ShaderProgram(ShaderProgram&& other) noexcept
+    : program_(std::exchange(other.program_, 0)), label_(std::move(other.label_)),
+      uniforms_(std::move(other.uniforms_)) {}
+
+ShaderProgram& ShaderProgram::operator=(ShaderProgram&& other) noexcept {
+  if (this != &other) {
+    if (program_ != 0) {
+      glDeleteProgram(program_);
+    }
+    program_ = std::exchange(other.program_, 0);
+    label_ = std::move(other.label_);
+    uniforms_ = std::move(other.uniforms_);
+  }
+  return *this;
+}
+
+GLint ShaderProgram::uniform(std::string_view name) const {
+  const auto it = uniforms_.find(std::string(name));
+  if (it == uniforms_.end()) {
+    throw ShaderError(
+        fmt::format("program {}: uniform '{}' was not declared at construction", label_, name));
+  }
+  return it->second;
+}
+
+} // namespace depthcue::renderer

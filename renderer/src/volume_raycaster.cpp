@@ -1,0 +1,400 @@
+#include "depthcue/renderer/volume_raycaster.hpp"
+
+#include "depthcue/core/random.hpp"
+#include "depthcue/renderer/framebuffer.hpp"
+#include "depthcue/renderer/gl_context.hpp"
+#include "depthcue/renderer/macro_cells.hpp"
+#include "depthcue/renderer/preintegration.hpp"
+#include "depthcue/renderer/shader_program.hpp"
+#include "depthcue/renderer/volume_texture.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <map>
+#include <optional>
+
+namespace depthcue::renderer {
+
+namespace {
+
+// Mirror of the RaycastParams block in raycast_common.glsl (std140: only vec4, mat4 and ivec4
+// members, so the C++ layout is the GLSL one).
+struct RaycastUniforms {
+  glm::mat4 worldToTex{1.0f};
+  glm::mat4 invViewProjection{1.0f};
+  glm::mat4 localToWorld{1.0f};
+  glm::vec4 extentMm{0.0f};
+  glm::vec4 viewport{0.0f};
+  glm::vec4 lfEmitter{0.0f};
+  glm::vec4 lfViewer{0.0f};
+  glm::vec4 lfRect{0.0f};
+  glm::vec4 background{0.0f};
+  glm::vec4 lighting{0.0f};
+  glm::vec4 params0{0.0f};
+  glm::vec4 params1{0.0f};
+  glm::vec4 texelStep{0.0f};
+  glm::vec4 tableMap{0.0f};
+  glm::vec4 valueMap{0.0f};
+  glm::vec4 cellScale{0.0f};
+  glm::ivec4 cellDims{0};
+  glm::ivec4 flags{0};
+  glm::ivec4 flags2{0};
+  glm::ivec4 noiseOffset{0};
+};
+static_assert(sizeof(RaycastUniforms) == 3 * 64 + 17 * 16);
+
+constexpr int kNoiseSize = 64;
+// Pre-integration tables are n × n: larger 1D tables are resampled to this many entries.
+constexpr std::size_t kMaxPreintegrationEntries = 512;
+
+const char* fragmentShaderOf(CompositingMode mode) {
+  switch (mode) {
+  case CompositingMode::XRay:
+    return "raycast_xray.frag";
+  case CompositingMode::Mip:
+    return "raycast_mip.frag";
+  case CompositingMode::Iso:
+    return "raycast_iso.frag";
+  case CompositingMode::Dvr:
+    return "raycast_dvr.frag";
+  case CompositingMode::DvrIsoEveryStep:
+    return "raycast_dvr_iso.frag";
+  case CompositingMode::DvrIsoIfClause:
+    return "raycast_dvr_iso_if.frag";
+  }
+  return "raycast_dvr.frag";
+}
+
+bool usesGradients(const RaycastOptions& o) {
+  const bool shaded = o.mode == CompositingMode::Iso || o.mode == CompositingMode::Dvr ||
+                      o.mode == CompositingMode::DvrIsoEveryStep ||
+                      o.mode == CompositingMode::DvrIsoIfClause;
+  const bool needsNormal = o.lighting.enabled || (o.mode == CompositingMode::Iso &&
+                                                  o.output == RaycastOutput::FirstHitNormal);
+  return shaded && needsNormal;
+}
+
+CellCriterion criterionOf(const RaycastOptions& o) {
+  if (o.mode == CompositingMode::Iso) {
+    return CellCriterion::AboveIso;
+  }
+  if (o.classification == Classification::WhiteTimesValue) {
+    return CellCriterion::AnyValue;
+  }
+  return CellCriterion::AnyOpacity;
+}
+
+struct RaySource {
+  bool lightField = false;
+  glm::dmat4 invViewProjection{1.0};
+  LightFieldProjectionParams projector;
+};
+
+GLuint createTexture(GLenum target) {
+  GLuint t = 0;
+  glCreateTextures(target, 1, &t);
+  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(t, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(t, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(t, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+  return t;
+}
+
+} // namespace
+
+glm::dmat4 volumeBoxToWorld(const stimuli::VolumeInstance& instance, double timeS) {
+  const double angleRad = glm::radians(instance.spinDegPerS * timeS);
+  glm::dmat4 m = glm::translate(glm::dmat4(1.0), instance.centreMm);
+  if (angleRad != 0.0) {
+    m = glm::rotate(m, angleRad, glm::normalize(instance.spinAxis));
+  }
+  m = glm::scale(m, instance.volume.extentMm());
+  return glm::translate(m, glm::dvec3(-0.5));
+}
+
+struct VolumeRaycaster::State {
+  std::optional<stimuli::VolumeInstance> instance; // placement; voxels released after upload
+  glm::uvec3 dims{0};
+  glm::dvec3 spacingMm{1.0};
+  VolumeTexture volume;
+  MacroCellGrid cells;
+  TransferFunction function;
+  bool haveFunction = false;
+  TransferFunctionTable table;
+  RaycastOptions options;
+  std::map<CompositingMode, ShaderProgram> programs;
+  GLuint vao = 0;
+  GLuint ubo = 0;
+  GLuint tableTex = 0;
+  GLuint preintTex = 0;
+  GLuint cellTex = 0;
+  GLuint noiseTex = 0;
+  // What the lazily built resources were built for.
+  std::optional<double> preintLength;
+  std::optional<std::pair<CellCriterion, double>> cellsFor;
+  std::optional<std::uint64_t> noiseSeed;
+  std::unique_ptr<Framebuffer> scratch; // reduced-resolution views
+  // Kept until the gradients are built (only modes with shading need them).
+  std::optional<stimuli::VolumeData> gradientSource;
+
+  State() {
+    glCreateVertexArrays(1, &vao);
+    glCreateBuffers(1, &ubo);
+    glNamedBufferData(ubo, sizeof(RaycastUniforms), nullptr, GL_DYNAMIC_DRAW);
+    tableTex = createTexture(GL_TEXTURE_1D);
+    preintTex = createTexture(GL_TEXTURE_2D);
+    noiseTex = createTexture(GL_TEXTURE_2D);
+    glTextureParameteri(noiseTex, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(noiseTex, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  }
+  ~State() {
+    glDeleteVertexArrays(1, &vao);
+    glDeleteBuffers(1, &ubo);
+    glDeleteTextures(1, &tableTex);
+    glDeleteTextures(1, &preintTex);
+    glDeleteTextures(1, &cellTex);
+    glDeleteTextures(1, &noiseTex);
+  }
+  State(const State&) = delete;
+  State& operator=(const State&) = delete;
+
+  double referenceMm() const { return std::min({spacingMm.x, spacingMm.y, spacingMm.z}); }
+  void drawView(double stepMm, const RaySource& source, const ViewportPx& target,
+                const VolumeFrame& frame, int viewIndex);
+};
+
+VolumeRaycaster::VolumeRaycaster() : state_(std::make_unique<State>()) {}
+VolumeRaycaster::~VolumeRaycaster() = default;
+
+void VolumeRaycaster::setVolume(const stimuli::VolumeInstance& instance) {
+  State& s = *state_;
+  s.volume.uploadValues(instance.volume);
+  s.cells = buildMacroCells(instance.volume);
+  s.dims = instance.volume.dims;
+  s.spacingMm = instance.volume.spacingMm;
+  s.gradientSource = instance.volume;
+  stimuli::VolumeInstance placement = instance;
+  placement.volume.voxels = std::vector<std::uint8_t>{};
+  s.instance = std::move(placement);
+  s.cellsFor.reset();
+  glDeleteTextures(1, &s.cellTex);
+  s.cellTex = createTexture(GL_TEXTURE_3D);
+  glTextureParameteri(s.cellTex, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(s.cellTex, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTextureStorage3D(s.cellTex, 1, GL_RGBA32F, s.cells.dims.x, s.cells.dims.y, s.cells.dims.z);
+  if (s.haveFunction) {
+    setTransferFunction(s.function); // the table size depends on the voxel type
+  }
+  GlContext::checkErrors("volume upload");
+}
+
+void VolumeRaycaster::setTransferFunction(const TransferFunction& function) {
+  State& s = *state_;
+  validateTransferFunction(function);
+  s.function = function;
+  s.haveFunction = true;
+  const int bits = !s.gradientSource                                       ? 8
+                   : s.gradientSource->type() == stimuli::VoxelType::UInt8 ? 8
+                                                                           : 16;
+  s.table = sampleTransferFunction(function, transferFunctionEntries(bits));
+  glDeleteTextures(1, &s.tableTex);
+  s.tableTex = createTexture(GL_TEXTURE_1D);
+  glTextureStorage1D(s.tableTex, 1, GL_RGBA32F, static_cast<GLsizei>(s.table.size()));
+  glTextureSubImage1D(s.tableTex, 0, 0, static_cast<GLsizei>(s.table.size()), GL_RGBA, GL_FLOAT,
+                      s.table.rgba.data());
+  s.preintLength.reset();
+  s.cellsFor.reset();
+}
+
+void VolumeRaycaster::setOptions(const RaycastOptions& options) {
+  validateRaycastOptions(options);
+  state_->options = options;
+}
+
+const RaycastOptions& VolumeRaycaster::options() const {
+  return state_->options;
+}
+
+double VolumeRaycaster::stepMm() const {
+  return state_->options.stepVoxels * state_->referenceMm();
+}
+
+void VolumeRaycaster::prepare() {
+  State& s = *state_;
+  const RaycastOptions& o = s.options;
+  if (!s.instance) {
+    throw Error("ray casting: no volume set");
+  }
+  if (!s.haveFunction) {
+    TransferFunction identity; // white, opacity = value: usable before a function is chosen
+    identity.points = {{0.0, {1.0, 1.0, 1.0, 0.0}}, {1.0, {1.0, 1.0, 1.0, 1.0}}};
+    setTransferFunction(identity);
+  }
+  if (!s.programs.contains(o.mode)) {
+    s.programs.emplace(o.mode, ShaderProgram({"fullscreen.vert", fragmentShaderOf(o.mode)}, {}));
+  }
+  if (usesGradients(o) && o.gradient == GradientSource::Precomputed && !s.volume.hasGradients()) {
+    s.volume.uploadGradients(*s.gradientSource);
+  }
+  if (s.volume.hasGradients()) {
+    s.gradientSource.reset(); // gradients exist: the CPU copy is no longer needed
+  }
+  s.volume.ensureLevels(o.mipLevel);
+  const double lengthRatio = o.stepVoxels;
+  if (o.classification == Classification::PreIntegrated && s.preintLength != lengthRatio) {
+    const TransferFunctionTable resampled =
+        s.table.size() > kMaxPreintegrationEntries
+            ? sampleTransferFunction(s.function, kMaxPreintegrationEntries)
+            : s.table;
+    const PreintegrationTable pre = buildPreintegrationTable(resampled, lengthRatio);
+    glDeleteTextures(1, &s.preintTex);
+    s.preintTex = createTexture(GL_TEXTURE_2D);
+    const auto n = static_cast<GLsizei>(pre.size);
+    glTextureStorage2D(s.preintTex, 1, GL_RGBA32F, n, n);
+    glTextureSubImage2D(s.preintTex, 0, 0, 0, n, n, GL_RGBA, GL_FLOAT, pre.rgba.data());
+    s.preintLength = lengthRatio;
+  }
+  const std::pair<CellCriterion, double> cellKey{criterionOf(o), o.isoValue};
+  if (s.cellsFor != cellKey) {
+    const auto active = activeMacroCells(s.cells, cellKey.first, s.table, cellKey.second);
+    std::vector<glm::vec4> texels(s.cells.cellCount());
+    for (std::size_t c = 0; c < texels.size(); ++c) {
+      texels[c] = {s.cells.minValue[c], s.cells.maxValue[c], active[c], 0.0f};
+    }
+    glTextureSubImage3D(s.cellTex, 0, 0, 0, 0, s.cells.dims.x, s.cells.dims.y, s.cells.dims.z,
+                        GL_RGBA, GL_FLOAT, texels.data());
+    s.cellsFor = cellKey;
+  }
+  if (o.jitter && s.noiseSeed != o.jitterSeed) {
+    Random random(deriveStreamSeed(o.jitterSeed, 0x6A69747465720000ULL)); // "jitter"
+    std::vector<float> noise(kNoiseSize * kNoiseSize);
+    for (float& v : noise) {
+      v = static_cast<float>(random.uniform());
+    }
+    if (s.noiseSeed) {
+      glDeleteTextures(1, &s.noiseTex);
+      s.noiseTex = createTexture(GL_TEXTURE_2D);
+      glTextureParameteri(s.noiseTex, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTextureParameteri(s.noiseTex, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    }
+    glTextureStorage2D(s.noiseTex, 1, GL_R32F, kNoiseSize, kNoiseSize);
+    glTextureSubImage2D(s.noiseTex, 0, 0, 0, kNoiseSize, kNoiseSize, GL_RED, GL_FLOAT,
+                        noise.data());
+    s.noiseSeed = o.jitterSeed;
+  }
+  GlContext::checkErrors("ray caster preparation");
+}
+
+// One draw: the parameter block for this view, then a full-viewport triangle (through a
+// reduced-resolution scratch target and a linear blit when the level of detail asks for it).
+void VolumeRaycaster::State::drawView(double stepMm, const RaySource& source,
+                                      const ViewportPx& target, const VolumeFrame& frame,
+                                      int viewIndex) {
+  State& s = *this;
+  const RaycastOptions& o = s.options;
+  ViewportPx viewport = target;
+  GLint targetFramebuffer = 0;
+  const bool reduced = o.resolutionScale < 1.0;
+  if (reduced) {
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &targetFramebuffer);
+    const int w = std::max(1, static_cast<int>(std::ceil(target.width * o.resolutionScale)));
+    const int h = std::max(1, static_cast<int>(std::ceil(target.height * o.resolutionScale)));
+    if (!s.scratch || s.scratch->width() < w || s.scratch->height() < h) {
+      s.scratch = std::make_unique<Framebuffer>(w, h);
+    }
+    viewport = {0, 0, w, h};
+    s.scratch->bindViewport(0, 0, w, h);
+  } else {
+    glViewport(target.x, target.y, target.width, target.height);
+  }
+
+  const stimuli::VolumeInstance& placed = *s.instance;
+  const glm::dmat4 boxToWorld = volumeBoxToWorld(placed, frame.timeS);
+  const glm::dvec3 extent = glm::dvec3(s.dims) * s.spacingMm;
+  const double angleRad = glm::radians(placed.spinDegPerS * frame.timeS);
+  const glm::dmat4 rotation =
+      angleRad != 0.0 ? glm::rotate(glm::dmat4(1.0), angleRad, glm::normalize(placed.spinAxis))
+                      : glm::dmat4(1.0);
+  const double levelScale = std::exp2(static_cast<double>(o.mipLevel));
+  const glm::dvec3 levelDims =
+      glm::max(glm::dvec3(1.0), glm::floor(glm::dvec3(s.dims) / levelScale));
+
+  RaycastUniforms u;
+  u.worldToTex = glm::mat4(glm::inverse(boxToWorld));
+  u.invViewProjection = glm::mat4(source.invViewProjection);
+  u.localToWorld = glm::mat4(rotation);
+  u.extentMm = glm::vec4(glm::vec3(extent), static_cast<float>(stepMm));
+  u.viewport = glm::vec4(viewport.x, viewport.y, viewport.width, viewport.height);
+  if (source.lightField) {
+    u.lfEmitter = glm::vec4(glm::vec3(source.projector.emitterMm), 0.0f);
+    u.lfViewer = glm::vec4(glm::vec2(source.projector.viewerYZMm), 0.0f, 0.0f);
+    u.lfRect = glm::vec4(source.projector.rectRelativeMm);
+  }
+  u.background = frame.background;
+  u.lighting = {o.lighting.ambient, o.lighting.diffuse, o.lighting.specular, o.lighting.shininess};
+  u.params0 = glm::vec4(static_cast<float>(o.isoValue), static_cast<float>(o.earlyTerminationAlpha),
+                        static_cast<float>(o.stepVoxels), static_cast<float>(o.mipLevel));
+  u.params1 = glm::vec4(static_cast<float>(o.xrayScalePerMm), o.lighting.gradientWeightScalePerMm,
+                        o.jitter ? 1.0f : 0.0f, 0.0f);
+  u.texelStep = glm::vec4(glm::vec3(1.0 / levelDims), 0.0f);
+  const auto n = static_cast<float>(s.table.size());
+  const auto m = static_cast<float>(std::min(s.table.size(), kMaxPreintegrationEntries));
+  u.tableMap = {(n - 1.0f) / n, 0.5f / n, (m - 1.0f) / m, 0.5f / m};
+  const ValueMapping& vm = s.volume.texelMapping();
+  u.valueMap = {static_cast<float>(vm.scale), static_cast<float>(vm.offset), 0.0f, 0.0f};
+  u.cellScale =
+      glm::vec4(glm::vec3(glm::dvec3(s.dims) / static_cast<double>(s.cells.cellVoxels)), 0.0f);
+  u.cellDims = glm::ivec4(s.cells.dims, 0);
+  u.flags = {source.lightField ? 1 : 0, static_cast<int>(o.classification),
+             o.emptySpaceSkipping ? 1 : 0, static_cast<int>(o.gradient)};
+  u.flags2 = {static_cast<int>(o.output), o.bisectionSteps, o.lighting.enabled ? 1 : 0, 0};
+  const std::uint64_t hash = mix64(o.jitterSeed ^ mix64(static_cast<std::uint64_t>(viewIndex)));
+  u.noiseOffset = {static_cast<int>(hash & (kNoiseSize - 1)),
+                   static_cast<int>((hash >> 32) & (kNoiseSize - 1)), kNoiseSize - 1, 0};
+  glNamedBufferSubData(s.ubo, 0, sizeof(u), &u);
+
+  s.programs.at(o.mode).use();
+  glBindBufferBase(GL_UNIFORM_BUFFER, 0, s.ubo);
+  glBindTextureUnit(0, s.volume.values());
+  glBindTextureUnit(1, s.volume.hasGradients() ? s.volume.gradients() : s.volume.values());
+  glBindTextureUnit(2, s.tableTex);
+  glBindTextureUnit(3, s.preintTex);
+  glBindTextureUnit(4, s.cellTex);
+  glBindTextureUnit(5, s.noiseTex);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  glBindVertexArray(s.vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+
+  if (reduced) {
+    glBlitNamedFramebuffer(s.scratch->id(), static_cast<GLuint>(targetFramebuffer), 0, 0,
+                           viewport.width, viewport.height, target.x, target.y,
+                           target.x + target.width, target.y + target.height, GL_COLOR_BUFFER_BIT,
+                           GL_LINEAR);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(targetFramebuffer));
+    glViewport(target.x, target.y, target.width, target.height);
+  }
+}
+
+void VolumeRaycaster::drawCamera(const CameraMatrices& camera, const ViewportPx& viewport,
+                                 const VolumeFrame& frame, int viewIndex) {
+  prepare();
+  RaySource source;
+  source.invViewProjection = glm::inverse(camera.projection * camera.view);
+  state_->drawView(stepMm(), source, viewport, frame, viewIndex);
+}
+
+void VolumeRaycaster::drawLightField(const LightFieldProjectionParams& projector,
+                                     const ViewportPx& viewport, const VolumeFrame& frame,
+                                     int viewIndex) {
+  prepare();
+  RaySource source;
+  source.lightField = true;
+  source.projector = projector;
+  state_->drawView(stepMm(), source, viewport, frame, viewIndex);
+}
+
+} // namespace depthcue::renderer

@@ -1,0 +1,1 @@
+depthcue_add_module(results DEPS depthcue::core fmt::fmt)

@@ -1,0 +1,209 @@
+#include "depthcue/results/csv_reader.hpp"
+
+#include "depthcue/core/error.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fmt/format.h>
+#include <memory>
+
+namespace depthcue::results {
+
+namespace {
+
+// Splits a buffer into records. Quoted fields are unescaped in place (the unescaped text is
+// never longer than the quoted one), so every cell is a view into the buffer.
+class RecordParser {
+public:
+  RecordParser(std::string& buffer, const std::string& fileName)
+      : data_(buffer.data()), size_(buffer.size()), file_(fileName) {
+    if (size_ >= 3 && std::memcmp(data_, "\xEF\xBB\xBF", 3) == 0) {
+      pos_ = 3;
+    }
+  }
+
+  bool atEnd() const { return pos_ >= size_; }
+  std::size_t recordLine() const { return recordLine_; }
+  const std::string& file() const { return file_; }
+
+  // Appends the next record's fields to `cells` and returns how many there were; call only
+  // when !atEnd(). `header` (null while reading the header) names fields in messages.
+  std::size_t next(std::vector<std::string_view>& cells, const std::vector<std::string>* header) {
+    recordLine_ = line_;
+    std::size_t fieldCount = 0;
+    for (;;) {
+      ++fieldCount;
+      if (pos_ < size_ && data_[pos_] == '"') {
+        cells.push_back(quotedField(fieldCount, header));
+        if (pos_ < size_ && data_[pos_] != ',' && data_[pos_] != '\n' &&
+            !(data_[pos_] == '\r' && (pos_ + 1 == size_ || data_[pos_ + 1] == '\n'))) {
+          fail(fieldCount, header, "text after the closing quote");
+        }
+      } else {
+        cells.push_back(unquotedField(fieldCount, header));
+      }
+      if (pos_ >= size_) {
+        return fieldCount;
+      }
+      const char c = data_[pos_];
+      if (c == ',') {
+        ++pos_;
+        continue;
+      }
+      pos_ += c == '\r' ? 2 : 1; // CRLF or LF ends the record (past the end for a final CR)
+      ++line_;
+      return fieldCount;
+    }
+  }
+
+  [[noreturn]] void fail(std::size_t field, const std::vector<std::string>* header,
+                         std::string_view what) const {
+    if (header != nullptr && field <= header->size()) {
+      throw InputError(fmt::format("{}:{}: field {} ('{}'): {}", file_, recordLine_, field,
+                                   (*header)[field - 1], what));
+    }
+    throw InputError(fmt::format("{}:{}: field {}: {}", file_, recordLine_, field, what));
+  }
+
+private:
+  std::string_view unquotedField(std::size_t field, const std::vector<std::string>* header) {
+    const std::size_t start = pos_;
+    while (pos_ < size_) {
+      const char c = data_[pos_];
+      if (c == ',' || c == '\n') {
+        break;
+      }
+      if (c == '\r' && (pos_ + 1 == size_ || data_[pos_ + 1] == '\n')) {
+        break; // CRLF, or a CR that ends the file
+      }
+      if (c == '"') {
+        fail(field, header,
+             "'\"' inside an unquoted field (quote the whole field and double its quotes)");
+      }
+      ++pos_;
+    }
+    return {data_ + start, pos_ - start};
+  }
+
+  std::string_view quotedField(std::size_t field, const std::vector<std::string>* header) {
+    char* const begin = data_ + pos_; // the unescaped text overwrites the opening quote onwards
+    char* write = begin;
+    ++pos_;
+    for (;;) {
+      const void* found = std::memchr(data_ + pos_, '"', size_ - pos_);
+      if (found == nullptr) {
+        fail(field, header, "quoted field is not closed before the end of the file");
+      }
+      const char* quote = static_cast<const char*>(found);
+      const std::size_t length = static_cast<std::size_t>(quote - (data_ + pos_));
+      line_ += static_cast<std::size_t>(std::count(data_ + pos_, data_ + pos_ + length, '\n'));
+      std::memmove(write, data_ + pos_, length);
+      write += length;
+      pos_ += length + 1;
+      if (pos_ < size_ && data_[pos_] == '"') {
+        *write++ = '"'; // a doubled quote stands for one
+        ++pos_;
+        continue;
+      }
+      return {begin, static_cast<std::size_t>(write - begin)};
+    }
+  }
+
+  char* data_;
+  std::size_t size_;
+  std::size_t pos_ = 0;
+  std::size_t line_ = 1;
+  std::size_t recordLine_ = 1;
+  const std::string& file_;
+};
+
+} // namespace
+
+Table parseCsv(std::string text, std::string fileName) {
+  auto buffer = std::make_shared<std::string>(std::move(text));
+  Table table;
+  Table::Builder build{table};
+  const std::size_t fileIndex = build.addFile(fileName);
+  RecordParser parser(*buffer, fileName);
+  if (parser.atEnd()) {
+    throw InputError(fmt::format("{}:1: empty file: expected a header row", fileName));
+  }
+
+  std::vector<std::string_view> headerCells;
+  parser.next(headerCells, nullptr);
+  std::vector<std::string> columns;
+  for (std::size_t i = 0; i < headerCells.size(); ++i) {
+    const std::string_view name = headerCells[i];
+    if (name.empty()) {
+      throw InputError(fmt::format("{}:{}: header field {} is empty: every column needs a name",
+                                   fileName, parser.recordLine(), i + 1));
+    }
+    for (std::size_t j = 0; j < columns.size(); ++j) {
+      if (columns[j] == name) {
+        throw InputError(fmt::format("{}:{}: header field {}: duplicate column name '{}' (also "
+                                     "field {})",
+                                     fileName, parser.recordLine(), i + 1, name, j + 1));
+      }
+    }
+    columns.emplace_back(name);
+  }
+  const std::size_t width = columns.size();
+  build.setColumns(columns);
+
+  // One view per cell: reserve from the line count so a large file grows its arrays once.
+  const auto lines = static_cast<std::size_t>(std::count(buffer->begin(), buffer->end(), '\n'));
+  build.cells().reserve((lines + 1) * width);
+  build.origins().reserve(lines + 1);
+
+  std::vector<std::string_view>& cells = build.cells();
+  while (!parser.atEnd()) {
+    const std::size_t count = parser.next(cells, &columns);
+    if (count != width) {
+      if (count == 1 && cells.back().empty()) {
+        throw InputError(fmt::format("{}:{}: empty line: the header has {} fields", fileName,
+                                     parser.recordLine(), width));
+      }
+      throw InputError(fmt::format("{}:{}: row has {} field{}, the header has {}", fileName,
+                                   parser.recordLine(), count, count == 1 ? "" : "s", width));
+    }
+    build.origins().push_back(RowOrigin{fileIndex, parser.recordLine()});
+  }
+  build.keep(std::move(buffer));
+  return table;
+}
+
+Table readCsvFile(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(name.c_str(), "rb"),
+                                                       &std::fclose);
+  if (!file) {
+    throw IoError(fmt::format("{}: cannot open: {}", name, std::strerror(errno)));
+  }
+  std::error_code ec;
+  const auto expected = std::filesystem::file_size(path, ec);
+  std::string text;
+  if (!ec) {
+    text.resize(static_cast<std::size_t>(expected));
+  }
+  // Read in one go; keep reading past the expected size in case the file grew meanwhile.
+  std::size_t have = 0;
+  for (;;) {
+    if (have == text.size()) {
+      text.resize(std::max<std::size_t>(text.size() * 2, 1 << 16));
+    }
+    const std::size_t got = std::fread(text.data() + have, 1, text.size() - have, file.get());
+    have += got;
+    if (got == 0) {
+      break;
+    }
+  }
+  if (std::ferror(file.get())) {
+    throw IoError(fmt::format("{}: cannot read: {}", name, std::strerror(errno)));
+  }
+  text.resize(have);
+  return parseCsv(std::move(text), name);
+}
+
+} // namespace depthcue::results

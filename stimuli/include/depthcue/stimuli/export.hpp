@@ -1,0 +1,38 @@
+#pragma once
+
+// Writing stimuli to files. Every write goes to a temporary name in the destination folder
+// and is renamed into place only when complete, so a crash never leaves a half-written file
+// under the final name.
+
+#include "depthcue/stimuli/branch_structure.hpp"
+#include "depthcue/stimuli/scene.hpp"
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace depthcue::stimuli {
+
+// Writes `bytes` to `path` atomically (temporary file + rename); throws IoError naming path.
+void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
+
+// NRRD 0004, raw little-endian data, with sizes, spacings and units "mm".
+std::string nrrdBytes(const VolumeData& volume);
+void writeNrrd(const std::filesystem::path& path, const VolumeData& volume);
+
+// The study's format: FILE.raw holds the unsigned bytes alone, x fastest; FILE.inf beside it
+// holds the three dimensions as "nx ny nz\n". Only 8-bit volumes (the study read unsigned
+// bytes only; InputError otherwise). The .inf is renamed into place last: a RAW file without
+// its .inf is never loaded.
+void writeRawInf(const std::filesystem::path& rawPath, const VolumeData& volume);
+
+// JSON of a branch structure: vertices, lines, branches, target, truth, unplaced count,
+// parameters and the digest of the scene it produces.
+std::string branchesJson(const BranchStructure& structure, const BranchParams& params,
+                         std::uint64_t digest);
+
+// JSON of a scene's geometry (polylines, boxes, rectangles, markers; volumes by dims and
+// spacing only).
+std::string sceneJson(const Scene& scene);
+
+} // namespace depthcue::stimuli

@@ -1,0 +1,129 @@
+#include "run_command.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+
+using depthcue::test::runDepthcue;
+
+namespace {
+
+const std::string kDisplays = std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/displays/";
+
+// The number after "key": in a one-key-per-line JSON text.
+double jsonNumber(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\": ");
+  REQUIRE(at != std::string::npos);
+  return std::stod(json.substr(at + key.size() + 4));
+}
+
+} // namespace
+
+TEST_CASE("display info summarises the light field and its derived quantities") {
+  const auto r = runDepthcue({"display", "info", kDisplays + "holovizio-96.xml"});
+  CHECK(r.exitCode == 0);
+  CHECK_THAT(r.out, Catch::Contains("kind: light-field\n"));
+  CHECK_THAT(r.out, Catch::Contains("projectors: 96 of 320 x 240 px\n"));
+  CHECK_THAT(r.out, Catch::Contains("framelets: 6 of 1280 x 1024 px at 75 Hz, 16 views each "
+                                    "(4 x 4), header 64 px\n"));
+  // 250 * cot(25 deg) = 536.127 mm.
+  CHECK_THAT(r.out, Catch::Contains("closest viewing distance N: 536.127 mm\n"));
+  CHECK_THAT(r.out, Catch::Contains("views blend"));
+}
+
+TEST_CASE("display info summarises monitors with their angular sizes") {
+  const auto r = runDepthcue({"display", "info", kDisplays + "stereo-monitor.xml"});
+  CHECK(r.exitCode == 0);
+  CHECK_THAT(r.out, Catch::Contains("kind: stereo-monitor\n"));
+  // 531.36 / 1920 = 0.27675 mm; 2 atan(265.68/600) = 2 * 23.884 = 47.768 deg.
+  CHECK_THAT(r.out, Catch::Contains("pixel pitch: 0.27675 x 0.27675 mm\n"));
+  CHECK_THAT(r.out, Catch::Contains("screen angle at the eye: 47.767"));
+  CHECK_THAT(r.out, Catch::Contains("eye separation: 63 mm\n"));
+  CHECK_THAT(r.out, Catch::Contains("stereo output: anaglyph-red-cyan\n"));
+}
+
+TEST_CASE("display project prints the projection as JSON with 17 significant digits") {
+  // Projector 0: E = (-250, 0, -536.1267), rectangle relative to E: x 0..500, y -200..200.
+  // On the screen plane P = (10, 20, 0) stays put: ndc_x = (2 * 260 - 500)/500 = 0.04,
+  // ndc_y = 40/400 = 0.1, depth 0.
+  const auto on = runDepthcue({"display", "project", kDisplays + "holovizio-96.xml", "--projector",
+                               "0", "--point", "10,20,0"});
+  CHECK(on.exitCode == 0);
+  CHECK_THAT(on.out, Catch::Contains("\"x_s_mm\": 10,\n"));
+  CHECK_THAT(on.out, Catch::Contains("\"y_s_mm\": 20,\n"));
+  CHECK_THAT(on.out, Catch::Contains("\"ndc_x\": 0.040000000000000001,\n"));
+  CHECK_THAT(on.out, Catch::Contains("\"ndc_y\": 0.10000000000000001,\n"));
+  CHECK_THAT(on.out, Catch::Contains("\"depth\": 0,\n"));
+  CHECK_THAT(on.out, Catch::Contains("\"inside_rectangle\": true\n"));
+
+  // In front, for projector 95 (E = (250, 0, -536.1267)): by DESIGN.md's formulas.
+  const auto front = runDepthcue({"display", "project", kDisplays + "holovizio-96.xml",
+                                  "--projector=95", "--point", "10,20,100"});
+  REQUIRE(front.exitCode == 0);
+  const double ex = 250.0;
+  const double ez = -536.1267;
+  const double xs = ex - ez * (ex - 10.0) / (ez - 100.0);
+  const double ys = 0.0 - 1000.0 * (0.0 - 20.0) / (1000.0 - 100.0);
+  CHECK(jsonNumber(front.out, "x_s_mm") == Approx(xs).epsilon(1e-15));
+  CHECK(jsonNumber(front.out, "y_s_mm") == Approx(ys).epsilon(1e-15));
+  CHECK(jsonNumber(front.out, "ndc_x") == Approx((2.0 * (xs - ex) - (0.0 - 500.0)) / 500.0));
+  CHECK(jsonNumber(front.out, "depth") == Approx(-0.1).epsilon(1e-15));
+}
+
+TEST_CASE("display project reports bad arguments in one line") {
+  const std::string lf = kDisplays + "holovizio-96.xml";
+  auto r = runDepthcue({"display", "project", lf, "--point", "1,2,3"});
+  CHECK(r.exitCode == 2);
+  CHECK(r.err == "depthcue display: missing option --projector\n");
+  r = runDepthcue({"display", "project", lf, "--projector", "96", "--point", "1,2,3"});
+  CHECK(r.err == "depthcue display: --projector: 96 is out of range (the display has projectors "
+                 "0..95)\n");
+  r = runDepthcue({"display", "project", lf, "--projector", "1", "--point", "1,2"});
+  CHECK(r.err == "depthcue display: --point: '1,2' is not X,Y,Z (three numbers in mm)\n");
+  r = runDepthcue({"display", "project", lf, "--projector", "1", "--point", "0,0,-600"});
+  CHECK(r.exitCode == 2);
+  CHECK(r.err == "depthcue display project: point z = -600 mm is not between the emitter plane "
+                 "z = -536.1267 mm and the design viewer plane z = 1000 mm of projector 1\n");
+  r = runDepthcue(
+      {"display", "project", kDisplays + "monitor-2d.xml", "--projector", "0", "--point", "0,0,0"});
+  CHECK(r.err == "depthcue display: " + kDisplays +
+                     "monitor-2d.xml is a monitor-2d display; this needs a light-field display\n");
+}
+
+TEST_CASE("display analytics prints the point size table, budget and distortion") {
+  const auto r = runDepthcue({"display", "analytics", kDisplays + "holovizio-96.xml"});
+  CHECK(r.exitCode == 0);
+  // s(100) = 1.25 + 200 tan(0.4 deg) = 2.64629; D = 1.25/0.0139626 = 89.5247;
+  // H = (536.1267 - 89.5247) * 400/536.1267 = 178640.8/536.1267 = 333.206.
+  CHECK_THAT(r.out, Catch::Contains("       100  2.64629\n"));
+  CHECK_THAT(r.out, Catch::Contains("D = 89.5247 mm, usable height H = 333.206 mm\n"));
+  CHECK_THAT(r.out, Catch::Contains("largest distortion: "));
+
+  const auto j = runDepthcue(
+      {"display", "analytics", kDisplays + "holovizio-96.xml", "--point-size-mm", "3", "--json"});
+  REQUIRE(j.exitCode == 0);
+  // D = 1.75 / (0.8 pi/180) = 125.3345 mm.
+  CHECK(jsonNumber(j.out, "closest_viewing_distance_mm") == Approx(536.1267).margin(1e-4));
+  CHECK_THAT(j.out, Catch::Contains("\"depth_mm\": 125.33"));
+  CHECK_THAT(j.out, Catch::Contains("\"viewer_z_mm\": [250, 500, 750, 1000, 1500, 2000, 3000, "
+                                    "5000]"));
+}
+
+TEST_CASE("display analytics and info report bad input in one line") {
+  auto r =
+      runDepthcue({"display", "analytics", kDisplays + "holovizio-96.xml", "--point-size-mm", "1"});
+  CHECK(r.exitCode == 2);
+  CHECK(r.err == "wanted point size 1 mm is smaller than the point size on the screen, 1.25 mm\n");
+  r = runDepthcue({"display", "info", "/nonexistent.xml"});
+  CHECK(r.exitCode == 2);
+  CHECK(r.err == "/nonexistent.xml: cannot open: No such file or directory\n");
+  r = runDepthcue({"display", "info", DEPTHCUE_SOURCE_DIR "/protocols/schema/display.xsd"});
+  CHECK(r.exitCode == 2);
+  CHECK_THAT(r.err, Catch::Contains("root element is <xs:schema>, expected <depthcue-display>"));
+  r = runDepthcue({"display", "frobnicate", kDisplays + "holovizio-96.xml"});
+  CHECK(r.err == "depthcue display: unknown subcommand 'frobnicate' (known: info, project, "
+                 "analytics, simulate, distortion-test)\n");
+  r = runDepthcue({"display"});
+  CHECK(r.err == "depthcue display: missing subcommand (info, project, analytics, simulate or "
+                 "distortion-test)\n");
+}

@@ -1,0 +1,151 @@
+#include "run_command.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+
+using depthcue::test::lineCount;
+using depthcue::test::runDepthcue;
+
+namespace {
+
+// Checks a one-line error with exit code 2.
+void checkError(const std::vector<std::string>& args, const std::string& message) {
+  const auto result = runDepthcue(args);
+  INFO(result.out);
+  CHECK(result.exitCode == 2);
+  CHECK(result.err == message + "\n");
+  CHECK(lineCount(result.err) == 1);
+}
+
+} // namespace
+
+TEST_CASE("stats f-pvalue prints the seed study's p-values with 17 significant digits") {
+  const auto a = runDepthcue({"stats", "f-pvalue", "2.48479", "1", "17"});
+  CHECK(a.exitCode == 0);
+  CHECK_THAT(a.out, Catch::Matches(R"(0\.1333\d{13}\n)"));
+  CHECK(std::stod(a.out) == Approx(0.13338).margin(5e-6));
+  const auto b = runDepthcue({"stats", "f-pvalue", "0.0451025", "1", "29"});
+  CHECK(std::stod(b.out) == Approx(0.83330).margin(5e-6));
+  const auto c = runDepthcue({"stats", "f-pvalue", "1.73418", "1", "29"});
+  CHECK(std::stod(c.out) == Approx(0.19819).margin(5e-6));
+}
+
+TEST_CASE("stats f-pvalue accepts non-integer degrees of freedom") {
+  // F(2, 7.5) tail in closed form: (1 + 2 * 3 / 7.5)^-3.75.
+  const auto r = runDepthcue({"stats", "f-pvalue", "3", "2", "7.5"});
+  CHECK(r.exitCode == 0);
+  CHECK(std::stod(r.out) == Approx(std::pow(1.8, -3.75)).epsilon(1e-15));
+}
+
+TEST_CASE("stats f-pvalue reports bad arguments in one line") {
+  checkError({"stats", "f-pvalue", "2.5", "1"},
+             "depthcue stats: missing DF2 (usage: depthcue stats f-pvalue F DF1 DF2)");
+  checkError({"stats", "f-pvalue", "abc", "1", "17"}, "depthcue stats: F: 'abc' is not a number");
+  checkError({"stats", "f-pvalue", "-1", "1", "17"},
+             "depthcue stats f-pvalue: F distribution: F must be >= 0, got -1");
+  checkError({"stats", "f-pvalue", "1", "0", "17"},
+             "depthcue stats f-pvalue: F distribution: df1 must be a finite number > 0, got 0");
+  checkError({"stats", "f-pvalue", "1", "1", "17", "4"},
+             "depthcue stats: unexpected argument '4' (see 'depthcue stats --help')");
+}
+
+TEST_CASE("stats power gives the n per group for a wanted power (pwr.anova.test example)") {
+  const auto r = runDepthcue({"stats", "power", "--f", "0.25", "--groups", "4", "--power", "0.8"});
+  CHECK(r.exitCode == 0);
+  CHECK_THAT(r.out, Catch::Contains("effect: Cohen's f = 0.25\n"));
+  CHECK_THAT(r.out, Catch::Contains("design: one-way ANOVA, 4 groups, alpha = 0.05\n"));
+  CHECK_THAT(r.out, Catch::Contains("n per group for 80% power: 45 (180 in total; power 0.80"));
+}
+
+TEST_CASE("stats power gives the power for an n per group") {
+  // R: pwr.anova.test(f = 0.28, k = 4, n = 20, sig.level = 0.05) gives power = 0.5149793.
+  const auto r = runDepthcue({"stats", "power", "--f=0.28", "--groups=4", "--n=20"});
+  CHECK(r.exitCode == 0);
+  CHECK_THAT(r.out, Catch::Contains("design: one-way ANOVA, 4 groups of 20, alpha = 0.05\n"));
+  CHECK_THAT(r.out, Catch::Contains("power: 0.5150\n"));
+}
+
+TEST_CASE("stats power --from-anova answers how many subjects the seed time effect needed") {
+  const auto r = runDepthcue({"stats", "power", "--from-anova", "2.485,1,17"});
+  CHECK(r.exitCode == 0);
+  // f = sqrt(2.485 / 17) = 0.382330; partial eta^2 = 2.485 / 19.485 = 0.127534.
+  CHECK_THAT(r.out, Catch::Contains("Cohen's f = 0.38233 (from F(1, 17) = 2.485: partial eta^2 "
+                                    "= 0.127534)"));
+  CHECK_THAT(r.out, Catch::Contains("design: one-way ANOVA, 2 groups, alpha = 0.05\n"));
+  // 28 per group: the smallest n whose power reaches 0.8 (checked against the non-central F
+  // series in tests/analysis/power_test.cpp).
+  CHECK_THAT(r.out, Catch::Contains("n per group for 80% power: 28 (56 in total; power 0.80"));
+}
+
+TEST_CASE("stats power reports bad arguments in one line") {
+  checkError({"stats", "power", "--groups", "2", "--n", "10"},
+             "depthcue stats: the effect size is required: --f COHEN_F or --from-anova F,DF1,DF2");
+  checkError({"stats", "power", "--f", "0.25", "--from-anova", "2,1,17"},
+             "depthcue stats: give either --f or --from-anova, not both");
+  checkError({"stats", "power", "--f", "0.25", "--groups", "2", "--n", "10", "--power", "0.8"},
+             "depthcue stats: give either --n (power for that n) or --power (n for that power), "
+             "not both");
+  checkError({"stats", "power", "--f", "0.25", "--n", "10"},
+             "depthcue stats: --groups K is required");
+  checkError({"stats", "power", "--f", "0.25", "--groups", "3"},
+             "depthcue stats: give --n N (power for that n) or --power P (n for that power)");
+  checkError({"stats", "power", "--from-anova", "2.485,1"},
+             "depthcue stats: --from-anova: '2.485,1' is not F,DF1,DF2 (e.g. 2.485,1,17)");
+  checkError({"stats", "power", "--from-anova", "2.485,1,17", "--groups", "3"},
+             "depthcue stats: --groups 3 does not match --from-anova DF1 = 1 (a one-way ANOVA "
+             "of k groups has DF1 = k - 1)");
+  checkError({"stats", "power", "--from-anova", "2.485,1.5,17"},
+             "depthcue stats: --from-anova: DF1 must be a whole number for a one-way design, "
+             "got 1.5");
+  checkError({"stats", "power", "--f", "0.25", "--groups", "1", "--n", "10"},
+             "depthcue stats power: ANOVA power: needs at least two groups, got 1");
+  checkError({"stats", "power", "--f", "0.25", "--groups", "2", "--power", "1"},
+             "depthcue stats power: ANOVA sample size: wanted power must be between alpha "
+             "(0.05) and 1, got 1");
+  checkError({"stats", "power", "--f", "x", "--groups", "2", "--n", "3"},
+             "depthcue stats: --f: 'x' is not a number");
+  checkError({"stats", "power", "--f", "0.2", "--groups", "2", "--n", "3", "--alpah", "0.1"},
+             "depthcue stats: unknown option '--alpah' (see 'depthcue stats --help')");
+}
+
+TEST_CASE("stats binomial prints p and the Clopper-Pearson interval") {
+  // R: binom.test(682, 925, p = 3/4): p-value = 0.3825, 95 % CI 0.7076683 0.7654066.
+  const auto r = runDepthcue({"stats", "binomial", "682", "925", "--p0", "0.75"});
+  CHECK(r.exitCode == 0);
+  CHECK_THAT(r.out, Catch::Contains("binomial test: 682 of 925 (estimate 0.737297) against p0 = "
+                                    "0.75, two-sided\n"));
+  CHECK_THAT(r.out, Catch::Contains("p = 0.3824"));
+  CHECK_THAT(r.out, Catch::Contains("95% Clopper-Pearson interval: [0.707668, 0.765407]\n"));
+}
+
+TEST_CASE("stats binomial one-sided against chance") {
+  // 9 of 10 at 1/2: P(X >= 9) = 11/1024 = 0.0107421875 exactly.
+  const auto r =
+      runDepthcue({"stats", "binomial", "9", "10", "--p0", "0.5", "--alternative", "greater"});
+  CHECK(r.exitCode == 0);
+  CHECK_THAT(r.out, Catch::Contains("p = 0.0107421875\n"));
+  CHECK_THAT(r.out, Catch::Contains(", 1]\n"));
+}
+
+TEST_CASE("stats binomial reports bad arguments in one line") {
+  checkError({"stats", "binomial", "9", "10"},
+             "depthcue stats: --p0 P is required (the chance rate, e.g. 0.5 for two "
+             "alternatives)");
+  checkError({"stats", "binomial", "11", "10", "--p0", "0.5"},
+             "depthcue stats binomial: binomial test: successes (11) cannot exceed trials (10)");
+  checkError({"stats", "binomial", "-1", "10", "--p0", "0.5"},
+             "depthcue stats: K must be >= 0, got -1");
+  checkError({"stats", "binomial", "9.5", "10", "--p0", "0.5"},
+             "depthcue stats: K: '9.5' is not a whole number");
+  checkError({"stats", "binomial", "9", "10", "--p0", "0.5", "--alternative", "bigger"},
+             "depthcue stats: --alternative: 'bigger' is not one of two-sided, greater, less");
+  checkError({"stats", "binomial", "9"},
+             "depthcue stats: missing N (usage: depthcue stats binomial K N --p0 P)");
+}
+
+TEST_CASE("stats without a known computation reports it in one line") {
+  checkError({"stats", "anova"},
+             "depthcue stats: unknown computation 'anova' (known: f-pvalue, power, binomial)");
+  checkError({"stats"}, "depthcue stats: missing computation (f-pvalue, power or binomial)");
+}

@@ -1,0 +1,313 @@
+#include "depthcue/protocols/display_description.hpp"
+#include "depthcue/protocols/xml_reader.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+
+using namespace depthcue;
+using namespace depthcue::protocols;
+
+namespace {
+
+const std::filesystem::path kDisplays =
+    std::filesystem::path(DEPTHCUE_SOURCE_DIR) / "protocols" / "displays";
+
+// A valid two-projector light field file; tests break it one way at a time. Columns quoted in
+// the tests are counted on these lines (line 1 is the root).
+const std::string kLightField =
+    R"(<depthcue-display version="1" kind="light-field" name="test">
+  <screen widthMm="500" heightMm="400"/>
+  <optics angularSpreadDeg="0.8" fieldOfViewDeg="50" pointSizeMm="1.25"/>
+  <viewer yMm="0" zMm="1000"/>
+  <framelets widthPx="1280" heightPx="1024" columns="4" rows="4" viewWidthPx="320" viewHeightPx="240" refreshHz="75"/>
+  <projectors>
+    <projector id="0" xMm="-10" yMm="0" zMm="-500" leftMm="-250" rightMm="250" bottomMm="-200" topMm="200" widthPx="320" heightPx="240"/>
+    <projector id="1" xMm="10" yMm="0" zMm="-500" leftMm="-250" rightMm="250" bottomMm="-200" topMm="200" widthPx="320" heightPx="240"/>
+  </projectors>
+</depthcue-display>
+)";
+
+const std::string kStereo =
+    R"(<depthcue-display version="1" kind="stereo-monitor" name="stereo">
+  <screen widthMm="500" heightMm="300" widthPx="1920" heightPx="1080" refreshHz="60"/>
+  <viewing distanceMm="600" projection="perspective"/>
+  <stereo eyeSeparationMm="60" output="side-by-side"/>
+</depthcue-display>
+)";
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+// The message parseDisplay() throws for `xml`, or "" when it parses.
+std::string errorFor(const std::string& xml) {
+  try {
+    parseDisplay(xml, "t.xml", ".");
+  } catch (const XmlError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+} // namespace
+
+TEST_CASE("the valid light field test file parses into the values it states") {
+  const DisplayDescription d = parseDisplay(kLightField, "t.xml", ".");
+  REQUIRE(d.kind() == DisplayKind::LightField);
+  const LightFieldDisplay& lf = std::get<LightFieldDisplay>(d.model());
+  CHECK(d.name() == "test");
+  CHECK(lf.screenWidthMm == 500.0);
+  CHECK(lf.angularSpreadRad == Approx(0.8 * std::numbers::pi / 180.0));
+  CHECK(lf.fieldOfViewRad == Approx(50.0 * std::numbers::pi / 180.0));
+  CHECK(lf.viewer.zMm == 1000.0);
+  REQUIRE(lf.projectors.size() == 2);
+  CHECK(lf.projectors[1].emitterMm.x == 10.0);
+  CHECK(lf.projectors[1].emitterMm.z == -500.0);
+  CHECK(lf.projectors[0].screenRectMm.topMm == 200.0);
+  CHECK(lf.framelets.headerHeightPx() == 1024 - 4 * 240);
+  CHECK(lf.frameletCount() == 1);
+  CHECK_FALSE(lf.projectors[0].correctionTable.has_value());
+}
+
+TEST_CASE("a missing required attribute is reported at its element") {
+  CHECK(errorFor(replaced(kLightField, R"(id="0" xMm="-10" )", R"(id="0" )")) ==
+        "t.xml:7:5: element <projector> attribute 'xMm': required");
+  CHECK(errorFor(replaced(kLightField, R"( name="test")", "")) ==
+        "t.xml:1:1: element <depthcue-display> attribute 'name': required");
+}
+
+TEST_CASE("a value of the wrong type is reported at its attribute") {
+  // Line 7: 4 spaces, "<projector" (cols 5-14), ' id="0"' (15-21), ' xMm="-10"' (22-31),
+  // ' yMm="0"' (32-39), then a space and zMm at column 41.
+  CHECK(
+      errorFor(replaced(
+          kLightField,
+          R"(zMm="-500" leftMm="-250" rightMm="250" bottomMm="-200" topMm="200" widthPx="320" heightPx="240"/>
+    <projector id="1")",
+          R"(zMm="far" leftMm="-250" rightMm="250" bottomMm="-200" topMm="200" widthPx="320" heightPx="240"/>
+    <projector id="1")")) ==
+      "t.xml:7:41: element <projector> attribute 'zMm': 'far' is not a number");
+  CHECK(errorFor(replaced(kLightField, R"(columns="4")", R"(columns="4.5")")) ==
+        "t.xml:5:45: element <framelets> attribute 'columns': '4.5' is not a whole number");
+  CHECK(errorFor(replaced(kLightField, R"(heightMm="400")", R"(heightMm=" 400")")) ==
+        "t.xml:2:25: element <screen> attribute 'heightMm': ' 400' is not a number");
+}
+
+TEST_CASE("a value out of range names the allowed range") {
+  CHECK(errorFor(replaced(kLightField, R"(id="0" xMm="-10" yMm="0" zMm="-500")",
+                          R"(id="0" xMm="-10" yMm="0" zMm="500")")) ==
+        "t.xml:7:41: element <projector> attribute 'zMm': 500 is out of range (must be < 0)");
+  CHECK(errorFor(replaced(kLightField, R"(angularSpreadDeg="0.8")", R"(angularSpreadDeg="90")")) ==
+        "t.xml:3:11: element <optics> attribute 'angularSpreadDeg': 90 is out of range (must be "
+        "in (0, 90))");
+  CHECK(errorFor(replaced(kLightField, R"(widthMm="500")", R"(widthMm="-5")")) ==
+        "t.xml:2:11: element <screen> attribute 'widthMm': -5 is out of range (must be > 0)");
+  CHECK(errorFor(replaced(kLightField, R"(viewWidthPx="320")", R"(viewWidthPx="0")")) ==
+        "t.xml:5:66: element <framelets> attribute 'viewWidthPx': 0 is out of range (must be in "
+        "[1, 65536])");
+}
+
+TEST_CASE("unknown attributes and elements are rejected with the known names") {
+  // Line 4: "  <viewer" (cols 1-9), ' yMm="0"' (10-17), ' zMm="1000"' (18-28), space, col 30.
+  CHECK(errorFor(replaced(kLightField, R"(zMm="1000"/>)", R"(zMm="1000" xMm="3"/>)")) ==
+        "t.xml:4:30: element <viewer> attribute 'xMm': unknown (known: yMm, zMm)");
+  CHECK(errorFor(replaced(kLightField, "  <viewer", "  <lens/>\n  <viewer")) ==
+        "t.xml:4:3: element <lens>: unknown inside <depthcue-display> (known: screen, optics, "
+        "viewer, framelets, projectors)");
+  CHECK(errorFor(replaced(kLightField, R"(<screen widthMm="500" heightMm="400"/>)",
+                          R"(<screen widthMm="500" heightMm="400">big</screen>)")) ==
+        "t.xml:2:40: element <screen>: unexpected text content");
+  // A light field screen has no pixels: the allowed attributes depend on the kind.
+  CHECK(errorFor(
+            replaced(kLightField, R"(heightMm="400"/>)", R"(heightMm="400" widthPx="1920"/>)")) ==
+        "t.xml:2:40: element <screen> attribute 'widthPx': unknown (known: widthMm, heightMm)");
+}
+
+TEST_CASE("missing and repeated child elements are reported") {
+  CHECK(errorFor(replaced(kLightField, "  <viewer yMm=\"0\" zMm=\"1000\"/>\n", "")) ==
+        "t.xml:1:1: element <depthcue-display>: child element <viewer>: required");
+  CHECK(
+      errorFor(replaced(kLightField, "  <viewer", "  <viewer yMm=\"0\" zMm=\"9\"/>\n  <viewer")) ==
+      "t.xml:5:3: element <viewer>: appears more than once inside <depthcue-display>");
+  CHECK(errorFor(replaced(kLightField, R"(<projector id="1")", R"(<projector id="2")")) ==
+        "t.xml:8:16: element <projector> attribute 'id': 2 is out of order (expected 1: "
+        "projectors are numbered from 0 in document order)");
+}
+
+TEST_CASE("an unsupported version, a wrong root and a bad kind are rejected") {
+  CHECK(errorFor(replaced(kLightField, R"(version="1")", R"(version="2")")) ==
+        "t.xml:1:19: element <depthcue-display> attribute 'version': unsupported version 2 (this "
+        "build reads version 1)");
+  CHECK(errorFor(replaced(kLightField, R"( version="1")", "")) ==
+        "t.xml:1:1: element <depthcue-display> attribute 'version': required");
+  CHECK(errorFor("<display version=\"1\"/>\n") ==
+        "t.xml:1:1: root element is <display>, expected <depthcue-display>");
+  CHECK(errorFor(replaced(kLightField, R"(kind="light-field")", R"(kind="hologram")")) ==
+        "t.xml:1:31: element <depthcue-display> attribute 'kind': 'hologram' is not one of: "
+        "light-field, monitor-2d, stereo-monitor");
+}
+
+TEST_CASE("text that is not well-formed XML is reported with line and column") {
+  // The end tag on line 10 does not match: pugixml stops at its name (column 3).
+  CHECK(errorFor(replaced(kLightField, "</depthcue-display>", "</depthcue-displa>")) ==
+        "t.xml:10:3: not well-formed XML: Start-end tags mismatch");
+  CHECK(errorFor("") == "t.xml:1:1: not well-formed XML: No document element found");
+}
+
+TEST_CASE("inconsistent projector and framelet values are rejected") {
+  CHECK(
+      errorFor(replaced(
+          kLightField,
+          R"(leftMm="-250" rightMm="250" bottomMm="-200" topMm="200" widthPx="320" heightPx="240"/>
+  </projectors>)",
+          R"(leftMm="-250" rightMm="-250" bottomMm="-200" topMm="200" widthPx="320" heightPx="240"/>
+  </projectors>)")) ==
+      "t.xml:8:65: element <projector> attribute 'rightMm': -250 is not greater than leftMm "
+      "-250");
+  CHECK(errorFor(replaced(kLightField, R"(widthPx="320" heightPx="240"/>
+  </projectors>)",
+                          R"(widthPx="321" heightPx="240"/>
+  </projectors>)")) ==
+        "t.xml:8:107: element <projector> attribute 'widthPx': 321 does not match the framelet "
+        "view width 320");
+  CHECK(errorFor(replaced(kLightField, R"(rows="4")", R"(rows="5")")) ==
+        "t.xml:5:57: element <framelets> attribute 'rows': 5 views of 240 px need 1200 px, "
+        "leaving no header rows in heightPx 1024");
+  CHECK(errorFor(replaced(kLightField, R"(columns="4")", R"(columns="5")")) ==
+        "t.xml:5:45: element <framelets> attribute 'columns': 5 views of 320 px need 1600 px, "
+        "more than widthPx 1280");
+  const std::string noProjectors =
+      kLightField.substr(0, kLightField.find("    <projector id=\"0\"")) + "  </projectors>\n" +
+      "</depthcue-display>\n";
+  CHECK(errorFor(noProjectors) ==
+        "t.xml:6:3: element <projectors>: needs at least one <projector>");
+}
+
+TEST_CASE("a correction table is resolved against the display file's folder and must exist") {
+  const std::string withTable = replaced(kLightField, R"(heightPx="240"/>
+  </projectors>)",
+                                         R"(heightPx="240" correction="lut-1.png"/>
+  </projectors>)");
+  CHECK(errorFor(withTable) == "t.xml:8:136: element <projector> attribute 'correction': "
+                               "'./lut-1.png' is not a readable file");
+  const auto dir = std::filesystem::temp_directory_path() / "depthcue-display-test-correction";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "lut-1.png") << "table";
+  std::ofstream(dir / "lf.xml") << withTable;
+  const DisplayDescription d = loadDisplay(dir / "lf.xml");
+  REQUIRE(std::get<LightFieldDisplay>(d.model()).projectors[1].correctionTable.has_value());
+  CHECK(std::get<LightFieldDisplay>(d.model()).projectors[1].correctionTable == dir / "lut-1.png");
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("an unreadable display file is an IoError naming the file") {
+  try {
+    loadDisplay("/nonexistent/display.xml");
+    FAIL("no error");
+  } catch (const IoError& e) {
+    CHECK(std::string(e.what()) ==
+          "/nonexistent/display.xml: cannot open: No such file or directory");
+  }
+}
+
+TEST_CASE("a stereo monitor's eye separation is optional with the documented 63 mm default") {
+  const DisplayDescription given = parseDisplay(kStereo, "s.xml", ".");
+  REQUIRE(given.stereoMonitor() != nullptr);
+  CHECK(std::get<StereoMonitorDisplay>(given.model()).eyeSeparationMm == 60.0);
+  CHECK(std::get<StereoMonitorDisplay>(given.model()).output == StereoOutput::SideBySide);
+  CHECK(std::get<StereoMonitorDisplay>(given.model()).monitor.widthPx == 1920);
+  const DisplayDescription defaulted =
+      parseDisplay(replaced(kStereo, R"(eyeSeparationMm="60" )", ""), "s.xml", ".");
+  CHECK(std::get<StereoMonitorDisplay>(defaulted.model()).eyeSeparationMm == 63.0);
+}
+
+TEST_CASE("stereo and monitor files reject what their kind does not allow") {
+  CHECK(errorFor(replaced(kStereo, R"(output="side-by-side")", R"(output="interlaced")")) ==
+        "t.xml:4:32: element <stereo> attribute 'output': 'interlaced' is not one of: "
+        "anaglyph-red-cyan, side-by-side, top-bottom, row-interleaved");
+  CHECK(
+      errorFor(replaced(kStereo, R"(projection="perspective")", R"(projection="orthographic")")) ==
+      "t.xml:3:29: element <viewing> attribute 'projection': orthographic gives both eyes the "
+      "same image; a stereo monitor needs perspective");
+  CHECK(errorFor(replaced(kStereo, R"(widthPx="1920" )", "")) ==
+        "t.xml:2:3: element <screen> attribute 'widthPx': required");
+  const std::string monitor = replaced(
+      replaced(kStereo, "  <stereo eyeSeparationMm=\"60\" output=\"side-by-side\"/>\n", ""),
+      "stereo-monitor", "monitor-2d");
+  CHECK(errorFor(monitor).empty());
+  CHECK(errorFor(replaced(monitor, "</depthcue-display>",
+                          "<stereo output=\"top-bottom\"/>\n</depthcue-display>")) ==
+        "t.xml:4:1: element <stereo>: unknown inside <depthcue-display> (known: screen, viewing)");
+}
+
+TEST_CASE("line and column positions count lines from 1 and characters, not bytes") {
+  const LineIndex index("ab\nc\u00e9d\n");
+  CHECK(index.position(0).line == 1);
+  CHECK(index.position(0).column == 1);
+  CHECK(index.position(3).line == 2);
+  CHECK(index.position(3).column == 1);
+  // 'é' is two bytes; the 'd' after it is the third character of line 2.
+  CHECK(index.position(6).line == 2);
+  CHECK(index.position(6).column == 3);
+}
+
+TEST_CASE("the bundled display files load") {
+  const DisplayDescription holovizio = loadDisplay(kDisplays / "holovizio-96.xml");
+  REQUIRE(holovizio.lightField() != nullptr);
+  const LightFieldDisplay& lf = std::get<LightFieldDisplay>(holovizio.model());
+  CHECK(lf.projectors.size() == 96);
+  CHECK(lf.screenWidthMm == 500.0);
+  CHECK(lf.screenHeightMm == 400.0);
+  CHECK(lf.angularSpreadRad == Approx(0.8 * std::numbers::pi / 180.0));
+  CHECK(lf.fieldOfViewRad == Approx(50.0 * std::numbers::pi / 180.0));
+  CHECK(lf.pointSizeMm == 1.25);
+  CHECK(lf.frameletCount() == 6);
+  CHECK(lf.framelets.viewsPerFramelet() == 16);
+  CHECK(lf.framelets.refreshHz == 75.0);
+  for (const LightFieldProjector& p : lf.projectors) {
+    CHECK(p.widthPx == 320);
+    CHECK(p.heightPx == 240);
+  }
+
+  const DisplayDescription monitor = loadDisplay(kDisplays / "monitor-2d.xml");
+  REQUIRE(monitor.monitor2d() != nullptr);
+  CHECK(std::get<MonitorDisplay>(monitor.model()).widthPx == 1920);
+  CHECK(std::get<MonitorDisplay>(monitor.model()).viewingDistanceMm == 600.0);
+  CHECK(std::get<MonitorDisplay>(monitor.model()).projection == MonitorProjection::Perspective);
+  const DisplayDescription ortho = loadDisplay(kDisplays / "monitor-2d-orthographic.xml");
+  CHECK(std::get<MonitorDisplay>(ortho.model()).projection == MonitorProjection::Orthographic);
+  const DisplayDescription stereo = loadDisplay(kDisplays / "stereo-monitor.xml");
+  REQUIRE(stereo.stereoMonitor() != nullptr);
+  CHECK(std::get<StereoMonitorDisplay>(stereo.model()).eyeSeparationMm == 63.0);
+  CHECK(std::get<StereoMonitorDisplay>(stereo.model()).output == StereoOutput::AnaglyphRedCyan);
+}
+
+TEST_CASE("the bundled HoloVizio layout follows the derivation in its comment") {
+  const LightFieldDisplay lf =
+      std::get<LightFieldDisplay>(loadDisplay(kDisplays / "holovizio-96.xml").model());
+  // N = 250 mm * cot(25 deg) = 536.12673 mm (tan 25 deg = 0.46630766).
+  const double n = 250.0 / 0.46630765815499858;
+  const double pitchLimit = 0.8 * std::numbers::pi / 180.0;
+  for (std::size_t i = 0; i < lf.projectors.size(); ++i) {
+    const glm::dvec3 e = lf.projectors[i].emitterMm;
+    CHECK(e.z == Approx(-n).margin(1e-4));
+    CHECK(e.y == 0.0);
+    CHECK(e.x == Approx(-250.0 + static_cast<double>(i) * 500.0 / 95.0).margin(1e-4));
+    if (i > 0) {
+      // Angle between neighbours seen from the screen centre stays below PHI = 0.8 deg.
+      const glm::dvec3 prev = lf.projectors[i - 1].emitterMm;
+      const double pitch = std::atan2(e.x, -e.z) - std::atan2(prev.x, -prev.z);
+      CHECK(pitch > 0.0);
+      CHECK(pitch < pitchLimit);
+    }
+  }
+  // The outermost emitters are seen from the screen centre at +-theta/2 = +-25 deg.
+  const glm::dvec3 last = lf.projectors.back().emitterMm;
+  CHECK(std::atan2(last.x, -last.z) * 180.0 / std::numbers::pi == Approx(25.0).margin(1e-5));
+}

@@ -1,0 +1,262 @@
+#include "temp_files.hpp"
+
+#include "depthcue/core/error.hpp"
+#include "depthcue/results/csv_field.hpp"
+#include "depthcue/results/csv_reader.hpp"
+
+#include <catch2/catch.hpp>
+
+using depthcue::InputError;
+using depthcue::IoError;
+using depthcue::results::readCsvFile;
+using depthcue::results::Table;
+using depthcue::test::TempDir;
+
+namespace {
+
+Table readText(const TempDir& dir, const std::string& bytes) {
+  return readCsvFile(dir.write("t.csv", bytes));
+}
+
+// The message readCsvFile throws for `bytes`, with the temp directory removed from it.
+std::string errorOf(const TempDir& dir, const std::string& bytes) {
+  const std::string path = dir.write("bad.csv", bytes);
+  try {
+    readCsvFile(path);
+  } catch (const InputError& e) {
+    std::string message = e.what();
+    const std::string prefix = (dir.path() / "").string();
+    if (message.starts_with(prefix)) {
+      message.erase(0, prefix.size());
+    }
+    return message;
+  }
+  return "no error";
+}
+
+std::vector<std::string> row(const Table& t, std::size_t r) {
+  std::vector<std::string> cells;
+  for (std::size_t c = 0; c < t.columnCount(); ++c) {
+    cells.emplace_back(t.cell(r, c));
+  }
+  return cells;
+}
+
+using Row = std::vector<std::string>;
+
+} // namespace
+
+TEST_CASE("a plain CSV file gives its header and rows with their lines") {
+  TempDir dir;
+  const Table t = readText(dir, "subject,display,score\nlf01,light_field,100\nm01,monitor_2d,60\n");
+  CHECK(t.columns() == Row{"subject", "display", "score"});
+  REQUIRE(t.rowCount() == 2);
+  CHECK(row(t, 0) == Row{"lf01", "light_field", "100"});
+  CHECK(row(t, 1) == Row{"m01", "monitor_2d", "60"});
+  CHECK(t.origin(0).line == 2);
+  CHECK(t.origin(1).line == 3);
+  CHECK(t.location(1) == (dir.path() / "t.csv").string() + ":3");
+}
+
+TEST_CASE("the last record may end without a line break") {
+  TempDir dir;
+  const Table t = readText(dir, "a,b\n1,2\n3,4");
+  REQUIRE(t.rowCount() == 2);
+  CHECK(row(t, 1) == Row{"3", "4"});
+}
+
+TEST_CASE("CRLF line breaks are accepted and not kept in the last field") {
+  TempDir dir;
+  const Table t = readText(dir, "a,b\r\n1,2\r\n3,4\r\n");
+  CHECK(t.columns() == Row{"a", "b"});
+  REQUIRE(t.rowCount() == 2);
+  CHECK(row(t, 0) == Row{"1", "2"});
+  CHECK(row(t, 1) == Row{"3", "4"});
+  CHECK(t.origin(1).line == 3);
+}
+
+TEST_CASE("a CR that ends the file ends the last record") {
+  TempDir dir;
+  const Table t = readText(dir, "a,b\r\n1,2\r");
+  REQUIRE(t.rowCount() == 1);
+  CHECK(row(t, 0) == Row{"1", "2"});
+  CHECK(row(readText(dir, "a,b\r\n1,\"2\"\r"), 0) == Row{"1", "2"});
+  // Elsewhere a lone CR is field content.
+  CHECK(row(readText(dir, "a,b\n1\r2,3\n"), 0) == Row{"1\r2", "3"});
+}
+
+TEST_CASE("a file may mix LF and CRLF records") {
+  TempDir dir;
+  const Table t = readText(dir, "a,b\n1,2\r\n3,4");
+  REQUIRE(t.rowCount() == 2);
+  CHECK(row(t, 0) == Row{"1", "2"});
+  CHECK(row(t, 1) == Row{"3", "4"});
+}
+
+TEST_CASE("a UTF-8 byte-order mark at the start is skipped") {
+  TempDir dir;
+  const Table t = readText(dir, "\xEF\xBB\xBFsubject,score\nx,1\n");
+  CHECK(t.columns() == Row{"subject", "score"});
+  CHECK(t.findColumn("subject").has_value());
+}
+
+TEST_CASE("non-ASCII UTF-8 text is kept byte for byte") {
+  TempDir dir;
+  const Table t = readText(dir, "name,v\nBrown\xE2\x80\x93"
+                                "Forsythe,1\n");
+  CHECK(t.cell(0, 0) == "Brown\xE2\x80\x93"
+                        "Forsythe");
+}
+
+TEST_CASE("quoted fields hold commas, doubled quotes and line breaks") {
+  TempDir dir;
+  const Table t = readText(dir, "id,note,v\n"
+                                "1,\"a, b\",2\n"
+                                "2,\"say \"\"hi\"\"\",3\n"
+                                "3,\"two\nlines\",4\n"
+                                "4,\"crlf\r\ninside\",5\n"
+                                "5,\"\",6\n"
+                                "6,\"\"\"\",7\n");
+  REQUIRE(t.rowCount() == 6);
+  CHECK(row(t, 0) == Row{"1", "a, b", "2"});
+  CHECK(row(t, 1) == Row{"2", "say \"hi\"", "3"});
+  CHECK(row(t, 2) == Row{"3", "two\nlines", "4"});
+  CHECK(row(t, 3) == Row{"4", "crlf\r\ninside", "5"});
+  CHECK(row(t, 4) == Row{"5", "", "6"});
+  CHECK(row(t, 5) == Row{"6", "\"", "7"});
+  // Lines count the breaks inside quoted fields: each record's line is where it starts.
+  CHECK(t.origin(2).line == 4);
+  CHECK(t.origin(3).line == 6);
+  CHECK(t.origin(4).line == 8);
+  CHECK(t.origin(5).line == 9);
+}
+
+TEST_CASE("a quoted header name and a quoted last field at the end of the file are read") {
+  TempDir dir;
+  const Table t = readText(dir, "\"a,1\",b\n1,\"x\"");
+  CHECK(t.columns() == Row{"a,1", "b"});
+  CHECK(row(t, 0) == Row{"1", "x"});
+}
+
+TEST_CASE("empty fields, including a trailing one, are kept as empty cells") {
+  TempDir dir;
+  const Table t = readText(dir, "a,b,c\n,,\n1,,3\n4,5,\n");
+  REQUIRE(t.rowCount() == 3);
+  CHECK(row(t, 0) == Row{"", "", ""});
+  CHECK(row(t, 1) == Row{"1", "", "3"});
+  CHECK(row(t, 2) == Row{"4", "5", ""});
+}
+
+TEST_CASE("a header-only file has no rows") {
+  TempDir dir;
+  CHECK(readText(dir, "a,b\n").rowCount() == 0);
+  CHECK(readText(dir, "a,b").rowCount() == 0);
+}
+
+TEST_CASE("a one-column file keeps empty lines as empty cells") {
+  TempDir dir;
+  const Table t = readText(dir, "v\n1\n\n3\n");
+  REQUIRE(t.rowCount() == 3);
+  CHECK(t.cell(1, 0).empty());
+  CHECK(t.cell(2, 0) == "3");
+}
+
+TEST_CASE("fields written by appendCsvField read back unchanged") {
+  TempDir dir;
+  const std::vector<std::string> fields = {"plain", "a,b", "q\"q", "line\nbreak", "cr\rx", ""};
+  const std::string text =
+      depthcue::results::csvRecord(fields) + depthcue::results::csvRecord(fields);
+  // The header must have distinct non-empty names, so use a numbered header.
+  const Table t = readText(dir, "c1,c2,c3,c4,c5,c6\n" + text);
+  REQUIRE(t.rowCount() == 2);
+  CHECK(row(t, 0) == fields);
+  CHECK(row(t, 1) == fields);
+  CHECK(depthcue::results::csvRecord(std::vector<std::string>{"a", "b c", "\"x\""}) ==
+        "a,b c,\"\"\"x\"\"\"\n");
+}
+
+TEST_CASE("an unterminated quote names the line where its record starts") {
+  TempDir dir;
+  CHECK(errorOf(dir, "a,b\n1,2\n3,\"open\n\nmore\n") ==
+        "bad.csv:3: field 2 ('b'): quoted field is not closed before the end of the file");
+}
+
+TEST_CASE("a quote inside an unquoted field is an error") {
+  TempDir dir;
+  CHECK(errorOf(dir, "a,b\n1,2\n3,ab\"c\n") ==
+        "bad.csv:3: field 2 ('b'): '\"' inside an unquoted field (quote the whole field and "
+        "double its quotes)");
+}
+
+TEST_CASE("text after a closing quote is an error") {
+  TempDir dir;
+  CHECK(errorOf(dir, "a,b\n\"x\"y,2\n") ==
+        "bad.csv:2: field 1 ('a'): text after the closing quote");
+  CHECK(errorOf(dir, "a,b\n1,\"x\" \n") ==
+        "bad.csv:2: field 2 ('b'): text after the closing quote");
+}
+
+TEST_CASE("a malformed header field names the field without a column name") {
+  TempDir dir;
+  CHECK(errorOf(dir, "a,b\"c\n1,2\n") ==
+        "bad.csv:1: field 2: '\"' inside an unquoted field (quote the whole field and double its "
+        "quotes)");
+}
+
+TEST_CASE("a row with too many or too few fields is an error naming its line") {
+  TempDir dir;
+  CHECK(errorOf(dir, "a,b,c\n1,2,3\n1,2\n") == "bad.csv:3: row has 2 fields, the header has 3");
+  CHECK(errorOf(dir, "a,b,c\n1,2,3,4\n") == "bad.csv:2: row has 4 fields, the header has 3");
+  CHECK(errorOf(dir, "a,b\n1,\"x\ny\"\n5\n") == "bad.csv:4: row has 1 field, the header has 2");
+}
+
+TEST_CASE("an empty line in a file of several columns is an error") {
+  TempDir dir;
+  CHECK(errorOf(dir, "a,b\n1,2\n\n3,4\n") == "bad.csv:3: empty line: the header has 2 fields");
+  CHECK(errorOf(dir, "a,b\n1,2\r\n\r\n") == "bad.csv:3: empty line: the header has 2 fields");
+}
+
+TEST_CASE("an empty file is an error") {
+  TempDir dir;
+  CHECK(errorOf(dir, "") == "bad.csv:1: empty file: expected a header row");
+  CHECK(errorOf(dir, "\xEF\xBB\xBF") == "bad.csv:1: empty file: expected a header row");
+}
+
+TEST_CASE("an empty or duplicate column name is an error") {
+  TempDir dir;
+  CHECK(errorOf(dir, "a,,c\n1,2,3\n") ==
+        "bad.csv:1: header field 2 is empty: every column needs a name");
+  CHECK(errorOf(dir, "\n") == "bad.csv:1: header field 1 is empty: every column needs a name");
+  CHECK(errorOf(dir, "rt,x,rt\n1,2,3\n") ==
+        "bad.csv:1: header field 3: duplicate column name 'rt' (also field 1)");
+}
+
+TEST_CASE("a file that cannot be opened is an IoError naming it") {
+  TempDir dir;
+  const std::string missing = (dir.path() / "nope.csv").string();
+  try {
+    readCsvFile(missing);
+    FAIL("no error");
+  } catch (const IoError& e) {
+    CHECK(std::string(e.what()) == missing + ": cannot open: No such file or directory");
+  }
+}
+
+TEST_CASE("a large file with quoted fields keeps every value") {
+  // Enough rows to cross any internal block boundary; values are checked against the
+  // formula that wrote them.
+  TempDir dir;
+  std::string text = "i,label,x\n";
+  for (int i = 0; i < 20000; ++i) {
+    text +=
+        std::to_string(i) + ",\"l," + std::to_string(i % 7) + "\"," + std::to_string(i * 3) + "\n";
+  }
+  const Table t = readText(dir, text);
+  REQUIRE(t.rowCount() == 20000);
+  for (std::size_t r = 0; r < t.rowCount(); r += 997) {
+    CHECK(t.cell(r, 0) == std::to_string(r));
+    CHECK(t.cell(r, 1) == "l," + std::to_string(r % 7));
+    CHECK(*t.number(r, 2) == static_cast<double>(r * 3));
+    CHECK(t.origin(r).line == r + 2);
+  }
+}
