@@ -1,1 +1,7 @@
+# The experiment framework (sessions, controllers, observers, adaptive procedures) as a
+# library, and the command line on top of it.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  depthcue_add_module(experiments DEPS depthcue::core depthcue::analysis depthcue::results
+    depthcue::stimuli depthcue::protocols depthcue::renderer fmt::fmt)
+endif()
 add_subdirectory(app)

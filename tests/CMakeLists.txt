@@ -43,7 +43,7 @@ function(depthcue_add_module_tests module target)
   endforeach()
 endfunction()
 
-foreach(module analysis results stimuli protocols renderer)
+foreach(module analysis results stimuli protocols renderer experiments)
   if(TARGET depthcue_${module})
     depthcue_add_module_tests(${module} depthcue::${module})
   endif()

@@ -12,21 +12,45 @@
 
   Design viewer V: y = 0, z = 1000 mm (the viewer of the study's distortion plots).
 
-  PROJECTOR LAYOUT. The study does not give projector positions; this layout is derived, and a
-  measured calibration (one <projector> per physical projector with measured E and screen
+  PROJECTOR LAYOUT. The study does not give projector positions; this layout is derived. The
+  real display keeps its projectors in a compact housing and folds the outer viewing directions
+  back in with side mirrors; this model has no mirrors, so the straight, wide row below stands
+  in for the real projectors together with their mirror images (virtual emitters). A measured
+  calibration (one <projector> per physical or virtual emitter with measured E and screen
   rectangle, plus a correction table) replaces it without any code change.
-   1. The emitters sit in one horizontal row at the height of the screen centre (E_y = 0).
-   2. The row depth d is the closest viewing distance N = (L/2) cot(THETA/2)
-      = 250 mm * cot(25 deg) = 536.1267 mm, so the row mirrors the closest viewer.
-   3. The row spans the field of view as seen from the screen centre: half-width
-      d * tan(THETA/2) = 250 mm, i.e. E_x from -250 mm to +250 mm - exactly the screen width
-      (the row fits between the side walls of the housing).
-   4. 96 emitters evenly spaced: pitch 500 mm / 95 = 5.2632 mm. Seen from the screen centre
-      the angular pitch is largest on axis, atan(5.2632 / 536.1267) = 0.5625 deg < PHI = 0.8 deg,
-      so neighbouring views overlap within the screen's angular spread and blend.
-   5. Every projector's image covers the whole screen (rectangle -250..250 x -200..200 mm,
-      an off-axis lens shift), so every screen point receives light from all 96 emitters.
-      Side mirrors (virtual mirrored emitters) are not modelled.
+  A projector's ray through screen point S leaves it at the exit angle
+  alpha = atan((S_x - E_x) / (-E_z)); an eye at Q sees S in the direction
+  beta = atan((Q_x - S_x) / Q_z). Two requirements follow.
+   1. Coverage: at every screen point S_x in [-L/2, L/2] (L = 500 mm) every direction within the
+      field of view, |beta| <= THETA/2 = 25 deg, needs a projector, i.e. the emitters must reach
+      E_x = S_x -/+ d * tan(THETA/2) at row depth d for every S_x. So the row spans
+      +-(L/2 + d * tan(THETA/2)). (A row spanning only the screen width, +-250 mm at
+      d = 536.1267 mm, lights only the middle ~65 % of the screen for a centred viewer at
+      1000 mm: at S_x = -170 mm its largest exit angle is +8.5 deg, the eye is at +9.6 deg.)
+   2. Blending: the angular pitch between neighbouring emitters seen from any screen point must
+      stay below PHI = 0.8 deg. For an even row of 96 emitters seen from a point on its axis
+      this is pitch / d = (L + 2 d tan(THETA/2)) / (95 d) < PHI (small angles), which needs
+      d > L / (95 PHI - 2 tan(THETA/2)) = 500 / (1.32645 - 0.93262) = 1269.6 mm
+      (PHI = 0.0139626 rad, tan 25 deg = 0.4663077; 1269.5 mm with the exact 2 atan(pitch / 2d)).
+      Below the limit is not enough: the screen's horizontal profile is a Gaussian of full
+      width at half maximum PHI (sigma = PHI / 2.3548 = 0.3397 deg), and Gaussians at pitch h
+      sum to a constant only within a ripple of about 2 exp(-2 pi^2 sigma^2 / h^2): 5.7 % at
+      h = PHI, 2.3 % at h = 0.713 deg (d = 2000 mm), 1.1 % at h = 0.663 deg (d = 3000 mm).
+   3. Chosen: the emitters sit in one horizontal row at the height of the screen centre
+      (E_y = 0) at depth d = 3000 mm (E_z = -3000 mm), far enough beyond the limit that a
+      uniformly lit field looks uniform within about 1 %.
+   4. Half-span 250 + 3000 * tan 25 deg = 250 + 1398.9230 = 1648.9230 mm: E_x from -1648.9230 to
+      +1648.9230 mm, 96 emitters evenly spaced, pitch 3297.8459 / 95 = 34.7142 mm.
+      Exit angles reached: from S_x = -250 mm, atan((-250 - 1648.923) / 3000) = -32.33 deg to
+      atan((-250 + 1648.923) / 3000) = +25.00 deg; from S_x = +250 mm, -25.00 to +32.33 deg;
+      from the centre, -28.79 to +28.79 deg. So +-25 deg is covered everywhere.
+   5. Angular pitch: for a uniform row the largest pitch seen from S is that of the pair that
+      straddles S_x, at most 2 atan(34.7142 / 2 / 3000) = 0.6630 deg. Seen from the screen
+      centre (the pair at +-17.3571 mm) it is 0.6630 deg; from either edge the straddling pair
+      (-260.356 and -225.642 mm for S_x = -250) gives 0.6630 deg as well, and the outermost
+      pairs 0.476 deg. All below PHI = 0.8 deg, so neighbouring views blend.
+   6. Every projector's image covers the whole screen (rectangle -250..250 x -200..200 mm, an
+      off-axis lens shift), so every screen point receives light from all 96 emitters.
   Values are rounded to 0.1 um.
 -->
 <depthcue-display version="1" kind="light-field" name="HoloVizio 96 (seed study)">

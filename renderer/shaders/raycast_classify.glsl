@@ -1,6 +1,6 @@
 // Classification: post-classified 1D table (opacity-corrected for the step), pre-integrated
 // 2D table (built for the step), or white x value without a transfer function.
-vec4 tableColour(float v) { return textureLod(tableTex, v * tableMap.x + tableMap.y, 0.0); }
+vec4 tableColour(float v) { return texture(tableTex, v * tableMap.x + tableMap.y); }
 
 float correctedOpacity(float alpha) { return 1.0 - pow(max(1.0 - alpha, 0.0), params0.z); }
 
@@ -10,15 +10,13 @@ vec4 classifyPost(float v) {
     float a = correctedOpacity(clamp(v, 0.0, 1.0));
     return vec4(vec3(a), a);
   }
-  vec4 c = tableColour(v);
-  float a = correctedOpacity(c.a);
-  return vec4(c.rgb * a, a);
+  return texture(correctedTableTex, v * tableMap.x + tableMap.y);
 }
 
 // The segment from value vf (front) to vb (back), one step long.
 vec4 classifySegment(float vf, float vb) {
   if (flags.y == kClassPre) {
-    return textureLod(preintTex, vec2(vf, vb) * tableMap.z + tableMap.w, 0.0);
+    return texture(preintTex, vec2(vf, vb) * tableMap.z + tableMap.w);
   }
   return classifyPost(vb);
 }

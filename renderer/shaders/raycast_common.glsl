@@ -30,6 +30,7 @@ layout(binding = 2) uniform sampler1D tableTex;
 layout(binding = 3) uniform sampler2D preintTex;
 layout(binding = 4) uniform sampler3D cellTex; // r min, g max, b active (1) / skip (0)
 layout(binding = 5) uniform sampler2D noiseTex;
+layout(binding = 6) uniform sampler1D correctedTableTex; // premultiplied, opacity-corrected
 
 const int kClassPost = 0;
 const int kClassPre = 1;
@@ -87,7 +88,17 @@ bool setupRay(out Ray r) {
 float stepMm() { return extentMm.w; }
 float lod() { return params0.w; }
 
-float sampleValue(vec3 p) { return textureLod(volumeTex, p, lod()).r * valueMap.x + valueMap.y; }
+// texture() at level 0: on llvmpipe the explicit-lod path is about twice as slow, and the
+// textures have a single level unless a coarser one is selected (VolumeTexture::selectLevel).
+float sampleValue(vec3 p) {
+  float texel;
+  if (lod() == 0.0) {
+    texel = texture(volumeTex, p).r;
+  } else {
+    texel = textureLod(volumeTex, p, lod()).r;
+  }
+  return texel * valueMap.x + valueMap.y;
+}
 
 // Start offset in [0, 1) steps: the view's window of the seeded noise texture (0 when off).
 float jitterFraction() {

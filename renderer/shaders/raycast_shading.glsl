@@ -2,7 +2,7 @@
 // classified opacity) and Blinn-Phong lighting with a headlight, in the volume's local mm axes.
 vec3 gradientLocal(vec3 p) {
   if (flags.w == 0) {
-    return textureLod(gradientTex, p, lod()).xyz;
+    return lod() == 0.0 ? texture(gradientTex, p).xyz : textureLod(gradientTex, p, lod()).xyz;
   }
   vec3 h = texelStep.xyz;
   vec3 twoSpacingMm = 2.0 * extentMm.xyz * h;

@@ -129,6 +129,8 @@ struct VolumeRaycaster::State {
   GLuint vao = 0;
   GLuint ubo = 0;
   GLuint tableTex = 0;
+  GLuint correctedTableTex = 0;
+  std::optional<double> correctedFor;
   GLuint preintTex = 0;
   GLuint cellTex = 0;
   GLuint noiseTex = 0;
@@ -154,6 +156,7 @@ struct VolumeRaycaster::State {
     glDeleteVertexArrays(1, &vao);
     glDeleteBuffers(1, &ubo);
     glDeleteTextures(1, &tableTex);
+    glDeleteTextures(1, &correctedTableTex);
     glDeleteTextures(1, &preintTex);
     glDeleteTextures(1, &cellTex);
     glDeleteTextures(1, &noiseTex);
@@ -206,6 +209,7 @@ void VolumeRaycaster::setTransferFunction(const TransferFunction& function) {
   glTextureSubImage1D(s.tableTex, 0, 0, static_cast<GLsizei>(s.table.size()), GL_RGBA, GL_FLOAT,
                       s.table.rgba.data());
   s.preintLength.reset();
+  s.correctedFor.reset();
   s.cellsFor.reset();
 }
 
@@ -243,6 +247,7 @@ void VolumeRaycaster::prepare() {
     s.gradientSource.reset(); // gradients exist: the CPU copy is no longer needed
   }
   s.volume.ensureLevels(o.mipLevel);
+  s.volume.selectLevel(o.mipLevel);
   const double lengthRatio = o.stepVoxels;
   if (o.classification == Classification::PreIntegrated && s.preintLength != lengthRatio) {
     const TransferFunctionTable resampled =
@@ -256,6 +261,22 @@ void VolumeRaycaster::prepare() {
     glTextureStorage2D(s.preintTex, 1, GL_RGBA32F, n, n);
     glTextureSubImage2D(s.preintTex, 0, 0, 0, n, n, GL_RGBA, GL_FLOAT, pre.rgba.data());
     s.preintLength = lengthRatio;
+  }
+  if (s.correctedFor != lengthRatio) {
+    // Post-classification: the table premultiplied and opacity-corrected for the step once
+    // here, instead of a pow() per sample.
+    std::vector<glm::vec4> corrected(s.table.size());
+    for (std::size_t i = 0; i < corrected.size(); ++i) {
+      const glm::vec4 c = s.table.rgba[i];
+      const auto a = static_cast<float>(opacityCorrected(c.a, lengthRatio));
+      corrected[i] = glm::vec4(glm::vec3(c) * a, a);
+    }
+    glDeleteTextures(1, &s.correctedTableTex);
+    s.correctedTableTex = createTexture(GL_TEXTURE_1D);
+    glTextureStorage1D(s.correctedTableTex, 1, GL_RGBA32F, static_cast<GLsizei>(corrected.size()));
+    glTextureSubImage1D(s.correctedTableTex, 0, 0, static_cast<GLsizei>(corrected.size()), GL_RGBA,
+                        GL_FLOAT, corrected.data());
+    s.correctedFor = lengthRatio;
   }
   const std::pair<CellCriterion, double> cellKey{criterionOf(o), o.isoValue};
   if (s.cellsFor != cellKey) {
@@ -364,6 +385,7 @@ void VolumeRaycaster::State::drawView(double stepMm, const RaySource& source,
   glBindTextureUnit(3, s.preintTex);
   glBindTextureUnit(4, s.cellTex);
   glBindTextureUnit(5, s.noiseTex);
+  glBindTextureUnit(6, s.correctedTableTex);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   glBindVertexArray(s.vao);

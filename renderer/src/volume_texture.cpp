@@ -100,4 +100,15 @@ void VolumeTexture::ensureLevels(int level) {
   }
 }
 
+void VolumeTexture::selectLevel(int level) {
+  for (const GLuint t : {values_, gradients_}) {
+    if (t == 0) {
+      continue;
+    }
+    const bool all = level > 0;
+    glTextureParameteri(t, GL_TEXTURE_MAX_LEVEL, all ? levels_ - 1 : 0);
+    glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, all ? GL_LINEAR_MIPMAP_NEAREST : GL_LINEAR);
+  }
+}
+
 } // namespace depthcue::renderer

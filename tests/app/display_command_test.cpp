@@ -28,7 +28,10 @@ TEST_CASE("display info summarises the light field and its derived quantities") 
                                     "(4 x 4), header 64 px\n"));
   // 250 * cot(25 deg) = 536.127 mm.
   CHECK_THAT(r.out, Catch::Contains("closest viewing distance N: 536.127 mm\n"));
-  CHECK_THAT(r.out, Catch::Contains("views blend"));
+  // Largest emitter pitch from the screen centre: the middle pair at x = +-17.3571 mm,
+  // z = -3000 mm, 2 atan(17.3571 / 3000) = 2 * 0.33149249 deg = 0.662985 deg < 0.8 deg.
+  CHECK_THAT(r.out, Catch::Contains("largest emitter pitch seen from the screen centre: 0.662985 "
+                                    "deg (below the angular spread: views blend)\n"));
 }
 
 TEST_CASE("display info summarises monitors with their angular sizes") {
@@ -43,31 +46,42 @@ TEST_CASE("display info summarises monitors with their angular sizes") {
 }
 
 TEST_CASE("display project prints the projection as JSON with 17 significant digits") {
-  // Projector 0: E = (-250, 0, -536.1267), rectangle relative to E: x 0..500, y -200..200.
-  // On the screen plane P = (10, 20, 0) stays put: ndc_x = (2 * 260 - 500)/500 = 0.04,
-  // ndc_y = 40/400 = 0.1, depth 0.
+  // Projector 0: E = (-1648.923, 0, -3000), rectangle relative to E: x 1398.923..1898.923,
+  // y -200..200. On the screen plane P = (10, 20, 0) stays put:
+  // ndc_x = (2 * 1658.923 - (1398.923 + 1898.923))/500 = (3317.846 - 3297.846)/500 = 0.04
+  // (up to the rounding of those four-digit sums), ndc_y = 40/400 = 0.1 (printed with 17
+  // significant digits, as the double nearest 0.1 is), depth 0.
   const auto on = runDepthcue({"display", "project", kDisplays + "holovizio-96.xml", "--projector",
                                "0", "--point", "10,20,0"});
   CHECK(on.exitCode == 0);
-  CHECK_THAT(on.out, Catch::Contains("\"x_s_mm\": 10,\n"));
+  CHECK(jsonNumber(on.out, "x_s_mm") == Approx(10.0).margin(1e-12));
   CHECK_THAT(on.out, Catch::Contains("\"y_s_mm\": 20,\n"));
-  CHECK_THAT(on.out, Catch::Contains("\"ndc_x\": 0.040000000000000001,\n"));
+  CHECK(jsonNumber(on.out, "ndc_x") == Approx(0.04).margin(1e-12));
   CHECK_THAT(on.out, Catch::Contains("\"ndc_y\": 0.10000000000000001,\n"));
   CHECK_THAT(on.out, Catch::Contains("\"depth\": 0,\n"));
   CHECK_THAT(on.out, Catch::Contains("\"inside_rectangle\": true\n"));
 
-  // In front, for projector 95 (E = (250, 0, -536.1267)): by DESIGN.md's formulas.
+  // In front, for projector 95 (E = (1648.923, 0, -3000)): by DESIGN.md's formulas,
+  // x_s = 1648.923 - (-3000)(1648.923 - 10)/(-3000 - 100) = 1648.923 - 3000 * 1638.923/3100
+  //     = 1648.923 - 1586.054516 = 62.868484 mm; y_s = 1000 * 20/900 = 22.222222 mm;
+  // ndc_x = (2 (62.868484 - 1648.923) - (-1898.923 - 1398.923))/500
+  //       = (-3172.109032 + 3297.846)/500 = 0.2514739.
   const auto front = runDepthcue({"display", "project", kDisplays + "holovizio-96.xml",
                                   "--projector=95", "--point", "10,20,100"});
   REQUIRE(front.exitCode == 0);
-  const double ex = 250.0;
-  const double ez = -536.1267;
+  const double ex = 1648.923;
+  const double ez = -3000.0;
   const double xs = ex - ez * (ex - 10.0) / (ez - 100.0);
   const double ys = 0.0 - 1000.0 * (0.0 - 20.0) / (1000.0 - 100.0);
   CHECK(jsonNumber(front.out, "x_s_mm") == Approx(xs).epsilon(1e-15));
   CHECK(jsonNumber(front.out, "y_s_mm") == Approx(ys).epsilon(1e-15));
-  CHECK(jsonNumber(front.out, "ndc_x") == Approx((2.0 * (xs - ex) - (0.0 - 500.0)) / 500.0));
+  // The rectangle relative to E: x from -250 - E_x to 250 - E_x.
+  CHECK(jsonNumber(front.out, "ndc_x") ==
+        Approx((2.0 * (xs - ex) - ((250.0 - ex) + (-250.0 - ex))) / 500.0));
   CHECK(jsonNumber(front.out, "depth") == Approx(-0.1).epsilon(1e-15));
+  CHECK(jsonNumber(front.out, "x_s_mm") == Approx(62.868484).margin(1e-6));
+  CHECK(jsonNumber(front.out, "y_s_mm") == Approx(22.222222).margin(1e-6));
+  CHECK(jsonNumber(front.out, "ndc_x") == Approx(0.2514739).margin(1e-7));
 }
 
 TEST_CASE("display project reports bad arguments in one line") {
@@ -80,10 +94,10 @@ TEST_CASE("display project reports bad arguments in one line") {
                  "0..95)\n");
   r = runDepthcue({"display", "project", lf, "--projector", "1", "--point", "1,2"});
   CHECK(r.err == "depthcue display: --point: '1,2' is not X,Y,Z (three numbers in mm)\n");
-  r = runDepthcue({"display", "project", lf, "--projector", "1", "--point", "0,0,-600"});
+  r = runDepthcue({"display", "project", lf, "--projector", "1", "--point", "0,0,-3100"});
   CHECK(r.exitCode == 2);
-  CHECK(r.err == "depthcue display project: point z = -600 mm is not between the emitter plane "
-                 "z = -536.1267 mm and the design viewer plane z = 1000 mm of projector 1\n");
+  CHECK(r.err == "depthcue display project: point z = -3100 mm is not between the emitter plane "
+                 "z = -3000 mm and the design viewer plane z = 1000 mm of projector 1\n");
   r = runDepthcue(
       {"display", "project", kDisplays + "monitor-2d.xml", "--projector", "0", "--point", "0,0,0"});
   CHECK(r.err == "depthcue display: " + kDisplays +

@@ -1,12 +1,14 @@
 #include "depthcue/protocols/display_description.hpp"
 #include "depthcue/protocols/xml_reader.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <vector>
 
 using namespace depthcue;
 using namespace depthcue::protocols;
@@ -291,23 +293,52 @@ TEST_CASE("the bundled display files load") {
 TEST_CASE("the bundled HoloVizio layout follows the derivation in its comment") {
   const LightFieldDisplay lf =
       std::get<LightFieldDisplay>(loadDisplay(kDisplays / "holovizio-96.xml").model());
-  // N = 250 mm * cot(25 deg) = 536.12673 mm (tan 25 deg = 0.46630766).
-  const double n = 250.0 / 0.46630765815499858;
-  const double pitchLimit = 0.8 * std::numbers::pi / 180.0;
+  const double deg = std::numbers::pi / 180.0;
+  const double phi = 0.8 * deg;
+  const double halfFov = 25.0 * deg;
+  // Steps 3 and 4: a row at d = 3000 mm, half-span 250 + 3000 tan 25 deg = 250 + 1398.92297 =
+  // 1648.92297 mm (tan 25 deg = 0.46630766), 96 emitters evenly spaced.
+  const double halfSpan = 250.0 + 3000.0 * 0.46630765815499858;
+  REQUIRE(lf.projectors.size() == 96);
   for (std::size_t i = 0; i < lf.projectors.size(); ++i) {
     const glm::dvec3 e = lf.projectors[i].emitterMm;
-    CHECK(e.z == Approx(-n).margin(1e-4));
+    CHECK(e.z == -3000.0);
     CHECK(e.y == 0.0);
-    CHECK(e.x == Approx(-250.0 + static_cast<double>(i) * 500.0 / 95.0).margin(1e-4));
-    if (i > 0) {
-      // Angle between neighbours seen from the screen centre stays below PHI = 0.8 deg.
-      const glm::dvec3 prev = lf.projectors[i - 1].emitterMm;
-      const double pitch = std::atan2(e.x, -e.z) - std::atan2(prev.x, -prev.z);
-      CHECK(pitch > 0.0);
-      CHECK(pitch < pitchLimit);
-    }
+    CHECK(e.x == Approx(-halfSpan + static_cast<double>(i) * 2.0 * halfSpan / 95.0).margin(1e-4));
+    // Step 6: every image covers the whole screen.
+    CHECK(lf.projectors[i].screenRectMm.leftMm == -250.0);
+    CHECK(lf.projectors[i].screenRectMm.rightMm == 250.0);
+    CHECK(lf.projectors[i].screenRectMm.bottomMm == -200.0);
+    CHECK(lf.projectors[i].screenRectMm.topMm == 200.0);
   }
-  // The outermost emitters are seen from the screen centre at +-theta/2 = +-25 deg.
-  const glm::dvec3 last = lf.projectors.back().emitterMm;
-  CHECK(std::atan2(last.x, -last.z) * 180.0 / std::numbers::pi == Approx(25.0).margin(1e-5));
+  // Exit angle alpha = atan((S_x - E_x) / (-E_z)) of each projector's ray through S_x.
+  const auto exitAngles = [&](double sx) {
+    std::vector<double> alpha;
+    for (const LightFieldProjector& p : lf.projectors) {
+      alpha.push_back(std::atan((sx - p.emitterMm.x) / (-p.emitterMm.z)));
+    }
+    std::sort(alpha.begin(), alpha.end());
+    return alpha;
+  };
+  for (double sx : {-250.0, 0.0, 250.0}) {
+    INFO("screen point S_x = " << sx << " mm");
+    const std::vector<double> alpha = exitAngles(sx);
+    // Steps 1 and 4: the exit angles reach the whole field of view, +-25 deg (the half-span
+    // 1648.92297 mm is rounded up to 1648.9230 mm, so the edge is reached, not missed).
+    CHECK(alpha.front() <= -halfFov);
+    CHECK(alpha.back() >= halfFov);
+    // Step 5: neighbouring exit angles are at most 2 atan(34.7142 / 2 / 3000) = 0.66298 deg
+    // apart, below PHI = 0.8 deg.
+    double largest = 0.0;
+    for (std::size_t k = 1; k < alpha.size(); ++k) {
+      largest = std::max(largest, alpha[k] - alpha[k - 1]);
+    }
+    CHECK(largest < phi);
+    CHECK(largest == Approx(2.0 * std::atan(34.7142 / 2.0 / 3000.0)).epsilon(1e-4));
+  }
+  // Step 4's ranges: from the left edge atan(-1898.923 / 3000) = -32.3328 deg to
+  // atan(1398.923 / 3000) = 25.0000 deg; from the centre +-atan(1648.923 / 3000) = 28.7950 deg.
+  CHECK(exitAngles(-250.0).front() / deg == Approx(-32.3328).margin(1e-4));
+  CHECK(exitAngles(-250.0).back() / deg == Approx(25.0).margin(1e-4));
+  CHECK(exitAngles(0.0).back() / deg == Approx(28.7950).margin(1e-4));
 }

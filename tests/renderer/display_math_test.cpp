@@ -330,8 +330,11 @@ TEST_CASE("the analytics reproduce the seed study's values") {
   const DepthBudget budget = depthBudget(d, 2.5);
   CHECK(budget.depthMm == Approx(89.5247).margin(1e-4));
   CHECK(budget.usableHeightMm == Approx(333.2063).margin(1e-4));
-  // Largest neighbour pitch seen from the centre: on axis, about atan(5.2632/536.1267).
-  CHECK(largestEmitterPitchRad(d) == Approx(std::atan(500.0 / 95.0 / 536.1267)).epsilon(1e-4));
+  // Largest neighbour pitch seen from the centre: on axis, between the two middle emitters at
+  // x = +-3297.8459 / 95 / 2 = +-17.3571 mm, z = -3000 mm: 2 atan(17.3571 / 3000) = 0.011571 rad
+  // = 0.66298 deg, below PHI = 0.8 deg.
+  CHECK(largestEmitterPitchRad(d) == Approx(2.0 * std::atan(17.3571 / 3000.0)).epsilon(1e-5));
+  CHECK(largestEmitterPitchRad(d) < d.angularSpreadRad);
   CHECK_THROWS_MATCHES(depthBudget(d, 1.0), DomainError,
                        Catch::Message("wanted point size 1 mm is smaller than the point size on "
                                       "the screen, 1.25 mm"));

@@ -6,12 +6,8 @@ namespace depthcue::app {
 
 std::span<const Benchmark> benchmarks() {
   static const std::vector<Benchmark> list = {
-      analyzeBenchmark(),
-      displayBenchmark(),
-      raycastBenchmark(),
-      stimuliBenchmark(),
-      tableBenchmark(),
-      volumesBenchmark(),
+      analyzeBenchmark(), displayBenchmark(), raycastBenchmark(),
+      stimuliBenchmark(), tableBenchmark(),   volumesBenchmark(),
   };
   return list;
 }

@@ -5,10 +5,10 @@
 #include <QApplication>
 #include <QBuffer>
 #include <QFile>
+#include <QGraphicsScene>
 #include <QPainter>
 #include <QSvgGenerator>
 #include <QtCharts/QChart>
-#include <QtCharts/QChartView>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
 #include <cmath>
@@ -51,7 +51,9 @@ void replaceAtomically(const QByteArray& bytes, const std::filesystem::path& pat
   }
 }
 
-std::unique_ptr<QChartView> makeView(const LineChart& spec, int widthPx, int heightPx) {
+// The chart laid out at the output size in a scene of its own (a QChartView that is never
+// shown would not lay it out).
+std::unique_ptr<QGraphicsScene> makeScene(const LineChart& spec, int widthPx, int heightPx) {
   auto* chart = new QChart();
   chart->setTitle(QString::fromStdString(spec.title));
   auto* xAxis = new QValueAxis();
@@ -80,10 +82,12 @@ std::unique_ptr<QChartView> makeView(const LineChart& spec, int widthPx, int hei
     const double pad = yMax > yMin ? 0.05 * (yMax - yMin) : 1.0;
     yAxis->setRange(std::min(0.0, yMin), yMax + pad);
   }
-  auto view = std::make_unique<QChartView>(chart);
-  view->setRenderHint(QPainter::Antialiasing);
-  view->resize(widthPx, heightPx);
-  return view;
+  chart->legend()->setAlignment(Qt::AlignRight);
+  chart->setGeometry(0, 0, widthPx, heightPx);
+  chart->setBackgroundBrush(Qt::white);
+  auto scene = std::make_unique<QGraphicsScene>(0, 0, widthPx, heightPx);
+  scene->addItem(chart); // the scene owns the chart
+  return scene;
 }
 
 } // namespace
@@ -98,7 +102,7 @@ std::vector<std::filesystem::path> writeLineChart(const LineChart& chart,
   if (ec) {
     throw IoError(fmt::format("{}: cannot create directory: {}", directory.string(), ec.message()));
   }
-  auto view = makeView(chart, widthPx, heightPx);
+  auto scene = makeScene(chart, widthPx, heightPx);
   const QRect area(0, 0, widthPx, heightPx);
 
   QImage image(widthPx, heightPx, QImage::Format_ARGB32);
@@ -106,7 +110,7 @@ std::vector<std::filesystem::path> writeLineChart(const LineChart& chart,
   {
     QPainter painter(&image);
     painter.setRenderHint(QPainter::Antialiasing);
-    view->render(&painter, QRectF(area), area);
+    scene->render(&painter, QRectF(area), QRectF(area));
   }
   QByteArray png;
   QBuffer pngBuffer(&png);
@@ -122,7 +126,7 @@ std::vector<std::filesystem::path> writeLineChart(const LineChart& chart,
   generator.setTitle(QString::fromStdString(chart.title));
   {
     QPainter painter(&generator);
-    view->render(&painter, QRectF(area), area);
+    scene->render(&painter, QRectF(area), QRectF(area));
   }
 
   const auto pngPath = directory / (stem + ".png");
@@ -140,7 +144,7 @@ LineChart distortionChart(const renderer::DistortionGrid& grid) {
   chart.yTitle = "distortion angle ε (degrees)";
   for (std::size_t iz = 0; iz < grid.viewerZMm.size(); ++iz) {
     LineSeries series;
-    series.name = fmt::format("viewer z = {:.0f} mm", grid.viewerZMm[iz]);
+    series.name = fmt::format("z = {:.0f} mm", grid.viewerZMm[iz]);
     for (std::size_t iy = 0; iy < grid.viewerYMm.size(); ++iy) {
       series.x.push_back(grid.viewerYMm[iy]);
       series.y.push_back(grid.cell(iy, iz).angleRad * 180.0 / M_PI);

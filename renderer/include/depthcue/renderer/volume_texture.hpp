@@ -24,6 +24,8 @@ public:
 
   // Makes levels up to `level` samplable (generating them once).
   void ensureLevels(int level);
+  // Level 0 alone (shaders sample with implicit level) or every level (explicit level > 0).
+  void selectLevel(int level);
 
   GLuint values() const { return values_; }
   GLuint gradients() const { return gradients_; }

@@ -1,0 +1,103 @@
+#include "depthcue/results/result_schema.hpp"
+
+#include "depthcue/core/error.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <fmt/format.h>
+
+namespace depthcue::results {
+
+namespace {
+
+constexpr std::array kLeading = {
+    ResultColumn{"session", "", "session id: the result file's name without .csv"},
+    ResultColumn{"subject", "", "subject id as given to --subject"},
+    ResultColumn{"protocol", "", "protocol file name"},
+    ResultColumn{"protocol_sha256", "", "SHA-256 of the protocol file's bytes"},
+    ResultColumn{"display", "", "display name (the display file's name attribute)"},
+    ResultColumn{"display_kind", "", "light-field, monitor-2d or stereo-monitor"},
+    ResultColumn{"experiment", "", "controller id, e.g. depth-discrimination"},
+    ResultColumn{"block", "", "block number, 1-based; practice trials carry their block too"},
+    ResultColumn{"trial", "",
+                 "trial index, 0-based in run order, practice included (the index of "
+                 "deriveTrialSeed and of `depthcue render --trial`)"},
+    ResultColumn{"practice", "", "1 for a practice trial, 0 otherwise"},
+    ResultColumn{"trial_seed", "",
+                 "deriveTrialSeed(session seed, trial), decimal; regenerates the stimulus"},
+    ResultColumn{"stimulus_digest", "", "sceneDigest of the trial's scene, 16 hex digits"},
+};
+
+constexpr std::array kTrailing = {
+    ResultColumn{"stimulus_level", "experiment's level unit (depth-discrimination: mm)",
+                 "the stimulus level of an adaptive or level-driven trial; empty when none"},
+    ResultColumn{"adaptive", "",
+                 "id of the staircase / QUEST that chose the level; empty when none"},
+    ResultColumn{"adaptive_state", "",
+                 "serialised state of that procedure after this trial's answer (restored by "
+                 "--resume); empty when none"},
+    ResultColumn{"expected", "", "the correct response (focus-squares: empty)"},
+    ResultColumn{"response", "",
+                 "the observer's response; focus-squares: the focus setting entered, in mm"},
+    ResultColumn{"correct", "", "1 or 0; empty where there is nothing to score"},
+    ResultColumn{"error_size", "", "|response - expected| for counting answers; empty otherwise"},
+    ResultColumn{"reaction_time_ms", "ms",
+                 "from the end of the exposure to the response; empty when not measured"},
+    ResultColumn{"exposure_ms", "ms", "frames_shown / refresh rate, the exposure actually shown"},
+    ResultColumn{"frames_shown", "", "frames rendered and presented during the exposure"},
+    ResultColumn{"frames_dropped", "",
+                 "frames that missed their refresh; a headless session runs on a virtual clock "
+                 "with no deadline, so it drops none (0)"},
+    ResultColumn{"render_ms", "ms", "wall-clock time spent rendering the exposure (this machine)"},
+    ResultColumn{"started_utc", "", "wall-clock start of the trial, ISO 8601 UTC"},
+};
+
+} // namespace
+
+std::span<const ResultColumn> leadingResultColumns() {
+  return kLeading;
+}
+
+std::span<const ResultColumn> trailingResultColumns() {
+  return kTrailing;
+}
+
+std::vector<std::string> resultHeader(std::span<const std::string> factorNames) {
+  std::vector<std::string> header;
+  for (const ResultColumn& c : kLeading) {
+    header.emplace_back(c.name);
+  }
+  const auto isFixed = [](std::string_view name) {
+    const auto same = [&](const ResultColumn& c) { return c.name == name; };
+    return std::any_of(kLeading.begin(), kLeading.end(), same) ||
+           std::any_of(kTrailing.begin(), kTrailing.end(), same);
+  };
+  for (std::size_t i = 0; i < factorNames.size(); ++i) {
+    const std::string& name = factorNames[i];
+    if (name.empty()) {
+      throw InputError("a factor has an empty name");
+    }
+    if (isFixed(name)) {
+      throw InputError(
+          fmt::format("factor '{}' has the name of a result column; rename the factor", name));
+    }
+    if (std::find(factorNames.begin(), factorNames.begin() + static_cast<std::ptrdiff_t>(i),
+                  name) != factorNames.begin() + static_cast<std::ptrdiff_t>(i)) {
+      throw InputError(fmt::format("factor '{}' appears twice", name));
+    }
+    header.push_back(name);
+  }
+  for (const ResultColumn& c : kTrailing) {
+    header.emplace_back(c.name);
+  }
+  return header;
+}
+
+std::size_t columnPosition(std::span<const std::string> header, std::string_view name) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  assert(it != header.end());
+  return static_cast<std::size_t>(it - header.begin());
+}
+
+} // namespace depthcue::results

@@ -1,0 +1,259 @@
+#include "depthcue/results/session_writer.hpp"
+
+#include "depthcue/core/error.hpp"
+#include "depthcue/results/csv_field.hpp"
+#include "depthcue/results/csv_reader.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <utility>
+
+namespace depthcue::results {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string errnoText() {
+  return std::strerror(errno);
+}
+
+// Length of the longest prefix of `text` that ends with a complete CSV record: a line break
+// outside quotes. A record torn anywhere (mid-field, inside a quoted field, before its line
+// break) lies after it.
+std::size_t completePrefixLength(std::string_view text) {
+  bool quoted = false;
+  std::size_t end = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '"') {
+      quoted = !quoted; // a doubled quote toggles twice
+    } else if (c == '\n' && !quoted) {
+      end = i + 1;
+    }
+  }
+  return end;
+}
+
+std::string readWholeFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw IoError(fmt::format("{}: cannot open: {}", path.string(), errnoText()));
+  }
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) {
+    throw IoError(fmt::format("{}: cannot read", path.string()));
+  }
+  return std::move(buffer).str();
+}
+
+std::string headerDifference(std::span<const std::string> found,
+                             std::span<const std::string> wanted) {
+  for (std::size_t i = 0; i < std::max(found.size(), wanted.size()); ++i) {
+    const std::string f = i < found.size() ? found[i] : std::string("(none)");
+    const std::string w = i < wanted.size() ? wanted[i] : std::string("(none)");
+    if (f != w) {
+      return fmt::format("column {} is '{}', expected '{}'", i + 1, f, w);
+    }
+  }
+  return {};
+}
+
+} // namespace
+
+SessionFileContents readSessionFile(const fs::path& path) {
+  std::string text = readWholeFile(path);
+  SessionFileContents contents;
+  contents.completeBytes = completePrefixLength(text);
+  contents.tornBytes = text.size() - contents.completeBytes;
+  text.resize(contents.completeBytes);
+  if (text.empty()) {
+    throw InputError(
+        fmt::format("{}:1: no complete header line; not a session file", path.string()));
+  }
+  const Table table = parseCsv(std::move(text), path.string());
+  contents.header = table.columns();
+  contents.rows.reserve(table.rowCount());
+  for (std::size_t r = 0; r < table.rowCount(); ++r) {
+    std::vector<std::string> row;
+    row.reserve(table.columnCount());
+    for (std::size_t c = 0; c < table.columnCount(); ++c) {
+      row.emplace_back(table.cell(r, c));
+    }
+    contents.rows.push_back(std::move(row));
+  }
+  return contents;
+}
+
+void syncDirectory(const fs::path& directory) {
+  const fs::path dir = directory.empty() ? fs::path(".") : directory;
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) {
+    throw IoError(fmt::format("{}: cannot open folder to sync it: {}", dir.string(), errnoText()));
+  }
+  const int rc = ::fsync(fd);
+  const std::string why = rc != 0 ? errnoText() : std::string();
+  ::close(fd);
+  if (rc != 0) {
+    throw IoError(fmt::format("{}: cannot sync folder: {}", dir.string(), why));
+  }
+}
+
+void writeFileDurably(const fs::path& path, const std::string& bytes) {
+  const fs::path tmp = path.string() + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    throw IoError(fmt::format("{}: cannot create: {}", tmp.string(), errnoText()));
+  }
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) {
+        continue;
+      }
+      const std::string why = errnoText();
+      ::close(fd);
+      throw IoError(fmt::format("{}: cannot write: {}", tmp.string(), why));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) {
+    const std::string why = errnoText();
+    ::close(fd);
+    throw IoError(fmt::format("{}: cannot sync: {}", tmp.string(), why));
+  }
+  ::close(fd);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    throw IoError(
+        fmt::format("{}: cannot rename {} to it: {}", path.string(), tmp.string(), errnoText()));
+  }
+  syncDirectory(path.parent_path());
+}
+
+SessionWriter::SessionWriter(fs::path path, int fd, std::size_t columns, std::size_t rows)
+    : path_(std::move(path)), fd_(fd), columns_(columns), rows_(rows) {}
+
+SessionWriter::SessionWriter(SessionWriter&& other) noexcept
+    : path_(std::move(other.path_)), fd_(std::exchange(other.fd_, -1)), columns_(other.columns_),
+      rows_(other.rows_) {}
+
+SessionWriter& SessionWriter::operator=(SessionWriter&& other) noexcept {
+  if (this != &other) {
+    if (fd_ >= 0) {
+      ::close(fd_);
+    }
+    path_ = std::move(other.path_);
+    fd_ = std::exchange(other.fd_, -1);
+    columns_ = other.columns_;
+    rows_ = other.rows_;
+  }
+  return *this;
+}
+
+SessionWriter::~SessionWriter() {
+  if (fd_ >= 0) {
+    ::close(fd_);
+  }
+}
+
+SessionWriter SessionWriter::create(const fs::path& path, std::span<const std::string> header) {
+  // O_EXCL makes "never overwrite" atomic: two sessions racing for one name cannot both win.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    if (errno == EEXIST) {
+      throw IoError(fmt::format("{}: already exists; a session file is never overwritten "
+                                "(continue it with --resume {})",
+                                path.string(), path.string()));
+    }
+    throw IoError(fmt::format("{}: cannot create: {}", path.string(), errnoText()));
+  }
+  SessionWriter writer(path, fd, header.size(), 0);
+  writer.writeAll(csvRecord(header));
+  syncDirectory(path.parent_path());
+  return writer;
+}
+
+SessionWriter SessionWriter::createUnique(const fs::path& directory, const std::string& stem,
+                                          std::span<const std::string> header) {
+  std::error_code ec;
+  fs::create_directories(directory, ec);
+  if (ec) {
+    throw IoError(fmt::format("{}: cannot create folder: {}", directory.string(), ec.message()));
+  }
+  for (int n = 1;; ++n) {
+    const fs::path candidate =
+        directory / (n == 1 ? stem + ".csv" : fmt::format("{}-{}.csv", stem, n));
+    const int fd =
+        ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_APPEND | O_CLOEXEC, 0644);
+    if (fd < 0) {
+      if (errno == EEXIST) {
+        continue;
+      }
+      throw IoError(fmt::format("{}: cannot create: {}", candidate.string(), errnoText()));
+    }
+    SessionWriter writer(candidate, fd, header.size(), 0);
+    writer.writeAll(csvRecord(header));
+    syncDirectory(directory);
+    return writer;
+  }
+}
+
+SessionWriter SessionWriter::resume(const fs::path& path, std::span<const std::string> header,
+                                    SessionFileContents& contents) {
+  contents = readSessionFile(path);
+  const std::string difference = headerDifference(contents.header, header);
+  if (!difference.empty()) {
+    throw InputError(fmt::format("{}: header differs from this protocol's result columns: {}",
+                                 path.string(), difference));
+  }
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0) {
+    throw IoError(fmt::format("{}: cannot open for appending: {}", path.string(), errnoText()));
+  }
+  if (contents.tornBytes > 0) {
+    // Cut the torn record off so the next row starts on a line of its own.
+    if (::ftruncate(fd, static_cast<off_t>(contents.completeBytes)) != 0 || ::fsync(fd) != 0) {
+      const std::string why = errnoText();
+      ::close(fd);
+      throw IoError(fmt::format("{}: cannot cut off the torn last line: {}", path.string(), why));
+    }
+  }
+  return SessionWriter(path, fd, header.size(), contents.rows.size());
+}
+
+void SessionWriter::writeAll(const std::string& bytes) {
+  // One write() for the whole record: a kill between two rows never splits one.
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) {
+        continue;
+      }
+      throw IoError(fmt::format("{}: cannot write: {}", path_.string(), errnoText()));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd_) != 0) {
+    throw IoError(fmt::format("{}: cannot sync to disk: {}", path_.string(), errnoText()));
+  }
+}
+
+void SessionWriter::appendRow(std::span<const std::string> fields) {
+  if (fields.size() != columns_) {
+    throw InputError(fmt::format("{}: a row of {} fields for {} columns", path_.string(),
+                                 fields.size(), columns_));
+  }
+  writeAll(csvRecord(fields));
+  ++rows_;
+}
+
+} // namespace depthcue::results

@@ -1,0 +1,169 @@
+#include "run_command.hpp"
+#include "temp_files.hpp"
+
+#include "depthcue/renderer/image.hpp"
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <string>
+
+using depthcue::test::lineCount;
+using depthcue::test::runDepthcue;
+using depthcue::test::TempDir;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kDisplays = std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/displays/";
+
+// A small scene file written by the real stimulus command.
+std::string rectanglesScene(const TempDir& dir) {
+  const std::string path = (dir.path() / "rects.json").string();
+  const auto r = runDepthcue({"stimulus", "rectangles", "--base-mm", "40", "--viewing-distance-mm",
+                              "800", "--depth-mm", "30", "--seed", "3", "--scene-out", path});
+  REQUIRE(r.exitCode == 0);
+  return path;
+}
+
+} // namespace
+
+TEST_CASE("render-scene writes every view, the framelets and a manifest for the light field",
+          "[gl]") {
+  TempDir dir;
+  const std::string scene = rectanglesScene(dir);
+  const fs::path out = dir.path() / "lf";
+  const auto r = runDepthcue({"render-scene", "--display", kDisplays + "holovizio-96.xml",
+                              "--scene", scene, "--out", out.string()});
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  CHECK_THAT(r.out, Catch::Contains("96 views, 6 framelets"));
+  CHECK(fs::exists(out / "views" / "view_000.png"));
+  CHECK(fs::exists(out / "views" / "view_095.png"));
+  CHECK(fs::exists(out / "framelets" / "framelet_5.png"));
+  CHECK(fs::exists(out / "simulated_design_viewer.png"));
+  CHECK(fs::exists(out / "manifest.json"));
+  // The digest printed is the scene's, as the stimulus command printed it into the file.
+  CHECK_THAT(r.out, Catch::Contains("digest 1c003538eb1aaa1d"));
+}
+
+TEST_CASE("render-scene through the stereo monitor writes both eyes and the composition", "[gl]") {
+  TempDir dir;
+  const std::string scene = rectanglesScene(dir);
+  const fs::path out = dir.path() / "stereo";
+  const auto r = runDepthcue({"render-scene", "--display", kDisplays + "stereo-monitor.xml",
+                              "--scene", scene, "--out", out.string()});
+  REQUIRE(r.exitCode == 0);
+  CHECK(fs::exists(out / "left.png"));
+  CHECK(fs::exists(out / "right.png"));
+  CHECK(fs::exists(out / "composed.png"));
+}
+
+TEST_CASE("display simulate writes what one eye, or two, would see", "[gl]") {
+  TempDir dir;
+  const std::string scene = rectanglesScene(dir);
+  const fs::path png = dir.path() / "eye.png";
+  auto r =
+      runDepthcue({"display", "simulate", kDisplays + "holovizio-96.xml", "--scene", scene, "--eye",
+                   "0,0,1000", "--out", png.string(), "--width", "200", "--height", "160"});
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  CHECK(fs::exists(png));
+  r = runDepthcue({"display", "simulate", kDisplays + "holovizio-96.xml", "--scene", scene, "--eye",
+                   "0,0,1000", "--out", png.string(), "--eye-separation-mm", "63", "--width", "200",
+                   "--height", "160"});
+  REQUIRE(r.exitCode == 0);
+  CHECK(fs::exists(dir.path() / "eye-left.png"));
+  CHECK(fs::exists(dir.path() / "eye-right.png"));
+}
+
+TEST_CASE("display distortion-test reports the screen error and writes the views", "[gl]") {
+  TempDir dir;
+  const fs::path out = dir.path() / "distortion";
+  const auto r = runDepthcue({"display", "distortion-test", kDisplays + "holovizio-96.xml",
+                              "--viewer", "200,800", "--out", out.string()});
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  // Top edge y = 50 mm at z = 50 mm. Design viewer (0, 1000): Ŝ_y = 0 - 1000 (0 - 50)/950 =
+  // 52.6316 mm. Real viewer (200, 800): S_y = 200 - 800 (200 - 50)/750 = 40 mm. ΔS_y = 12.632.
+  CHECK_THAT(r.out, Catch::Contains("screen error 12.632 mm"));
+  CHECK(fs::exists(out / "simulated_viewer.png"));
+  CHECK(fs::exists(out / "framelets" / "framelet_0.png"));
+}
+
+TEST_CASE("display analytics --plot writes the study's two figures as PNG and SVG") {
+  TempDir dir;
+  const auto r = runDepthcue(
+      {"display", "analytics", kDisplays + "holovizio-96.xml", "--plot", dir.path().string()});
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  for (const char* name : {"distortion_angle.svg", "point_size.svg"}) {
+    INFO(name);
+    CHECK(fs::file_size(dir.path() / name) > 1000);
+  }
+  for (const char* name : {"distortion_angle.png", "point_size.png"}) {
+    INFO(name);
+    // The chart fills the picture: drawn (non-white) pixels span most of its width and height.
+    const auto image = depthcue::renderer::readPng(dir.path() / name);
+    int minX = image.width, maxX = -1, minY = image.height, maxY = -1;
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = 0; x < image.width; ++x) {
+        if (image.at(x, y, 0) < 200 || image.at(x, y, 1) < 200 || image.at(x, y, 2) < 200) {
+          minX = std::min(minX, x);
+          maxX = std::max(maxX, x);
+          minY = std::min(minY, y);
+          maxY = std::max(maxY, y);
+        }
+      }
+    }
+    CHECK(maxX - minX > image.width * 8 / 10);
+    CHECK(maxY - minY > image.height * 8 / 10);
+  }
+}
+
+TEST_CASE("the rendering commands report bad input in one line") {
+  TempDir dir;
+  const std::string scene = rectanglesScene(dir);
+  auto r = runDepthcue({"render-scene", "--scene", scene, "--out", dir.path().string()});
+  CHECK(r.exitCode == 2);
+  CHECK(r.err == "depthcue render-scene: --display FILE is required\n");
+  r = runDepthcue({"display", "simulate", kDisplays + "monitor-2d.xml", "--scene", scene, "--eye",
+                   "0,0,600", "--out", (dir.path() / "x.png").string()});
+  CHECK(r.exitCode == 2);
+  CHECK(r.err == "depthcue display: " + kDisplays +
+                     "monitor-2d.xml: is a monitor-2d display; this needs a light field display\n");
+  r = runDepthcue({"display", "simulate", kDisplays + "holovizio-96.xml", "--scene", scene, "--eye",
+                   "0,1000", "--out", (dir.path() / "x.png").string()});
+  CHECK(r.err == "depthcue display: --eye: '0,1000' is not X,Y,Z (numbers in mm)\n");
+  r = runDepthcue({"display", "simulate", kDisplays + "holovizio-96.xml", "--scene", scene, "--eye",
+                   "0,0,-5", "--out", (dir.path() / "x.png").string()});
+  CHECK(r.err == "depthcue display: --eye: z = -5 mm is not in front of the screen (z > 0)\n");
+  r = runDepthcue({"display", "distortion-test", kDisplays + "holovizio-96.xml", "--viewer", "0,40",
+                   "--out", dir.path().string()});
+  CHECK(r.err == "depthcue display: --viewer: distance 40 mm must be beyond the cube's front "
+                 "face at 50 mm\n");
+  CHECK(lineCount(r.err) == 1);
+}
+
+TEST_CASE("a scene file with a wrong field is reported with the field's path") {
+  TempDir dir;
+  const std::string bad = dir.write(
+      "bad.json", "{\"kind\": \"x\", \"rectangles\": [{\"centreMm\": [0, 0], \"widthMm\": 1, "
+                  "\"heightMm\": 1, \"colour\": [1, 1, 1, 1], \"filled\": true}]}");
+  auto r = runDepthcue({"render-scene", "--display", kDisplays + "monitor-2d.xml", "--scene", bad,
+                        "--out", (dir.path() / "o").string()});
+  CHECK(r.exitCode == 2);
+  CHECK(r.err == bad + ": field 'rectangles[0].centreMm': must be [x, y, z] numbers\n");
+  const std::string broken = dir.write("broken.json", "{\n  \"kind\": \"x\",\n  oops\n}\n");
+  r = runDepthcue({"render-scene", "--display", kDisplays + "monitor-2d.xml", "--scene", broken,
+                   "--out", (dir.path() / "o").string()});
+  CHECK(r.exitCode == 2);
+  CHECK_THAT(r.err, Catch::StartsWith(broken + ":3: not valid JSON: "));
+  const std::string edited = dir.write(
+      "edited.json", "{\"kind\": \"x\", \"digest\": \"0000000000000000\", \"rectangles\": []}");
+  r = runDepthcue({"render-scene", "--display", kDisplays + "monitor-2d.xml", "--scene", edited,
+                   "--out", (dir.path() / "o").string()});
+  CHECK(r.exitCode == 2);
+  CHECK_THAT(r.err, Catch::StartsWith(edited + ": field 'digest': the file says 0000000000000000 "
+                                               "but its content hashes to "));
+}
