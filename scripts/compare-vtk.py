@@ -135,25 +135,29 @@ def main():
     args = parser.parse_args()
     sizes, raw = read_nrrd_uint8(args.volume)
     print(f"volume: {args.volume} {sizes[0]}x{sizes[1]}x{sizes[2]}, sample distance 1 voxel")
-    lf320 = None
+    lf320 = {}  # mode -> VTK ms per 320x240 render, for the light field comparison
+    caps = []
     for mode in args.modes.split(","):
         for size in args.sizes.split(","):
             ours, setup, out = run_depthcue(args.depthcue, args.volume, mode, f"desktop:{size}",
                                             args.frames)
             theirs, caps = vtk_ms(sizes, raw, mode, setup, args.frames)
             if size == "320x240":
-                lf320 = (mode, theirs)
+                lf320[mode] = theirs
             print(f"{mode:4} {size:>9}: depthcue {ours:9.1f} ms  VTK {theirs:9.1f} ms  "
                   f"ratio VTK/depthcue {theirs / ours:5.2f}x")
             sys.stdout.flush()
     print("VTK GL:", " | ".join(line.strip() for line in caps))
-    if args.light_field and lf320:
-        mode, per_view = lf320
-        ours, _, out = run_depthcue(args.depthcue, args.volume, mode, args.light_field,
-                                    args.frames)
-        print(f"{mode:4} light field 96 x 320x240: depthcue {ours:9.1f} ms per 3D frame  "
-              f"VTK 96 x {per_view:.1f} ms = {96 * per_view:9.1f} ms  "
-              f"ratio {96 * per_view / ours:5.2f}x")
+    if args.light_field:
+        # Every mode whose 320x240 VTK time was measured: one 3D frame against 96 renders.
+        for mode, per_view in lf320.items():
+            ours, _, out = run_depthcue(args.depthcue, args.volume, mode, args.light_field,
+                                        args.frames)
+            views = int(re.search(r"(\d+) views of", out).group(1))
+            print(f"{mode:4} light field {views} x 320x240: depthcue {ours:9.1f} ms per 3D frame  "
+                  f"VTK {views} x {per_view:.1f} ms = {views * per_view:9.1f} ms  "
+                  f"ratio {views * per_view / ours:5.2f}x")
+            sys.stdout.flush()
 
 
 if __name__ == "__main__":

@@ -15,6 +15,7 @@ OneWayAnova oneWayAnova(std::span<const Group> groups) {
   const std::string test = "one-way ANOVA";
   detail::checkGroups(groups, test);
   const detail::Decomposition d = detail::decompose(groups);
+  detail::checkFiniteSums({d.ssBetween, d.ssWithin, d.ssBetween + d.ssWithin}, test);
   if (d.total == d.k) {
     throw DomainError(fmt::format("{}: every group has a single value, so there are no "
                                   "within-group degrees of freedom",
@@ -61,6 +62,7 @@ WelchAnova welchAnova(std::span<const Group> groups) {
                                     test, detail::groupLabel(g, i)));
     }
     moments.push_back(detail::shiftedMoments(g.values, shift));
+    detail::checkFiniteSums({moments.back().mean, moments.back().ss}, test);
     const double n = static_cast<double>(g.values.size());
     const double variance = moments.back().ss / (n - 1.0);
     if (variance == 0.0) {
@@ -86,6 +88,7 @@ WelchAnova welchAnova(std::span<const Group> groups) {
     const double share = 1.0 - weight[i] / w;
     lambda.add(share * share / static_cast<double>(moments[i].n - 1));
   }
+  detail::checkFiniteSums({w, mean, spread.value(), lambda.value()}, test);
   const double numerator = spread.value() / (k - 1.0);
   const double denominator = 1.0 + 2.0 * (k - 2.0) / (k * k - 1.0) * lambda.value();
   WelchAnova r;

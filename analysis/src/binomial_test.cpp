@@ -1,3 +1,4 @@
+#include "boost_call.hpp"
 #include "depthcue/analysis/tests.hpp"
 #include "depthcue/core/error.hpp"
 
@@ -110,23 +111,25 @@ BinomialTest binomialTest(std::size_t k, std::size_t n, double p0, Alternative a
   auto upperLimit = [&](double tail) {
     return k == n ? 1.0 : boost::math::ibeta_inv(kd + 1.0, nd - kd, 1.0 - tail);
   };
-  switch (alt) {
-  case Alternative::TwoSided:
-    r.p = twoSidedP(k, n, p0);
-    r.ciLow = lowerLimit(alpha / 2.0);
-    r.ciHigh = upperLimit(alpha / 2.0);
-    break;
-  case Alternative::Greater:
-    r.p = k == 0 ? 1.0 : boost::math::cdf(boost::math::complement(dist, kd - 1.0));
-    r.ciLow = lowerLimit(alpha);
-    r.ciHigh = 1.0;
-    break;
-  case Alternative::Less:
-    r.p = boost::math::cdf(dist, kd);
-    r.ciLow = 0.0;
-    r.ciHigh = upperLimit(alpha);
-    break;
-  }
+  detail::boostCall(fmt::format("{}: {} of {} against p0 = {}", test, k, n, p0), [&] {
+    switch (alt) {
+    case Alternative::TwoSided:
+      r.p = twoSidedP(k, n, p0);
+      r.ciLow = lowerLimit(alpha / 2.0);
+      r.ciHigh = upperLimit(alpha / 2.0);
+      break;
+    case Alternative::Greater:
+      r.p = k == 0 ? 1.0 : boost::math::cdf(boost::math::complement(dist, kd - 1.0));
+      r.ciLow = lowerLimit(alpha);
+      r.ciHigh = 1.0;
+      break;
+    case Alternative::Less:
+      r.p = boost::math::cdf(dist, kd);
+      r.ciLow = 0.0;
+      r.ciHigh = upperLimit(alpha);
+      break;
+    }
+  });
   return r;
 }
 

@@ -1,5 +1,6 @@
 #include "depthcue/analysis/distributions.hpp"
 
+#include "boost_call.hpp"
 #include "depthcue/core/error.hpp"
 
 #include <algorithm>
@@ -30,8 +31,11 @@ double fUpperTailP(double f, double df1, double df2) {
   if (std::isinf(f)) {
     return 0.0;
   }
-  const boost::math::fisher_f_distribution<double> dist(df1, df2);
-  return boost::math::cdf(boost::math::complement(dist, f));
+  return detail::boostCall(
+      fmt::format("F distribution: upper tail at F = {} with df ({}, {})", f, df1, df2), [&] {
+        const boost::math::fisher_f_distribution<double> dist(df1, df2);
+        return boost::math::cdf(boost::math::complement(dist, f));
+      });
 }
 
 double studentTQuantile(double p, double df) {
@@ -39,8 +43,11 @@ double studentTQuantile(double p, double df) {
   if (!(p > 0.0 && p < 1.0)) {
     throw DomainError(fmt::format("t distribution: probability must be in (0, 1), got {}", p));
   }
-  const boost::math::students_t_distribution<double> dist(df);
-  return boost::math::quantile(dist, p);
+  return detail::boostCall(fmt::format("t distribution: quantile at p = {} with df = {}", p, df),
+                           [&] {
+                             const boost::math::students_t_distribution<double> dist(df);
+                             return boost::math::quantile(dist, p);
+                           });
 }
 
 double studentTTwoSidedP(double t, double df) {
@@ -51,9 +58,12 @@ double studentTTwoSidedP(double t, double df) {
   if (std::isinf(t)) {
     return 0.0;
   }
-  const boost::math::students_t_distribution<double> dist(df);
   // Twice the upper tail of |t|, from the complement so small p keep their digits.
-  return std::min(1.0, 2.0 * boost::math::cdf(boost::math::complement(dist, std::abs(t))));
+  return detail::boostCall(
+      fmt::format("t distribution: two-sided p at t = {} with df = {}", t, df), [&] {
+        const boost::math::students_t_distribution<double> dist(df);
+        return std::min(1.0, 2.0 * boost::math::cdf(boost::math::complement(dist, std::abs(t))));
+      });
 }
 
 } // namespace depthcue::analysis

@@ -1,11 +1,13 @@
 #include "depthcue/analysis/power.hpp"
 
+#include "boost_call.hpp"
 #include "depthcue/core/error.hpp"
 
 #include <boost/math/distributions/fisher_f.hpp>
 #include <boost/math/distributions/non_central_f.hpp>
 #include <cmath>
 #include <fmt/format.h>
+#include <string>
 
 namespace depthcue::analysis {
 
@@ -31,13 +33,30 @@ double powerUnchecked(double cohenF, double alpha, std::size_t groups, std::size
   const double df1 = k - 1.0;
   const double df2 = k * (static_cast<double>(n) - 1.0);
   const double lambda = cohenF * cohenF * k * static_cast<double>(n);
-  const boost::math::fisher_f_distribution<double> central(df1, df2);
-  const double critical = boost::math::quantile(boost::math::complement(central, alpha));
+  const std::string context =
+      fmt::format("ANOVA power: f = {}, alpha = {}, {} groups of {}", cohenF, alpha, groups, n);
+  const double critical = detail::boostCall(context, [&] {
+    const boost::math::fisher_f_distribution<double> central(df1, df2);
+    return boost::math::quantile(boost::math::complement(central, alpha));
+  });
   if (lambda == 0.0) {
     return alpha; // no effect: the test rejects at its nominal rate
   }
-  const boost::math::non_central_f_distribution<double> shifted(df1, df2, lambda);
-  return boost::math::cdf(boost::math::complement(shifted, critical));
+  auto upperTail = [&](double noncentrality) {
+    return detail::boostCall(context, [&] {
+      const boost::math::non_central_f_distribution<double> shifted(df1, df2, noncentrality);
+      return boost::math::cdf(boost::math::complement(shifted, critical));
+    });
+  };
+  // Boost's series cannot sum a huge noncentrality (it fails to truncate lambda / 2 to an
+  // integer beyond ~1e9). Power grows with lambda (the noncentral F is stochastically
+  // increasing in it), so when it is already 1 in double precision at kLargeLambda it is 1
+  // for every larger lambda too.
+  constexpr double kLargeLambda = 1e8;
+  if (lambda > kLargeLambda && upperTail(kLargeLambda) == 1.0) {
+    return 1.0;
+  }
+  return upperTail(lambda);
 }
 
 } // namespace

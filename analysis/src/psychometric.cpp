@@ -1,5 +1,6 @@
 #include "depthcue/analysis/psychometric.hpp"
 
+#include "boost_call.hpp"
 #include "depthcue/analysis/optimize.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/random.hpp"
@@ -64,7 +65,8 @@ Standard standard(PsychometricShape shape, double z) {
 double standardQuantile(PsychometricShape shape, double q) {
   switch (shape) {
   case PsychometricShape::Gauss:
-    return -std::numbers::sqrt2 * boost::math::erfc_inv(2.0 * q);
+    return detail::boostCall("psychometric fit: Gauss quantile",
+                             [&] { return -std::numbers::sqrt2 * boost::math::erfc_inv(2.0 * q); });
   case PsychometricShape::Logistic:
     return std::log(q) - std::log1p(-q);
   case PsychometricShape::Weibull:
@@ -819,10 +821,12 @@ PsychometricFit fitPsychometric(std::span<const LevelCount> data,
   publish(core.p, fit.mu, fit.sigma);
   fit.guess = core.p[G];
   fit.lapse = core.p[L];
-  fit.threshold = psychometricThreshold(shape, options.thresholdProportion, fit.mu, fit.sigma,
-                                        fit.guess, fit.lapse);
-  fit.slopeAtThreshold =
-      psychometricSlope(shape, fit.threshold, fit.mu, fit.sigma, fit.guess, fit.lapse);
+  const double wanted = options.thresholdProportion;
+  if (wanted > fit.guess && wanted < 1.0 - fit.lapse) {
+    fit.threshold = psychometricThreshold(shape, wanted, fit.mu, fit.sigma, fit.guess, fit.lapse);
+    fit.slopeAtThreshold =
+        psychometricSlope(shape, *fit.threshold, fit.mu, fit.sigma, fit.guess, fit.lapse);
+  }
   fit.logLikelihood = -core.negLogLik;
   double saturated = 0.0;
   for (const Row& row : problem.rows) {
@@ -838,6 +842,13 @@ PsychometricFit fitPsychometric(std::span<const LevelCount> data,
   fit.converged = core.converged;
   fit.iterations = core.iterations;
   fit.note = core.note;
+  if (!fit.threshold) {
+    // Only a free guess or lapse gets here: fixed asymptotes were checked before fitting.
+    const std::string why =
+        fmt::format("no threshold: the fitted psi spans ({:.6g}, {:.6g}), which excludes {:.6g}",
+                    fit.guess, 1.0 - fit.lapse, wanted);
+    fit.note = fit.note.empty() ? why : fit.note + "; " + why;
+  }
 
   if (options.bootstrapSamples > 0) {
     std::vector<double> fitted;

@@ -86,4 +86,15 @@ Decomposition decompose(std::span<const Group> groups) {
   return d;
 }
 
+void checkFiniteSums(std::initializer_list<double> sums, const std::string& test) {
+  for (const double x : sums) {
+    if (!std::isfinite(x)) {
+      throw DomainError(fmt::format("{}: the sums of squares overflow the range of double "
+                                    "(values too large or too far apart, e.g. near +-1e308); "
+                                    "rescale the data",
+                                    test));
+    }
+  }
+}
+
 } // namespace depthcue::analysis::detail

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <initializer_list>
 #include <span>
 #include <string>
 #include <vector>
@@ -55,5 +56,9 @@ struct Decomposition {
   double ssBetween = 0.0, ssWithin = 0.0;
 };
 Decomposition decompose(std::span<const Group> groups);
+
+// Throws DomainError "TEST: the sums of squares overflow (...)" unless every quantity is finite:
+// values near +-1e308 are finite but their squared deviations are not.
+void checkFiniteSums(std::initializer_list<double> sums, const std::string& test);
 
 } // namespace depthcue::analysis::detail

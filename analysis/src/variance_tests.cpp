@@ -41,6 +41,9 @@ VarianceTest deviationAnova(std::span<const Group> groups, Centre centre, const 
     for (double x : shifted) {
       z.values.push_back(std::abs(x - c));
     }
+    // x - shift and |x - c| overflow for values near +-1e308.
+    detail::checkFiniteSums(
+        {c, z.values.empty() ? 0.0 : *std::max_element(z.values.begin(), z.values.end())}, test);
     total += z.values.size();
     deviations.push_back(std::move(z));
   }
@@ -50,6 +53,7 @@ VarianceTest deviationAnova(std::span<const Group> groups, Centre centre, const 
                                   test));
   }
   const detail::Decomposition d = detail::decompose(deviations);
+  detail::checkFiniteSums({d.ssBetween, d.ssWithin, d.ssBetween + d.ssWithin}, test);
   if (d.ssBetween + d.ssWithin == 0.0) {
     throw DomainError(fmt::format("{}: every absolute deviation from the group {} is the same, "
                                   "so F = 0/0 is undefined",

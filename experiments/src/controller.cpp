@@ -1,6 +1,7 @@
 #include "depthcue/experiments/controller.hpp"
 
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/quoted_text.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -42,8 +43,8 @@ std::string ParameterInfo::rangeText() const {
     return out;
   }
   case ParameterType::RealList:
-    return fmt::format("{} numbers, each {}", listCount == 0 ? std::string("1 or more")
-                                                             : std::to_string(listCount),
+    return fmt::format("{} numbers, each {}",
+                       listCount == 0 ? std::string("1 or more") : std::to_string(listCount),
                        realRange.describe());
   case ParameterType::Flag:
     return "true | false";
@@ -112,9 +113,9 @@ std::string Controller::canonical(const ParameterInfo& info, const RawParameter&
     return raw.value;
   }
   case ParameterType::RealList: {
-    const std::vector<double> values =
-        raw.numbers(info.realRange, info.listCount == 0 ? std::nullopt
-                                                        : std::optional<std::size_t>(info.listCount));
+    const std::vector<double> values = raw.numbers(
+        info.realRange,
+        info.listCount == 0 ? std::nullopt : std::optional<std::size_t>(info.listCount));
     std::string out;
     for (double v : values) {
       out += fmt::format("{}{}", out.empty() ? "" : " ", specNumber(v));
@@ -157,8 +158,8 @@ void Controller::configure(const protocols::Protocol& protocol) {
   if (const auto& adaptive = protocol.adaptive()) {
     for (const protocols::AdaptiveTrack& track : adaptive->tracks) {
       const ParameterInfo* info = find(track.parameter());
-      const std::string location = std::visit([](const auto& d) { return d.location; },
-                                              track.procedure);
+      const std::string location =
+          std::visit([](const auto& d) { return d.location; }, track.procedure);
       if (info == nullptr || !info->drivable) {
         std::string drivable;
         for (const ParameterInfo& p : parameters_) {
@@ -174,7 +175,7 @@ void Controller::configure(const protocols::Protocol& protocol) {
       driven.push_back(track.parameter());
     }
   }
-  protocol_ = &protocol;
+  protocol_ = std::make_shared<const protocols::Protocol>(protocol);
   for (const ParameterInfo& info : parameters_) {
     if (!info.required || protocol.parameter(info.name) != nullptr ||
         std::find(driven.begin(), driven.end(), info.name) != driven.end()) {
@@ -260,7 +261,8 @@ Score Controller::score(const PreparedTrial& trial, const Answer& answer) const 
     for (const auto& k : responses.keys) {
       names += fmt::format("{}{}", names.empty() ? "" : ", ", k.name);
     }
-    throw InputError(fmt::format("response '{}' is not one of: {}", answer.response, names));
+    throw InputError(
+        fmt::format("response {} is not one of: {}", quotedText(answer.response), names));
   }
   if (responses.number) {
     long long value = 0;
@@ -268,8 +270,8 @@ Score Controller::score(const PreparedTrial& trial, const Answer& answer) const 
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc() || end != text.data() + text.size() || value < responses.number->min ||
         value > responses.number->max) {
-      throw InputError(fmt::format("response '{}' is not a whole number in [{}, {}]", text,
-                                   responses.number->min, responses.number->max));
+      throw InputError(fmt::format("response {} is not a whole number in [{}, {}]",
+                                   quotedText(text), responses.number->min, responses.number->max));
     }
   }
   return doScore(trial, answer);

@@ -6,22 +6,28 @@ float correctedOpacity(float alpha) { return 1.0 - pow(max(1.0 - alpha, 0.0), pa
 
 // Premultiplied colour and opacity of one step around value v.
 vec4 classifyPost(float v) {
-  if (flags.y == kClassWhite) {
-    float a = correctedOpacity(clamp(v, 0.0, 1.0));
-    return vec4(vec3(a), a);
-  }
+#if RC_CLASS == 2
+  float a = correctedOpacity(clamp(v, 0.0, 1.0));
+  return vec4(vec3(a), a);
+#else
   return texture(correctedTableTex, v * tableMap.x + tableMap.y);
+#endif
 }
 
 // The segment from value vf (front) to vb (back), one step long.
 vec4 classifySegment(float vf, float vb) {
-  if (flags.y == kClassPre) {
-    return texture(preintTex, vec2(vf, vb) * tableMap.z + tableMap.w);
-  }
+#if RC_CLASS == 1
+  return texture(preintTex, vec2(vf, vb) * tableMap.z + tableMap.w);
+#else
   return classifyPost(vb);
+#endif
 }
 
 // Unit-step opacity of value v, for gradients of the classified opacity.
 float classifiedOpacity(float v) {
-  return flags.y == kClassWhite ? clamp(v, 0.0, 1.0) : tableColour(v).a;
+#if RC_CLASS == 2
+  return clamp(v, 0.0, 1.0);
+#else
+  return tableColour(v).a;
+#endif
 }

@@ -1,3 +1,8 @@
+// Specialised at compile time (VolumeRaycaster prepends the defines): llvmpipe executes both
+// sides of every branch under a mask, so options are compile-time choices, not uniforms.
+//   RC_CLASS 0 post / 1 pre / 2 white; RC_LIGHTING 0/1; RC_GRADIENT 0 precomputed / 1 value /
+//   2 opacity; RC_SKIPPING 0/1; RC_OUTPUT 0 colour / 1 position / 2 normal; RC_JITTER 0/1;
+//   RC_LOD 0 level 0 / 1 explicit level.
 // Shared state of the volume ray caster: the parameter block (mirrored by RaycastUniforms in
 // renderer/src/volume_raycaster.cpp: std140, vec4/mat4/ivec4 members only, same order), the
 // textures, and the ray set-up of each display.
@@ -22,6 +27,9 @@ layout(std140, binding = 0) uniform RaycastParams {
   ivec4 flags;            // ray kind (0 camera, 1 light field), classification, skipping, gradient
   ivec4 flags2;           // output, bisection steps, lighting (0/1), -
   ivec4 noiseOffset;      // xy: this view's offset into the noise texture, z: its size - 1
+  vec4 activeLo;          // box of the macro cells that can contribute, texture coordinates
+  vec4 activeHi;
+  vec4 mipRange;          // MIP: x floor (at or below: nothing shown), y ceiling (final once hit)
 };
 
 layout(binding = 0) uniform sampler3D volumeTex;
@@ -91,22 +99,22 @@ float lod() { return params0.w; }
 // texture() at level 0: on llvmpipe the explicit-lod path is about twice as slow, and the
 // textures have a single level unless a coarser one is selected (VolumeTexture::selectLevel).
 float sampleValue(vec3 p) {
-  float texel;
-  if (lod() == 0.0) {
-    texel = texture(volumeTex, p).r;
-  } else {
-    texel = textureLod(volumeTex, p, lod()).r;
-  }
+#if RC_LOD
+  float texel = textureLod(volumeTex, p, lod()).r;
+#else
+  float texel = texture(volumeTex, p).r;
+#endif
   return texel * valueMap.x + valueMap.y;
 }
 
 // Start offset in [0, 1) steps: the view's window of the seeded noise texture (0 when off).
 float jitterFraction() {
-  if (params1.z == 0.0) {
-    return 0.0;
-  }
+#if RC_JITTER
   ivec2 px = (ivec2(gl_FragCoord.xy - viewport.xy) + noiseOffset.xy) & noiseOffset.z;
   return texelFetch(noiseTex, px, 0).r;
+#else
+  return 0.0;
+#endif
 }
 
 // Macro cell of a texture position, and the ray parameter where the ray leaves that cell.
@@ -120,4 +128,24 @@ float cellExit(ivec3 c, Ray r) {
 // The first lattice index k (t = tStart + k step) at or beyond the cell's exit.
 int indexAfterCell(ivec3 c, Ray r, float tStart, int k) {
   return max(k + 1, int(ceil((cellExit(c, r) - tStart) / stepMm())));
+}
+
+// Narrows the lattice indices [k0, n) to the samples near the box of active macro cells. The
+// lattice stays anchored at the volume box's entry (no sample moves); one index of margin at
+// each end leaves the samples on the box's faces to the per-cell test.
+void clipToActiveBox(Ray r, float tStart, float step, inout int k0, inout int n) {
+#if RC_SKIPPING
+  vec3 ta = (activeLo.xyz - r.o) * r.invD;
+  vec3 tb = (activeHi.xyz - r.o) * r.invD;
+  vec3 lo = min(ta, tb);
+  vec3 hi = max(ta, tb);
+  float t0 = max(max(lo.x, lo.y), lo.z);
+  float t1 = min(min(hi.x, hi.y), hi.z);
+  if (t1 < t0) {
+    n = k0;
+    return;
+  }
+  k0 = max(k0, int(floor((t0 - tStart) / step)));
+  n = min(n, int(ceil((t1 - tStart) / step)) + 1);
+#endif
 }

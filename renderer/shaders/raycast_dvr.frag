@@ -20,9 +20,12 @@ void main() {
   float prevV = 0.0;
   ivec3 lastCell = ivec3(-1);
   bool cellActive = true;
-  for (int k = 0; k < n; ++k) {
+  int k0 = 0;
+  clipToActiveBox(r, tStart, step, k0, n);
+  for (int k = k0; k < n; ++k) {
     vec3 p = r.o + r.d * (tStart + float(k) * step);
-    if (flags.z != 0) {
+#if RC_SKIPPING
+    {
       ivec3 c = cellOf(p);
       if (c != lastCell) {
         lastCell = c;
@@ -34,14 +37,15 @@ void main() {
         continue;
       }
     }
+#endif
     float v = sampleValue(p);
     vec4 s = classifySegment(havePrev ? prevV : v, v);
     prevV = v;
     havePrev = true;
     if (s.a > 0.0) {
-      if (flags2.z != 0) {
-        s.rgb = shade(s.rgb, s.a, gradientLocal(p), dirLocal);
-      }
+#if RC_LIGHTING
+      s.rgb = shade(s.rgb, s.a, gradientLocal(p), dirLocal);
+#endif
       acc += (1.0 - acc.a) * s;
       if (acc.a >= params0.y) {
         break;

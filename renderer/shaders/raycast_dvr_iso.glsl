@@ -20,10 +20,13 @@ void main() {
   float prevV = 0.0;
   ivec3 lastCell = ivec3(-1);
   bool cellActive = true;
-  for (int k = 0; k < n; ++k) {
+  int k0 = 0;
+  clipToActiveBox(r, tStart, step, k0, n);
+  for (int k = k0; k < n; ++k) {
     float t = tStart + float(k) * step;
     vec3 p = r.o + r.d * t;
-    if (flags.z != 0) {
+#if RC_SKIPPING
+    {
       ivec3 c = cellOf(p);
       if (c != lastCell) {
         lastCell = c;
@@ -35,6 +38,7 @@ void main() {
         continue;
       }
     }
+#endif
     float v = sampleValue(p);
     vec4 s = classifySegment(havePrev ? prevV : v, v);
     if (s.a > 0.0) {
@@ -53,7 +57,9 @@ void main() {
         vec3 pIso = r.o + r.d * tIso;
         float vIso = sampleValue(pIso);
         s = classifySegment(vIso, vIso);
+#if RC_LIGHTING
         s.rgb = shade(s.rgb, s.a, gradientLocal(pIso), dirLocal);
+#endif
       }
       acc += (1.0 - acc.a) * s;
       if (acc.a >= params0.y) {

@@ -9,7 +9,7 @@ out vec4 fragColour;
 void main() {
   Ray r;
   if (!setupRay(r)) {
-    fragColour = flags2.x == 0 ? background : vec4(0.0);
+    fragColour = RC_OUTPUT == 0 ? background : vec4(0.0);
     return;
   }
   float iso = params0.x;
@@ -21,10 +21,13 @@ void main() {
   float tHit = -1.0;
   ivec3 lastCell = ivec3(-1);
   bool cellActive = true;
-  for (int k = 0; k < n; ++k) {
+  int k0 = 0;
+  clipToActiveBox(r, tStart, step, k0, n);
+  for (int k = k0; k < n; ++k) {
     float t = tStart + float(k) * step;
     vec3 p = r.o + r.d * t;
-    if (flags.z != 0) {
+#if RC_SKIPPING
+    {
       ivec3 c = cellOf(p);
       if (c != lastCell) {
         lastCell = c;
@@ -36,6 +39,7 @@ void main() {
         continue;
       }
     }
+#endif
     float v = sampleValue(p);
     if (v >= iso) {
       if (!havePrev && k > 0) {
@@ -50,19 +54,21 @@ void main() {
     havePrev = true;
   }
   if (tHit < 0.0) {
-    fragColour = flags2.x == 0 ? background : vec4(0.0);
+    fragColour = RC_OUTPUT == 0 ? background : vec4(0.0);
     return;
   }
   vec3 pHit = r.o + r.d * tHit;
   vec3 g = gradientLocal(pHit);
-  if (flags2.x == 1) {
-    fragColour = vec4(r.oWorld + r.dWorld * tHit, 1.0);
-    return;
-  }
-  if (flags2.x == 2) {
-    fragColour = vec4(mat3(localToWorld) * (-normalize(g)), 1.0);
-    return;
-  }
-  vec3 colour = flags.y == kClassWhite ? vec3(1.0) : tableColour(iso).rgb;
+#if RC_OUTPUT == 1
+  fragColour = vec4(r.oWorld + r.dWorld * tHit, 1.0);
+#elif RC_OUTPUT == 2
+  fragColour = vec4(mat3(localToWorld) * (-normalize(g)), 1.0);
+#else
+#if RC_CLASS == 2
+  vec3 colour = vec3(1.0);
+#else
+  vec3 colour = tableColour(iso).rgb;
+#endif
   fragColour = vec4(shade(colour, 1.0, g, viewDirLocal(r)), 1.0);
+#endif
 }

@@ -1,6 +1,10 @@
 #version 450 core
 // Maximum intensity projection; the transfer function (or white x value) is applied to the
-// maximum. Macro cells whose maximum cannot raise the current one are skipped.
+// maximum. With skipping, a macro-cell traversal: the running maximum starts at the floor
+// (values the transfer function shows as nothing), a cell whose maximum cannot raise it is
+// left at its exit (checked again after every sample, so the rest of a cell goes once the
+// maximum reaches the cell's), and the ray stops once nothing can change the pixel.
+// Every sample taken lies on the same lattice as without skipping: the image is the same.
 #include "raycast_common.glsl"
 #include "raycast_classify.glsl"
 out vec4 fragColour;
@@ -13,32 +17,49 @@ void main() {
   float step = stepMm();
   float tStart = r.t0 + jitterFraction() * step;
   int n = int(ceil((r.t1 - tStart) / step));
-  float vMax = -1.0;
-  ivec3 lastCell = ivec3(-1);
-  for (int k = 0; k < n; ++k) {
-    vec3 p = r.o + r.d * (tStart + float(k) * step);
-    if (flags.z != 0) {
-      ivec3 c = cellOf(p);
-      if (c != lastCell) {
-        lastCell = c;
-        if (texelFetch(cellTex, c, 0).g <= vMax) {
-          k = indexAfterCell(c, r, tStart, k) - 1;
-          continue;
-        }
-      }
+#if RC_SKIPPING
+  float floorV = mipRange.x;
+  float vMax = floorV;
+  int k = 0;
+  clipToActiveBox(r, tStart, step, k, n);
+  float cellMax = 0.0;
+  float tCellExit = -1e30; // the first sample looks its cell up
+  while (k < n) {
+    float t = tStart + float(k) * step;
+    if (t >= tCellExit) {
+      ivec3 c = cellOf(r.o + r.d * t);
+      cellMax = texelFetch(cellTex, c, 0).g;
+      tCellExit = cellExit(c, r);
     }
-    vMax = max(vMax, sampleValue(p));
+    if (cellMax <= vMax) {
+      k = max(k + 1, int(ceil((tCellExit - tStart) / step)));
+      continue;
+    }
+    vMax = max(vMax, sampleValue(r.o + r.d * t));
+    if (vMax >= mipRange.y) {
+      break;
+    }
+    ++k;
+  }
+  if (vMax <= floorV) {
+    fragColour = background;
+    return;
+  }
+#else
+  float vMax = -1.0;
+  for (int k = 0; k < n; ++k) {
+    vMax = max(vMax, sampleValue(r.o + r.d * (tStart + float(k) * step)));
   }
   if (vMax < 0.0) {
     fragColour = background;
     return;
   }
-  vec4 c;
-  if (flags.y == kClassWhite) {
-    c = vec4(vec3(vMax), 1.0);
-  } else {
-    vec4 t = tableColour(vMax);
-    c = vec4(t.rgb * t.a, t.a);
-  }
+#endif
+#if RC_CLASS == 2
+  vec4 c = vec4(vec3(vMax), 1.0);
+#else
+  vec4 t = tableColour(vMax);
+  vec4 c = vec4(t.rgb * t.a, t.a);
+#endif
   fragColour = c + (1.0 - c.a) * background;
 }

@@ -1,27 +1,30 @@
 // Gradients (precomputed, or central differences in the shader of the value or of the
 // classified opacity) and Blinn-Phong lighting with a headlight, in the volume's local mm axes.
 vec3 gradientLocal(vec3 p) {
-  if (flags.w == 0) {
-    return lod() == 0.0 ? texture(gradientTex, p).xyz : textureLod(gradientTex, p, lod()).xyz;
-  }
+#if RC_GRADIENT == 0
+#if RC_LOD
+  return textureLod(gradientTex, p, lod()).xyz;
+#else
+  return texture(gradientTex, p).xyz;
+#endif
+#else
   vec3 h = texelStep.xyz;
   vec3 twoSpacingMm = 2.0 * extentMm.xyz * h;
-  vec3 a;
-  vec3 b;
-  if (flags.w == 1) {
-    a = vec3(sampleValue(p + vec3(h.x, 0, 0)), sampleValue(p + vec3(0, h.y, 0)),
-             sampleValue(p + vec3(0, 0, h.z)));
-    b = vec3(sampleValue(p - vec3(h.x, 0, 0)), sampleValue(p - vec3(0, h.y, 0)),
-             sampleValue(p - vec3(0, 0, h.z)));
-  } else {
-    a = vec3(classifiedOpacity(sampleValue(p + vec3(h.x, 0, 0))),
-             classifiedOpacity(sampleValue(p + vec3(0, h.y, 0))),
-             classifiedOpacity(sampleValue(p + vec3(0, 0, h.z))));
-    b = vec3(classifiedOpacity(sampleValue(p - vec3(h.x, 0, 0))),
-             classifiedOpacity(sampleValue(p - vec3(0, h.y, 0))),
-             classifiedOpacity(sampleValue(p - vec3(0, 0, h.z))));
-  }
+#if RC_GRADIENT == 1
+  vec3 a = vec3(sampleValue(p + vec3(h.x, 0, 0)), sampleValue(p + vec3(0, h.y, 0)),
+                sampleValue(p + vec3(0, 0, h.z)));
+  vec3 b = vec3(sampleValue(p - vec3(h.x, 0, 0)), sampleValue(p - vec3(0, h.y, 0)),
+                sampleValue(p - vec3(0, 0, h.z)));
+#else
+  vec3 a = vec3(classifiedOpacity(sampleValue(p + vec3(h.x, 0, 0))),
+                classifiedOpacity(sampleValue(p + vec3(0, h.y, 0))),
+                classifiedOpacity(sampleValue(p + vec3(0, 0, h.z))));
+  vec3 b = vec3(classifiedOpacity(sampleValue(p - vec3(h.x, 0, 0))),
+                classifiedOpacity(sampleValue(p - vec3(0, h.y, 0))),
+                classifiedOpacity(sampleValue(p - vec3(0, 0, h.z))));
+#endif
   return (a - b) / twoSpacingMm;
+#endif
 }
 
 // The ray's direction in local mm axes (texture units scaled by the box size).
@@ -32,7 +35,7 @@ vec3 viewDirLocal(Ray r) { return normalize(r.d * extentMm.xyz); }
 // magnitude weight when that is on. A zero gradient leaves the colour unlit.
 vec3 shade(vec3 colour, float alpha, vec3 g, vec3 dirLocal) {
   float magnitude = length(g);
-  if (flags2.z == 0 || magnitude < 1e-12) {
+  if (RC_LIGHTING == 0 || magnitude < 1e-12) {
     return colour;
   }
   vec3 n = -g / magnitude;

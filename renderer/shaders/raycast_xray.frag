@@ -15,9 +15,12 @@ void main() {
   vec3 sum = vec3(0.0);
   ivec3 lastCell = ivec3(-1);
   bool cellActive = true;
-  for (int k = 0; k < n; ++k) {
+  int k0 = 0;
+  clipToActiveBox(r, tStart, step, k0, n);
+  for (int k = k0; k < n; ++k) {
     vec3 p = r.o + r.d * (tStart + float(k) * step);
-    if (flags.z != 0) {
+#if RC_SKIPPING
+    {
       ivec3 c = cellOf(p);
       if (c != lastCell) {
         lastCell = c;
@@ -28,13 +31,14 @@ void main() {
         continue;
       }
     }
+#endif
     float v = sampleValue(p);
-    if (flags.y == kClassWhite) {
-      sum += vec3(v);
-    } else {
-      vec4 c = tableColour(v);
-      sum += c.rgb * c.a;
-    }
+#if RC_CLASS == 2
+    sum += vec3(v);
+#else
+    vec4 c = tableColour(v);
+    sum += c.rgb * c.a;
+#endif
   }
   fragColour = vec4(background.rgb + sum * step * params1.x, 1.0);
 }

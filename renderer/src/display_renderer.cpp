@@ -66,16 +66,19 @@ struct LightFieldRenderer::State {
   std::vector<std::optional<CorrectionTable>> corrections;
   double maxErrorMm = 0.0;
   GeometryRenderer geometry;
-  Framebuffer target;
+  Framebuffer target; // framelet-sized or view-sized, after RenderOptions::lightFieldTarget
 
-  State(const FrameletLayout& layout) : target(layout.frameWidthPx, layout.frameHeightPx) {}
+  State(const FrameletLayout& layout, LightFieldTarget kind)
+      : target(kind == LightFieldTarget::FrameletTiles ? layout.frameWidthPx : layout.viewWidthPx,
+               kind == LightFieldTarget::FrameletTiles ? layout.frameHeightPx
+                                                       : layout.viewHeightPx) {}
 };
 
 LightFieldRenderer::LightFieldRenderer(const protocols::LightFieldDisplay& display,
                                        const RenderOptions& options)
     : layout_(frameletLayoutOf(display)), options_(options) {
   layout_.validate();
-  state_ = std::make_unique<State>(layout_);
+  state_ = std::make_unique<State>(layout_, options.lightFieldTarget);
   for (int p = 0; p < static_cast<int>(display.projectors.size()); ++p) {
     const auto params = lightFieldProjectionParams(display, p);
     if (params.widthPx != layout_.viewWidthPx || params.heightPx != layout_.viewHeightPx) {
@@ -100,6 +103,32 @@ void LightFieldRenderer::setScene(const stimuli::Scene& scene) {
 }
 
 LightFieldFrame LightFieldRenderer::render() const {
+  return options_.lightFieldTarget == LightFieldTarget::FrameletTiles ? renderFrameletTiles()
+                                                                      : renderPerView();
+}
+
+LightFieldFrame LightFieldRenderer::renderPerView() const {
+  const auto& projectors = state_->projectors;
+  const Framebuffer& target = state_->target;
+  LightFieldFrame frame;
+  frame.views.reserve(projectors.size());
+  for (std::size_t p = 0; p < projectors.size(); ++p) {
+    target.bind();
+    clearViewport(options_.background, 0, 0, target.width(), target.height());
+    prepareDepth();
+    state_->geometry.drawLightField(projectors[p]);
+    Image8 view = target.readRgba8();
+    if (const auto& table = state_->corrections[p]) {
+      view = applyCorrection(view, *table);
+    }
+    frame.views.push_back(std::move(view));
+  }
+  GlContext::checkErrors("light field rendering");
+  frame.framelets = packFramelets(frame.views, layout_);
+  return frame;
+}
+
+LightFieldFrame LightFieldRenderer::renderFrameletTiles() const {
   const FrameletLayout& layout = layout_;
   const auto& projectors = state_->projectors;
   const Framebuffer& target = state_->target;
@@ -126,22 +155,31 @@ LightFieldFrame LightFieldRenderer::render() const {
       state_->geometry.drawLightField(projectors[static_cast<std::size_t>(p)]);
     }
     GlContext::checkErrors("light field rendering");
-    const Image8 image = target.readRgba8();
+    // The read-back frame already holds the views in their tiles: the framelet is it plus
+    // its header, with no repacking.
+    Image8 image = target.readRgba8();
+    FrameletHeader header{f, framelets, {}};
     for (int slot = 0; slot < perFramelet; ++slot) {
       const int p = f * perFramelet + slot;
       if (p >= static_cast<int>(projectors.size())) {
         break;
       }
+      header.projectors.push_back(p);
       const int x = (slot % layout.viewColumns) * layout.viewWidthPx;
       const int yTop = layout.headerRows + (slot / layout.viewColumns) * layout.viewHeightPx;
       Image8 view = cropTopDown(image, x, yTop, layout.viewWidthPx, layout.viewHeightPx);
       if (const auto& table = state_->corrections[static_cast<std::size_t>(p)]) {
         view = applyCorrection(view, *table);
+        for (int row = 0; row < view.height; ++row) {
+          std::copy_n(&view.at(0, row, 0), static_cast<std::size_t>(view.width) * 4,
+                      &image.at(x, yTop + row, 0));
+        }
       }
       frame.views[static_cast<std::size_t>(p)] = std::move(view);
     }
+    encodeFrameletHeader(image, layout, header);
+    frame.framelets.push_back(std::move(image));
   }
-  frame.framelets = packFramelets(frame.views, layout);
   return frame;
 }
 

@@ -4,7 +4,9 @@
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
+#include <charconv>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fmt/format.h>
 #include <string_view>
@@ -45,6 +47,34 @@ void APIENTRY debugCallback(GLenum, GLenum type, GLuint, GLenum severity, GLsize
 }
 
 } // namespace
+
+GlContextOptions glContextOptionsFromEnvironment() {
+  GlContextOptions options;
+  if (const char* platform = std::getenv("DEPTHCUE_EGL_PLATFORM"); platform && *platform) {
+    const std::string_view value(platform);
+    if (value == "auto") {
+      options.platform = EglPlatform::Automatic;
+    } else if (value == "surfaceless") {
+      options.platform = EglPlatform::Surfaceless;
+    } else if (value == "device") {
+      options.platform = EglPlatform::Device;
+    } else {
+      throw UsageError(
+          fmt::format("DEPTHCUE_EGL_PLATFORM: '{}' is not auto, surfaceless or device", value));
+    }
+  }
+  if (const char* device = std::getenv("DEPTHCUE_EGL_DEVICE"); device && *device) {
+    const std::string_view value(device);
+    int index = -1;
+    const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), index);
+    if (ec != std::errc{} || end != value.data() + value.size() || index < 0) {
+      throw UsageError(
+          fmt::format("DEPTHCUE_EGL_DEVICE: '{}' is not a device index (0, 1, ...)", value));
+    }
+    options.deviceIndex = index;
+  }
+  return options;
+}
 
 struct GlContext::Egl {
   EGLDisplay display = EGL_NO_DISPLAY;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/common.hpp>
 #include <limits>
 
 namespace depthcue::renderer {
@@ -68,7 +69,7 @@ MacroCellGrid buildMacroCells(const stimuli::VolumeData& volume, int cellVoxels)
 }
 
 std::vector<std::uint8_t> activeMacroCells(const MacroCellGrid& grid, CellCriterion criterion,
-                                           const TransferFunctionTable& table, double isoValue) {
+                                           const TransferFunctionTable& table, double threshold) {
   std::vector<std::uint8_t> active(grid.cellCount(), 0);
   // Prefix count of entries with α > 0: a range [i, j] holds one iff count(j + 1) > count(i).
   std::vector<std::size_t> opaqueBefore(table.size() + 1, 0);
@@ -91,14 +92,66 @@ std::vector<std::uint8_t> activeMacroCells(const MacroCellGrid& grid, CellCriter
       break;
     }
     case CellCriterion::AboveIso:
-      active[c] = hi >= isoValue ? 1 : 0;
+      active[c] = hi >= threshold ? 1 : 0;
       break;
     case CellCriterion::AnyValue:
       active[c] = hi > 0.0 ? 1 : 0;
       break;
+    case CellCriterion::AboveThreshold:
+      active[c] = hi > threshold ? 1 : 0;
+      break;
     }
   }
   return active;
+}
+
+CellBox activeCellBox(const MacroCellGrid& grid, const std::vector<std::uint8_t>& active) {
+  CellBox box{grid.dims, glm::ivec3(0)};
+  std::size_t c = 0;
+  for (int z = 0; z < grid.dims.z; ++z) {
+    for (int y = 0; y < grid.dims.y; ++y) {
+      for (int x = 0; x < grid.dims.x; ++x, ++c) {
+        if (active[c] != 0) {
+          box.lo = glm::min(box.lo, glm::ivec3(x, y, z));
+          box.hi = glm::max(box.hi, glm::ivec3(x, y, z) + 1);
+        }
+      }
+    }
+  }
+  if (box.hi.x == 0) {
+    return {};
+  }
+  return box;
+}
+
+MipValueRange mipValueRange(const TransferFunctionTable* table, const MacroCellGrid& grid) {
+  MipValueRange range;
+  const auto volumeMax = std::max_element(grid.maxValue.begin(), grid.maxValue.end());
+  if (volumeMax != grid.maxValue.end()) {
+    range.ceiling = *volumeMax; // trilinear samples never exceed the largest voxel
+  }
+  if (table == nullptr || table->size() < 2) {
+    return range;
+  }
+  const auto& rgba = table->rgba;
+  const double last = static_cast<double>(rgba.size() - 1);
+  // Entry i sits at value i / last; between two zero-opacity entries every value shows nothing.
+  std::size_t clear = 0;
+  while (clear < rgba.size() && rgba[clear].a == 0.0f) {
+    ++clear;
+  }
+  if (clear > 0) {
+    range.floor = static_cast<double>(clear - 1) / last;
+  }
+  // MIP shows premultiplied colour: from the first of the trailing equal entries on, every
+  // value shows the same.
+  auto shown = [&](std::size_t i) { return glm::vec4(glm::vec3(rgba[i]) * rgba[i].a, rgba[i].a); };
+  std::size_t constantFrom = rgba.size() - 1;
+  while (constantFrom > 0 && shown(constantFrom - 1) == shown(rgba.size() - 1)) {
+    --constantFrom;
+  }
+  range.ceiling = std::min(range.ceiling, static_cast<double>(constantFrom) / last);
+  return range;
 }
 
 } // namespace depthcue::renderer

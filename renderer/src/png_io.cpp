@@ -1,16 +1,24 @@
 #include "depthcue/renderer/image.hpp"
 
+#include "png_quiet.hpp"
 #include <algorithm>
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
 #include <fmt/format.h>
 #include <memory>
+
 #include <png.h>
 #include <system_error>
 #include <unistd.h>
 
 namespace depthcue::renderer {
+
+void quietPngError(png_structp png, png_const_charp) {
+  png_longjmp(png, 1);
+}
+
+void quietPngWarning(png_structp, png_const_charp) {}
 
 namespace {
 
@@ -49,7 +57,8 @@ void writePngImpl(const std::filesystem::path& path, const Image<T>& image, int 
     throw IoError(fmt::format("{}: cannot open for writing", path.string()));
   }
   std::unique_ptr<std::FILE, FileCloser> file(raw);
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, quietPngError, quietPngWarning);
   png_infop info = png_create_info_struct(png);
   // libpng reports errors by longjmp; nothing with a destructor is created past this point.
   if (setjmp(png_jmpbuf(png))) {
@@ -117,7 +126,8 @@ Image8 readPng(const std::filesystem::path& path) {
   if (std::fread(signature, 1, 8, file.get()) != 8 || png_sig_cmp(signature, 0, 8) != 0) {
     throw InputError(fmt::format("{}: not a PNG file", path.string()));
   }
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, quietPngError, quietPngWarning);
   png_infop info = png_create_info_struct(png);
   Image8 image;
   if (setjmp(png_jmpbuf(png))) {

@@ -1,8 +1,10 @@
 #include "depthcue/renderer/projector_correction.hpp"
 
+#include "png_quiet.hpp"
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+
 #include <png.h>
 
 namespace depthcue::renderer {
@@ -14,7 +16,8 @@ Image16 readPng16(const std::filesystem::path& path) {
   if (file == nullptr) {
     throw IoError(fmt::format("{}: cannot open", path.string()));
   }
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, quietPngError, quietPngWarning);
   png_infop info = png_create_info_struct(png);
   Image16 out;
   if (setjmp(png_jmpbuf(png))) {

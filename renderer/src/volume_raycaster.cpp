@@ -5,6 +5,7 @@
 #include "depthcue/renderer/gl_context.hpp"
 #include "depthcue/renderer/macro_cells.hpp"
 #include "depthcue/renderer/preintegration.hpp"
+#include "depthcue/renderer/raycast_program.hpp"
 #include "depthcue/renderer/shader_program.hpp"
 #include "depthcue/renderer/volume_texture.hpp"
 
@@ -42,8 +43,11 @@ struct RaycastUniforms {
   glm::ivec4 flags{0};
   glm::ivec4 flags2{0};
   glm::ivec4 noiseOffset{0};
+  glm::vec4 activeLo{0.0f}; // box of the cells that can contribute, texture coordinates
+  glm::vec4 activeHi{0.0f};
+  glm::vec4 mipRange{0.0f}; // MIP: x floor (values at or below it look like no sample), y ceiling
 };
-static_assert(sizeof(RaycastUniforms) == 3 * 64 + 17 * 16);
+static_assert(sizeof(RaycastUniforms) == 3 * 64 + 20 * 16);
 
 constexpr int kNoiseSize = 64;
 // Pre-integration tables are n × n: larger 1D tables are resampled to this many entries.
@@ -77,6 +81,9 @@ bool usesGradients(const RaycastOptions& o) {
 }
 
 CellCriterion criterionOf(const RaycastOptions& o) {
+  if (o.mode == CompositingMode::Mip) {
+    return CellCriterion::AboveThreshold; // a cell matters if it can exceed the MIP floor
+  }
   if (o.mode == CompositingMode::Iso) {
     return CellCriterion::AboveIso;
   }
@@ -125,7 +132,7 @@ struct VolumeRaycaster::State {
   bool haveFunction = false;
   TransferFunctionTable table;
   RaycastOptions options;
-  std::map<CompositingMode, ShaderProgram> programs;
+  std::map<std::pair<CompositingMode, std::string>, GLuint> programs; // by mode and defines
   GLuint vao = 0;
   GLuint ubo = 0;
   GLuint tableTex = 0;
@@ -137,6 +144,9 @@ struct VolumeRaycaster::State {
   // What the lazily built resources were built for.
   std::optional<double> preintLength;
   std::optional<std::pair<CellCriterion, double>> cellsFor;
+  glm::vec3 activeLo{0.0f}; // box of the active cells (texture coordinates); empty: lo > hi
+  glm::vec3 activeHi{0.0f};
+  glm::vec2 mipRange{-1.0f, 2.0f};
   std::optional<std::uint64_t> noiseSeed;
   std::unique_ptr<Framebuffer> scratch; // reduced-resolution views
   // Kept until the gradients are built (only modes with shading need them).
@@ -153,6 +163,9 @@ struct VolumeRaycaster::State {
     glTextureParameteri(noiseTex, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   }
   ~State() {
+    for (const auto& [key, program] : programs) {
+      glDeleteProgram(program);
+    }
     glDeleteVertexArrays(1, &vao);
     glDeleteBuffers(1, &ubo);
     glDeleteTextures(1, &tableTex);
@@ -237,8 +250,10 @@ void VolumeRaycaster::prepare() {
     identity.points = {{0.0, {1.0, 1.0, 1.0, 0.0}}, {1.0, {1.0, 1.0, 1.0, 1.0}}};
     setTransferFunction(identity);
   }
-  if (!s.programs.contains(o.mode)) {
-    s.programs.emplace(o.mode, ShaderProgram({"fullscreen.vert", fragmentShaderOf(o.mode)}, {}));
+  const auto programKey = std::pair(o.mode, raycastDefines(o));
+  if (!s.programs.contains(programKey)) {
+    s.programs.emplace(programKey,
+                       compileRaycastProgram(fragmentShaderOf(o.mode), programKey.second));
   }
   if (usesGradients(o) && o.gradient == GradientSource::Precomputed && !s.volume.hasGradients()) {
     s.volume.uploadGradients(*s.gradientSource);
@@ -278,9 +293,23 @@ void VolumeRaycaster::prepare() {
                         GL_FLOAT, corrected.data());
     s.correctedFor = lengthRatio;
   }
-  const std::pair<CellCriterion, double> cellKey{criterionOf(o), o.isoValue};
+  const MipValueRange mip = mipValueRange(
+      o.classification == Classification::WhiteTimesValue ? nullptr : &s.table, s.cells);
+  s.mipRange = glm::vec2(static_cast<float>(mip.floor), static_cast<float>(mip.ceiling));
+  const CellCriterion criterion = criterionOf(o);
+  const std::pair<CellCriterion, double> cellKey{
+      criterion, criterion == CellCriterion::AboveThreshold ? s.mipRange.x : o.isoValue};
   if (s.cellsFor != cellKey) {
     const auto active = activeMacroCells(s.cells, cellKey.first, s.table, cellKey.second);
+    const CellBox box = activeCellBox(s.cells, active);
+    // A hundredth of a cell of margin: samples on the box's faces follow the per-cell test.
+    const glm::dvec3 cellTex = static_cast<double>(s.cells.cellVoxels) / glm::dvec3(s.dims);
+    s.activeLo = glm::vec3((glm::dvec3(box.lo) - 0.01) * cellTex);
+    s.activeHi = glm::vec3((glm::dvec3(box.hi) + 0.01) * cellTex);
+    if (box.lo == box.hi) { // nothing can contribute: an inverted box that every ray misses
+      s.activeLo = glm::vec3(2.0f);
+      s.activeHi = glm::vec3(-1.0f);
+    }
     std::vector<glm::vec4> texels(s.cells.cellCount());
     for (std::size_t c = 0; c < texels.size(); ++c) {
       texels[c] = {s.cells.minValue[c], s.cells.maxValue[c], active[c], 0.0f};
@@ -375,9 +404,12 @@ void VolumeRaycaster::State::drawView(double stepMm, const RaySource& source,
   const std::uint64_t hash = mix64(o.jitterSeed ^ mix64(static_cast<std::uint64_t>(viewIndex)));
   u.noiseOffset = {static_cast<int>(hash & (kNoiseSize - 1)),
                    static_cast<int>((hash >> 32) & (kNoiseSize - 1)), kNoiseSize - 1, 0};
+  u.activeLo = glm::vec4(s.activeLo, 0.0f);
+  u.activeHi = glm::vec4(s.activeHi, 0.0f);
+  u.mipRange = glm::vec4(s.mipRange, 0.0f, 0.0f);
   glNamedBufferSubData(s.ubo, 0, sizeof(u), &u);
 
-  s.programs.at(o.mode).use();
+  glUseProgram(s.programs.at(std::pair(o.mode, raycastDefines(o))));
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, s.ubo);
   glBindTextureUnit(0, s.volume.values());
   glBindTextureUnit(1, s.volume.hasGradients() ? s.volume.gradients() : s.volume.values());

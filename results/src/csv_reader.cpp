@@ -1,6 +1,7 @@
 #include "depthcue/results/csv_reader.hpp"
 
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/quoted_text.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -25,6 +26,10 @@ public:
   }
 
   bool atEnd() const { return pos_ >= size_; }
+  // True when nothing but line breaks is left: blank lines that end the file.
+  bool onlyLineBreaksLeft() const {
+    return std::all_of(data_ + pos_, data_ + size_, [](char c) { return c == '\n' || c == '\r'; });
+  }
   std::size_t recordLine() const { return recordLine_; }
   const std::string& file() const { return file_; }
 
@@ -61,8 +66,8 @@ public:
   [[noreturn]] void fail(std::size_t field, const std::vector<std::string>* header,
                          std::string_view what) const {
     if (header != nullptr && field <= header->size()) {
-      throw InputError(fmt::format("{}:{}: field {} ('{}'): {}", file_, recordLine_, field,
-                                   (*header)[field - 1], what));
+      throw InputError(fmt::format("{}:{}: field {} ({}): {}", file_, recordLine_, field,
+                                   quotedText((*header)[field - 1]), what));
     }
     throw InputError(fmt::format("{}:{}: field {}: {}", file_, recordLine_, field, what));
   }
@@ -142,9 +147,10 @@ Table parseCsv(std::string text, std::string fileName) {
     }
     for (std::size_t j = 0; j < columns.size(); ++j) {
       if (columns[j] == name) {
-        throw InputError(fmt::format("{}:{}: header field {}: duplicate column name '{}' (also "
+        throw InputError(fmt::format("{}:{}: header field {}: duplicate column name {} (also "
                                      "field {})",
-                                     fileName, parser.recordLine(), i + 1, name, j + 1));
+                                     fileName, parser.recordLine(), i + 1, quotedText(name),
+                                     j + 1));
       }
     }
     columns.emplace_back(name);
@@ -162,6 +168,13 @@ Table parseCsv(std::string text, std::string fileName) {
     const std::size_t count = parser.next(cells, &columns);
     if (count != width) {
       if (count == 1 && cells.back().empty()) {
+        // Blank lines at the end of the file (editors and spreadsheets leave them) end the
+        // table; a blank line with rows after it is an error. With a single column an empty
+        // line is an empty (missing) cell and never comes here.
+        if (parser.atEnd() || parser.onlyLineBreaksLeft()) {
+          cells.pop_back();
+          break;
+        }
         throw InputError(fmt::format("{}:{}: empty line: the header has {} fields", fileName,
                                      parser.recordLine(), width));
       }
@@ -183,21 +196,17 @@ Table readCsvFile(const std::filesystem::path& path) {
   }
   std::error_code ec;
   const auto expected = std::filesystem::file_size(path, ec);
-  std::string text;
-  if (!ec) {
-    text.resize(static_cast<std::size_t>(expected));
-  }
-  // Read in one go; keep reading past the expected size in case the file grew meanwhile.
+  // Read in one go into a buffer of the expected size plus one byte: a short read then means
+  // end of file without a second, doubled buffer; keep reading in case the file grew.
+  std::string text(ec ? std::size_t{1} << 16 : static_cast<std::size_t>(expected) + 1, '\0');
   std::size_t have = 0;
   for (;;) {
-    if (have == text.size()) {
-      text.resize(std::max<std::size_t>(text.size() * 2, 1 << 16));
-    }
     const std::size_t got = std::fread(text.data() + have, 1, text.size() - have, file.get());
     have += got;
-    if (got == 0) {
-      break;
+    if (have < text.size() || got == 0) {
+      break; // end of file (or an error, checked below)
     }
+    text.resize(text.size() * 2);
   }
   if (std::ferror(file.get())) {
     throw IoError(fmt::format("{}: cannot read: {}", name, std::strerror(errno)));

@@ -1,6 +1,7 @@
 #include "depthcue/results/pooling.hpp"
 
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/quoted_text.hpp"
 #include "depthcue/results/csv_reader.hpp"
 
 #include <algorithm>
@@ -10,19 +11,23 @@ namespace depthcue::results {
 
 namespace {
 
-// Why `other`'s header differs from `first`'s, or empty when it holds the same names.
+// Why `other`'s header differs from `first`'s, or empty when it holds the same names, as many.
 std::string headerDifference(const std::vector<std::string>& first,
                              const std::vector<std::string>& other) {
   std::vector<std::string> parts;
   for (const std::string& name : first) {
     if (std::find(other.begin(), other.end(), name) == other.end()) {
-      parts.push_back(fmt::format("missing column '{}'", name));
+      parts.push_back(fmt::format("missing column {}", quotedText(name)));
     }
   }
   for (const std::string& name : other) {
     if (std::find(first.begin(), first.end(), name) == first.end()) {
-      parts.push_back(fmt::format("extra column '{}'", name));
+      parts.push_back(fmt::format("extra column {}", quotedText(name)));
     }
+  }
+  // Same names but a different count: one header repeats a name the other holds once.
+  if (parts.empty() && first.size() != other.size()) {
+    parts.push_back(fmt::format("{} columns instead of {}", other.size(), first.size()));
   }
   std::string text;
   for (const std::string& p : parts) {

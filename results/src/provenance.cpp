@@ -1,6 +1,7 @@
 #include "depthcue/results/provenance.hpp"
 
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/json_text.hpp"
 #include "depthcue/results/session_writer.hpp"
 
 #include <chrono>
@@ -15,36 +16,6 @@ namespace depthcue::results {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string jsonString(std::string_view text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    switch (c) {
-    case '"':
-      out += "\\\"";
-      break;
-    case '\\':
-      out += "\\\\";
-      break;
-    case '\n':
-      out += "\\n";
-      break;
-    case '\r':
-      out += "\\r";
-      break;
-    case '\t':
-      out += "\\t";
-      break;
-    default:
-      if (static_cast<unsigned char>(c) < 0x20) {
-        out += fmt::format("\\u{:04x}", static_cast<int>(c));
-      } else {
-        out += c;
-      }
-    }
-  }
-  return out + "\"";
-}
 
 // The inverse of jsonString for the strings it writes.
 std::optional<std::string> unescape(std::string_view quoted) {

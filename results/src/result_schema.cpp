@@ -19,7 +19,7 @@ constexpr std::array kLeading = {
     ResultColumn{"display", "", "display name (the display file's name attribute)"},
     ResultColumn{"display_kind", "", "light-field, monitor-2d or stereo-monitor"},
     ResultColumn{"experiment", "", "controller id, e.g. depth-discrimination"},
-    ResultColumn{"block", "", "block number, 1-based; practice trials carry their block too"},
+    ResultColumn{"block", "", "block number: 0 for practice, main blocks from 1"},
     ResultColumn{"trial", "",
                  "trial index, 0-based in run order, practice included (the index of "
                  "deriveTrialSeed and of `depthcue render --trial`)"},

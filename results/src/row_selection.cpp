@@ -1,6 +1,7 @@
 #include "depthcue/results/row_selection.hpp"
 
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/quoted_text.hpp"
 
 #include <fmt/format.h>
 #include <unordered_map>
@@ -10,7 +11,7 @@ namespace depthcue::results {
 RowFilter parseRowFilter(std::string_view text) {
   const std::size_t equals = text.find('=');
   if (equals == std::string_view::npos || equals == 0) {
-    throw UsageError(fmt::format("--where '{}': expected COLUMN=VALUE", text));
+    throw UsageError(fmt::format("--where {}: expected COLUMN=VALUE", quotedText(text)));
   }
   return RowFilter{std::string(text.substr(0, equals)), std::string(text.substr(equals + 1))};
 }

@@ -1,5 +1,6 @@
 #include "depthcue/results/session_writer.hpp"
 
+#include "depthcue/core/atomic_file.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/results/csv_field.hpp"
 #include "depthcue/results/csv_reader.hpp"
@@ -107,35 +108,7 @@ void syncDirectory(const fs::path& directory) {
 }
 
 void writeFileDurably(const fs::path& path, const std::string& bytes) {
-  const fs::path tmp = path.string() + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) {
-    throw IoError(fmt::format("{}: cannot create: {}", tmp.string(), errnoText()));
-  }
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) {
-        continue;
-      }
-      const std::string why = errnoText();
-      ::close(fd);
-      throw IoError(fmt::format("{}: cannot write: {}", tmp.string(), why));
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) {
-    const std::string why = errnoText();
-    ::close(fd);
-    throw IoError(fmt::format("{}: cannot sync: {}", tmp.string(), why));
-  }
-  ::close(fd);
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    throw IoError(
-        fmt::format("{}: cannot rename {} to it: {}", path.string(), tmp.string(), errnoText()));
-  }
-  syncDirectory(path.parent_path());
+  writeFileAtomically(path, bytes);
 }
 
 SessionWriter::SessionWriter(fs::path path, int fd, std::size_t columns, std::size_t rows)

@@ -1,9 +1,9 @@
 #include "depthcue/results/table.hpp"
 
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/parse_number.hpp"
+#include "depthcue/core/quoted_text.hpp"
 
-#include <charconv>
-#include <cmath>
 #include <fmt/format.h>
 
 namespace depthcue::results {
@@ -38,10 +38,13 @@ std::size_t Table::columnIndex(std::string_view name) const {
   }
   std::string known;
   for (const std::string& c : columns_) {
-    known += known.empty() ? c : ", " + c;
+    if (!known.empty()) {
+      known += ", ";
+    }
+    known += escapedText(c);
   }
-  throw InputError(
-      fmt::format("unknown column '{}' in {} (columns: {})", name, joinedFiles(files_), known));
+  throw InputError(fmt::format("unknown column {} in {} (columns: {})", quotedText(name),
+                               joinedFiles(files_), known));
 }
 
 std::string Table::location(std::size_t row) const {
@@ -57,8 +60,8 @@ std::optional<double> Table::number(std::size_t row, std::size_t column) const {
   if (auto value = parseNumber(text)) {
     return value;
   }
-  throw InputError(
-      fmt::format("{}: column '{}': '{}' is not a number", location(row), columns_[column], text));
+  throw InputError(fmt::format("{}: column {}: {} is not a number", location(row),
+                               quotedText(columns_[column]), quotedText(text)));
 }
 
 bool isMissing(std::string_view cell) {
@@ -66,20 +69,7 @@ bool isMissing(std::string_view cell) {
 }
 
 std::optional<double> parseNumber(std::string_view cell) {
-  const char* begin = cell.data();
-  const char* end = cell.data() + cell.size();
-  if (begin != end && *begin == '+') {
-    ++begin; // from_chars rejects a leading '+', which spreadsheets do write
-  }
-  if (begin == end) {
-    return std::nullopt;
-  }
-  double value = 0.0;
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec != std::errc{} || ptr != end || !std::isfinite(value)) {
-    return std::nullopt;
-  }
-  return value;
+  return depthcue::parseDouble(cell);
 }
 
 } // namespace depthcue::results

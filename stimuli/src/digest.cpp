@@ -40,8 +40,10 @@ public:
       byte(static_cast<std::uint8_t>(v >> (8 * i)));
     }
   }
-  void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
-  void f32(float v) { u32(std::bit_cast<std::uint32_t>(v)); }
+  // -0 and +0 are the same value (they compare equal and draw the same), so they hash alike:
+  // adding +0.0 turns -0.0 into +0.0 and leaves every other value, NaN included, unchanged.
+  void f64(double v) { u64(std::bit_cast<std::uint64_t>(v + 0.0)); }
+  void f32(float v) { u32(std::bit_cast<std::uint32_t>(v + 0.0f)); }
   void boolean(bool v) { byte(v ? 1 : 0); }
   void text(std::string_view s) {
     u64(s.size());

@@ -1,47 +1,17 @@
 #include "depthcue/stimuli/export.hpp"
 
+#include "depthcue/core/atomic_file.hpp"
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/json_text.hpp"
 #include "depthcue/stimuli/digest.hpp"
 
 #include <bit>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <fmt/format.h>
-#include <unistd.h>
 
 namespace depthcue::stimuli {
 
 namespace {
-
-std::string temporaryName(const std::filesystem::path& path) {
-  // Same folder, so the rename is atomic; the pid keeps concurrent writers apart.
-  return path.string() + fmt::format(".tmp-{}", static_cast<long>(getpid()));
-}
-
-void writeTemporary(const std::string& temp, const std::filesystem::path& path,
-                    std::string_view bytes) {
-  std::FILE* file = std::fopen(temp.c_str(), "wb");
-  if (file == nullptr) {
-    throw IoError(fmt::format("{}: cannot write: {}", path.string(), std::strerror(errno)));
-  }
-  const bool wrote = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
-  const bool flushed = std::fflush(file) == 0 && fsync(fileno(file)) == 0;
-  const bool closed = std::fclose(file) == 0;
-  if (!wrote || !flushed || !closed) {
-    const int error = errno;
-    std::remove(temp.c_str());
-    throw IoError(fmt::format("{}: cannot write: {}", path.string(), std::strerror(error)));
-  }
-}
-
-void renameInto(const std::string& temp, const std::filesystem::path& path) {
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    std::remove(temp.c_str());
-    throw IoError(fmt::format("{}: cannot write: {}", path.string(), std::strerror(error)));
-  }
-}
 
 // Voxel bytes, little-endian whatever the host.
 std::string voxelBytes(const VolumeData& volume) {
@@ -92,27 +62,10 @@ std::string colourJson(const glm::vec4& c) {
   return fmt::format("[{}, {}, {}, {}]", c.r, c.g, c.b, c.a);
 }
 
-std::string jsonString(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out += fmt::format("\\u{:04x}", static_cast<unsigned>(c));
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 } // namespace
 
 void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes) {
-  const std::string temp = temporaryName(path);
-  writeTemporary(temp, path, bytes);
-  renameInto(temp, path);
+  depthcue::writeFileAtomically(path, bytes);
 }
 
 std::string nrrdBytes(const VolumeData& volume) {
@@ -146,23 +99,23 @@ void writeRawInf(const std::filesystem::path& rawPath, const VolumeData& volume)
   }
   std::filesystem::path infPath = rawPath;
   infPath.replace_extension(".inf");
-  const std::string rawTemp = temporaryName(rawPath);
-  const std::string infTemp = temporaryName(infPath);
-  writeTemporary(rawTemp, rawPath, voxelBytes(volume));
+  const std::string rawTemp = atomicTemporaryName(rawPath);
+  const std::string infTemp = atomicTemporaryName(infPath);
+  writeTemporaryFile(rawTemp, rawPath, voxelBytes(volume));
   try {
-    writeTemporary(infTemp, infPath,
-                   fmt::format("{} {} {}\n", volume.dims.x, volume.dims.y, volume.dims.z));
+    writeTemporaryFile(infTemp, infPath,
+                       fmt::format("{} {} {}\n", volume.dims.x, volume.dims.y, volume.dims.z));
   } catch (...) {
     std::remove(rawTemp.c_str());
     throw;
   }
   try {
-    renameInto(rawTemp, rawPath);
+    renameIntoPlace(rawTemp, rawPath);
   } catch (...) {
     std::remove(infTemp.c_str());
     throw;
   }
-  renameInto(infTemp, infPath); // last: the .inf marks the pair complete
+  renameIntoPlace(infTemp, infPath); // last: the .inf marks the pair complete
 }
 
 std::string branchesJson(const BranchStructure& structure, const BranchParams& params,

@@ -69,14 +69,28 @@ int perlinPermutation(int index) {
   return kPermutation[static_cast<std::size_t>(index & 255)];
 }
 
+namespace {
+
+// floor(x) mod 256 in [0, 255]; fmod is exact and keeps the sign, and & 255 of a negative
+// value in two's complement is its residue, as for the unreduced floor. A non-finite input
+// (only reachable through the API) gets cube 0 and a NaN result, not undefined behaviour.
+int latticeIndex(double floorValue) {
+  const double reduced = std::isfinite(floorValue) ? std::fmod(floorValue, 256.0) : 0.0;
+  return static_cast<int>(static_cast<long long>(reduced) & 255);
+}
+
+} // namespace
+
 double perlinNoise(double x, double y, double z) {
   const double fx = std::floor(x);
   const double fy = std::floor(y);
   const double fz = std::floor(z);
-  // The unit cube holding the point, wrapped to the table (floor is exact in IEEE 754).
-  const int X = static_cast<int>(static_cast<long long>(fx) & 255);
-  const int Y = static_cast<int>(static_cast<long long>(fy) & 255);
-  const int Z = static_cast<int>(static_cast<long long>(fz) & 255);
+  // The unit cube holding the point, wrapped to the table (floor is exact in IEEE 754). The
+  // noise has period 256, so the floor is first reduced exactly with fmod into (-256, 256):
+  // casting a floor beyond the range of long long (x = 1e30) would be undefined behaviour.
+  const int X = latticeIndex(fx);
+  const int Y = latticeIndex(fy);
+  const int Z = latticeIndex(fz);
   x -= fx;
   y -= fy;
   z -= fz;

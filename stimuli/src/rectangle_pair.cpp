@@ -15,7 +15,12 @@ const char* sideName(Side side) {
 
 double noOverlapGapMm(double depthMm, double fieldOfViewDeg, double marginMm) {
   const double halfAngle = 0.5 * fieldOfViewDeg * std::numbers::pi / 180.0;
-  return depthMm * std::tan(halfAngle) + marginMm;
+  // std::tan may differ in its last bit between C libraries; the gap feeds the rectangles'
+  // positions and so the digest. Rounding it up to a grid of 1e-9 mm (far below anything a
+  // display resolves, and up, so the gap keeps its guarantee) makes it the same everywhere except
+  // for the vanishing chance that tan lands within an ulp of a grid point.
+  constexpr double kGridPerMm = 1e9;
+  return std::ceil((depthMm * std::tan(halfAngle) + marginMm) * kGridPerMm) / kGridPerMm;
 }
 
 RectanglePair makeRectanglePair(const RectanglePairParams& params) {

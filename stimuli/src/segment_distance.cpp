@@ -34,9 +34,14 @@ SegmentClosest closestSegmentSegment(const glm::dvec3& p0, const glm::dvec3& p1,
       s = clamp01(-c / a); // the second is a point
     } else {
       const double b = glm::dot(d1, d2);
-      const double denom = a * e - b * b; // ≥ 0; 0 when parallel
+      // s of the lines' closest points, (b f - c e) / (a e - b^2), through the Lagrange
+      // identities a e - b^2 = |d1 x d2|^2 and b f - c e = (d1 x d2) . (d2 x r): the cross
+      // products lose only ~eps/angle relative for near-parallel segments, where the dot
+      // form cancels to nothing (~eps/angle^2).
+      const glm::dvec3 normal = glm::cross(d1, d2);
+      const double denom = glm::dot(normal, normal); // 0 when parallel
       // Parallel: any s gives a closest pair after re-projection; take s = 0.
-      s = denom > 0.0 ? clamp01((b * f - c * e) / denom) : 0.0;
+      s = denom > 0.0 ? clamp01(glm::dot(normal, glm::cross(d2, r)) / denom) : 0.0;
       t = (b * s + f) / e;
       // t outside [0, 1]: clamp it and recompute s for the clamped t.
       if (t < 0.0) {
@@ -55,7 +60,12 @@ SegmentClosest closestSegmentSegment(const glm::dvec3& p0, const glm::dvec3& p1,
 
 double segmentDistance(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& q0,
                        const glm::dvec3& q1) {
-  return closestSegmentSegment(p0, p1, q0, q1).distance;
+  // The minimum lies between the lines' closest points or at an endpoint of one segment
+  // against the other; taking all five keeps the answer exact where near-parallel directions
+  // leave the interior solution a little off.
+  return std::min({closestSegmentSegment(p0, p1, q0, q1).distance, pointSegmentDistance(p0, q0, q1),
+                   pointSegmentDistance(p1, q0, q1), pointSegmentDistance(q0, p0, p1),
+                   pointSegmentDistance(q1, p0, p1)});
 }
 
 double pointSegmentDistance(const glm::dvec3& point, const glm::dvec3& a, const glm::dvec3& b) {

@@ -85,6 +85,32 @@ TEST_CASE("one-way ANOVA keeps ten digits when every value shares an offset of 1
   const long double exactF = (exact.ssBetween / 3.0L) / (exact.ssWithin / 14.0L);
   CHECK(relativeError(a.f, exactF) < 1e-10);
   CHECK(relativeError(a.r2, exact.ssBetween / (exact.ssBetween + exact.ssWithin)) < 1e-10);
+  // p of F(3, 14) at the exact F, from the finite series of the incomplete beta for an
+  // integer first parameter: P(F > f) = I_x(7, 3/2), x = 14 / (14 + 3 f), and
+  // I_x(a, b) = 1 - (1 - x)^b sum_{j < a} [Gamma(b + j) / (Gamma(b) j!)] x^j.
+  const long double x = 14.0L / (14.0L + 3.0L * exactF);
+  long double term = 1.0L;
+  long double series = 0.0L;
+  for (int j = 0; j < 7; ++j) {
+    series += term;
+    term *= (1.5L + j) / (j + 1) * x;
+  }
+  const long double exactP = 1.0L - std::pow(1.0L - x, 1.5L) * series;
+  CHECK(relativeError(a.p, exactP) < 1e-9);
+}
+
+TEST_CASE("one-way ANOVA of values near the double range refuses with a clear message") {
+  // Finite values whose squared deviations overflow: the message says so instead of
+  // "F must be >= 0, got -nan".
+  const std::vector<Group> huge{{"a", {1e308, -1e308}}, {"b", {1e308, 1e308, -1e308}}};
+  CHECK_THROWS_MATCHES(oneWayAnova(huge), DomainError,
+                       Catch::Message("one-way ANOVA: the sums of squares overflow the range of "
+                                      "double (values too large or too far apart, e.g. near "
+                                      "+-1e308); rescale the data"));
+  CHECK_THROWS_MATCHES(welchAnova(huge), DomainError,
+                       Catch::Message("Welch's ANOVA: the sums of squares overflow the range of "
+                                      "double (values too large or too far apart, e.g. near "
+                                      "+-1e308); rescale the data"));
 }
 
 TEST_CASE("the exact-arithmetic helper agrees with a hand-computed ANOVA") {

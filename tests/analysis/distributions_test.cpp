@@ -30,6 +30,13 @@ double tTwoSidedBySimpson(double t, double df) {
 
 } // namespace
 
+TEST_CASE("a t quantile that overflows is a DomainError naming the computation") {
+  CHECK_THROWS_AS(studentTQuantile(0.975, 1e-300), DomainError);
+  CHECK_THROWS_WITH(studentTQuantile(0.975, 1e-300),
+                    Catch::StartsWith("t distribution: quantile at p = 0.975 with df = 1e-300: "
+                                      "cannot be computed (overflow: "));
+}
+
 TEST_CASE("the seed study's F values give its reported p-values") {
   CHECK(fUpperTailP(0.0451025, 1, 29) == Approx(0.83330).margin(5e-6));
   CHECK(fUpperTailP(1.73418, 1, 29) == Approx(0.19819).margin(5e-6));

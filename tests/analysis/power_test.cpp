@@ -95,6 +95,14 @@ TEST_CASE("effect sizes from an observed F") {
   CHECK(cohenFFromEta2(0.0) == 0.0);
 }
 
+TEST_CASE("a huge noncentrality has power 1 instead of escaping as a Boost error") {
+  // lambda = f^2 k n = 2e15, far beyond what Boost's series sums; power is 1 there, since it
+  // already is (in double precision) at lambda = 2000 (f = 1, n = 1000).
+  CHECK(anovaPower(1.0, 0.05, 2, 1000) == 1.0);
+  CHECK(anovaPower(1e6, 0.05, 2, 1000) == 1.0);
+  CHECK(anovaPower(1e4, 0.05, 3, 2) == 1.0);
+}
+
 TEST_CASE("power and sample size refuse impossible arguments") {
   CHECK_THROWS_MATCHES(
       anovaPower(-0.1, 0.05, 2, 10), DomainError,

@@ -305,17 +305,64 @@ TEST_CASE("Thresholds and slopes match the closed forms of the Gauss, logistic a
     CHECK(psychometricValue(PsychometricShape::Weibull, 2.0, 2.0, 3.0, guess, lapse) ==
           Approx(pWeibull).epsilon(1e-15));
   }
-  SECTION("a fit's threshold and slope follow its parameters") {
+  SECTION("a fit through two levels has the threshold and slope of the saturated model") {
+    // Two levels, two parameters: the MLE makes psi equal the observed proportions, 0.6 and
+    // 0.9, so F(1) = 0.2 and F(3) = 0.8: mu = 2 and sigma = 1 / Phi^-1(0.8), with
+    // Phi^-1(0.8) = 0.841621233572914 (published tables / R qnorm).
+    const std::vector<LevelCount> data = {{1.0, 6, 10}, {3.0, 9, 10}};
     PsychometricOptions options;
     options.thresholdProportion = 0.8;
-    const PsychometricFit fit = fitPsychometric(smallData, options);
-    // q = 0.6; Phi^-1(0.6) = 0.253347103135799798 (published tables / R qnorm).
-    const double z = 0.253347103135799798;
-    CHECK(fit.threshold == Approx(fit.mu + fit.sigma * z).epsilon(1e-13));
-    CHECK(fit.slopeAtThreshold ==
-          Approx(0.5 * std::exp(-0.5 * z * z) / (std::sqrt(2.0 * std::numbers::pi) * fit.sigma))
-              .epsilon(1e-13));
+    const PsychometricFit fit = fitPsychometric(data, options);
+    const double z80 = 0.841621233572914;
+    const double wantSigma = 1.0 / z80;
+    // q = (0.8 - 0.5) / 0.5 = 0.6; Phi^-1(0.6) = 0.253347103135800.
+    const double z60 = 0.253347103135800;
+    CHECK(fit.mu == Approx(2.0).epsilon(1e-9));
+    CHECK(fit.sigma == Approx(wantSigma).epsilon(1e-9));
+    REQUIRE(fit.threshold);
+    REQUIRE(fit.slopeAtThreshold);
+    CHECK(*fit.threshold == Approx(2.0 + wantSigma * z60).epsilon(1e-9));
+    CHECK(*fit.slopeAtThreshold ==
+          Approx(0.5 * std::exp(-0.5 * z60 * z60) / (std::sqrt(2.0 * std::numbers::pi) * wantSigma))
+              .epsilon(1e-9));
   }
+}
+
+TEST_CASE("Counts exactly at integer expectations give the true logistic to 1e-9") {
+  // Logistic with mu = 0, sigma = 1 at x = +-ln 9, +-ln 3, 0 has F = 0.1, 0.25, 0.5, 0.75, 0.9
+  // and, with guess 0.5, psi = 0.55, 0.625, 0.75, 0.875, 0.95: with 40 trials per level the
+  // expected counts 22, 25, 30, 35, 38 are whole numbers, so the MLE is exactly the truth.
+  const double ln3 = std::log(3.0);
+  const double ln9 = std::log(9.0);
+  const std::vector<LevelCount> data = {
+      {-ln9, 22, 40}, {-ln3, 25, 40}, {0.0, 30, 40}, {ln3, 35, 40}, {ln9, 38, 40}};
+  PsychometricOptions options;
+  options.shape = PsychometricShape::Logistic;
+  const PsychometricFit fit = fitPsychometric(data, options);
+  CHECK(fit.converged);
+  CHECK(std::abs(fit.mu) < 1e-9);
+  CHECK(std::abs(fit.sigma - 1.0) < 1e-9);
+  // The threshold at 0.75 is where F = 1/2, x = mu; the slope there is 0.5 * 1/4 / sigma.
+  REQUIRE(fit.threshold);
+  CHECK(std::abs(*fit.threshold) < 1e-9);
+  CHECK(std::abs(*fit.slopeAtThreshold - 0.125) < 1e-9);
+  // Every count equals its expectation: the deviance is 0.
+  CHECK(fit.deviance < 1e-12);
+}
+
+TEST_CASE("A free guess whose fit lies above the threshold proportion leaves the threshold empty") {
+  // Flat at 90 % correct: the fitted lower asymptote is at least 0.8 (psi = 0.9 everywhere),
+  // so psi never equals 0.75 and there is no threshold, only a note.
+  const std::vector<LevelCount> data = {
+      {1.0, 90, 100}, {2.0, 90, 100}, {3.0, 90, 100}, {4.0, 90, 100}};
+  PsychometricOptions options;
+  options.guessFree = true;
+  const PsychometricFit fit = fitPsychometric(data, options);
+  CHECK(fit.guess > 0.75);
+  CHECK_FALSE(fit.threshold.has_value());
+  CHECK_FALSE(fit.slopeAtThreshold.has_value());
+  CHECK_THAT(fit.note, Catch::Contains("no threshold: the fitted psi spans ("));
+  CHECK_THAT(fit.note, Catch::Contains("which excludes 0.75"));
 }
 
 TEST_CASE("A free lapse with an error-free top level stays exactly on its bound of 0") {
@@ -344,8 +391,10 @@ TEST_CASE("Perfectly separable data drive sigma to its lower bound without NaN")
   CHECK(fit.sigma == Approx(5e-6).epsilon(1e-5));
   CHECK(fit.mu > 3.0);
   CHECK(fit.mu < 4.0);
-  CHECK(std::isfinite(fit.threshold));
-  CHECK(std::isfinite(fit.slopeAtThreshold));
+  REQUIRE(fit.threshold);
+  REQUIRE(fit.slopeAtThreshold);
+  CHECK(std::isfinite(*fit.threshold));
+  CHECK(std::isfinite(*fit.slopeAtThreshold));
   CHECK(std::isfinite(fit.logLikelihood));
   CHECK(fit.deviance < 1e-6);
 }
@@ -380,8 +429,9 @@ TEST_CASE("Bootstrap intervals are bit-reproducible from their seed") {
   CHECK(a.mu < a.muCi->high);
   CHECK(a.sigmaCi->low < a.sigma);
   CHECK(a.sigma < a.sigmaCi->high);
-  CHECK(a.thresholdCi->low < a.threshold);
-  CHECK(a.threshold < a.thresholdCi->high);
+  REQUIRE(a.threshold);
+  CHECK(a.thresholdCi->low < *a.threshold);
+  CHECK(*a.threshold < a.thresholdCi->high);
   PsychometricOptions none;
   CHECK_FALSE(fitPsychometric(smallData, none).muCi);
 }
@@ -505,11 +555,16 @@ TEST_CASE("Every degenerate input gets a clear error") {
                      "psychometric fit: start alpha must be positive and finite, got 0");
 
   // Free guess: reachable is only known after the fit; the fitted guess is above 0.3 here.
+  // That is not an error (other groups of an analysis must still be reported): the fit has
+  // no threshold and says why in its note.
   PsychometricOptions freeGuess;
   freeGuess.guessFree = true;
   freeGuess.thresholdProportion = 0.3;
   const std::vector<LevelCount> high = {{1.0, 60, 100}, {2.0, 70, 100}, {3.0, 95, 100}};
-  CHECK_THROWS_AS(fitPsychometric(high, freeGuess), DomainError);
+  const PsychometricFit unreachable = fitPsychometric(high, freeGuess);
+  CHECK(unreachable.guess > 0.3);
+  CHECK_FALSE(unreachable.threshold.has_value());
+  CHECK_THAT(unreachable.note, Catch::Contains("which excludes 0.3"));
 
   const std::vector<double> levels = {1.0, 2.0};
   const std::vector<int> one = {1};

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 using depthcue::DomainError;
@@ -13,6 +14,15 @@ using depthcue::analysis::leveneTest;
 namespace {
 double fTailDf1Two(double x, double df2) {
   return std::pow(1.0 + 2.0 * x / df2, -df2 / 2.0);
+}
+// P(F(1, 5) > f) = P(|T_5| > sqrt f), from Student's closed form for odd df (Abramowitz &
+// Stegun 26.7.3): A(t|5) = (2/pi) (theta + sin theta (cos theta + 2/3 cos^3 theta)),
+// theta = atan(t / sqrt 5).
+double fTailDf1Five(double f) {
+  const double theta = std::atan(std::sqrt(f) / std::sqrt(5.0));
+  const double c = std::cos(theta);
+  const double a = 2.0 / std::numbers::pi * (theta + std::sin(theta) * (c + 2.0 / 3.0 * c * c * c));
+  return 1.0 - a;
 }
 } // namespace
 
@@ -39,6 +49,7 @@ TEST_CASE("the Brown-Forsythe test centres on medians, worked by hand") {
   CHECK(bf.df2 == 5.0);
   CHECK(bf.f == Approx(f).epsilon(1e-13));
   CHECK(bf.p > 0.8);
+  CHECK(bf.p == Approx(fTailDf1Five(f)).epsilon(1e-12));
   // Levene on the same data centres on means 3 and 5: deviations {2,1,3} and {2,2,1,5}.
   const auto l = leveneTest(groups);
   // Means 2 and 2.5, grand 16/7: SSb = 3 (2/7)^2 + 4 (3/14)^2 = 3/7; SSw = 2 + 9 = 11.
@@ -61,6 +72,19 @@ TEST_CASE("equal spreads give F = 0 and constant but different spreads give F = 
   const auto l = leveneTest(pairs);
   CHECK(std::isinf(l.f));
   CHECK(l.p == 0.0);
+}
+
+TEST_CASE("variance tests of values near the double range refuse with a clear message") {
+  // Deviations of 2e308 overflow to infinity: the message says so instead of F = NaN.
+  const std::vector<Group> huge{{"a", {1e308, -1e308}}, {"b", {1e308, 1e308, -1e308}}};
+  CHECK_THROWS_MATCHES(leveneTest(huge), DomainError,
+                       Catch::Message("Levene's test: the sums of squares overflow the range of "
+                                      "double (values too large or too far apart, e.g. near "
+                                      "+-1e308); rescale the data"));
+  CHECK_THROWS_MATCHES(brownForsytheTest(huge), DomainError,
+                       Catch::Message("Brown-Forsythe test: the sums of squares overflow the range "
+                                      "of double (values too large or too far apart, e.g. near "
+                                      "+-1e308); rescale the data"));
 }
 
 TEST_CASE("variance tests refuse degenerate input with a clear message") {

@@ -1,4 +1,5 @@
 #include "run_command.hpp"
+#include "temp_files.hpp"
 
 #include "depthcue/results/csv_reader.hpp"
 
@@ -17,34 +18,12 @@
 
 using depthcue::test::lineCount;
 using depthcue::test::runDepthcue;
+using depthcue::test::TempDir;
 
 namespace {
 
 const std::string exampleFile =
     std::string(DEPTHCUE_SOURCE_DIR) + "/examples/results/rotating_cylinder.csv";
-
-class TempDir {
-public:
-  TempDir() {
-    std::random_device seed;
-    path_ = std::filesystem::temp_directory_path() /
-            ("depthcue-analyze-test-" + std::to_string(seed()) + std::to_string(seed()));
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(path_ / name, std::ios::binary) << text;
-    return (path_ / name).string();
-  }
-
-private:
-  std::filesystem::path path_;
-};
 
 // The number after "key": in a JSON text (the first occurrence at or after `from`).
 double jsonNumber(const std::string& json, const std::string& key, std::size_t from = 0) {
@@ -421,11 +400,11 @@ TEST_CASE("analyze without --dv, --factor or a file names what is missing") {
 
 TEST_CASE("an unknown column is reported with the file and the known columns") {
   CHECK(errorOf({"analyze", exampleFile, "--dv", "rt", "--factor", "display"}) ==
-        "unknown column 'rt' in " + exampleFile +
+        "depthcue analyze: unknown column 'rt' in " + exampleFile +
             " (columns: subject, display, method, percent_correct)\n");
   CHECK(errorOf({"analyze", exampleFile, "--dv", "percent_correct", "--factor", "display",
                  "--where", "screen=lf"}) ==
-        "unknown column 'screen' in " + exampleFile +
+        "depthcue analyze: unknown column 'screen' in " + exampleFile +
             " (columns: subject, display, method, percent_correct)\n");
 }
 
@@ -477,12 +456,13 @@ TEST_CASE("data that admit no ANOVA are reported plainly") {
   TempDir dir;
   const std::string one = dir.write("one.csv", "g,v\na,1\na,2\n");
   CHECK(errorOf({"analyze", one, "--dv", "v", "--factor", "g"}) ==
-        "factor 'g' has 1 level ('a') in the selected rows; a one-way ANOVA needs at least two\n");
+        "depthcue analyze: factor 'g' has 1 level ('a') in the selected rows; a one-way ANOVA "
+        "needs at least two\n");
   const std::string gone = dir.write("gone.csv", "g,v\na,1\na,2\nb,\nb,NA\n");
   CHECK(errorOf({"analyze", gone, "--dv", "v", "--factor", "g"}) ==
-        "g 'b' has no value of 'v' left after excluding 2 missing\n");
+        "depthcue analyze: g 'b' has no value of 'v' left after excluding 2 missing\n");
   CHECK(errorOf({"analyze", one, "--dv", "v", "--factor", "g", "--where", "g=z"}) ==
-        "no rows match --where g=z\n");
+        "depthcue analyze: no rows match --where g=z\n");
   const std::string header = dir.write("header.csv", "g,v\n");
   CHECK(errorOf({"analyze", header, "--dv", "v", "--factor", "g"}) == header + ": no data rows\n");
 }
@@ -514,4 +494,156 @@ TEST_CASE("psychometric fit errors name the option or the row") {
         "depthcue analyze: --threshold 1: expected a proportion correct in (0, 1)\n");
   CHECK(errorOf({"analyze", file, "--fit", "linear", "--level", "level", "--correct", "correct"}) ==
         "depthcue analyze: --fit 'linear': expected psychometric\n");
+}
+
+TEST_CASE("analyze messages about a file place start with it, all others with the command") {
+  TempDir dir;
+  // A cell with a line break is escaped, so the message stays one line.
+  const std::string file = dir.write("q.csv", "g,v\na,1\na,\"1\n2\"\nb,3\nb,4\n");
+  CHECK(errorOf({"analyze", file, "--dv", "v", "--factor", "g"}) ==
+        file + ":3: column 'v': '1\\n2' is not a number\n");
+  const std::string trials = dir.write("t.csv", "level,correct\n1,1\n2,\"0\n1\"\n");
+  CHECK(errorOf({"analyze", trials, "--fit", "psychometric", "--level", "level", "--correct",
+                 "correct"}) == trials + ":3: column 'correct': '0\\n1' is not a number\n");
+  // An analysis that admits no answer is not about a place in a file.
+  const std::string flat = dir.write("flat.csv", "g,v\na,1\na,1\nb,1\nb,1\n");
+  CHECK(errorOf({"analyze", flat, "--dv", "v", "--factor", "g"}) ==
+        "depthcue analyze: one-way ANOVA: all 4 values are identical, so F = 0/0 is undefined\n");
+  const std::string huge =
+      dir.write("huge.csv", "g,v\na,1e308\na,-1e308\nb,1e308\nb,-1e308\nb,1e308\n");
+  CHECK(errorOf({"analyze", huge, "--dv", "v", "--factor", "g"}) ==
+        "depthcue analyze: one-way ANOVA: the sums of squares overflow the range of double "
+        "(values too large or too far apart, e.g. near +-1e308); rescale the data\n");
+}
+
+TEST_CASE("command-line text with a line break is escaped, so the message stays one line") {
+  CHECK(errorOf({"analyze", exampleFile, "--dv", "percent_correct", "--factor", "display", "--test",
+                 "a\nb"}) ==
+        "depthcue analyze: --test 'a\\nb': expected anova, welch, levene, brown-forsythe or all\n");
+  CHECK(errorOf({"analyze", exampleFile, "--dv", "percent_correct", "--factor", "display",
+                 "--where", "x\r\n"}) ==
+        "depthcue analyze: --where 'x\\r\\n': expected COLUMN=VALUE\n");
+  CHECK(errorOf({"analyze", exampleFile, "--dv", "percent_correct", "--factor", "display",
+                 "--bad\nopt"}) ==
+        "depthcue analyze: unknown option '--bad\\nopt' (see 'depthcue analyze --help')\n");
+}
+
+TEST_CASE("analyze --fit psychometric --total fits counts like the trials they stand for") {
+  TempDir dir;
+  // The same data as counts (level, correct, total; two rows for level 2) and as trials.
+  const std::string counts =
+      dir.write("c.csv", "level,k,n\n1,6,10\n2,3,5\n2,4,7\n3,8,10\n4,11,12\n5,9,10\n");
+  std::string trialText = "level,correct\n";
+  const int rows[][3] = {{1, 6, 10}, {2, 7, 12}, {3, 8, 10}, {4, 11, 12}, {5, 9, 10}};
+  for (const auto& r : rows) {
+    for (int t = 0; t < r[2]; ++t) {
+      trialText += fmt::format("{},{}\n", r[0], t < r[1] ? 1 : 0);
+    }
+  }
+  const std::string trials = dir.write("t.csv", trialText);
+  const auto a = runDepthcue({"analyze", counts, "--fit", "psychometric", "--level", "level",
+                              "--correct", "k", "--total", "n", "--format", "json"});
+  const auto b = runDepthcue({"analyze", trials, "--fit", "psychometric", "--level", "level",
+                              "--correct", "correct", "--format", "json"});
+  REQUIRE(a.exitCode == 0);
+  REQUIRE(b.exitCode == 0);
+  CHECK(jsonRaw(a.out, "total") == "\"n\"");
+  CHECK(jsonRaw(b.out, "total") == "null");
+  CHECK(jsonNumber(a.out, "n", a.out.find("\"fits\"")) == 54.0);
+  CHECK(jsonNumber(a.out, "mu") == jsonNumber(b.out, "mu"));
+  CHECK(jsonNumber(a.out, "sigma") == jsonNumber(b.out, "sigma"));
+  CHECK(jsonNumber(a.out, "loglik") == jsonNumber(b.out, "loglik"));
+}
+
+TEST_CASE("analyze --total rejects counts that are not whole or exceed the trials") {
+  TempDir dir;
+  auto fit = [&](const std::string& text) {
+    const std::string file = dir.write("c.csv", text);
+    return errorOf({"analyze", file, "--fit", "psychometric", "--level", "level", "--correct", "k",
+                    "--total", "n"});
+  };
+  const std::string path = (dir.path() / "c.csv").string();
+  CHECK(fit("level,k,n\n1,2.5,10\n") ==
+        path + ":2: column 'k': '2.5' is not a whole number of correct trials\n");
+  CHECK(fit("level,k,n\n1,-1,10\n") ==
+        path + ":2: column 'k': '-1' is not a whole number of correct trials\n");
+  CHECK(fit("level,k,n\n1,2,0\n") ==
+        path + ":2: column 'n': '0' is not a whole number of trials >= 1\n");
+  CHECK(fit("level,k,n\n1,2,3.5\n") ==
+        path + ":2: column 'n': '3.5' is not a whole number of trials >= 1\n");
+  CHECK(fit("level,k,n\n1,7,5\n") ==
+        path + ":2: column 'k': 7 correct trials exceed the 5 trials in column 'n'\n");
+  CHECK(fit("level,k,m\n1,7,5\n") ==
+        "depthcue analyze: unknown column 'n' in " + path + " (columns: level, k, m)\n");
+}
+
+TEST_CASE("analyze --lapse-max bounds a free lapse and needs --lapse free") {
+  TempDir dir;
+  // 20 % errors at the top levels: a free lapse goes as high as its bound allows.
+  const std::string file =
+      dir.write("l.csv", "level,k,n\n1,52,100\n2,60,100\n3,70,100\n4,78,100\n5,80,100\n6,80,100\n");
+  const std::vector<std::string> base = {"analyze", file,    "--fit",     "psychometric",
+                                         "--level", "level", "--correct", "k",
+                                         "--total", "n",     "--format",  "json"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return runDepthcue(args);
+  };
+  const auto bounded = with({"--lapse", "free", "--lapse-max", "0.05"});
+  REQUIRE(bounded.exitCode == 0);
+  CHECK(jsonNumber(bounded.out, "lapse_max") == 0.05);
+  CHECK(jsonNumber(bounded.out, "lapse", bounded.out.find("\"fits\"")) == 0.05);
+  const auto wide = with({"--lapse", "free", "--lapse-max", "0.3"});
+  REQUIRE(wide.exitCode == 0);
+  const double lapse = jsonNumber(wide.out, "lapse", wide.out.find("\"fits\""));
+  CHECK(lapse > 0.15);
+  CHECK(lapse < 0.25);
+  CHECK(jsonRaw(with({}).out, "lapse_max") == "null");
+  auto errorWith = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return errorOf(args);
+  };
+  CHECK(errorWith({"--lapse-max", "0.05"}) ==
+        "depthcue analyze: --lapse-max 0.05: only with --lapse free (it bounds the free lapse)\n");
+  CHECK(errorWith({"--lapse", "0.02", "--lapse-max", "0.05"}) ==
+        "depthcue analyze: --lapse-max 0.05: only with --lapse free (it bounds the free lapse)\n");
+  CHECK(errorWith({"--lapse", "free", "--lapse-max", "1"}) ==
+        "depthcue analyze: --lapse-max 1: expected a rate in (0, 1)\n");
+  CHECK(errorWith({"--lapse", "free", "--lapse-max", "x"}) ==
+        "depthcue analyze: --lapse-max: 'x' is not a number\n");
+}
+
+TEST_CASE("a group whose free asymptotes exclude the threshold reports NA and the others fit") {
+  TempDir dir;
+  // Group a rises from chance; group b is flat at 90 % correct, so a free guess settles at
+  // 0.8 or above and psi never equals 0.75.
+  const std::string file = dir.write("g.csv", "s,level,k,n\n"
+                                              "a,1,52,100\na,2,60,100\na,3,78,100\na,4,93,100\n"
+                                              "b,1,90,100\nb,2,90,100\nb,3,90,100\nb,4,90,100\n");
+  const std::vector<std::string> base = {
+      "analyze", file,      "--fit", "psychometric", "--level", "level",   "--correct",
+      "k",       "--total", "n",     "--by",         "s",       "--guess", "free"};
+  auto json = base;
+  json.insert(json.end(), {"--format", "json"});
+  const auto j = runDepthcue(json);
+  REQUIRE(j.exitCode == 0);
+  const std::size_t a = j.out.find("{\"group\": \"a\"");
+  const std::size_t b = j.out.find("{\"group\": \"b\"");
+  REQUIRE(a != std::string::npos);
+  REQUIRE(b != std::string::npos);
+  CHECK(jsonRaw(j.out, "threshold", a) != "null");
+  CHECK(jsonNumber(j.out, "threshold", a) > 1.0);
+  CHECK(jsonRaw(j.out, "threshold", b) == "null");
+  CHECK(jsonRaw(j.out, "slope", b) == "null");
+  CHECK_THAT(j.out.substr(b), Catch::Contains("no threshold: the fitted psi spans ("));
+  const auto text = runDepthcue(base);
+  REQUIRE(text.exitCode == 0);
+  const std::size_t line = text.out.find("\nb ");
+  REQUIRE(line != std::string::npos);
+  const std::string row = text.out.substr(line + 1, text.out.find('\n', line + 1) - line - 1);
+  CHECK_THAT(row, Catch::Matches(R"(b .* NA +NA .*)")); // threshold and slope
+  CHECK_THAT(text.out, Catch::Contains("\nb: "));
+  CHECK_THAT(text.out, Catch::Contains("no threshold: the fitted psi spans ("));
 }

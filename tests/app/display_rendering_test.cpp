@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 using depthcue::test::lineCount;
@@ -43,8 +45,12 @@ TEST_CASE("render-scene writes every view, the framelets and a manifest for the 
   CHECK(fs::exists(out / "framelets" / "framelet_5.png"));
   CHECK(fs::exists(out / "simulated_design_viewer.png"));
   CHECK(fs::exists(out / "manifest.json"));
-  // The digest printed is the scene's, as the stimulus command printed it into the file.
-  CHECK_THAT(r.out, Catch::Contains("digest 1c003538eb1aaa1d"));
+  // The digest printed is the scene's, as the stimulus command wrote it into the file.
+  std::ifstream in(scene);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = text.find("\"digest\": \"");
+  REQUIRE(at != std::string::npos);
+  CHECK_THAT(r.out, Catch::Contains("digest " + text.substr(at + 11, 16) + "\n"));
 }
 
 TEST_CASE("render-scene through the stereo monitor writes both eyes and the composition", "[gl]") {

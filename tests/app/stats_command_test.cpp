@@ -16,6 +16,7 @@ void checkError(const std::vector<std::string>& args, const std::string& message
   CHECK(result.exitCode == 2);
   CHECK(result.err == message + "\n");
   CHECK(lineCount(result.err) == 1);
+  CHECK(result.out.empty()); // nothing half-printed before the failure
 }
 
 } // namespace
@@ -107,6 +108,30 @@ TEST_CASE("stats power reports bad arguments in one line") {
              "depthcue stats: --f: 'x' is not a number");
   checkError({"stats", "power", "--f", "0.2", "--groups", "2", "--n", "3", "--alpah", "0.1"},
              "depthcue stats: unknown option '--alpah' (see 'depthcue stats --help')");
+}
+
+TEST_CASE("stats power of a huge effect is 1, not a Boost error") {
+  const auto r = runDepthcue({"stats", "power", "--f", "1e6", "--groups", "2", "--n", "1000"});
+  CHECK(r.exitCode == 0);
+  CHECK(r.err.empty());
+  CHECK_THAT(r.out, Catch::EndsWith("power: 1.0000\n"));
+}
+
+TEST_CASE("stats power bounds DF1 and --groups and prints nothing before an error") {
+  checkError({"stats", "power", "--from-anova", "2,1e30,17"},
+             "depthcue stats: --from-anova: DF1 = 1e+30 is too large: a one-way design of at "
+             "most 1000000 groups has DF1 <= 999999");
+  checkError({"stats", "power", "--from-anova", "2,1000000,17"},
+             "depthcue stats: --from-anova: DF1 = 1e+06 is too large: a one-way design of at "
+             "most 1000000 groups has DF1 <= 999999");
+  checkError({"stats", "power", "--f", "0.25", "--groups", "9223372036854775807", "--power", "0.8"},
+             "depthcue stats: --groups 9223372036854775807 is too many: at most 1000000");
+  checkError({"stats", "power", "--f", "0.25", "--groups", "1000001", "--n", "10"},
+             "depthcue stats: --groups 1000001 is too many: at most 1000000");
+  checkError({"stats", "power", "--from-anova", "+-2,1,17"},
+             "depthcue stats: --from-anova: '+-2,1,17' is not F,DF1,DF2 (e.g. 2.485,1,17)");
+  checkError({"stats", "power", "--f", "+-0.25", "--groups", "2", "--n", "3"},
+             "depthcue stats: --f: '+-0.25' is not a number");
 }
 
 TEST_CASE("stats binomial prints p and the Clopper-Pearson interval") {

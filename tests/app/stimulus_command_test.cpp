@@ -1,5 +1,7 @@
 #include "run_command.hpp"
 
+#include "temp_files.hpp"
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -17,13 +19,6 @@ std::string slurp(const fs::path& path) {
   return s.str();
 }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("depthcue-stimulus-cli-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 } // namespace
 
 TEST_CASE("stimulus perlin prints the reference value with 17 significant digits") {
@@ -32,10 +27,18 @@ TEST_CASE("stimulus perlin prints the reference value with 17 significant digits
   CHECK(r.out == "0.13691995878400012\n");
   const auto negative = runDepthcue({"stimulus", "perlin", "-4.2", "10", "6"});
   CHECK(negative.out == "0.14208000000000043\n");
+  // Beyond the range of long long: the lattice index is reduced mod 256 first (no UB), and
+  // every double this large is a multiple of 256, so the point is a lattice point: 0.
+  const auto huge = runDepthcue({"stimulus", "perlin", "1e30", "0", "0"});
+  CHECK(huge.exitCode == 0);
+  CHECK(huge.out == "0\n");
+  CHECK(runDepthcue({"stimulus", "perlin", "-1e300", "0.5", "0.25"}).out ==
+        runDepthcue({"stimulus", "perlin", "0", "0.5", "0.25"}).out);
 }
 
 TEST_CASE("stimulus cylinder writes the same NRRD bytes and digest twice") {
-  const fs::path dir = scratch("cylinder");
+  const depthcue::test::TempDir temp;
+  const fs::path& dir = temp.path();
   const std::vector<std::string> common = {"stimulus", "cylinder", "--size", "32", "--seed", "7"};
   auto a = common;
   a.insert(a.end(), {"--out", (dir / "a.nrrd").string()});
@@ -52,7 +55,8 @@ TEST_CASE("stimulus cylinder writes the same NRRD bytes and digest twice") {
 }
 
 TEST_CASE("stimulus cylinder writes RAW + .inf in the study's format") {
-  const fs::path dir = scratch("raw");
+  const depthcue::test::TempDir temp;
+  const fs::path& dir = temp.path();
   const auto r = runDepthcue(
       {"stimulus", "cylinder", "--size", "16", "--seed", "1", "--out", (dir / "c.raw").string()});
   REQUIRE(r.exitCode == 0);
@@ -61,7 +65,8 @@ TEST_CASE("stimulus cylinder writes RAW + .inf in the study's format") {
 }
 
 TEST_CASE("stimulus cylinder rejects a size outside 8..512 and a missing seed") {
-  const fs::path dir = scratch("cylinder-errors");
+  const depthcue::test::TempDir temp;
+  const fs::path& dir = temp.path();
   const std::string out = (dir / "x.nrrd").string();
   auto r = runDepthcue({"stimulus", "cylinder", "--size", "600", "--seed", "1", "--out", out});
   CHECK(r.exitCode == 2);
@@ -85,7 +90,8 @@ TEST_CASE("stimulus rectangles prints both rectangles as JSON with the digest") 
       "536",      "--depth-mm", "30",        "--seed", "3"};
   const auto r = runDepthcue(args);
   REQUIRE(r.exitCode == 0);
-  CHECK_THAT(r.out, Catch::Contains("\"digest\": \"809b971dcce89bb3\""));
+  // Golden digest, changed from 809b971dcce89bb3 when the gap was put on a 1e-9 mm grid.
+  CHECK_THAT(r.out, Catch::Contains("\"digest\": \"07b5f14266f09fea\""));
   CHECK_THAT(r.out, Catch::Contains("\"backWidthMm\": 52.798507462686565"));
   CHECK(runDepthcue(args).out == r.out);
   const auto negative =
@@ -99,7 +105,8 @@ TEST_CASE("stimulus rectangles prints both rectangles as JSON with the digest") 
 }
 
 TEST_CASE("stimulus branches writes the same JSON twice and reports truth and unplaced count") {
-  const fs::path dir = scratch("branches");
+  const depthcue::test::TempDir temp;
+  const fs::path& dir = temp.path();
   const auto run = [&dir](const std::string& name) {
     return runDepthcue({"stimulus", "branches", "--branches", "20", "--lines", "1-5",
                         "--min-distance", "0.05", "--seed", "5", "--out", (dir / name).string()});
@@ -117,7 +124,8 @@ TEST_CASE("stimulus branches writes the same JSON twice and reports truth and un
 }
 
 TEST_CASE("stimulus branches rejects impossible requests with clear messages") {
-  const fs::path dir = scratch("branch-errors");
+  const depthcue::test::TempDir temp;
+  const fs::path& dir = temp.path();
   const std::string out = (dir / "x.json").string();
   const auto run = [&out](std::vector<std::string> extra) {
     std::vector<std::string> args = {"stimulus", "branches", "--seed", "1", "--out", out};

@@ -68,6 +68,27 @@ TEST_CASE("uniform reals lie in [0, 1) and have the right mean") {
   CHECK(sum / n == Approx(0.5).margin(5 * 6.5e-4));
 }
 
+TEST_CASE("uniform reals in [low, high) never return high, even where rounding reaches it") {
+  // With one ulp between low and high, low + (high - low) u rounds to high for u > 1/2.
+  const double cases[][2] = {
+      {1.0, 1.0 + 0x1p-52}, {1e16, 1e16 + 2.0}, {-0x1p-1074, 0.0}, {-1.0 - 0x1p-52, -1.0}};
+  for (const auto& c : cases) {
+    Random random(3);
+    for (int i = 0; i < 1000; ++i) {
+      const double x = random.uniform(c[0], c[1]);
+      REQUIRE(x >= c[0]);
+      REQUIRE(x < c[1]);
+    }
+  }
+  // An ordinary range is unchanged: low + (high - low) u exactly.
+  Random a(11);
+  Random b(11);
+  for (int i = 0; i < 1000; ++i) {
+    const double u = b.uniform();
+    CHECK(a.uniform(-3.0, 5.0) == -3.0 + 8.0 * u);
+  }
+}
+
 TEST_CASE("integers in a range cover every value evenly and never leave it") {
   Random random(11);
   std::array<int, 7> counts{};

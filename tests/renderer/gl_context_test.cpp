@@ -82,3 +82,28 @@ TEST_CASE("the embedded shaders include the full-screen triangle") {
   CHECK(std::find(names.begin(), names.end(), "fullscreen.vert") != names.end());
   CHECK_THAT(shaderSource("fullscreen.vert"), Catch::StartsWith("#version 450 core"));
 }
+
+TEST_CASE("an EGL device index that does not exist names how many devices there are", "[gl]") {
+  GlContextOptions options;
+  options.platform = EglPlatform::Device;
+  options.deviceIndex = 99;
+  CHECK_THROWS_WITH(GlContext(options),
+                    Catch::Matches("EGL: device index 99 requested, [0-9]+ device\\(s\\) found"));
+}
+
+TEST_CASE("the EGL platform and device come from the environment") {
+  setenv("DEPTHCUE_EGL_PLATFORM", "surfaceless", 1);
+  setenv("DEPTHCUE_EGL_DEVICE", "2", 1);
+  const GlContextOptions options = glContextOptionsFromEnvironment();
+  CHECK(options.platform == EglPlatform::Surfaceless);
+  CHECK(options.deviceIndex == 2);
+  setenv("DEPTHCUE_EGL_PLATFORM", "vulkan", 1);
+  CHECK_THROWS_WITH(glContextOptionsFromEnvironment(),
+                    "DEPTHCUE_EGL_PLATFORM: 'vulkan' is not auto, surfaceless or device");
+  setenv("DEPTHCUE_EGL_PLATFORM", "auto", 1);
+  setenv("DEPTHCUE_EGL_DEVICE", "first", 1);
+  CHECK_THROWS_WITH(glContextOptionsFromEnvironment(),
+                    "DEPTHCUE_EGL_DEVICE: 'first' is not a device index (0, 1, ...)");
+  unsetenv("DEPTHCUE_EGL_PLATFORM");
+  unsetenv("DEPTHCUE_EGL_DEVICE");
+}

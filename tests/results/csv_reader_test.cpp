@@ -210,10 +210,48 @@ TEST_CASE("a row with too many or too few fields is an error naming its line") {
   CHECK(errorOf(dir, "a,b\n1,\"x\ny\"\n5\n") == "bad.csv:4: row has 1 field, the header has 2");
 }
 
-TEST_CASE("an empty line in a file of several columns is an error") {
+TEST_CASE("an empty line in the middle of a file of several columns is an error") {
   TempDir dir;
   CHECK(errorOf(dir, "a,b\n1,2\n\n3,4\n") == "bad.csv:3: empty line: the header has 2 fields");
-  CHECK(errorOf(dir, "a,b\n1,2\r\n\r\n") == "bad.csv:3: empty line: the header has 2 fields");
+  CHECK(errorOf(dir, "a,b\n1,2\r\n\r\n3,4\r\n") ==
+        "bad.csv:3: empty line: the header has 2 fields");
+  CHECK(errorOf(dir, "a,b\n1,2\n\n\n3,4\n\n") == "bad.csv:3: empty line: the header has 2 fields");
+}
+
+TEST_CASE("blank lines at the end of a file are not rows") {
+  TempDir dir;
+  for (const char* text : {"a,b\n1,2\n\n", "a,b\n1,2\r\n\r\n", "a,b\n1,2\n\n\r\n\n"}) {
+    const Table t = readText(dir, text);
+    REQUIRE(t.rowCount() == 1);
+    CHECK(row(t, 0) == Row{"1", "2"});
+    CHECK(t.origin(0).line == 2);
+  }
+}
+
+TEST_CASE("a quoted field with a line break is escaped in messages, so they stay one line") {
+  TempDir dir;
+  CHECK(errorOf(dir, "\"r\nt\",x,\"r\nt\"\n1,2,3\n") ==
+        "bad.csv:1: header field 3: duplicate column name 'r\\nt' (also field 1)");
+  CHECK(errorOf(dir, "\"a\rb\",c\n1,\"x\"y\n") ==
+        "bad.csv:2: field 2 ('c'): text after the closing quote");
+  CHECK(errorOf(dir, "\"a\rb\",c\n\"x\"y,1\n") ==
+        "bad.csv:2: field 1 ('a\\rb'): text after the closing quote");
+}
+
+TEST_CASE("a file read in one go keeps its last byte and the exact content") {
+  TempDir dir;
+  // Sizes around the 64 KiB block boundary, without and with a final line break.
+  for (const std::size_t size : {std::size_t{65535}, std::size_t{65536}, std::size_t{65537}}) {
+    std::string text = "v\n";
+    while (text.size() < size - 1) {
+      text += "7\n";
+    }
+    text.resize(size - 1);
+    text += '9';
+    const Table t = readText(dir, text);
+    REQUIRE(t.rowCount() > 0);
+    CHECK(t.cell(t.rowCount() - 1, 0).back() == '9');
+  }
 }
 
 TEST_CASE("an empty file is an error") {

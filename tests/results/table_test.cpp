@@ -72,6 +72,42 @@ TEST_CASE("a non-numeric value is an error naming file, line and column") {
   CHECK(*t.number(1, rt) == 2.0);
 }
 
+TEST_CASE("a sign after a '+' is not a number") {
+  TempDir dir;
+  const std::string path = dir.write("s.csv", "rt\n+-5\n++5\n+\n-5\n+5\n");
+  const Table t = readCsvFile(path);
+  CHECK(inputErrorOf(dir, [&] { t.number(0, 0); }) ==
+        "s.csv:2: column 'rt': '+-5' is not a number");
+  CHECK(inputErrorOf(dir, [&] { t.number(1, 0); }) ==
+        "s.csv:3: column 'rt': '++5' is not a number");
+  CHECK(inputErrorOf(dir, [&] { t.number(2, 0); }) == "s.csv:4: column 'rt': '+' is not a number");
+  CHECK(*t.number(3, 0) == -5.0);
+  CHECK(*t.number(4, 0) == 5.0);
+  CHECK_FALSE(parseNumber("+-5").has_value());
+  CHECK_FALSE(parseNumber("-+5").has_value());
+}
+
+TEST_CASE("cell and column text with line breaks is escaped in messages, so they stay one line") {
+  TempDir dir;
+  const Table t = readCsvFile(dir.write("q.csv", "\"r\nt\",b\n\"1\n2\",x\n"));
+  CHECK(inputErrorOf(dir, [&] { t.number(0, 0); }) ==
+        "q.csv:3: column 'r\\nt': '1\\n2' is not a number"); // the header spans lines 1-2
+  CHECK(inputErrorOf(dir, [&] { t.columnIndex("a\r\x01"); }) ==
+        "unknown column 'a\\r\\x01' in q.csv (columns: r\\nt, b)");
+}
+
+TEST_CASE("pooled tables with the same names but a repeated one differ in size") {
+  TempDir dir;
+  Table a = readCsvFile(dir.write("a.csv", "s,v\nx,1\n"));
+  Table b;
+  Table::Builder build{b};
+  build.addFile("b.csv");
+  build.setColumns({"s", "v", "v"});
+  const std::vector<Table> tables = {a, b};
+  CHECK(inputErrorOf(dir, [&] { poolTables(tables); }) ==
+        "b.csv:1: header differs from a.csv: 3 columns instead of 2");
+}
+
 TEST_CASE("an unknown column is an error naming the file and the known columns") {
   TempDir dir;
   const Table t = readCsvFile(dir.write("a.csv", "subject,rt\na,1\n"));

@@ -158,3 +158,32 @@ TEST_CASE("impossible branch requests give clear errors") {
   CHECK_THROWS_AS(generateBranches(p), depthcue::DomainError);
   CHECK_THROWS_WITH(generateBranches(p), Catch::Contains("leaves no room for the target branch"));
 }
+
+TEST_CASE("a large min distance succeeds exactly when the seed makes branch 1 the target") {
+  // The documented rule: branch 1's first line always fits; a later target fits no line when
+  // r = 1.7 leaves no room beside branch 1. Both outcomes occur among a few seeds.
+  int succeeded = 0;
+  int refused = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    BranchParams p;
+    p.branches = 4;
+    p.minDistance = 1.7;
+    p.seed = seed;
+    try {
+      const BranchStructure s = generateBranches(p);
+      CHECK(s.targetBranch == 0);
+      CHECK(s.branches[0].lines() >= 1);
+      CHECK(s.unplacedVertices > 0);
+      ++succeeded;
+    } catch (const depthcue::DomainError& e) {
+      const std::string message = e.what();
+      CHECK_THAT(message, Catch::StartsWith("branch structure: min distance 1.7 leaves no room "
+                                            "for the target branch (branch "));
+      CHECK_FALSE(message.starts_with("branch structure: min distance 1.7 leaves no room for the "
+                                      "target branch (branch 1 "));
+      ++refused;
+    }
+  }
+  CHECK(succeeded > 0);
+  CHECK(refused > 0);
+}

@@ -2,6 +2,8 @@
 #include "depthcue/stimuli/digest.hpp"
 #include "depthcue/stimuli/export.hpp"
 
+#include "temp_files.hpp"
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -17,13 +19,6 @@ std::string slurp(const fs::path& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("depthcue-stimuli-test-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
 }
 
 // FNV-1a written out independently, over bytes the test assembles by hand.
@@ -122,7 +117,8 @@ TEST_CASE("NRRD export carries type, sizes and spacing, then the raw voxels") {
   v.dims = {2, 2, 1};
   v.spacingMm = {0.5, 0.25, 2.0};
   v.voxels = std::vector<std::uint16_t>{1, 258, 3, 65535};
-  const fs::path dir = scratch("nrrd");
+  const depthcue::test::TempDir temp;
+  const fs::path& dir = temp.path();
   writeNrrd(dir / "v.nrrd", v);
   const std::string text = slurp(dir / "v.nrrd");
   const std::string header = "NRRD0004\n# depthcue stimulus volume\ntype: uint16\ndimension: 3\n"
@@ -139,7 +135,8 @@ TEST_CASE("RAW + .inf export writes the bytes and the three dimensions") {
   VolumeData v;
   v.dims = {3, 1, 2};
   v.voxels = std::vector<std::uint8_t>{0, 1, 2, 253, 254, 255};
-  const fs::path dir = scratch("raw");
+  const depthcue::test::TempDir temp;
+  const fs::path& dir = temp.path();
   writeRawInf(dir / "cyl.raw", v);
   CHECK(slurp(dir / "cyl.raw") == std::string("\x00\x01\x02\xfd\xfe\xff", 6));
   CHECK(slurp(dir / "cyl.inf") == "3 1 2\n");
@@ -152,7 +149,8 @@ TEST_CASE("RAW + .inf export writes the bytes and the three dimensions") {
 }
 
 TEST_CASE("a write into a missing folder fails naming the file and leaves nothing") {
-  const fs::path dir = scratch("missing");
+  const depthcue::test::TempDir temp;
+  const fs::path& dir = temp.path();
   const fs::path target = dir / "no-such-folder" / "x.json";
   CHECK_THROWS_AS(writeFileAtomically(target, "{}"), depthcue::IoError);
   CHECK_THROWS_WITH(writeFileAtomically(target, "{}"),
@@ -161,9 +159,27 @@ TEST_CASE("a write into a missing folder fails naming the file and leaves nothin
 }
 
 TEST_CASE("an atomic write replaces the old content completely") {
-  const fs::path dir = scratch("replace");
+  const depthcue::test::TempDir temp;
+  const fs::path& dir = temp.path();
   writeFileAtomically(dir / "a.txt", "a long first version");
   writeFileAtomically(dir / "a.txt", "short");
   CHECK(slurp(dir / "a.txt") == "short");
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}) == 1);
+}
+
+TEST_CASE("minus zero and plus zero hash alike, as they are the same position") {
+  Scene plus;
+  plus.kind = "rectangles";
+  Rectangle r;
+  r.centreMm = {0.0, 1.0, 0.0};
+  r.widthMm = 10.0;
+  r.heightMm = 5.0;
+  plus.rectangles = {r};
+  Scene minus = plus;
+  minus.rectangles[0].centreMm = {-0.0, 1.0, -0.0};
+  CHECK(sceneDigest(minus) == sceneDigest(plus));
+  // A real difference still shows.
+  Scene moved = plus;
+  moved.rectangles[0].centreMm.x = 0x1p-1074;
+  CHECK(sceneDigest(moved) != sceneDigest(plus));
 }

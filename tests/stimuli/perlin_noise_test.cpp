@@ -101,6 +101,18 @@ TEST_CASE("noise repeats every 256 lattice cells") {
   }
 }
 
+TEST_CASE("noise of coordinates beyond the range of long long is defined by its period") {
+  // Doubles of magnitude >= 2^61 are multiples of 256, so they fall on cell 0 of the period.
+  for (double big : {0x1p61, 1e30, -1e30, 1e300, -1.7976931348623157e308}) {
+    CHECK(perlinNoise(big, 0.5, 0.25) == perlinNoise(0.0, 0.5, 0.25));
+    CHECK(perlinNoise(0.75, big, 0.25) == perlinNoise(0.75, 0.0, 0.25));
+    CHECK(perlinNoise(0.75, 0.5, big) == perlinNoise(0.75, 0.5, 0.0));
+  }
+  // 2^51 + 0.5 is exact and 2^51 = 0 mod 256: the same noise as at 0.5.
+  CHECK(perlinNoise(0x1p51 + 0.5, 1.25, 2.5) == perlinNoise(0.5, 1.25, 2.5));
+  CHECK(perlinNoise(-0x1p51 + 0.5, 1.25, 2.5) == perlinNoise(0.5, 1.25, 2.5));
+}
+
 TEST_CASE("noise stays within its known range and is not constant") {
   // The reported maximum of 3D improved noise is ≈ 1.0364; the construction's trivial bound
   // (a convex blend of gradients of magnitude ≤ 2) is 2.

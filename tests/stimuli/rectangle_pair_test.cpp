@@ -133,7 +133,9 @@ TEST_CASE("the front side comes from the trial seed") {
   }
   CHECK(left > 70);
   CHECK(left < 130);
-  CHECK(digestHex(sceneDigest(makeRectanglePair(study(30.0, 3)).scene)) == "809b971dcce89bb3");
+  // Golden digest; it changed (from 809b971dcce89bb3) when the gap was put on the 1e-9 mm
+  // grid so that it no longer depends on the last bit of libm's tan.
+  CHECK(digestHex(sceneDigest(makeRectanglePair(study(30.0, 3)).scene)) == "07b5f14266f09fea");
 }
 
 TEST_CASE("impossible rectangle parameters are rejected") {
@@ -148,4 +150,22 @@ TEST_CASE("impossible rectangle parameters are rejected") {
   p = study(10.0, 1);
   p.fieldOfViewDeg = 180.0;
   CHECK_THROWS_AS(makeRectanglePair(p), depthcue::InputError);
+}
+
+TEST_CASE("the no-overlap gap lies on a 1e-9 mm grid, at most one step above the bound") {
+  // 30 mm deep with a 60 degree field of view: 30 tan(30 deg) = 10 sqrt 3 = 17.32050807568877...
+  CHECK(noOverlapGapMm(30.0, 60.0, 0.0) == 17.320508076);
+  // 100 tan(45 deg) = 100 exactly, on the grid (up to tan's rounding of 1 - 1 ulp or so).
+  const double right = noOverlapGapMm(100.0, 90.0, 2.0);
+  CHECK(std::abs(right - 102.0) <= 1e-9);
+  for (double depth : {0.5, 3.0, 17.0, 250.0}) {
+    for (double fov : {10.0, 33.3, 75.0, 120.0}) {
+      const double exact = depth * std::tan(0.5 * fov * std::numbers::pi / 180.0) + 1.5;
+      const double gap = noOverlapGapMm(depth, fov, 1.5);
+      const double steps = gap * 1e9;
+      CHECK(std::abs(steps - std::round(steps)) < 1e-3);
+      CHECK(gap >= exact - 1e-12);
+      CHECK(gap - exact <= 1e-9 + 1e-12);
+    }
+  }
 }

@@ -1,7 +1,9 @@
 #include "depthcue/core/random.hpp"
 #include "depthcue/stimuli/segment_distance.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <glm/geometric.hpp>
 
 using namespace depthcue::stimuli;
@@ -23,7 +25,58 @@ double bruteForce(dvec3 p0, dvec3 p1, dvec3 q0, dvec3 q1, int n) {
   return best;
 }
 
+// The exact distance by another method, in long double: the distance from the point p(s) to
+// segment q is convex in s, so a ternary search over s in [0, 1] finds its minimum; each
+// point-segment distance is a clamped projection, which does not cancel.
+long double referenceDistance(dvec3 p0, dvec3 p1, dvec3 q0, dvec3 q1) {
+  using L = long double;
+  const L d1[3] = {L(p1.x) - p0.x, L(p1.y) - p0.y, L(p1.z) - p0.z};
+  const L d2[3] = {L(q1.x) - q0.x, L(q1.y) - q0.y, L(q1.z) - q0.z};
+  const L e = d2[0] * d2[0] + d2[1] * d2[1] + d2[2] * d2[2];
+  auto at = [&](L s) {
+    const L p[3] = {p0.x + s * d1[0], p0.y + s * d1[1], p0.z + s * d1[2]};
+    const L w[3] = {p[0] - q0.x, p[1] - q0.y, p[2] - q0.z};
+    const L t = std::clamp((w[0] * d2[0] + w[1] * d2[1] + w[2] * d2[2]) / e, L(0), L(1));
+    const L r[3] = {w[0] - t * d2[0], w[1] - t * d2[1], w[2] - t * d2[2]};
+    return std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  };
+  L low = 0, high = 1;
+  for (int i = 0; i < 300; ++i) {
+    const L a = low + (high - low) / 3;
+    const L b = high - (high - low) / 3;
+    if (at(a) < at(b)) {
+      high = b;
+    } else {
+      low = a;
+    }
+  }
+  return std::min({at(low), at(0), at(1)});
+}
+
 } // namespace
+
+TEST_CASE("near-parallel segments get the exact distance, not one a little above it") {
+  // Directions 1e-8 .. 1e-7 rad apart, where a e - b^2 cancels to rounding noise.
+  int checked = 0;
+  for (double angle : {1e-8, 2e-8, 5e-8, 1e-7, 3e-7}) {
+    for (double offset : {1e-3, 0.02, 0.3}) {
+      for (double shift : {-0.6, -0.25, 0.0, 0.4, 0.9}) {
+        const dvec3 p0(0.1, 0.2, 0.3);
+        const dvec3 p1 = p0 + dvec3(1.0, 0.0, 0.0);
+        const dvec3 q0 = p0 + dvec3(shift, offset, 0.5 * offset);
+        const dvec3 q1 = q0 + dvec3(std::cos(angle), std::sin(angle), 0.3 * std::sin(angle));
+        const long double reference = referenceDistance(p0, p1, q0, q1);
+        INFO("angle " << angle << " offset " << offset << " shift " << shift);
+        CHECK(std::abs(static_cast<long double>(segmentDistance(p0, p1, q0, q1)) - reference) <
+              1e-15L);
+        CHECK(std::abs(static_cast<long double>(segmentDistance(q0, q1, p0, p1)) - reference) <
+              1e-15L);
+        ++checked;
+      }
+    }
+  }
+  CHECK(checked == 75);
+}
 
 TEST_CASE("segment distance agrees with brute-force sampling for random segments") {
   depthcue::Random rng(99);

@@ -5,6 +5,8 @@
 #include "depthcue/analysis/psychometric.hpp"
 #include "depthcue/analysis/variance_tests.hpp"
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/json_text.hpp"
+#include "depthcue/core/quoted_text.hpp"
 #include "depthcue/results/csv_field.hpp"
 #include "depthcue/results/pooling.hpp"
 #include "depthcue/results/row_selection.hpp"
@@ -12,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <map>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -41,7 +44,7 @@ Format parseFormat(Args& args) {
   if (text == "markdown") {
     return Format::Markdown;
   }
-  args.fail(fmt::format("--format '{}': expected text, json, csv or markdown", text));
+  args.fail(fmt::format("--format {}: expected text, json, csv or markdown", quotedText(text)));
 }
 
 // ---- number and string formatting ------------------------------------------------------------
@@ -83,36 +86,6 @@ std::string exactCsv(double x) {
 }
 std::string exactCsv(const std::optional<double>& x) {
   return x ? exactCsv(*x) : "";
-}
-
-std::string jsonString(std::string_view text) {
-  std::string out = "\"";
-  for (char c : text) {
-    switch (c) {
-    case '"':
-      out += "\\\"";
-      break;
-    case '\\':
-      out += "\\\\";
-      break;
-    case '\n':
-      out += "\\n";
-      break;
-    case '\r':
-      out += "\\r";
-      break;
-    case '\t':
-      out += "\\t";
-      break;
-    default:
-      if (static_cast<unsigned char>(c) < 0x20) {
-        out += fmt::format("\\u{:04x}", static_cast<unsigned>(static_cast<unsigned char>(c)));
-      } else {
-        out += c;
-      }
-    }
-  }
-  return out + "\"";
 }
 
 std::string jsonStringArray(const std::vector<std::string>& items) {
@@ -203,7 +176,8 @@ std::vector<results::RowFilter> parseFilters(Args& args) {
 std::string filterText(const std::vector<results::RowFilter>& filters) {
   std::string text;
   for (const auto& f : filters) {
-    text += fmt::format("{}{}={}", text.empty() ? "" : ", ", f.column, f.value);
+    text += fmt::format("{}{}={}", text.empty() ? "" : ", ", escapedText(f.column),
+                        escapedText(f.value));
   }
   return text;
 }
@@ -240,8 +214,8 @@ TestChoice parseTest(Args& args) {
   } else if (text == "all") {
     choice = TestChoice{true, true, true, true};
   } else {
-    args.fail(
-        fmt::format("--test '{}': expected anova, welch, levene, brown-forsythe or all", text));
+    args.fail(fmt::format("--test {}: expected anova, welch, levene, brown-forsythe or all",
+                          quotedText(text)));
   }
   return choice;
 }
@@ -296,16 +270,17 @@ OneWayReport oneWay(const Table& table, const std::string& dv, const std::string
     results::NumericColumn column = results::numericColumn(table, g.rows, dvColumn);
     report.excludedMissing += column.missing;
     if (column.values.empty()) {
-      throw InputError(fmt::format("{} '{}' has no value of '{}' left after excluding {} missing",
-                                   factor, g.level, dv, column.missing));
+      throw InputError(fmt::format("{} {} has no value of {} left after excluding {} missing",
+                                   escapedText(factor), quotedText(g.level), quotedText(dv),
+                                   column.missing));
     }
     groups.push_back(Group{g.level, std::move(column.values)});
   }
   if (groups.size() < 2) {
     throw InputError(fmt::format(
-        "factor '{}' has {} level{} in the selected rows; a one-way ANOVA needs at least two",
-        factor, groups.size(),
-        groups.size() == 1 ? fmt::format(" ('{}')", groups.front().name) : "s"));
+        "factor {} has {} level{} in the selected rows; a one-way ANOVA needs at least two",
+        quotedText(factor), groups.size(),
+        groups.size() == 1 ? fmt::format(" ({})", quotedText(groups.front().name)) : "s"));
   }
   for (const Group& g : groups) {
     report.groups.push_back(analysis::describe(g));
@@ -492,6 +467,7 @@ std::string oneWayJson(const OneWayReport& r) {
 
 struct FitRequest {
   std::string level, correct;
+  std::optional<std::string> total; // with it, `correct` counts the correct trials of a row
   std::optional<std::string> by;
   analysis::PsychometricOptions options;
   std::string functionName;
@@ -523,6 +499,7 @@ FitRequest parseFitRequest(Args& args) {
   }
   request.level = *level;
   request.correct = *correct;
+  request.total = args.option("total");
   request.by = args.option("by");
   analysis::PsychometricOptions& o = request.options;
   request.functionName = args.option("function").value_or("gauss");
@@ -533,8 +510,8 @@ FitRequest parseFitRequest(Args& args) {
   } else if (request.functionName == "weibull") {
     o.shape = analysis::PsychometricShape::Weibull;
   } else {
-    args.fail(
-        fmt::format("--function '{}': expected gauss, logistic or weibull", request.functionName));
+    args.fail(fmt::format("--function {}: expected gauss, logistic or weibull",
+                          quotedText(request.functionName)));
   }
   auto rate = [&](std::string_view name, double& value, bool& isFree) {
     if (auto text = args.option(name)) {
@@ -550,6 +527,16 @@ FitRequest parseFitRequest(Args& args) {
   };
   rate("guess", o.guess, o.guessFree);
   rate("lapse", o.lapse, o.lapseFree);
+  if (auto text = args.option("lapse-max")) {
+    if (!o.lapseFree) {
+      args.fail(
+          fmt::format("--lapse-max {}: only with --lapse free (it bounds the free lapse)", *text));
+    }
+    o.lapseMax = args.toDouble(*text, "--lapse-max");
+    if (!(o.lapseMax > 0.0 && o.lapseMax < 1.0)) {
+      args.fail(fmt::format("--lapse-max {}: expected a rate in (0, 1)", *text));
+    }
+  }
   if (o.lapseFree && o.lapse > o.lapseMax) {
     o.lapse = 0.0;
   }
@@ -574,14 +561,75 @@ FitRequest parseFitRequest(Args& args) {
   return request;
 }
 
+// Per-level counts of one group's rows: trial rows (level, 0/1 correct) or, with --total,
+// count rows (level, correct trials, trials); rows with a missing cell are counted in
+// `excludedMissing`.
+std::vector<analysis::LevelCount> groupCounts(const Table& table, const FitRequest& request,
+                                              const std::vector<std::size_t>& rows,
+                                              std::size_t& excludedMissing) {
+  const std::size_t levelColumn = table.columnIndex(request.level);
+  const std::size_t correctColumn = table.columnIndex(request.correct);
+  // A plain index and a flag (an optional index trips GCC's maybe-uninitialized warning).
+  const bool counted = request.total.has_value();
+  const std::size_t totalColumn = counted ? table.columnIndex(*request.total) : 0;
+  std::map<double, analysis::LevelCount> counts;
+  for (std::size_t row : rows) {
+    const auto level = table.number(row, levelColumn);
+    const auto answer = table.number(row, correctColumn);
+    const auto total = counted ? table.number(row, totalColumn) : std::optional(1.0);
+    if (!level || !answer || !total) {
+      ++excludedMissing;
+      continue;
+    }
+    if (!counted && *answer != 0.0 && *answer != 1.0) {
+      throw InputError(fmt::format("{}: column {}: {} is not 0 or 1", table.location(row),
+                                   quotedText(request.correct),
+                                   quotedText(table.cell(row, correctColumn))));
+    }
+    // Counts are whole numbers below 2^53, where a double holds every integer exactly.
+    constexpr double kMaxCount = 9007199254740992.0;
+    if (counted && !(*total >= 1.0 && *total <= kMaxCount && *total == std::floor(*total))) {
+      throw InputError(fmt::format("{}: column {}: {} is not a whole number of trials >= 1",
+                                   table.location(row), quotedText(*request.total),
+                                   quotedText(table.cell(row, totalColumn))));
+    }
+    if (counted && !(*answer >= 0.0 && *answer == std::floor(*answer))) {
+      throw InputError(fmt::format("{}: column {}: {} is not a whole number of correct trials",
+                                   table.location(row), quotedText(request.correct),
+                                   quotedText(table.cell(row, correctColumn))));
+    }
+    if (counted && *answer > *total) {
+      throw InputError(fmt::format("{}: column {}: {} correct trials exceed the {} trials in "
+                                   "column {}",
+                                   table.location(row), quotedText(request.correct),
+                                   table.cell(row, correctColumn), table.cell(row, totalColumn),
+                                   quotedText(*request.total)));
+    }
+    analysis::LevelCount& c = counts[*level];
+    c.level = *level;
+    c.correct += static_cast<std::size_t>(*answer);
+    c.total += static_cast<std::size_t>(*total);
+  }
+  std::vector<analysis::LevelCount> out;
+  out.reserve(counts.size());
+  for (const auto& [level, count] : counts) {
+    out.push_back(count);
+  }
+  return out;
+}
+
 FitReport fitGroups(const Table& table, const FitRequest& request,
                     const std::vector<results::RowFilter>& filters) {
   FitReport report;
   report.request = request;
   report.files = table.files();
   report.filters = filters;
-  const std::size_t levelColumn = table.columnIndex(request.level);
-  const std::size_t correctColumn = table.columnIndex(request.correct);
+  // Unknown columns are reported before anything else.
+  table.columnIndex(request.level);
+  table.columnIndex(request.correct);
+  if (request.total) {
+    table.columnIndex(*request.total);
+  }
   const std::vector<std::size_t> rows = selectedRows(table, filters);
   report.rows = rows.size();
 
@@ -594,31 +642,16 @@ FitReport fitGroups(const Table& table, const FitRequest& request,
     groups.push_back(results::RowGroup{"all", rows});
   }
   for (const results::RowGroup& g : groups) {
-    std::vector<double> levels;
-    std::vector<int> correct;
-    for (std::size_t row : g.rows) {
-      const auto level = table.number(row, levelColumn);
-      const auto answer = table.number(row, correctColumn);
-      if (!level || !answer) {
-        ++report.excludedMissing;
-        continue;
-      }
-      if (*answer != 0.0 && *answer != 1.0) {
-        throw InputError(fmt::format("{}: column '{}': '{}' is not 0 or 1", table.location(row),
-                                     request.correct, table.cell(row, correctColumn)));
-      }
-      levels.push_back(*level);
-      correct.push_back(*answer == 1.0 ? 1 : 0);
+    const std::vector<analysis::LevelCount> counts =
+        groupCounts(table, request, g.rows, report.excludedMissing);
+    if (counts.empty()) {
+      throw InputError(fmt::format("group {} has no {} left after excluding missing values",
+                                   quotedText(g.level), request.total ? "row" : "trial"));
     }
-    if (levels.empty()) {
-      throw InputError(
-          fmt::format("group '{}' has no trial left after excluding missing values", g.level));
-    }
-    const auto counts = analysis::countTrials(levels, correct);
     try {
       report.fits.push_back(FitResult{g.level, analysis::fitPsychometric(counts, request.options)});
     } catch (const DomainError& e) {
-      throw DomainError(fmt::format("group '{}': {}", g.level, e.what()));
+      throw DomainError(fmt::format("group {}: {}", quotedText(g.level), e.what()));
     }
   }
   return report;
@@ -661,6 +694,9 @@ std::string fitHeading(const FitReport& r) {
       r.files.size(), r.files.size() == 1 ? "" : "s", o.guessFree ? "free" : human(o.guess),
       o.lapseFree ? fmt::format("free in [0, {}]", human(o.lapseMax)) : human(o.lapse),
       human(o.thresholdProportion));
+  if (r.request.total) {
+    line += fmt::format("; counts of {} trials per row", *r.request.total);
+  }
   if (r.request.by) {
     line += fmt::format("; groups by {}", *r.request.by);
   }
@@ -729,15 +765,18 @@ std::string intervalJson(const std::optional<analysis::Interval>& i) {
 std::string fitJson(const FitReport& r) {
   const auto& o = r.request.options;
   std::string out = "{\n";
-  out += fmt::format("  \"level\": {},\n  \"correct\": {},\n  \"by\": {},\n  \"function\": {},\n"
-                     "  \"files\": {},\n",
+  out += fmt::format("  \"level\": {},\n  \"correct\": {},\n  \"total\": {},\n  \"by\": {},\n"
+                     "  \"function\": {},\n  \"files\": {},\n",
                      jsonString(r.request.level), jsonString(r.request.correct),
+                     r.request.total ? jsonString(*r.request.total) : "null",
                      r.request.by ? jsonString(*r.request.by) : "null",
                      jsonString(r.request.functionName), jsonStringArray(r.files));
-  out += fmt::format("  \"guess_free\": {},\n  \"lapse_free\": {},\n  \"threshold_proportion\": "
-                     "{},\n  \"bootstrap\": {},\n  \"seed\": {},\n  \"ci_level\": {},\n",
-                     o.guessFree, o.lapseFree, exactJson(o.thresholdProportion), o.bootstrapSamples,
-                     o.bootstrapSeed, exactJson(o.ciLevel));
+  out += fmt::format(
+      "  \"guess_free\": {},\n  \"lapse_free\": {},\n  \"lapse_max\": {},\n"
+      "  \"threshold_proportion\": {},\n  \"bootstrap\": {},\n  \"seed\": {},\n"
+      "  \"ci_level\": {},\n",
+      o.guessFree, o.lapseFree, o.lapseFree ? exactJson(o.lapseMax) : std::string("null"),
+      exactJson(o.thresholdProportion), o.bootstrapSamples, o.bootstrapSeed, exactJson(o.ciLevel));
   out += fmt::format("  \"rows\": {},\n  \"excluded_missing\": {},\n  \"fits\": [\n", r.rows,
                      r.excludedMissing);
   for (std::size_t i = 0; i < r.fits.size(); ++i) {
@@ -759,13 +798,40 @@ std::string fitJson(const FitReport& r) {
 
 // ---- the command -----------------------------------------------------------------------------
 
+// The one rule for analyze's messages: a message about a place in an input file starts with
+// that file ("a.csv:4: ...", "a.csv: cannot open: ...") and is printed as it is; every other
+// message gets the command's prefix, "depthcue analyze: ", like usage errors.
+template <typename Work>
+auto withCommandPrefix(const std::vector<std::string>& files, Work&& work) -> decltype(work()) {
+  auto prefixed = [&](const Error& e) {
+    const std::string message = e.what();
+    for (const std::string& file : files) {
+      if (message.starts_with(file + ":")) {
+        return message;
+      }
+    }
+    return "depthcue analyze: " + message;
+  };
+  try {
+    return work();
+  } catch (const UsageError& e) {
+    throw UsageError(prefixed(e));
+  } catch (const IoError& e) {
+    throw IoError(prefixed(e));
+  } catch (const InputError& e) {
+    throw InputError(prefixed(e));
+  } catch (const DomainError& e) {
+    throw DomainError(prefixed(e));
+  }
+}
+
 int runAnalyze(Args& args, Streams& io) {
   const Format format = parseFormat(args);
   const std::vector<results::RowFilter> filters = parseFilters(args);
   const std::optional<std::string> fit = args.option("fit");
   if (fit) {
     if (*fit != "psychometric") {
-      args.fail(fmt::format("--fit '{}': expected psychometric", *fit));
+      args.fail(fmt::format("--fit {}: expected psychometric", quotedText(*fit)));
     }
     const FitRequest request = parseFitRequest(args);
     const std::vector<std::string> files = args.positionals();
@@ -773,7 +839,8 @@ int runAnalyze(Args& args, Streams& io) {
     if (files.empty()) {
       args.fail("missing result FILE (one or more CSV files)");
     }
-    const FitReport report = fitGroups(results::poolCsvFiles(files), request, filters);
+    const FitReport report = withCommandPrefix(
+        files, [&] { return fitGroups(results::poolCsvFiles(files), request, filters); });
     switch (format) {
     case Format::Text:
       io.out << fitText(report, false);
@@ -805,7 +872,8 @@ int runAnalyze(Args& args, Streams& io) {
   if (files.empty()) {
     args.fail("missing result FILE (one or more CSV files)");
   }
-  const OneWayReport report = oneWay(results::poolCsvFiles(files), *dv, *factor, filters, choice);
+  const OneWayReport report = withCommandPrefix(
+      files, [&] { return oneWay(results::poolCsvFiles(files), *dv, *factor, filters, choice); });
   switch (format) {
   case Format::Text:
     io.out << oneWayText(report);
@@ -833,16 +901,20 @@ const Command& analyzeCommand() {
       "                        [--format text|json|csv|markdown]\n"
       "       depthcue analyze FILE... --fit psychometric --level COLUMN --correct COLUMN\n"
       "                        [--by COLUMN] [--function gauss|logistic|weibull]\n"
-      "                        [--guess G|free] [--lapse L|free] [--bootstrap N] [--seed S]\n"
+      "                        [--total COLUMN] [--guess G|free] [--lapse L|free]\n"
+      "                        [--lapse-max L] [--bootstrap N] [--seed S]\n"
       "                        [--threshold P] [--where COLUMN=VALUE ...] [--format ...]\n\n"
       "Pools the rows of every FILE (their headers must hold the same columns) and keeps those\n"
       "matching every --where. The first form groups the --dv values by the --factor column\n"
       "and prints group descriptives and the one-way ANOVA table; --test adds Welch's ANOVA,\n"
       "Levene's or the Brown-Forsythe test (all: every one). The second form fits\n"
       "psi(x) = guess + (1 - guess - lapse) F(x) by maximum likelihood to trial rows (level,\n"
-      "0/1 correct), one fit per --by group; defaults: gauss, guess 0.5, lapse 0, threshold\n"
-      "0.75, no bootstrap, seed 1. Empty cells and NA are missing: excluded and counted,\n"
-      "never read as 0. JSON keys are documented in docs/analyze-json.md.\n",
+      "0/1 correct) or, with --total, to count rows (level, correct trials, trials), one fit\n"
+      "per --by group; defaults: gauss, guess 0.5, lapse 0 (free: in [0, --lapse-max], 0.1\n"
+      "unless given), threshold 0.75, no bootstrap, seed 1. A group whose fitted free\n"
+      "asymptotes exclude the threshold proportion reports it as NA. Empty cells and NA are\n"
+      "missing: excluded and counted, never read as 0. Messages about a place in a FILE start\n"
+      "with it; the others with 'depthcue analyze:'. JSON keys: docs/analyze-json.md.\n",
       runAnalyze};
   return command;
 }

@@ -1,9 +1,9 @@
 #include "depthcue/app/args.hpp"
 
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/parse_number.hpp"
+#include "depthcue/core/quoted_text.hpp"
 
-#include <charconv>
-#include <cmath>
 #include <fmt/format.h>
 
 namespace depthcue::app {
@@ -134,49 +134,24 @@ void Args::finish() const {
   }
   const std::string& first = tokens_.front();
   if (first.starts_with("--")) {
-    fail(fmt::format("unknown option '{}' (see 'depthcue {} --help')", first, command_));
+    fail(fmt::format("unknown option {} (see 'depthcue {} --help')", quotedText(first), command_));
   }
-  fail(fmt::format("unexpected argument '{}' (see 'depthcue {} --help')", first, command_));
+  fail(fmt::format("unexpected argument {} (see 'depthcue {} --help')", quotedText(first),
+                   command_));
 }
 
 std::optional<double> Args::parseDouble(std::string_view text) {
-  if (text.empty()) {
-    return std::nullopt;
-  }
-  const char* begin = text.data();
-  const char* end = text.data() + text.size();
-  if (*begin == '+') {
-    ++begin; // from_chars rejects a leading '+', which people do type
-  }
-  double value = 0.0;
-  auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec != std::errc{} || ptr != end || !std::isfinite(value)) {
-    return std::nullopt;
-  }
-  return value;
+  return depthcue::parseDouble(text);
 }
 
 std::optional<long long> Args::parseInteger(std::string_view text) {
-  if (text.empty()) {
-    return std::nullopt;
-  }
-  const char* begin = text.data();
-  const char* end = text.data() + text.size();
-  if (*begin == '+') {
-    ++begin;
-  }
-  long long value = 0;
-  auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec != std::errc{} || ptr != end) {
-    return std::nullopt;
-  }
-  return value;
+  return depthcue::parseInteger(text);
 }
 
 double Args::toDouble(std::string_view text, std::string_view what) const {
   auto value = parseDouble(text);
   if (!value) {
-    fail(fmt::format("{}: '{}' is not a number", what, text));
+    fail(fmt::format("{}: {} is not a number", what, quotedText(text)));
   }
   return *value;
 }
@@ -201,7 +176,7 @@ std::vector<double> Args::toNumberList(std::string_view text, std::size_t count,
     start = comma + 1;
   }
   if (values.size() != count) {
-    fail(fmt::format("{}: '{}' is not {}", what, text, shape));
+    fail(fmt::format("{}: {} is not {}", what, quotedText(text), shape));
   }
   return values;
 }
@@ -209,7 +184,7 @@ std::vector<double> Args::toNumberList(std::string_view text, std::size_t count,
 long long Args::toInteger(std::string_view text, std::string_view what) const {
   auto value = parseInteger(text);
   if (!value) {
-    fail(fmt::format("{}: '{}' is not a whole number", what, text));
+    fail(fmt::format("{}: {} is not a whole number", what, quotedText(text)));
   }
   return *value;
 }

@@ -3,9 +3,7 @@
 #include "depthcue/app/bench_support.hpp"
 #include "depthcue/protocols/display_description.hpp"
 #include "depthcue/renderer/display_renderer.hpp"
-#include "depthcue/renderer/framebuffer.hpp"
 #include "depthcue/renderer/gl_context.hpp"
-#include "depthcue/renderer/line_splitting.hpp"
 #include "depthcue/stimuli/branch_structure.hpp"
 
 #include <fmt/format.h>
@@ -41,39 +39,19 @@ int runDisplayBench(Args& args, Streams& io) {
                         context.info().version);
   const stimuli::Scene scene = benchScene();
 
+  // Both ways of filling the framelets, measured in the same run on the same scene.
   renderer::RenderOptions options;
-  renderer::LightFieldRenderer lightField(lf, options);
-  const Timing tessellate = timeRuns(3, [&] { lightField.setScene(scene); });
+  options.lightFieldTarget = renderer::LightFieldTarget::PerView;
+  renderer::LightFieldRenderer perView(lf, options);
+  const Timing tessellate = timeRuns(3, [&] { perView.setScene(scene); });
+  renderer::RenderOptions tiledOptions = options;
+  tiledOptions.lightFieldTarget = renderer::LightFieldTarget::FrameletTiles;
+  renderer::LightFieldRenderer tiled(lf, tiledOptions);
+  tiled.setScene(scene);
   std::size_t checksum = 0;
-  const Timing full = timeRuns(frames, [&] {
-    const auto frame = lightField.render();
-    checksum += frame.framelets.size();
-  });
-
-  // The peer, measured in the same run: the straightforward way, one 320×240 framebuffer and
-  // one readback per projector, framelets packed afterwards from the 96 separate views.
-  std::vector<renderer::LightFieldProjectionParams> projectors;
-  for (int p = 0; p < static_cast<int>(lf.projectors.size()); ++p) {
-    projectors.push_back(renderer::lightFieldProjectionParams(lf, p));
-  }
-  renderer::GeometryRenderer geometry;
-  geometry.upload(renderer::buildGeometryMesh(
-      scene, renderer::lightFieldSegments(projectors, renderer::screenErrorMmFromPixels(
-                                                          projectors, options.maxSplitErrorPx))));
+  const Timing full = timeRuns(frames, [&] { checksum += perView.render().framelets.size(); });
+  const Timing naive = timeRuns(frames, [&] { checksum += tiled.render().framelets.size(); });
   const auto layout = renderer::frameletLayoutOf(lf);
-  const Timing naive = timeRuns(frames, [&] {
-    std::vector<renderer::Image8> views;
-    for (const auto& projector : projectors) {
-      renderer::Framebuffer target(projector.widthPx, projector.heightPx);
-      target.bind();
-      glClearColor(0, 0, 0, 1);
-      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-      glEnable(GL_DEPTH_TEST);
-      geometry.drawLightField(projector);
-      views.push_back(target.readRgba8());
-    }
-    checksum += renderer::packFramelets(views, layout).size();
-  });
 
   io.out << fmt::format("display: {} ({} projectors of {}x{}, {} framelets of {}x{})\n",
                         display.name(), lf.projectors.size(), layout.viewWidthPx,
@@ -84,14 +62,15 @@ int runDisplayBench(Args& args, Streams& io) {
   io.out << fmt::format(
       "tessellate + upload (edge splitting for all projectors): median {:.2f} ms\n",
       tessellate.medianMs());
-  io.out << fmt::format("render + read back + pack one 96-view frame, framelet tiles: median "
-                        "{:.1f} ms (min {:.1f}, max {:.1f}, {} frames) = {:.2f} 3D frames/s\n",
-                        full.medianMs(), full.minMs(), full.maxMs(), frames,
+  io.out << fmt::format("render + read back + pack one {}-view frame (default, one view-sized "
+                        "target per projector): median {:.1f} ms (min {:.1f}, max {:.1f}, {} "
+                        "frames) = {:.2f} 3D frames/s\n",
+                        lf.projectors.size(), full.medianMs(), full.minMs(), full.maxMs(), frames,
                         1000.0 / full.medianMs());
-  io.out << fmt::format("peer, one framebuffer + readback per view:            median {:.1f} ms "
+  io.out << fmt::format("alternative, 16 views drawn into framelet-sized tiles:  median {:.1f} ms "
                         "(min {:.1f}, max {:.1f})\n",
                         naive.medianMs(), naive.minMs(), naive.maxMs());
-  io.out << fmt::format("ratio peer / ours: {:.2f}x\n", naive.medianMs() / full.medianMs());
+  io.out << fmt::format("ratio tiles / per-view: {:.2f}x\n", naive.medianMs() / full.medianMs());
   return checksum > 0 ? 0 : 1;
 }
 

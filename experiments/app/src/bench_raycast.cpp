@@ -72,8 +72,8 @@ stimuli::VolumeInstance loadBenchVolume(const std::string& spec) {
     int n = 0;
     const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
     if (ec != std::errc{} || end != digits.data() + digits.size() || n < 8 || n > 1024) {
-      throw UsageError(
-          fmt::format("--volume '{}': expected generated:N with N in [8, 1024]", spec));
+      throw UsageError(fmt::format(
+          "depthcue bench: --volume '{}': expected generated:N with N in [8, 1024]", spec));
     }
     // Nested shells with a soft core: most voxels empty, like a scan in air.
     auto& v = instance.volume;
@@ -129,7 +129,8 @@ Measurement measure(const std::string& display, stimuli::VolumeInstance instance
         std::from_chars(size.data() + x + 1, size.data() + size.size(), h).ec == std::errc{} &&
         w > 0 && h > 0 && w <= 8192 && h <= 8192;
     if (!ok) {
-      throw UsageError(fmt::format("--display '{}': expected desktop:WxH", display));
+      throw UsageError(
+          fmt::format("depthcue bench: --display '{}': expected desktop:WxH", display));
     }
     protocols::MonitorDisplay monitor;
     monitor.widthPx = w;
@@ -174,9 +175,10 @@ Measurement measure(const std::string& display, stimuli::VolumeInstance instance
   const protocols::DisplayDescription description = protocols::loadDisplay(display);
   const protocols::LightFieldDisplay* lightField = description.lightField();
   if (lightField == nullptr) {
-    throw UsageError(fmt::format("--display '{}': bench raycast takes a light field display "
-                                 "file or desktop:WxH (this file is a {})",
-                                 display, protocols::displayKindName(description.kind())));
+    throw UsageError(
+        fmt::format("depthcue bench: --display '{}': bench raycast takes a light field display "
+                    "file or desktop:WxH (this file is a {})",
+                    display, protocols::displayKindName(description.kind())));
   }
   scaleToHeight(instance, lightField->screenHeightMm);
   raycaster.setVolume(instance);

@@ -7,8 +7,8 @@ namespace depthcue::app {
 std::span<const Command> commands() {
   // The one readable list of subcommands, in the order --help shows them.
   static const std::vector<Command> list = {
-      analyzeCommand(),     benchCommand(), displayCommand(),
-      renderSceneCommand(), statsCommand(), stimulusCommand(),
+      analyzeCommand(),  benchCommand(), displayCommand(), renderSceneCommand(), statsCommand(),
+      stimulusCommand(), demoCommand(),  renderCommand(),  runCommand(),         validateCommand(),
   };
   return list;
 }

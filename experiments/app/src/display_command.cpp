@@ -4,6 +4,7 @@
 
 #include "depthcue/app/plots.hpp"
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/json_text.hpp"
 #include "depthcue/protocols/display_description.hpp"
 #include "depthcue/renderer/display_analytics.hpp"
 #include "depthcue/renderer/light_field_projection.hpp"
@@ -30,33 +31,6 @@ constexpr double kDefaultWantedPointSizeMm = 2.5;
 constexpr std::array<double, 8> kPointSizeDepthsMm = {0, 10, 25, 50, 100, 150, 200, 300};
 constexpr std::array<double, 9> kGridViewerYMm = {-200, -150, -100, -50, 0, 50, 100, 150, 200};
 constexpr std::array<double, 8> kGridViewerZMm = {250, 500, 750, 1000, 1500, 2000, 3000, 5000};
-
-std::string jsonString(std::string_view text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    switch (c) {
-    case '"':
-      out += "\\\"";
-      break;
-    case '\\':
-      out += "\\\\";
-      break;
-    case '\n':
-      out += "\\n";
-      break;
-    case '\t':
-      out += "\\t";
-      break;
-    default:
-      if (static_cast<unsigned char>(c) < 0x20) {
-        out += fmt::format("\\u{:04x}", static_cast<unsigned>(static_cast<unsigned char>(c)));
-      } else {
-        out += c;
-      }
-    }
-  }
-  return out + "\"";
-}
 
 // Round-trip number for JSON; adding 0.0 turns -0 (the depth of a point on the screen) into 0.
 std::string num(double value) {

@@ -46,28 +46,9 @@ int fPValue(Args& args, Streams& io) {
   return 0;
 }
 
-// "F,DF1,DF2" as three numbers.
-std::vector<double> parseTriple(Args& args, const std::string& text) {
-  std::vector<double> values;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = text.find(',', start);
-    const std::string part = text.substr(start, comma == std::string::npos ? comma : comma - start);
-    const auto value = Args::parseDouble(part);
-    if (!value) {
-      args.fail(fmt::format("--from-anova: '{}' is not F,DF1,DF2 (e.g. 2.485,1,17)", text));
-    }
-    values.push_back(*value);
-    if (comma == std::string::npos) {
-      break;
-    }
-    start = comma + 1;
-  }
-  if (values.size() != 3) {
-    args.fail(fmt::format("--from-anova: '{}' is not F,DF1,DF2 (e.g. 2.485,1,17)", text));
-  }
-  return values;
-}
+// Designs beyond this many groups are not one-way ANOVAs anyone runs; the bound keeps
+// K - 1 = DF1 exact and the total N = K * n far from overflowing.
+constexpr long long kMaxGroups = 1'000'000;
 
 int power(Args& args, Streams& io) {
   const auto cohenF = args.number("f");
@@ -86,22 +67,31 @@ int power(Args& args, Streams& io) {
   if (n && wanted) {
     args.fail("give either --n (power for that n) or --power (n for that power), not both");
   }
+  // Everything is checked and computed first and printed last, so a failure prints nothing
+  // on stdout.
+  std::string report;
   try {
     double f = 0.0;
-    std::string effect;
     if (fromAnova) {
-      const auto v = parseTriple(args, *fromAnova);
-      const double eta2 = an::eta2FromF(v[0], v[1], v[2]);
-      f = an::cohenFFromEta2(eta2);
-      effect = fmt::format("Cohen's f = {:.6g} (from F({:g}, {:g}) = {:g}: partial eta^2 = {:.6g})",
-                           f, v[1], v[2], v[0], eta2);
+      const std::vector<double> v =
+          args.toNumberList(*fromAnova, 3, "--from-anova", "F,DF1,DF2 (e.g. 2.485,1,17)");
       // A one-way ANOVA of k groups has df1 = k - 1.
       if (v[1] != std::floor(v[1])) {
         args.fail(fmt::format("--from-anova: DF1 must be a whole number for a one-way design, "
                               "got {:g}",
                               v[1]));
       }
-      const auto k = static_cast<long long>(v[1]) + 1;
+      if (v[1] > static_cast<double>(kMaxGroups - 1)) {
+        args.fail(fmt::format("--from-anova: DF1 = {:g} is too large: a one-way design of at "
+                              "most {} groups has DF1 <= {}",
+                              v[1], kMaxGroups, kMaxGroups - 1));
+      }
+      const double eta2 = an::eta2FromF(v[0], v[1], v[2]);
+      f = an::cohenFFromEta2(eta2);
+      report = fmt::format(
+          "effect: Cohen's f = {:.6g} (from F({:g}, {:g}) = {:g}: partial eta^2 = {:.6g})\n", f,
+          v[1], v[2], v[0], eta2);
+      const auto k = static_cast<long long>(v[1]) + 1; // v[1] in [1, kMaxGroups - 1] here
       if (groups && *groups != k) {
         args.fail(fmt::format("--groups {} does not match --from-anova DF1 = {:g} (a one-way "
                               "ANOVA of k groups has DF1 = k - 1)",
@@ -113,7 +103,7 @@ int power(Args& args, Streams& io) {
       }
     } else {
       f = *cohenF;
-      effect = fmt::format("Cohen's f = {:.6g}", f);
+      report = fmt::format("effect: Cohen's f = {:.6g}\n", f);
       if (!groups) {
         args.fail("--groups K is required");
       }
@@ -124,27 +114,31 @@ int power(Args& args, Streams& io) {
     if (*groups < 0) {
       args.fail(fmt::format("--groups must be >= 0, got {}", *groups));
     }
+    if (*groups > kMaxGroups) {
+      args.fail(fmt::format("--groups {} is too many: at most {}", *groups, kMaxGroups));
+    }
     const auto k = static_cast<std::size_t>(*groups);
-    io.out << fmt::format("effect: {}\n", effect);
     if (n) {
       if (*n < 0) {
         args.fail(fmt::format("--n must be >= 0, got {}", *n));
       }
       const auto perGroup = static_cast<std::size_t>(*n);
       const double p = an::anovaPower(f, alpha, k, perGroup);
-      io.out << fmt::format("design: one-way ANOVA, {} groups of {}, alpha = {:g}\n", k, perGroup,
-                            alpha);
-      io.out << fmt::format("power: {:.4f}\n", p);
+      report +=
+          fmt::format("design: one-way ANOVA, {} groups of {}, alpha = {:g}\n", k, perGroup, alpha);
+      report += fmt::format("power: {:.4f}\n", p);
     } else {
+      // anovaSampleSize answers at most 10^7 per group, so perGroup * k < 10^13 fits.
       const std::size_t perGroup = an::anovaSampleSize(f, alpha, k, *wanted);
       const double reached = an::anovaPower(f, alpha, k, perGroup);
-      io.out << fmt::format("design: one-way ANOVA, {} groups, alpha = {:g}\n", k, alpha);
-      io.out << fmt::format("n per group for {:g}% power: {} ({} in total; power {:.4f})\n",
+      report += fmt::format("design: one-way ANOVA, {} groups, alpha = {:g}\n", k, alpha);
+      report += fmt::format("n per group for {:g}% power: {} ({} in total; power {:.4f})\n",
                             *wanted * 100.0, perGroup, perGroup * k, reached);
     }
   } catch (const DomainError& e) {
     rethrow("power", e);
   }
+  io.out << report;
   return 0;
 }
 

@@ -13,6 +13,7 @@
 #include <charconv>
 #include <fmt/format.h>
 #include <ostream>
+#include <vector>
 
 namespace depthcue::app {
 
@@ -59,20 +60,9 @@ std::array<double, 3> triple(Args& args, std::string_view sub, std::string_view 
   if (!text) {
     return fallback;
   }
-  std::array<double, 3> values{};
-  std::string_view rest = *text;
-  for (std::size_t i = 0; i < 3; ++i) {
-    const std::size_t comma = rest.find(',');
-    const std::string_view part = rest.substr(0, comma);
-    const auto value = Args::parseDouble(part);
-    if (!value || (i < 2) == (comma == std::string_view::npos)) {
-      args.fail(fmt::format("{}: --{}: '{}' is not three comma-separated numbers (e.g. 1,2,3)", sub,
-                            name, *text));
-    }
-    values[i] = *value;
-    rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
-  }
-  return values;
+  const std::vector<double> values = args.toNumberList(
+      *text, 3, fmt::format("{}: --{}", sub, name), "three comma-separated numbers (e.g. 1,2,3)");
+  return {values[0], values[1], values[2]};
 }
 
 std::string requiredOut(Args& args, std::string_view sub) {

@@ -70,6 +70,10 @@ struct PsychometricOptions {
   double lapseMax = 0.1;
   double thresholdProportion = 0.75; // proportion correct of the threshold
   std::size_t bootstrapSamples = 0;  // 0: no bootstrap; otherwise at least 2
+  // Seeds the portable RNG of the bootstrap: the same seed redraws the same samples. The
+  // draws are chance(psi) with psi computed through erfc/exp (libm), so the intervals are
+  // reproducible bit for bit on one libm; another libm may differ in psi's last bit, which
+  // can flip a draw that lands exactly on it and so move an interval slightly.
   std::uint64_t bootstrapSeed = 1;
   double ciLevel = 0.95;
   std::optional<PsychometricStart> start; // empty: grid search
@@ -83,14 +87,17 @@ struct Interval {
 struct PsychometricFit {
   double mu = 0.0, sigma = 0.0; // Weibull: mu = scale alpha, sigma = shape beta
   double guess = 0.0, lapse = 0.0;
-  double threshold = 0.0;        // x where psi(x) = thresholdProportion
-  double slopeAtThreshold = 0.0; // d psi / dx at the threshold
-  double logLikelihood = 0.0;    // without binomial coefficients (see above)
-  double deviance = 0.0;         // 2 (logLikelihood of the saturated model - logLikelihood)
+  // x where psi(x) = thresholdProportion, and d psi / dx there. Empty when a free guess or
+  // lapse puts the fitted asymptotes (guess, 1 - lapse) around a range that excludes the
+  // proportion; `note` then says so (with fixed asymptotes such a request is an error).
+  std::optional<double> threshold;
+  std::optional<double> slopeAtThreshold;
+  double logLikelihood = 0.0; // without binomial coefficients (see above)
+  double deviance = 0.0;      // 2 (logLikelihood of the saturated model - logLikelihood)
   std::size_t trials = 0;
   bool converged = false; // false when sigma sits at a bound (see `note`)
   int iterations = 0;     // Nelder-Mead plus Newton iterations
-  std::string note;       // empty when converged, otherwise why not
+  std::string note;       // empty when converged and the threshold exists, otherwise why not
   // Parametric-bootstrap percentile intervals (type 7 quantiles), set when
   // bootstrapSamples > 0. Each sample redraws every level's count from the fitted psi by
   // summing Bernoulli trials with depthcue::Random(bootstrapSeed).chance(psi) and refits.

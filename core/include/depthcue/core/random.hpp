@@ -7,9 +7,11 @@
 //
 // Generator: xoshiro256** (Blackman & Vigna, 2018), seeded through SplitMix64.
 
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <tuple>
 #include <utility>
@@ -64,8 +66,13 @@ public:
   // Uniform in [0, 1): the top 53 bits as a multiple of 2^-53 (exact in binary64).
   constexpr double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
-  // Uniform in [low, high).
-  constexpr double uniform(double low, double high) { return low + (high - low) * uniform(); }
+  // Uniform in [low, high), low < high. low + (high - low) u can round up to high when u is
+  // within an ulp of 1 (e.g. low = -1, high = 0x1p-60); such a draw becomes the largest
+  // double below high, so high itself never comes out.
+  constexpr double uniform(double low, double high) {
+    const double x = low + (high - low) * uniform();
+    return x < high || !(low < high) ? x : nextBelow(high);
+  }
 
   // Uniform integer in [0, bound), bound > 0, without modulo bias (Lemire 2019, with the
   // rejection step so every value has exactly the same probability).
@@ -120,6 +127,15 @@ public:
   }
 
 private:
+  // The largest double below a finite x (std::nextafter is not constexpr in C++20).
+  static constexpr double nextBelow(double x) {
+    if (x == 0.0) {
+      return -std::numeric_limits<double>::denorm_min();
+    }
+    const auto bits = std::bit_cast<std::uint64_t>(x);
+    return std::bit_cast<double>(x > 0.0 ? bits - 1 : bits + 1);
+  }
+
   // The full 128-bit product a·b as (high, low) words, in portable 32-bit pieces.
   static constexpr std::pair<std::uint64_t, std::uint64_t> multiplyWide(std::uint64_t a,
                                                                         std::uint64_t b) {

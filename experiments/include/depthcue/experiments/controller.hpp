@@ -39,16 +39,16 @@ std::string_view parameterTypeName(ParameterType type); // "real", "integer", ..
 // against `integerRange`, Text against `choices`, RealList (space-separated) against
 // `realRange` and `listCount` (0: any count >= 1), Flag as true/false.
 struct ParameterInfo {
-  std::string_view name;
+  std::string_view name{};
   ParameterType type = ParameterType::Real;
   protocols::NumberRange realRange = protocols::NumberRange::any();
   protocols::IntegerRange integerRange{};
-  std::vector<std::string_view> choices;
+  std::vector<std::string_view> choices{};
   std::size_t listCount = 0;
-  std::string_view defaultValue; // empty: required, or derived from the display (see text)
+  std::string_view defaultValue{}; // empty: required, or derived from the display (see text)
   bool required = false;
-  std::string_view unit; // "mm", "deg/s", ""
-  std::string_view description;
+  std::string_view unit{}; // "mm", "deg/s", ""
+  std::string_view description{};
   bool drivable = false; // may be a stimulus level (a factor or an adaptive track drives it)
 
   // "> 0", "xray | mip", "3 numbers >= 0", "true | false".
@@ -107,7 +107,7 @@ public:
   // Reads and checks the protocol's parameters and factors against this controller. Throws
   // XmlError at the parameter's or factor's location ("file:line:column: parameter
   // 'baseSizeMm': ..."), including for unknown parameters and missing required ones. May be
-  // called again with another protocol.
+  // called again with another protocol; the controller keeps its own copy of the protocol.
   void configure(const protocols::Protocol& protocol);
   bool configured() const { return protocol_ != nullptr; }
 
@@ -151,7 +151,8 @@ private:
 
   ControllerInfo info_;
   std::vector<ParameterInfo> parameters_;
-  const protocols::Protocol* protocol_ = nullptr;
+  // A copy: the controller stays valid after the caller's Protocol is gone.
+  std::shared_ptr<const protocols::Protocol> protocol_;
 };
 
 // ---- the registry (controller_registry.cpp) ---------------------------------------------------

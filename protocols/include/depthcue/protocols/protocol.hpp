@@ -63,7 +63,7 @@ std::string_view trialOrderName(TrialOrder order);
 // <design repetitions=".." order=".." blocks=".." blockBy=".." shuffleWithinBlocks=".."/>
 // Used when the protocol has no <adaptive> element.
 struct Design {
-  int repetitions = 1; // trials per condition, >= 1 (required)
+  int repetitions = 1;                       // trials per condition, >= 1 (required)
   TrialOrder order = TrialOrder::Sequential; // required
   // Blocks: either one block per level of factor `blockBy` (conditions of the other factors
   // inside), or `blocks` equal blocks each holding repetitions / blocks repetitions of every
@@ -76,8 +76,8 @@ struct Design {
 
 // <practice trials="K" level=".."/>: K practice trials before the first block.
 struct Practice {
-  int trials = 0;                   // >= 1
-  std::optional<double> level;      // the stimulus level shown in practice (adaptive: required)
+  int trials = 0;              // >= 1
+  std::optional<double> level; // the stimulus level shown in practice (adaptive: required)
 };
 
 // Screens shown by the session (text as written; "\n" in the attribute is kept as is).
@@ -104,9 +104,14 @@ std::string_view afterExposureName(AfterExposure after);
 // round(durationMs · refreshHz / 1000) (ties away from zero) at the display's refresh rate,
 // and must be >= 1 (see experiments::exposureFrames).
 struct Exposure {
-  double durationMs = 0.0; // > 0 (required)
+  double durationMs = 0.0;                    // > 0 (required)
   AfterExposure after = AfterExposure::Black; // required
 };
+
+// The rate at which whole images reach the viewer, used to turn exposures into frames:
+// monitor and stereo refreshHz; light field: framelet refreshHz / framelets per 3D frame
+// (a 3D frame needs all of its framelets: 75 Hz / 6 = 12.5 Hz for the seed display).
+double exposureFrameRateHz(const DisplayDescription& display);
 
 // <responses>: response names (what controllers score) mapped to keys, or one number input.
 struct KeyResponse {
@@ -119,8 +124,8 @@ struct NumberResponse {
   long long max = 0; // >= min
 };
 struct ResponseMapping {
-  std::vector<KeyResponse> keys;         // unique names and keys
-  std::optional<NumberResponse> number;  // either keys or a number, not both
+  std::vector<KeyResponse> keys;        // unique names and keys
+  std::optional<NumberResponse> number; // either keys or a number, not both
   bool empty() const { return keys.empty() && !number; }
   // Null when `name` is not a key response.
   const KeyResponse* key(std::string_view name) const;
@@ -144,7 +149,7 @@ struct StaircaseDefinition {
   double start = 0.0;
   int up = 1;
   int down = 1;
-  std::vector<double> stepSizes; // > 0
+  std::vector<double> stepSizes;       // > 0
   StepScale scale = StepScale::Linear; // schema default: linear
   double min = 0.0;
   double max = 0.0;
@@ -167,11 +172,11 @@ std::string_view questPlacementName(QuestPlacement placement);
 struct QuestDefinition {
   std::string id;
   std::string parameter;
-  double startLevel = 0.0;  // prior mode (threshold guess), > 0
+  double startLevel = 0.0;   // prior mode (threshold guess), > 0
   double startSdLog10 = 0.0; // prior SD in log10 units, > 0
   double beta = 3.5;
   double delta = 0.01;
-  double gamma = 0.5;       // required (the guess rate of the task)
+  double gamma = 0.5; // required (the guess rate of the task)
   double pThreshold = 0.82;
   double grainLog10 = 0.01;
   double rangeLog10 = 5.0;
@@ -254,10 +259,10 @@ struct DisplayOverrides {
 class Protocol {
 public:
   struct Data {
-    std::string name;            // <depthcue-protocol name="..">
-    std::string sourceName;      // the file as given
-    std::string sha256;          // of the protocol file's bytes, lowercase hex
-    std::string controller;      // <experiment controller="..">
+    std::string name;       // <depthcue-protocol name="..">
+    std::string sourceName; // the file as given
+    std::string sha256;     // of the protocol file's bytes, lowercase hex
+    std::string controller; // <experiment controller="..">
     std::string experimentLocation;
     std::vector<RawParameter> parameters;
     std::filesystem::path displayFile; // resolved against the protocol's folder

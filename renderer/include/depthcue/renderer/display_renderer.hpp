@@ -18,8 +18,16 @@
 
 namespace depthcue::renderer {
 
+// How the light field's views reach the framelets.
+enum class LightFieldTarget {
+  PerView,       // one view-sized target, drawn and read back per projector, packed on the CPU
+  FrameletTiles, // one framelet-sized target, 16 views drawn into its tiles, one readback each
+};
+
 struct RenderOptions {
   glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};
+  // PerView measured faster on Mesa llvmpipe (`depthcue bench display` compares both).
+  LightFieldTarget lightFieldTarget = LightFieldTarget::PerView;
   // Light field: largest screen error of a split edge, in projector pixels.
   double maxSplitErrorPx = 0.25;
   // 2D / stereo: the mouse-rotation orbit, and the clip range around the screen.
@@ -49,6 +57,11 @@ public:
   // Draws every projector's view, applies the corrections and packs the framelets.
   LightFieldFrame render() const;
 
+private:
+  LightFieldFrame renderPerView() const;
+  LightFieldFrame renderFrameletTiles() const;
+
+public:
   const FrameletLayout& layout() const { return layout_; }
 
 private:

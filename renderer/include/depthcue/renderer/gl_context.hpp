@@ -30,6 +30,11 @@ struct GlContextOptions {
   bool debugOutput = false; // KHR_debug messages to stderr (development aid)
 };
 
+// Options from the environment, so every command can pick the GPU without a flag of its own:
+// DEPTHCUE_EGL_PLATFORM = auto | surfaceless | device, DEPTHCUE_EGL_DEVICE = device index.
+// Throws UsageError naming the variable for a value it does not understand.
+GlContextOptions glContextOptionsFromEnvironment();
+
 // What the driver says about itself, recorded in every session's provenance.
 struct GlInfo {
   std::string vendor;
@@ -43,7 +48,7 @@ struct GlInfo {
 
 class GlContext {
 public:
-  explicit GlContext(const GlContextOptions& options = {});
+  explicit GlContext(const GlContextOptions& options = glContextOptionsFromEnvironment());
   ~GlContext();
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;

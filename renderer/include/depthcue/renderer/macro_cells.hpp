@@ -30,13 +30,34 @@ MacroCellGrid buildMacroCells(const stimuli::VolumeData& volume,
 
 // What makes a cell worth sampling.
 enum class CellCriterion {
-  AnyOpacity, // the transfer function has α > 0 somewhere in [min, max] (DVR, X-ray)
-  AboveIso,   // max ≥ iso value (iso-surface: a crossing needs a sample ≥ iso)
-  AnyValue,   // max > 0 (white × value)
+  AnyOpacity,     // the transfer function has α > 0 somewhere in [min, max] (DVR, X-ray)
+  AboveIso,       // max ≥ iso value (iso-surface: a crossing needs a sample ≥ iso)
+  AnyValue,       // max > 0 (white × value)
+  AboveThreshold, // max > threshold (MIP: the cell can exceed the floor of mipValueRange)
 };
 
-// 1 for a cell to sample, 0 for one to skip. `table` is used for AnyOpacity only.
+// 1 for a cell to sample, 0 for one to skip. `table` is used for AnyOpacity only;
+// `threshold` is the iso value (AboveIso) or the floor (AboveThreshold).
 std::vector<std::uint8_t> activeMacroCells(const MacroCellGrid& grid, CellCriterion criterion,
-                                           const TransferFunctionTable& table, double isoValue);
+                                           const TransferFunctionTable& table, double threshold);
+
+// The cells [lo, hi) (cell indices, hi exclusive) bounding every active cell: rays start and
+// end at this box instead of the volume's. No active cell: lo = hi = 0.
+struct CellBox {
+  glm::ivec3 lo{0};
+  glm::ivec3 hi{0};
+};
+CellBox activeCellBox(const MacroCellGrid& grid, const std::vector<std::uint8_t>& active);
+
+// MIP's exact shortcuts. Values at or below `floor` classify to nothing (the table's leading
+// run of zero opacity), so cells whose maximum does not exceed it can be skipped and a ray
+// whose maximum stays there shows the background; once the maximum reaches `ceiling` (the
+// volume's maximum, or where the table turns constant) no later sample changes the pixel.
+// table == nullptr: white × value, which shows every value (floor −1).
+struct MipValueRange {
+  double floor = -1.0;
+  double ceiling = 2.0;
+};
+MipValueRange mipValueRange(const TransferFunctionTable* table, const MacroCellGrid& grid);
 
 } // namespace depthcue::renderer

@@ -53,6 +53,13 @@ inline constexpr std::uint64_t kBranchStream = 0x6272616E63686573ULL; // "branch
 
 // Throws InputError for B < 1, Lmin < 1, Lmin > Lmax, r < 0 or r ≥ √3 (no room for any
 // second line), attempts < 1; DomainError when not even the target branch's first line fits.
+//
+// Feasibility for a large r < √3 therefore depends on the seed, by this rule: branches are
+// generated in order, and branch 1 meets no obstacle but its own first vertex, so its first
+// line always fits; every later branch must keep r from everything before it. When the seed
+// makes branch 1 the target, the structure is generated (with many unplaced vertices); when
+// it picks a later branch that gets no line, the DomainError names that branch. Only r ≥ √3
+// fails for every seed.
 BranchStructure generateBranches(const BranchParams& params);
 
 // Where the unit cube goes on the display.

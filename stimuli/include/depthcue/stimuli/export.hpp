@@ -13,7 +13,8 @@
 
 namespace depthcue::stimuli {
 
-// Writes `bytes` to `path` atomically (temporary file + rename); throws IoError naming path.
+// Writes `bytes` to `path` atomically (depthcue/core/atomic_file.hpp: temporary file, fsync,
+// rename, fsync of the folder); throws IoError naming path.
 void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
 
 // NRRD 0004, raw little-endian data, with sizes, spacings and units "mm".

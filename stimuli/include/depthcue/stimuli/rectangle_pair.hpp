@@ -43,7 +43,9 @@ struct RectanglePair {
 // horizontally by at most d·tan(θ/2). The facing edges are therefore set
 //   gap = d·tan(θ/2) + marginMm
 // apart, and no ray that reaches any viewer in the field of view meets both rectangles.
-// (tan is the one libm call here; it takes parameters only, never random numbers.)
+// (tan is the one libm call here; it takes parameters only, never random numbers.) The gap is
+// rounded up to a grid of 1e-9 mm so that a last-bit difference in tan between C libraries
+// does not change the positions or the digest.
 double noOverlapGapMm(double depthMm, double fieldOfViewDeg, double marginMm);
 
 RectanglePair makeRectanglePair(const RectanglePairParams& params);

@@ -1,0 +1,61 @@
+#pragma once
+
+// Strict, locale-independent number parsing (std::from_chars) for command-line arguments and
+// CSV cells: the whole text must be the number, with at most one leading sign.
+
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <string_view>
+#include <system_error>
+
+namespace depthcue {
+
+namespace detail {
+
+// Drops one leading '+' (from_chars rejects it, and people and spreadsheets write it); false
+// when what follows is empty or another sign, so "+-5" and "++5" are not numbers.
+inline bool skipPlus(const char*& begin, const char* end) {
+  if (begin != end && *begin == '+') {
+    ++begin;
+    if (begin == end || *begin == '-' || *begin == '+') {
+      return false;
+    }
+  }
+  return begin != end;
+}
+
+} // namespace detail
+
+// A finite double: decimal or scientific notation, optional sign; nullopt otherwise (empty,
+// trailing characters, "inf", "nan", out of range).
+inline std::optional<double> parseDouble(std::string_view text) {
+  const char* begin = text.data();
+  const char* end = text.data() + text.size();
+  if (!detail::skipPlus(begin, end)) {
+    return std::nullopt;
+  }
+  double value = 0.0;
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec != std::errc{} || ptr != end || !std::isfinite(value)) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+// A decimal integer that fits a long long, optional sign; nullopt otherwise.
+inline std::optional<long long> parseInteger(std::string_view text) {
+  const char* begin = text.data();
+  const char* end = text.data() + text.size();
+  if (!detail::skipPlus(begin, end)) {
+    return std::nullopt;
+  }
+  long long value = 0;
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec != std::errc{} || ptr != end) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+} // namespace depthcue

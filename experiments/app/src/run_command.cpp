@@ -1,0 +1,127 @@
+#include "command_list.hpp"
+#include "session_support.hpp"
+
+#include "depthcue/app/build_info.hpp"
+#include "depthcue/core/error.hpp"
+#include "depthcue/core/quoted_text.hpp"
+#include "depthcue/experiments/trial_plan.hpp"
+
+#include <fmt/format.h>
+#include <ostream>
+
+namespace depthcue::app {
+
+namespace {
+
+std::vector<std::string> splitList(std::string_view text) {
+  std::vector<std::string> items;
+  while (true) {
+    const std::size_t comma = text.find(',');
+    items.emplace_back(text.substr(0, comma));
+    if (comma == std::string_view::npos) {
+      break;
+    }
+    text.remove_prefix(comma + 1);
+  }
+  return items;
+}
+
+int runRun(Args& args, Streams& io) {
+  const auto subject = args.option("subject");
+  const auto display = args.option("display");
+  const std::string observerName = args.option("observer").value_or("model");
+  const auto out = args.option("out");
+  const auto resume = args.option("resume");
+  const auto settingsText = args.option("focus-settings");
+  const std::string protocolFile = args.positional("PROTOCOL.xml");
+  args.finish();
+  if (!subject) {
+    args.fail("--subject ID is required");
+  }
+  if (resume && out) {
+    args.fail("--out and --resume exclude each other (a resumed session stays in its file)");
+  }
+  std::vector<std::string> settings;
+  if (settingsText) {
+    settings = splitList(*settingsText);
+    for (const std::string& s : settings) {
+      if (s.empty()) {
+        args.fail(fmt::format("--focus-settings {}: an empty setting", quotedText(*settingsText)));
+      }
+    }
+  }
+
+  const protocols::Protocol protocol = loadProtocolOn(protocolFile, display);
+  const auto controller = configuredController(protocol);
+  if (!settings.empty() && !controller->asksForAnswer()) {
+    // One entered setting per trial, checked before any file is created.
+    const experiments::TrialPlan plan =
+        experiments::planTrials(protocol, experiments::subjectNumberFromId(*subject));
+    if (settings.size() != plan.trials.size()) {
+      args.fail(fmt::format("--focus-settings lists {} setting(s); the session has {} trials",
+                            settings.size(), plan.trials.size()));
+    }
+  }
+  const auto observer =
+      makeObserver(args, observerName, protocol, *controller, *subject, std::move(settings));
+
+  experiments::SessionOptions options;
+  options.subjectId = *subject;
+  options.outDir = out.value_or("results");
+  if (resume) {
+    options.resumeFile = *resume;
+  }
+  options.depthcueVersion = std::string(versionString());
+  options.gitSha = std::string(gitSha());
+  options.onStart = [&](const std::filesystem::path& file, bool resumed, std::size_t rows) {
+    if (resumed) {
+      io.out << fmt::format("resuming {} after {} complete trial(s)\n", file.string(), rows);
+    } else {
+      io.out << fmt::format("results: {}\n", file.string());
+    }
+    io.out.flush();
+  };
+  options.onTrial = [&](const experiments::TrialProgress& progress) {
+    io.out << progressLine(progress) << '\n';
+    io.out.flush(); // a supervisor (or a test) watches the lines as they come
+  };
+  const experiments::SessionResult result =
+      experiments::runSession(protocol, *controller, *observer, options);
+  if (result.tornBytesDropped > 0) {
+    io.err << fmt::format("note: dropped a torn last line ({} bytes) of {}\n",
+                          result.tornBytesDropped, result.resultsFile.string());
+  }
+  if (result.aborted) {
+    io.out << fmt::format("aborted after {} trial(s); continue with --resume {}\n",
+                          result.rowsResumed + result.rowsWritten, result.resultsFile.string());
+    return 1;
+  }
+  io.out << fmt::format("done: {} trial(s) in {} (provenance {})\n",
+                        result.rowsResumed + result.rowsWritten, result.resultsFile.string(),
+                        result.sidecarFile.string());
+  return 0;
+}
+
+} // namespace
+
+const Command& runCommand() {
+  static const Command command{
+      "run", "run one subject's session of a protocol headless and write its result CSV",
+      "usage: depthcue run PROTOCOL.xml --subject ID [--display FILE] [--observer model]\n"
+      "                    [--out DIR] [--resume FILE] [--focus-settings A,B,...]\n\n"
+      "Runs the protocol's trials for subject ID (its trailing number counterbalances and\n"
+      "seeds the session) on the protocol's display, or on display FILE. Every frame of each\n"
+      "exposure is rendered offscreen; the model observer (the only one without the GUI, and\n"
+      "the default) answers from the protocol's <model-observer> for the display's kind.\n"
+      "Results go to DIR/<protocol>_<ID>.csv (default DIR: results); an existing file is never\n"
+      "overwritten: the next free name <protocol>_<ID>-2.csv, -3, ... is taken. Each row is\n"
+      "synced to disk before the next trial; a sidecar .json records provenance.\n"
+      "--resume FILE continues a session after its last complete trial with identical stimuli\n"
+      "and the adaptive procedures' state restored. focus-squares records the focus setting of\n"
+      "each trial from --focus-settings (one per trial, in order) or its focusSetting factor,\n"
+      "and saves each trial's images next to the CSV. Columns: docs/results-format.md.\n",
+      runRun};
+  return command;
+}
+
+} // namespace depthcue::app

@@ -1,0 +1,77 @@
+#include "session_support.hpp"
+
+#include "depthcue/core/error.hpp"
+#include "depthcue/core/quoted_text.hpp"
+#include "depthcue/core/sha256.hpp"
+#include "depthcue/experiments/model_observer.hpp"
+
+#include <fmt/format.h>
+
+namespace depthcue::app {
+
+protocols::Protocol loadProtocolOn(const std::string& protocolFile,
+                                   const std::optional<std::string>& displayFile) {
+  protocols::Protocol protocol = protocols::loadProtocol(protocolFile);
+  if (!displayFile) {
+    return protocol;
+  }
+  return protocol.withDisplay(protocols::loadDisplay(*displayFile), sha256FileHex(*displayFile));
+}
+
+std::unique_ptr<experiments::Controller> configuredController(const protocols::Protocol& protocol) {
+  std::unique_ptr<experiments::Controller> controller;
+  try {
+    controller = experiments::makeController(protocol.controller());
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", protocol.experimentLocation(), e.what()));
+  }
+  controller->configure(protocol);
+  return controller;
+}
+
+std::unique_ptr<experiments::Observer> makeObserver(const Args& args, const std::string& name,
+                                                    const protocols::Protocol& protocol,
+                                                    const experiments::Controller& controller,
+                                                    const std::string& subjectId,
+                                                    std::vector<std::string> focusSettings) {
+  if (name != "model") {
+    args.fail(fmt::format("--observer {}: unknown observer (known: model; the GUI observer "
+                          "comes with the GUI)",
+                          quotedText(name)));
+  }
+  if (!controller.asksForAnswer()) {
+    return std::make_unique<experiments::ListedSettingsObserver>(std::move(focusSettings));
+  }
+  if (!focusSettings.empty()) {
+    args.fail(fmt::format("--focus-settings: experiment '{}' asks for answers; focus settings "
+                          "belong to focus-squares",
+                          controller.info().id));
+  }
+  return std::make_unique<experiments::ModelObserver>(protocol, protocol.display().kind(),
+                                                      subjectId);
+}
+
+std::string progressLine(const experiments::TrialProgress& p) {
+  std::string line = fmt::format("trial {}/{}", p.trialIndex + 1, p.plannedTrials);
+  line += p.spec->practice ? "  practice" : fmt::format("  block {}", p.spec->block);
+  for (const auto& [factor, level] : p.spec->conditionLevels) {
+    line += fmt::format("  {}={}", factor, level);
+  }
+  if (p.prepared->stimulusLevel) {
+    line += fmt::format("  level {:.6g}", *p.prepared->stimulusLevel);
+  }
+  if (!p.prepared->expected.empty()) {
+    line += fmt::format("  expected {}", p.prepared->expected);
+  }
+  line += fmt::format("  response {}", p.answer->response);
+  if (p.score->correct) {
+    line += fmt::format("  correct {}", *p.score->correct ? 1 : 0);
+  }
+  if (p.answer->reactionTimeMs) {
+    line += fmt::format("  rt {:.1f} ms", *p.answer->reactionTimeMs);
+  }
+  line += fmt::format("  digest {}", *p.digest);
+  return line;
+}
+
+} // namespace depthcue::app

@@ -1,0 +1,38 @@
+#pragma once
+
+// What `depthcue run`, `render` and `demo` share: loading a protocol on a chosen display,
+// configuring its controller, choosing the observer, printing progress.
+
+#include "depthcue/app/command.hpp"
+#include "depthcue/experiments/controller.hpp"
+#include "depthcue/experiments/observer.hpp"
+#include "depthcue/experiments/session.hpp"
+#include "depthcue/protocols/protocol.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace depthcue::app {
+
+// The protocol, on `displayFile` instead of its own display when given.
+protocols::Protocol loadProtocolOn(const std::string& protocolFile,
+                                   const std::optional<std::string>& displayFile);
+
+// The protocol's controller, configured (errors name the protocol's locations).
+std::unique_ptr<experiments::Controller> configuredController(const protocols::Protocol& protocol);
+
+// "model" gives the protocol's model observer for the display; experiments without answers
+// take the experimenter's entries (`focusSettings`, else the focusSetting factor).
+std::unique_ptr<experiments::Observer> makeObserver(const Args& args, const std::string& name,
+                                                    const protocols::Protocol& protocol,
+                                                    const experiments::Controller& controller,
+                                                    const std::string& subjectId,
+                                                    std::vector<std::string> focusSettings);
+
+// "trial 3/40  block 1  depthMm=20  level 20  expected left  response right  correct 0
+//  rt 512.3 ms  digest 0123456789abcdef"
+std::string progressLine(const experiments::TrialProgress& progress);
+
+} // namespace depthcue::app

@@ -1,0 +1,136 @@
+#include "depthcue/experiments/controllers/branch_counting.hpp"
+
+#include "controller_support.hpp"
+
+#include "depthcue/stimuli/branch_structure.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace depthcue::experiments {
+
+namespace {
+
+using protocols::IntegerRange;
+using protocols::NumberRange;
+
+// Experiment 4 of the study: count the corners of the red-marked branch among 20.
+class BranchCounting final : public Controller {
+public:
+  BranchCounting()
+      : Controller(branchCountingInfo(),
+                   {
+                       {.name = "branches",
+                        .type = ParameterType::Integer,
+                        .integerRange = IntegerRange::atLeast(1),
+                        .defaultValue = "20",
+                        .description = "number of branches B"},
+                       {.name = "minLines",
+                        .type = ParameterType::Integer,
+                        .integerRange = IntegerRange::atLeast(1),
+                        .defaultValue = "1",
+                        .description = "fewest lines per branch"},
+                       {.name = "maxLines",
+                        .type = ParameterType::Integer,
+                        .integerRange = IntegerRange::atLeast(1),
+                        .defaultValue = "5",
+                        .description = "most lines per branch (>= minLines)"},
+                       {.name = "minDistance",
+                        .realRange = {0.0, 1.7320508075688772, false, true},
+                        .defaultValue = "0.05",
+                        .description = "least distance between lines, unit-cube units"},
+                       {.name = "maxAttemptsPerVertex",
+                        .type = ParameterType::Integer,
+                        .integerRange = IntegerRange::atLeast(1),
+                        .defaultValue = "100",
+                        .description = "placement retries per vertex"},
+                       {.name = "cubeEdgeMm",
+                        .realRange = NumberRange::positive(),
+                        .defaultValue = "200",
+                        .unit = "mm",
+                        .description = "edge of the cube the unit cube maps to"},
+                       {.name = "vertexCubeMm",
+                        .realRange = NumberRange::positive(),
+                        .defaultValue = "4",
+                        .unit = "mm",
+                        .description = "edge of the small cube at each vertex"},
+                       {.name = "lineWidthMm",
+                        .realRange = NumberRange::positive(),
+                        .defaultValue = "1",
+                        .unit = "mm",
+                        .description = "line width"},
+                       {.name = "rotation",
+                        .type = ParameterType::Text,
+                        .choices = {"mouse", "none"},
+                        .description = "mouse rotation of the scene; default: mouse on a 2D "
+                                       "monitor, none otherwise"},
+                   }) {}
+
+private:
+  void doConfigure() override {
+    const auto integer = [this](std::string_view name, long long fallback) {
+      const protocols::RawParameter* raw = protocol().parameter(name);
+      return raw != nullptr ? raw->integer(IntegerRange::atLeast(1)) : fallback;
+    };
+    if (integer("minLines", 1) > integer("maxLines", 5)) {
+      const protocols::RawParameter* raw = protocol().parameter("maxLines");
+      const std::string location = raw != nullptr ? raw->location : protocol().experimentLocation();
+      throw protocols::XmlError(fmt::format("{}: parameter 'maxLines': must be >= minLines ({})",
+                                            location, integer("minLines", 1)));
+    }
+    if (!protocol().responses().number || !protocol().responses().keys.empty()) {
+      throw protocols::XmlError(fmt::format("{}: {} needs a number response (the corner count)",
+                                            protocol().experimentLocation(), info().id));
+    }
+  }
+
+  std::optional<std::string> doDerivedValue(std::string_view name) const override {
+    if (name == "rotation") {
+      return protocol().display().monitor2d() != nullptr ? "mouse" : "none";
+    }
+    return std::nullopt;
+  }
+
+  PreparedTrial doPrepare(const TrialSpec& spec) const override {
+    stimuli::BranchParams params;
+    params.branches = detail::specInt(spec, "branches");
+    params.minLines = detail::specInt(spec, "minLines");
+    params.maxLines = detail::specInt(spec, "maxLines");
+    params.minDistance = detail::specReal(spec, "minDistance");
+    params.maxAttemptsPerVertex = detail::specInt(spec, "maxAttemptsPerVertex");
+    params.seed = spec.seed;
+    const stimuli::BranchStructure structure = stimuli::generateBranches(params);
+    stimuli::BranchPlacement placement;
+    placement.cubeEdgeMm = detail::specReal(spec, "cubeEdgeMm");
+    placement.vertexCubeMm = detail::specReal(spec, "vertexCubeMm");
+    placement.lineWidthMm = detail::specReal(spec, "lineWidthMm");
+    PreparedTrial trial;
+    trial.scene = stimuli::branchScene(structure, placement);
+    trial.expectedNumber = structure.truthCorners;
+    trial.expected = std::to_string(structure.truthCorners);
+    return trial;
+  }
+
+  Score doScore(const PreparedTrial& trial, const Answer& answer) const override {
+    long long count = 0;
+    std::from_chars(answer.response.data(), answer.response.data() + answer.response.size(),
+                    count); // checked by Controller::score
+    const long long truth = *trial.expectedNumber;
+    return {count == truth, static_cast<double>(std::llabs(count - truth))};
+  }
+};
+
+} // namespace
+
+const ControllerInfo& branchCountingInfo() {
+  static const ControllerInfo info{"branch-counting", "Branch counting", 1,
+                                   "count the corners of the marked branch"};
+  return info;
+}
+
+std::unique_ptr<Controller> makeBranchCountingController() {
+  return std::make_unique<BranchCounting>();
+}
+
+} // namespace depthcue::experiments

@@ -1,0 +1,127 @@
+#include "depthcue/experiments/display_presenter.hpp"
+
+#include "depthcue/core/error.hpp"
+#include "depthcue/renderer/light_field_simulator.hpp"
+#include "depthcue/renderer/volume_display.hpp"
+
+#include <fmt/format.h>
+
+namespace depthcue::experiments {
+
+namespace fs = std::filesystem;
+
+struct DisplayPresenter::State {
+  const protocols::DisplayDescription& display;
+  renderer::RenderOptions options;
+  std::unique_ptr<renderer::LightFieldRenderer> geometryLightField;
+  std::unique_ptr<renderer::VolumeLightFieldRenderer> volumeLightField;
+  std::unique_ptr<renderer::VolumeRaycaster> raycaster;
+  stimuli::Scene scene; // geometry of the current trial (monitor and stereo re-upload it)
+  bool hasVolume = false;
+};
+
+DisplayPresenter::DisplayPresenter(const protocols::DisplayDescription& display)
+    : state_(std::make_unique<State>(State{display, {}, {}, {}, {}, {}, false})) {}
+
+DisplayPresenter::~DisplayPresenter() = default;
+
+void DisplayPresenter::setTrial(const PreparedTrial& trial) {
+  State& s = *state_;
+  s.scene = trial.scene;
+  s.hasVolume = !trial.scene.volumes.empty();
+  if (s.hasVolume) {
+    if (trial.scene.volumes.size() > 1) {
+      throw InputError(fmt::format("a trial's scene holds {} volumes; the session draws one",
+                                   trial.scene.volumes.size()));
+    }
+    if (!s.raycaster) {
+      s.raycaster = std::make_unique<renderer::VolumeRaycaster>();
+    }
+    s.raycaster->setVolume(trial.scene.volumes.front());
+    renderer::RaycastOptions options;
+    // The cylinder test is depth-oblivious: white × value, no transfer function, no shading.
+    options.mode = trial.volumeStyle == VolumeStyle::Mip ? renderer::CompositingMode::Mip
+                                                         : renderer::CompositingMode::XRay;
+    options.classification = renderer::Classification::WhiteTimesValue;
+    options.xrayScalePerMm = trial.xrayScalePerMm;
+    options.lighting.enabled = false;
+    s.raycaster->setOptions(options);
+    s.raycaster->prepare();
+    if (s.display.lightField() != nullptr && !s.volumeLightField) {
+      s.volumeLightField =
+          std::make_unique<renderer::VolumeLightFieldRenderer>(*s.display.lightField());
+    }
+  } else if (const auto* lightField = s.display.lightField()) {
+    if (!s.geometryLightField) {
+      s.geometryLightField = std::make_unique<renderer::LightFieldRenderer>(*lightField, s.options);
+    }
+    s.geometryLightField->setScene(trial.scene);
+  }
+}
+
+PresentedFrame DisplayPresenter::render(double timeS) {
+  State& s = *state_;
+  PresentedFrame frame;
+  if (s.hasVolume) {
+    renderer::VolumeViewOptions view;
+    view.frame.timeS = timeS;
+    if (s.display.lightField() != nullptr) {
+      frame.lightField = s.volumeLightField->render(*s.raycaster, view.frame);
+    } else if (const auto* monitor = s.display.monitor2d()) {
+      frame.monitor = renderer::renderVolumeMonitor(*s.raycaster, *monitor, view);
+    } else if (const auto* stereo = s.display.stereoMonitor()) {
+      frame.stereo = renderer::renderVolumeStereo(*s.raycaster, *stereo, view);
+    }
+    return frame;
+  }
+  // Geometry scenes are static: every frame of the exposure is drawn, and they are equal.
+  if (s.display.lightField() != nullptr) {
+    frame.lightField = s.geometryLightField->render();
+  } else if (const auto* monitor = s.display.monitor2d()) {
+    frame.monitor = renderer::renderMonitor(*monitor, s.scene, s.options);
+  } else if (const auto* stereo = s.display.stereoMonitor()) {
+    frame.stereo = renderer::renderStereo(*stereo, s.scene, s.options);
+  }
+  return frame;
+}
+
+std::vector<std::string> writeFrameImages(const protocols::DisplayDescription& display,
+                                          const PresentedFrame& frame, const fs::path& directory) {
+  std::error_code ec;
+  fs::create_directories(directory, ec);
+  if (ec) {
+    throw IoError(fmt::format("{}: cannot create folder: {}", directory.string(), ec.message()));
+  }
+  std::vector<std::string> files;
+  if (frame.lightField) {
+    fs::create_directories(directory / "views");
+    fs::create_directories(directory / "framelets");
+    const auto& lf = *frame.lightField;
+    for (std::size_t p = 0; p < lf.views.size(); ++p) {
+      const std::string name = fmt::format("views/view_{:03d}.png", p);
+      renderer::writePng(directory / name, lf.views[p]);
+      files.push_back(name);
+    }
+    for (std::size_t f = 0; f < lf.framelets.size(); ++f) {
+      const std::string name = fmt::format("framelets/framelet_{}.png", f);
+      renderer::writePng(directory / name, lf.framelets[f]);
+      files.push_back(name);
+    }
+    const protocols::LightFieldDisplay& d = *display.lightField();
+    const glm::dvec3 eye(0.0, d.viewer.yMm, d.viewer.zMm);
+    renderer::writePng(directory / "simulated_design_viewer.png",
+                       renderer::toImage8(renderer::simulateLightFieldView(d, lf.views, eye)));
+    files.emplace_back("simulated_design_viewer.png");
+  } else if (frame.monitor) {
+    renderer::writePng(directory / "monitor.png", *frame.monitor);
+    files.emplace_back("monitor.png");
+  } else if (frame.stereo) {
+    renderer::writePng(directory / "left.png", frame.stereo->left);
+    renderer::writePng(directory / "right.png", frame.stereo->right);
+    renderer::writePng(directory / "composed.png", frame.stereo->composed);
+    files.insert(files.end(), {"left.png", "right.png", "composed.png"});
+  }
+  return files;
+}
+
+} // namespace depthcue::experiments

@@ -1,0 +1,32 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  Focus squares (seed study, section 5.3): three wireframe squares at different depths and
+  sizes, in three collections across the screen, photographed with a single-lens camera at
+  several focus settings. There is no subject answer: the session renders and saves the scene
+  images for each setting and records the camera focus setting the experimenter enters.
+  The levels of "focusSetting" label the photographs (near the front square, on the screen,
+  at the back square).
+-->
+<depthcue-protocol version="1" name="Focus squares">
+  <experiment controller="focus-squares">
+    <parameter name="depthsMm" value="-60 0 60"/>
+    <parameter name="sizesMm" value="30 60 90"/>
+    <parameter name="collectionXMm" value="-150 0 150"/>
+    <parameter name="collectionYMm" value="0"/>
+    <parameter name="lineWidthMm" value="1"/>
+  </experiment>
+  <display file="../displays/holovizio-96.xml"/>
+  <conditions>
+    <factor name="focusSetting">
+      <level value="near"/>
+      <level value="screen"/>
+      <level value="far"/>
+    </factor>
+  </conditions>
+  <design repetitions="1" order="sequential"/>
+  <screens>
+    <instructions text="Set the camera focus for each setting, take the photograph, then enter the focus distance."/>
+  </screens>
+  <exposure durationMs="1000" after="hold"/>
+  <seed value="20060502"/>
+</depthcue-protocol>

@@ -1,0 +1,236 @@
+#include "depthcue/results/csv_reader.hpp"
+#include "run_command.hpp"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+using depthcue::test::runDepthcue;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& name) {
+    path =
+        fs::temp_directory_path() / ("depthcue-render-" + name + "-" + std::to_string(::getpid()));
+    fs::remove_all(path);
+    fs::create_directories(path);
+    std::ofstream(path / "small.xml")
+        << "<depthcue-display version=\"1\" kind=\"monitor-2d\" name=\"small monitor\">\n"
+           "  <screen widthMm=\"531.36\" heightMm=\"298.89\" widthPx=\"64\" heightPx=\"36\" "
+           "refreshHz=\"60\"/>\n"
+           "  <viewing distanceMm=\"600\" projection=\"perspective\"/>\n"
+           "</depthcue-display>\n";
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+// `design` is a <conditions>/<design> or <adaptive> block.
+fs::path writeProtocol(const TempDir& dir, const std::string& name, const std::string& design,
+                       const std::string& display = "small.xml") {
+  const fs::path file = dir.path / name;
+  std::ofstream(file) << R"(<depthcue-protocol version="1" name="render test">
+  <experiment controller="depth-discrimination">
+    <parameter name="baseSizeMm" value="40"/>
+  </experiment>
+  <display file=")" + display +
+                             R"("/>
+)" + design + R"(
+  <exposure durationMs="50" after="black"/>
+  <responses>
+    <key response="left" key="Left"/>
+    <key response="right" key="Right"/>
+  </responses>
+  <seed value="3"/>
+  <model-observer display="monitor-2d" seed="5">
+    <psychometric shape="gauss" mu="20" sigma="8" guess="0.5" lapse="0.02"/>
+    <reaction-time distribution="log-normal" medianMs="900" spread="0.3"/>
+  </model-observer>
+  <model-observer display="light-field" seed="6">
+    <psychometric shape="gauss" mu="20" sigma="8" guess="0.5" lapse="0.02"/>
+    <reaction-time distribution="log-normal" medianMs="900" spread="0.3"/>
+  </model-observer>
+</depthcue-protocol>
+)";
+  return file;
+}
+
+const std::string kFixed =
+    R"(  <conditions><factor name="depthMm"><level value="40"/><level value="6"/></factor></conditions>
+  <design repetitions="2" order="shuffled"/>)";
+
+const std::string kAdaptive = R"(  <adaptive interleave="alternate">
+    <staircase id="s" parameter="depthMm" start="30" up="1" down="1" stepSizes="5" min="1" max="100" maxTrials="4" thresholdReversals="1"/>
+  </adaptive>)";
+
+std::string digestOfRow(const fs::path& csv, std::size_t trial) {
+  const depthcue::results::Table t = depthcue::results::readCsvFile(csv);
+  for (std::size_t r = 0; r < t.rowCount(); ++r) {
+    if (t.cell(r, t.columnIndex("trial")) == std::to_string(trial)) {
+      return std::string(t.cell(r, t.columnIndex("stimulus_digest")));
+    }
+  }
+  return {};
+}
+
+} // namespace
+
+TEST_CASE("render reproduces the stimulus digest of a session's row", "[gl]") {
+  TempDir dir("digest");
+  const fs::path protocol = writeProtocol(dir, "fixed.xml", kFixed);
+  const auto run = runDepthcue(
+      {"run", protocol.string(), "--subject", "S02", "--out", (dir.path / "out").string()});
+  REQUIRE(run.exitCode == 0);
+  const fs::path csv = dir.path / "out" / "fixed_S02.csv";
+  for (std::size_t trial : {0u, 3u}) {
+    const std::string digest = digestOfRow(csv, trial);
+    REQUIRE(digest.size() == 16);
+    const auto bySubject =
+        runDepthcue({"render", protocol.string(), "--trial", std::to_string(trial), "--subject",
+                     "S02", "--out", (dir.path / "r").string()});
+    INFO(bySubject.err);
+    REQUIRE(bySubject.exitCode == 0);
+    CHECK(bySubject.out.find("digest " + digest + "\n") != std::string::npos);
+    CHECK(fs::exists(dir.path / "r" / "monitor.png"));
+    CHECK(fs::exists(dir.path / "r" / "manifest.json"));
+    const auto byResults =
+        runDepthcue({"render", protocol.string(), "--trial", std::to_string(trial), "--results",
+                     csv.string(), "--frame", "2", "--out", (dir.path / "r2").string()});
+    REQUIRE(byResults.exitCode == 0);
+    CHECK(byResults.out.find("digest matches " + csv.string() + "'s row for trial " +
+                             std::to_string(trial)) != std::string::npos);
+  }
+}
+
+TEST_CASE("render re-renders an adaptive trial at the level its session recorded", "[gl]") {
+  TempDir dir("adaptive");
+  const fs::path protocol = writeProtocol(dir, "stair.xml", kAdaptive);
+  REQUIRE(runDepthcue(
+              {"run", protocol.string(), "--subject", "S01", "--out", (dir.path / "out").string()})
+              .exitCode == 0);
+  const fs::path csv = dir.path / "out" / "stair_S01.csv";
+  const auto r = runDepthcue({"render", protocol.string(), "--trial", "3", "--results",
+                              csv.string(), "--out", (dir.path / "r").string()});
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  CHECK(r.out.find("digest " + digestOfRow(csv, 3) + "\n") != std::string::npos);
+  const auto noLevel = runDepthcue({"render", protocol.string(), "--trial", "3", "--subject", "S01",
+                                    "--out", (dir.path / "r").string()});
+  CHECK(noLevel.exitCode == 2);
+  CHECK(noLevel.err == "depthcue render: --trial 3: its level comes from adaptive track 's' at "
+                       "run time; pass --results FILE (the session's CSV) to re-render it\n");
+}
+
+TEST_CASE("render of a light field trial writes every view, the framelets and the simulator's "
+          "image",
+          "[gl]") {
+  TempDir dir("lightfield");
+  const fs::path protocol =
+      writeProtocol(dir, "lf.xml", kFixed,
+                    std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/displays/holovizio-96.xml");
+  const auto r = runDepthcue({"render", protocol.string(), "--trial", "1", "--subject", "S01",
+                              "--out", (dir.path / "r").string()});
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  CHECK(fs::exists(dir.path / "r" / "views" / "view_000.png"));
+  CHECK(fs::exists(dir.path / "r" / "views" / "view_095.png"));
+  CHECK_FALSE(fs::exists(dir.path / "r" / "views" / "view_096.png"));
+  CHECK(fs::exists(dir.path / "r" / "framelets" / "framelet_0.png"));
+  CHECK(fs::exists(dir.path / "r" / "simulated_design_viewer.png"));
+}
+
+TEST_CASE("render reports every usage and input error in one line") {
+  TempDir dir("errors");
+  const std::string p = writeProtocol(dir, "fixed.xml", kFixed).string();
+  const std::string out = (dir.path / "r").string();
+  const auto check = [](const std::vector<std::string>& args, const std::string& message) {
+    const auto r = runDepthcue(args);
+    INFO(r.err);
+    CHECK(r.exitCode == 2);
+    CHECK(r.err == message + "\n");
+  };
+  check({"render"}, "depthcue render: missing PROTOCOL.xml");
+  check({"render", p, "--subject", "S1", "--out", out},
+        "depthcue render: --trial N is required (the trial index, 0-based, as in the results' "
+        "'trial')");
+  check({"render", p, "--trial", "0", "--subject", "S1"}, "depthcue render: --out DIR is required");
+  check({"render", p, "--trial", "0", "--out", out},
+        "depthcue render: give either --subject ID or --results FILE (the session's CSV), not "
+        "both or neither");
+  check({"render", p, "--trial", "0", "--subject", "S1", "--results", "x.csv", "--out", out},
+        "depthcue render: give either --subject ID or --results FILE (the session's CSV), not "
+        "both or neither");
+  check({"render", p, "--trial", "-1", "--subject", "S1", "--out", out},
+        "depthcue render: --trial -1: must be >= 0");
+  check({"render", p, "--trial", "4", "--subject", "S1", "--out", out},
+        "depthcue render: --trial 4: the session has 4 trials (0 to 3)");
+  check({"render", p, "--trial", "0", "--frame", "3", "--subject", "S1", "--out", out},
+        "depthcue render: --frame 3: the exposure has 3 frame(s) (0 to 2)");
+  check({"render", p, "--trial", "x", "--subject", "S1", "--out", out},
+        "depthcue render: --trial: 'x' is not a whole number");
+  check({"render", p, "--trial", "0", "--subject", "abc", "--out", out},
+        "subject id 'abc' has no number (needed for counterbalancing and seeding)");
+  std::ofstream(dir.path / "rows.csv") << "trial,subject,display,adaptive,stimulus_level,"
+                                          "stimulus_digest\n1,S1,small monitor,,,0011\n";
+  check({"render", p, "--trial", "0", "--results", (dir.path / "rows.csv").string(), "--out", out},
+        (dir.path / "rows.csv").string() + ": has no row for trial 0");
+  std::ofstream(dir.path / "cols.csv") << "trial,subject\n0,S1\n";
+  check({"render", p, "--trial", "0", "--results", (dir.path / "cols.csv").string(), "--out", out},
+        (dir.path / "cols.csv").string() + ":1: no column 'display'; not a depthcue session file");
+  std::ofstream(dir.path / "disp.csv") << "trial,subject,display,adaptive,stimulus_level,"
+                                          "stimulus_digest\n0,S1,big monitor,,,0011\n";
+  check({"render", p, "--trial", "0", "--results", (dir.path / "disp.csv").string(), "--out", out},
+        (dir.path / "disp.csv").string() +
+            ": trial 0 ran on display 'big monitor', not 'small monitor' (pass that display's "
+            "file with --display)");
+}
+
+TEST_CASE("the rotating cylinder's frames follow time while its digest stays", "[gl]") {
+  TempDir dir("cylinder");
+  const fs::path protocol = dir.path / "cyl.xml";
+  std::ofstream(protocol) << R"(<depthcue-protocol version="1" name="cylinder test">
+  <experiment controller="rotating-cylinder">
+    <parameter name="speedDegPerS" value="90"/>
+    <parameter name="volumeSize" value="16"/>
+  </experiment>
+  <display file="small.xml"/>
+  <conditions><factor name="rendering"><level value="xray"/><level value="mip"/></factor></conditions>
+  <design repetitions="1" order="sequential"/>
+  <exposure durationMs="50" after="black"/>
+  <responses>
+    <key response="left" key="Left"/>
+    <key response="right" key="Right"/>
+  </responses>
+  <seed value="8"/>
+  <model-observer display="monitor-2d" seed="1">
+    <accuracy pCorrect="0.56"/>
+    <reaction-time distribution="log-normal" medianMs="900" spread="0.3"/>
+  </model-observer>
+</depthcue-protocol>
+)";
+  const auto run = runDepthcue(
+      {"run", protocol.string(), "--subject", "1", "--out", (dir.path / "out").string()});
+  INFO(run.err);
+  REQUIRE(run.exitCode == 0);
+  const fs::path csv = dir.path / "out" / "cyl_1.csv";
+  std::vector<std::string> images;
+  for (const char* frame : {"0", "2"}) {
+    const fs::path out = dir.path / (std::string("f") + frame);
+    const auto r = runDepthcue({"render", protocol.string(), "--trial", "1", "--results",
+                                csv.string(), "--frame", frame, "--out", out.string()});
+    INFO(r.err);
+    REQUIRE(r.exitCode == 0);
+    CHECK(r.out.find("digest matches") != std::string::npos);
+    std::ifstream in(out / "monitor.png", std::ios::binary);
+    images.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  REQUIRE(images[0].size() > 0);
+  // 2 frames at 60 Hz = 1/30 s at 90 deg/s: the cylinder has turned 3 degrees.
+  CHECK(images[0] != images[1]);
+}

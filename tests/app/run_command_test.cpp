@@ -1,0 +1,265 @@
+#include "depthcue/results/csv_reader.hpp"
+#include "depthcue/results/session_writer.hpp"
+#include "run_command.hpp"
+
+#include <catch2/catch.hpp>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+using depthcue::test::runDepthcue;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& name) {
+    path = fs::temp_directory_path() / ("depthcue-run-" + name + "-" + std::to_string(::getpid()));
+    fs::remove_all(path);
+    fs::create_directories(path);
+    std::ofstream(path / "small.xml")
+        << "<depthcue-display version=\"1\" kind=\"monitor-2d\" name=\"small monitor\">\n"
+           "  <screen widthMm=\"531.36\" heightMm=\"298.89\" widthPx=\"64\" heightPx=\"36\" "
+           "refreshHz=\"60\"/>\n"
+           "  <viewing distanceMm=\"600\" projection=\"perspective\"/>\n"
+           "</depthcue-display>\n";
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+// Two interleaved staircases of 30 trials each, 15 frames per exposure: long enough to be
+// killed in the middle, short enough for a test.
+void writeStaircaseProtocol(const fs::path& file, int maxTrials = 30) {
+  std::ofstream(file) << R"(<depthcue-protocol version="1" name="kill test">
+  <experiment controller="depth-discrimination">
+    <parameter name="baseSizeMm" value="40"/>
+  </experiment>
+  <display file="small.xml"/>
+  <adaptive interleave="random">
+    <staircase id="high" parameter="depthMm" start="60" up="1" down="2" stepSizes="8 4 2" min="1" max="100" maxTrials=")" +
+                             std::to_string(maxTrials) + R"(" thresholdReversals="2"/>
+    <staircase id="low" parameter="depthMm" start="5" up="1" down="2" stepSizes="8 4 2" min="1" max="100" maxTrials=")" +
+                             std::to_string(maxTrials) + R"(" thresholdReversals="2"/>
+  </adaptive>
+  <exposure durationMs="250" after="black"/>
+  <responses>
+    <key response="left" key="Left"/>
+    <key response="right" key="Right"/>
+  </responses>
+  <seed value="99"/>
+  <model-observer display="monitor-2d" seed="5">
+    <psychometric shape="gauss" mu="20" sigma="8" guess="0.5" lapse="0.02"/>
+    <reaction-time distribution="log-normal" medianMs="900" spread="0.3"/>
+  </model-observer>
+</depthcue-protocol>
+)";
+}
+
+std::vector<std::vector<std::string>> timelessRows(const fs::path& file) {
+  const auto contents = depthcue::results::readSessionFile(file);
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& row : contents.rows) {
+    std::vector<std::string> kept;
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      if (contents.header[i] != "render_ms" && contents.header[i] != "started_utc") {
+        kept.push_back(row[i]);
+      }
+    }
+    rows.push_back(kept);
+  }
+  return rows;
+}
+
+// Starts `depthcue args...` with stdout on a pipe, reads it until `lines` lines starting with
+// "trial " have arrived, then kills the child with SIGKILL. Returns whether the child died of
+// the signal (rather than finishing first).
+bool killAfterTrialLines(const std::vector<std::string>& args, int lines) {
+  int pipeFds[2];
+  REQUIRE(::pipe(pipeFds) == 0);
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    ::dup2(pipeFds[1], STDOUT_FILENO);
+    ::close(pipeFds[0]);
+    ::close(pipeFds[1]);
+    std::vector<char*> argv;
+    std::string binary = DEPTHCUE_BINARY;
+    argv.push_back(binary.data());
+    std::vector<std::string> copy = args;
+    for (std::string& a : copy) {
+      argv.push_back(a.data());
+    }
+    argv.push_back(nullptr);
+    ::execv(binary.c_str(), argv.data());
+    ::_exit(127);
+  }
+  ::close(pipeFds[1]);
+  std::string buffer;
+  int seen = 0;
+  char chunk[4096];
+  while (seen < lines) {
+    const ssize_t n = ::read(pipeFds[0], chunk, sizeof(chunk));
+    if (n <= 0) {
+      break;
+    }
+    buffer.append(chunk, static_cast<std::size_t>(n));
+    seen = 0;
+    std::istringstream in(buffer);
+    for (std::string line; std::getline(in, line);) {
+      seen += line.rfind("trial ", 0) == 0 ? 1 : 0;
+    }
+  }
+  ::kill(pid, SIGKILL);
+  ::close(pipeFds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+}
+
+} // namespace
+
+TEST_CASE("a session killed with SIGKILL stays readable and resumes to the uninterrupted rows",
+          "[gl]") {
+  TempDir dir("kill");
+  const fs::path protocol = dir.path / "kill.xml";
+  writeStaircaseProtocol(protocol);
+
+  const auto whole = runDepthcue(
+      {"run", protocol.string(), "--subject", "S04", "--out", (dir.path / "whole").string()});
+  REQUIRE(whole.exitCode == 0);
+  const fs::path reference = dir.path / "whole" / "kill_S04.csv";
+  CHECK(whole.out.rfind("results: " + reference.string() + "\n", 0) == 0);
+  CHECK(depthcue::test::lineCount(whole.out) == 1 + 60 + 1);
+
+  const fs::path killed = dir.path / "killed" / "kill_S04.csv";
+  REQUIRE(killAfterTrialLines(
+      {"run", protocol.string(), "--subject", "S04", "--out", (dir.path / "killed").string()}, 5));
+  // Every row reported before the kill is on disk, and the file parses as it is.
+  const depthcue::results::Table partial = depthcue::results::readCsvFile(killed);
+  CHECK(partial.rowCount() >= 5);
+  CHECK(partial.rowCount() < 60);
+  const auto partialRows = timelessRows(killed);
+  const auto referenceRows = timelessRows(reference);
+  for (std::size_t r = 0; r < partialRows.size(); ++r) {
+    CHECK(partialRows[r] == referenceRows[r]);
+  }
+
+  // As a power cut could leave it: half a record after the last complete one.
+  std::ofstream(killed, std::ios::app) << "kill_S04,S04,kill.xml,0123";
+  const auto resumed =
+      runDepthcue({"run", protocol.string(), "--subject", "S04", "--resume", killed.string()});
+  INFO(resumed.err);
+  REQUIRE(resumed.exitCode == 0);
+  CHECK(resumed.err == "note: dropped a torn last line (26 bytes) of " + killed.string() + "\n");
+  CHECK(resumed.out.rfind("resuming " + killed.string() + " after " +
+                              std::to_string(partial.rowCount()) + " complete trial(s)\n",
+                          0) == 0);
+  CHECK(timelessRows(killed) == referenceRows);
+  CHECK_FALSE(fs::exists(dir.path / "killed" / "kill_S04-2.csv"));
+}
+
+TEST_CASE("run names the result file and never overwrites an earlier session", "[gl]") {
+  TempDir dir("names");
+  const fs::path protocol = dir.path / "p.xml";
+  writeStaircaseProtocol(protocol, 2);
+  const std::string out = (dir.path / "out").string();
+  const auto first = runDepthcue({"run", protocol.string(), "--subject", "7", "--out", out});
+  REQUIRE(first.exitCode == 0);
+  const auto second = runDepthcue({"run", protocol.string(), "--subject", "7", "--out", out});
+  REQUIRE(second.exitCode == 0);
+  CHECK(first.out.rfind("results: " + out + "/p_7.csv\n", 0) == 0);
+  CHECK(second.out.rfind("results: " + out + "/p_7-2.csv\n", 0) == 0);
+  CHECK(fs::exists(out + "/p_7.json"));
+  CHECK(fs::exists(out + "/p_7-2.json"));
+}
+
+TEST_CASE("run reports every usage and input error in one line") {
+  TempDir dir("errors");
+  const fs::path protocol = dir.path / "p.xml";
+  writeStaircaseProtocol(protocol);
+  const std::string p = protocol.string();
+  const auto check = [](const std::vector<std::string>& args, const std::string& message) {
+    const auto r = runDepthcue(args);
+    INFO(r.err);
+    CHECK(r.exitCode == 2);
+    CHECK(r.err == message + "\n");
+    CHECK(r.out.empty());
+  };
+  check({"run"}, "depthcue run: missing PROTOCOL.xml");
+  check({"run", p}, "depthcue run: --subject ID is required");
+  check({"run", p, "--subject", "S1", "--out", "x", "--resume", "y.csv"},
+        "depthcue run: --out and --resume exclude each other (a resumed session stays in its "
+        "file)");
+  check({"run", p, "--subject", "S1", "--observer", "gui"},
+        "depthcue run: --observer 'gui': unknown observer (known: model; the GUI observer comes "
+        "with the GUI)");
+  check({"run", p, "--subject", "S1", "--focus-settings", "a,b"},
+        "depthcue run: --focus-settings: experiment 'depth-discrimination' asks for answers; "
+        "focus settings belong to focus-squares");
+  check({"run", p, "--subject", "S1", "--focus-settings", "a,,b"},
+        "depthcue run: --focus-settings 'a,,b': an empty setting");
+  check({"run", p, "--subject", "S1", "--speed", "2"},
+        "depthcue run: unknown option '--speed' (see 'depthcue run --help')");
+  check({"run", (dir.path / "none.xml").string(), "--subject", "S1"},
+        (dir.path / "none.xml").string() + ": cannot open: No such file or directory");
+  check({"run", p, "--subject", "S1", "--display",
+         std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/displays/stereo-monitor.xml"},
+        p + ": has no <model-observer display=\"stereo-monitor\"> (needed by --observer model)");
+  check({"run", p, "--subject", "S1", "--resume", (dir.path / "none.csv").string()},
+        (dir.path / "none.csv").string() + ": cannot open: No such file or directory");
+  // A file of another protocol's columns.
+  std::ofstream(dir.path / "other.csv") << "trial,response\n0,left\n";
+  check({"run", p, "--subject", "S1", "--resume", (dir.path / "other.csv").string()},
+        (dir.path / "other.csv").string() +
+            ": header differs from this protocol's result columns: column 1 is 'trial', expected "
+            "'session'");
+}
+
+TEST_CASE("focus squares saves each trial's images and records the settings entered", "[gl]") {
+  TempDir dir("focus");
+  const fs::path protocol = dir.path / "focus.xml";
+  std::ofstream(protocol) << R"(<depthcue-protocol version="1" name="focus test">
+  <experiment controller="focus-squares"/>
+  <display file="small.xml"/>
+  <conditions>
+    <factor name="focusSetting"><level value="near"/><level value="far"/></factor>
+  </conditions>
+  <design repetitions="1" order="sequential"/>
+  <exposure durationMs="17" after="hold"/>
+  <seed value="1"/>
+</depthcue-protocol>
+)";
+  const std::string out = (dir.path / "out").string();
+  const auto fromFactor = runDepthcue({"run", protocol.string(), "--subject", "1", "--out", out});
+  INFO(fromFactor.err);
+  REQUIRE(fromFactor.exitCode == 0);
+  CHECK(fs::exists(dir.path / "out" / "focus_1_images" / "trial_000_near" / "monitor.png"));
+  CHECK(fs::exists(dir.path / "out" / "focus_1_images" / "trial_001_far" / "monitor.png"));
+  const auto entered = runDepthcue({"run", protocol.string(), "--subject", "1", "--out", out,
+                                    "--focus-settings", "0.6 m,1.2 m"});
+  REQUIRE(entered.exitCode == 0);
+  const depthcue::results::Table a = depthcue::results::readCsvFile(out + "/focus_1.csv");
+  const depthcue::results::Table b = depthcue::results::readCsvFile(out + "/focus_1-2.csv");
+  REQUIRE(a.rowCount() == 2);
+  REQUIRE(b.rowCount() == 2);
+  CHECK(a.cell(0, a.columnIndex("response")) == "near");
+  CHECK(b.cell(0, b.columnIndex("response")) == "0.6 m");
+  CHECK(b.cell(1, b.columnIndex("response")) == "1.2 m");
+  // Nothing is scored: the cells are empty, not 0.
+  CHECK(b.cell(0, b.columnIndex("correct")).empty());
+  CHECK(b.cell(0, b.columnIndex("expected")).empty());
+  CHECK(b.cell(0, b.columnIndex("reaction_time_ms")).empty());
+  CHECK(b.cell(0, b.columnIndex("stimulus_level")).empty());
+  const auto tooFew = runDepthcue(
+      {"run", protocol.string(), "--subject", "1", "--out", out, "--focus-settings", "0.6 m"});
+  CHECK(tooFew.exitCode == 2);
+  CHECK(tooFew.err ==
+        "depthcue run: --focus-settings lists 1 setting(s); the session has 2 trials\n");
+  CHECK_FALSE(fs::exists(out + "/focus_1-3.csv"));
+}

@@ -1,0 +1,102 @@
+#include "run_command.hpp"
+
+#include "depthcue/core/random.hpp"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <string>
+
+using depthcue::test::runDepthcue;
+
+namespace {
+
+const std::string kExperiments = std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/experiments/";
+const std::string kDisplays = std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/displays/";
+
+// Writes a protocol file into the temp folder; its display is the bundled 2D monitor.
+std::string writeProtocol(const std::string& name, const std::string& experiment,
+                          const std::string& extra = "") {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream out(path, std::ios::binary);
+  out << R"(<depthcue-protocol version="1" name="t">
+  )" << experiment
+      << R"(
+  <display file=")"
+      << kDisplays << R"(monitor-2d.xml"/>
+  <design repetitions="2" order="sequential"/>
+  <exposure durationMs="100" after="black"/>
+  <responses><key response="left" key="Left"/><key response="right" key="Right"/></responses>
+  <seed value="9"/>)"
+      << extra << R"(
+</depthcue-protocol>
+)";
+  return path.string();
+}
+
+} // namespace
+
+TEST_CASE("validate accepts every bundled protocol") {
+  for (const char* name :
+       {"rotating_cylinder.xml", "focus_squares.xml", "depth_discrimination.xml",
+        "depth_discrimination_staircase.xml", "branch_counting.xml", "demo.xml"}) {
+    INFO(name);
+    const auto r = runDepthcue({"validate", kExperiments + name});
+    CHECK(r.err == "");
+    CHECK(r.exitCode == 0);
+    CHECK_THAT(r.out, Catch::EndsWith("protocol is valid\n"));
+  }
+}
+
+TEST_CASE("validate lists the trials of a subject with seeds, blocks and frames") {
+  const auto r =
+      runDepthcue({"validate", kExperiments + "rotating_cylinder.xml", "--subject", "S02"});
+  REQUIRE(r.exitCode == 0);
+  // Subject 2 runs Williams row 1 of 2 conditions: mip first, then xray.
+  CHECK_THAT(r.out, Catch::Contains("latin-square row 1"));
+  CHECK_THAT(r.out, Catch::Contains("trials: 42 in 2 block(s)\n"));
+  // 1000 ms at the light field's 12.5 3D frames per second: 12.5 frames, rounded to 13.
+  CHECK_THAT(r.out, Catch::Contains("exposure: 1000 ms = 13 frame(s) at 12.5 Hz (1040 ms shown), "
+                                    "then black\n"));
+  // Trial 2 is the first main trial; its seed from the documented derivation, written out.
+  const std::uint64_t session = depthcue::mix64(20060501ULL ^ depthcue::mix64(2));
+  const std::uint64_t seed2 =
+      depthcue::mix64(depthcue::mix64(session) ^ (2 * 0xD1B54A32D192ED03ULL));
+  CHECK_THAT(r.out, Catch::Contains(fmt::format("{:>5}  {:>5}  {:<8}  {:>20}  {:>6}  {}\n", 2, 1,
+                                                "no", seed2, 13, "rendering=mip")));
+  CHECK_THAT(r.out, Catch::Contains(fmt::format("{:>5}  {:>5}  {:<8}  ", 0, 0, "yes")));
+  CHECK_THAT(r.out, Catch::Contains("rendering=xray  (break before)\n"));
+}
+
+TEST_CASE("validate reports a protocol error with its location and exit code 2") {
+  const std::string path =
+      writeProtocol("depthcue_validate_bad.xml",
+                    R"(<experiment controller="depth-discrimination"/>)", R"(<seed value="1"/>)");
+  const auto r = runDepthcue({"validate", path});
+  CHECK(r.exitCode == 2);
+  CHECK(r.err ==
+        path + ":7:20: element <seed>: appears more than once inside <depthcue-protocol>\n");
+}
+
+TEST_CASE("validate checks the experiment parameters through the named controller") {
+  const std::string unknown =
+      writeProtocol("depthcue_validate_controller.xml", R"(<experiment controller="lines"/>)");
+  const auto r = runDepthcue({"validate", unknown});
+  CHECK(r.exitCode == 2);
+  CHECK(r.err == "unknown experiment controller 'lines' (known: rotating-cylinder, focus-squares, "
+                 "depth-discrimination, branch-counting)\n");
+  const std::string missing = writeProtocol("depthcue_validate_parameter.xml",
+                                            R"(<experiment controller="depth-discrimination">
+    <parameter name="baseSizeMm" value="-4"/>
+  </experiment>)");
+  const auto m = runDepthcue({"validate", missing});
+  CHECK(m.exitCode == 2);
+  CHECK_THAT(m.err, Catch::StartsWith(missing + ":3:5: parameter 'baseSizeMm': "));
+}
+
+TEST_CASE("validate needs a subject id with a number") {
+  const auto r = runDepthcue({"validate", kExperiments + "demo.xml", "--subject", "anna"});
+  CHECK(r.exitCode == 2);
+  CHECK(r.err == "subject id 'anna' has no number (needed for counterbalancing and seeding)\n");
+}

@@ -1,0 +1,219 @@
+#include "depthcue/core/error.hpp"
+#include "depthcue/core/random.hpp"
+#include "depthcue/experiments/controller.hpp"
+#include "depthcue/experiments/model_observer.hpp"
+#include "depthcue/experiments/trial_plan.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <string>
+
+using namespace depthcue;
+using namespace depthcue::experiments;
+
+namespace {
+
+const std::filesystem::path kDisplays =
+    std::filesystem::path(DEPTHCUE_SOURCE_DIR) / "protocols" / "displays";
+
+protocols::Protocol depthProtocol(const std::string& observers) {
+  const std::string xml = R"(<depthcue-protocol version="1" name="t">
+  <experiment controller="depth-discrimination">
+    <parameter name="baseSizeMm" value="40"/>
+  </experiment>
+  <display file="monitor-2d.xml"/>
+  <conditions>
+    <factor name="depthMm"><level value="20"/><level value="35"/></factor>
+  </conditions>
+  <design repetitions="1" order="sequential"/>
+  <exposure durationMs="100" after="black"/>
+  <responses>
+    <key response="left" key="Left"/>
+    <key response="right" key="Right"/>
+  </responses>
+  <seed value="42"/>
+)" + observers + "\n</depthcue-protocol>\n";
+  return protocols::parseProtocol(xml, "t.xml", kDisplays);
+}
+
+const std::string kGauss = R"(<model-observer display="monitor-2d" seed="9">
+    <psychometric shape="gauss" mu="25" sigma="10" guess="0.5" lapse="0.04"/>
+    <reaction-time distribution="log-normal" medianMs="800" spread="0.5"/>
+  </model-observer>)";
+
+// Phi by the complementary error function (a different route than the analysis library's).
+double phi(double z) {
+  return 0.5 * std::erfc(-z / std::sqrt(2.0));
+}
+
+PreparedTrial trialAt(double level, const std::string& expected = "left") {
+  PreparedTrial t;
+  t.stimulusLevel = level;
+  t.expected = expected;
+  return t;
+}
+
+} // namespace
+
+TEST_CASE("the model observer's probability correct is the protocol's psychometric function") {
+  const auto protocol = depthProtocol(kGauss);
+  const ModelObserver observer(protocol, protocols::DisplayKind::Monitor2d, "S01");
+  for (double d : {0.0, 10.0, 25.0, 37.5, 80.0}) {
+    INFO("d = " << d);
+    const double expected = 0.5 + (1.0 - 0.5 - 0.04) * phi((d - 25.0) / 10.0);
+    CHECK(observer.pCorrect(trialAt(d)) == Approx(expected).epsilon(1e-12));
+  }
+  CHECK(observer.pCorrect(trialAt(25.0)) == Approx(0.73));
+}
+
+TEST_CASE("the model observer answers correctly as often as its function says") {
+  const auto protocol = depthProtocol(kGauss);
+  ModelObserver observer(protocol, protocols::DisplayKind::Monitor2d, "S07");
+  const PreparedTrial trial = trialAt(30.0, "right");
+  const protocols::ResponseMapping& responses = protocol.responses();
+  const int n = 4000;
+  int correct = 0;
+  double logRtSum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    TrialSpec spec;
+    spec.trialIndex = static_cast<std::size_t>(i);
+    const ObserverQuestion q{spec, trial, responses, protocols::DisplayKind::Monitor2d, 1, 16.7};
+    const Answer a = *observer.answer(q);
+    REQUIRE((a.response == "left" || a.response == "right"));
+    correct += a.response == "right" ? 1 : 0;
+    REQUIRE(a.reactionTimeMs.has_value());
+    logRtSum += std::log(*a.reactionTimeMs / 800.0);
+  }
+  const double p = 0.5 + 0.46 * phi(0.5); // 0.82 at d = 30
+  const double se = std::sqrt(p * (1 - p) / n);
+  CHECK(std::abs(correct / static_cast<double>(n) - p) < 4.0 * se);
+  // ln(rt / median) has mean 0 and SD 0.5: the mean of 4000 is within 4 SE = 0.032.
+  CHECK(std::abs(logRtSum / n) < 4.0 * 0.5 / std::sqrt(static_cast<double>(n)));
+}
+
+TEST_CASE("model answers depend on the subject and the trial only, not on the order asked") {
+  const auto protocol = depthProtocol(kGauss);
+  ModelObserver a(protocol, protocols::DisplayKind::Monitor2d, "S01");
+  ModelObserver b(protocol, protocols::DisplayKind::Monitor2d, "S01");
+  ModelObserver other(protocol, protocols::DisplayKind::Monitor2d, "S02");
+  const PreparedTrial trial = trialAt(25.0);
+  const auto ask = [&](ModelObserver& o, std::size_t index) {
+    TrialSpec spec;
+    spec.trialIndex = index;
+    const ObserverQuestion q{spec, trial, protocol.responses(), protocols::DisplayKind::Monitor2d,
+                             1,    16.7};
+    return *o.answer(q);
+  };
+  std::vector<Answer> forward;
+  for (std::size_t i = 0; i < 20; ++i) {
+    forward.push_back(ask(a, i));
+  }
+  int differs = 0;
+  for (std::size_t k = 20; k-- > 0;) {
+    const Answer again = ask(b, k);
+    CHECK(again.response == forward[k].response);
+    CHECK(*again.reactionTimeMs == *forward[k].reactionTimeMs);
+    differs += *ask(other, k).reactionTimeMs != *forward[k].reactionTimeMs ? 1 : 0;
+  }
+  CHECK(differs == 20);
+  CHECK(a.observerSeed() == deriveStreamSeed(9, fnv1a64("S01")));
+  CHECK(fnv1a64("") == 0xcbf29ce484222325ULL);
+  CHECK(fnv1a64("a") == 0xaf63dc4c8601ec8cULL); // published FNV-1a 64 test vector
+}
+
+TEST_CASE("a count answer is off by at least one when wrong and stays in the response range") {
+  const std::string xml = R"(<depthcue-protocol version="1" name="t">
+  <experiment controller="branch-counting"/>
+  <display file="monitor-2d.xml"/>
+  <design repetitions="1" order="sequential"/>
+  <exposure durationMs="100" after="black"/>
+  <responses><number name="corners" min="2" max="6"/></responses>
+  <seed value="1"/>
+  <model-observer display="monitor-2d" seed="3">
+    <accuracy pCorrect="0.3"/>
+    <reaction-time distribution="log-normal" medianMs="100000" spread="0.2"/>
+    <parameter name="countErrorSd" value="3"/>
+  </model-observer>
+</depthcue-protocol>
+)";
+  const auto protocol = protocols::parseProtocol(xml, "t.xml", kDisplays);
+  ModelObserver observer(protocol, protocols::DisplayKind::Monitor2d, "S01");
+  PreparedTrial trial;
+  trial.expectedNumber = 2;
+  trial.expected = "2";
+  std::set<std::string> seen;
+  int exact = 0;
+  for (std::size_t i = 0; i < 2000; ++i) {
+    TrialSpec spec;
+    spec.trialIndex = i;
+    const ObserverQuestion q{spec, trial, protocol.responses(), protocols::DisplayKind::Monitor2d,
+                             1,    16.7};
+    const Answer a = *observer.answer(q);
+    const int n = std::stoi(a.response);
+    REQUIRE(n >= 2);
+    REQUIRE(n <= 6);
+    exact += n == 2 ? 1 : 0;
+    seen.insert(a.response);
+  }
+  // Truth at the range's lower end: a wrong answer is always above it, so exactly the
+  // correct draws (p = 0.3) give 2.
+  CHECK(std::abs(exact / 2000.0 - 0.3) < 4.0 * std::sqrt(0.3 * 0.7 / 2000.0));
+  CHECK(seen.size() == 5);
+}
+
+TEST_CASE("the model observer reports what it lacks") {
+  const auto protocol = depthProtocol(kGauss);
+  CHECK_THROWS_WITH(ModelObserver(protocol, protocols::DisplayKind::LightField, "S01"),
+                    "t.xml: has no <model-observer display=\"light-field\"> (needed by "
+                    "--observer model)");
+  const ModelObserver observer(protocol, protocols::DisplayKind::Monitor2d, "S01");
+  PreparedTrial noLevel;
+  noLevel.expected = "left";
+  const std::string message = [&] {
+    try {
+      (void)observer.pCorrect(noLevel);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }();
+  CHECK(message.find("a psychometric model observer needs a stimulus level") != std::string::npos);
+  const std::string extra = R"(<model-observer display="monitor-2d" seed="9">
+    <psychometric shape="gauss" mu="25" sigma="10" guess="0.5" lapse="0.04"/>
+    <reaction-time distribution="log-normal" medianMs="800" spread="0.5"/>
+    <parameter name="bias" value="1"/>
+  </model-observer>)";
+  const auto withExtra = depthProtocol(extra);
+  const std::string bad = [&] {
+    try {
+      ModelObserver o(withExtra, protocols::DisplayKind::Monitor2d, "S01");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }();
+  CHECK(bad.find("parameter 'bias': not a model observer parameter (known: countErrorSd)") !=
+        std::string::npos);
+}
+
+TEST_CASE("focus settings come from the list in order, else from the focusSetting factor") {
+  PreparedTrial trial;
+  protocols::ResponseMapping none;
+  TrialSpec spec;
+  spec.conditionLevels = {{"focusSetting", "near"}};
+  const ObserverQuestion q{spec, trial, none, protocols::DisplayKind::LightField, 1, 80.0};
+  ListedSettingsObserver listed({"0.5m", "1m"});
+  CHECK(listed.answer(q)->response == "0.5m");
+  CHECK(listed.answer(q)->response == "1m");
+  CHECK_THROWS_WITH(listed.answer(q), "--focus-settings lists 2 settings; trial 0 needs one more");
+  ListedSettingsObserver fromFactor({});
+  CHECK(fromFactor.answer(q)->response == "near");
+  TrialSpec bare;
+  bare.trialIndex = 4;
+  const ObserverQuestion q2{bare, trial, none, protocols::DisplayKind::LightField, 1, 80.0};
+  CHECK_THROWS_WITH(fromFactor.answer(q2), "trial 4: no focus setting: the protocol has no "
+                                           "focusSetting factor and no --focus-settings were "
+                                           "given");
+}
