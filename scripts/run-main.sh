@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# depthcue's main job end to end: set-up and build, then analyse the bundled example results
-# (the seed study's rotating-cylinder experiment) and print the ANOVA table.
+# depthcue's main job end to end: set-up and build, then the demo — the demo protocol run
+# headless for four model subjects on the light field display and on a 2D monitor, one CSV
+# per session under out/demo/, then the per-condition summary, the ANOVA table and a
+# psychometric fit.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 scripts/setup.sh
-"${DEPTHCUE_BUILD_DIR:-build/release}/depthcue" analyze examples/results/rotating_cylinder.csv \
-  --dv percent_correct --factor display --test all
+"${DEPTHCUE_BUILD_DIR:-build/release}/depthcue" demo --out out/demo

@@ -50,3 +50,17 @@ foreach(module analysis results stimuli protocols renderer experiments)
 endforeach()
 depthcue_add_module_tests(core depthcue::core)
 depthcue_add_module_tests(app depthcue::app)
+
+# The configure-time dependency check itself: a leaky module fails configuration, a clean one
+# passes.
+foreach(case leaky_module clean_module)
+  add_test(NAME "build: configuring ${case} runs the display-dependency check"
+    COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/cmake/${case}
+      -B ${CMAKE_CURRENT_BINARY_DIR}/cmake-check/${case}
+      -DDEPTHCUE_CMAKE_DIR=${PROJECT_SOURCE_DIR}/cmake)
+  set_tests_properties("build: configuring ${case} runs the display-dependency check"
+    PROPERTIES LABELS "cpu;build")
+endforeach()
+set_tests_properties("build: configuring leaky_module runs the display-dependency check"
+  PROPERTIES WILL_FAIL FALSE PASS_REGULAR_EXPRESSION
+  "depthcue::analysis must not link Qt, OpenGL, EGL or the renderer, but links[\n ]+'OpenGL::GL'")

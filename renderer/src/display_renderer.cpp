@@ -1,5 +1,7 @@
 #include "depthcue/renderer/display_renderer.hpp"
 
+#include "framelet_tiles.hpp"
+
 #include "depthcue/renderer/framebuffer.hpp"
 #include "depthcue/renderer/gl_context.hpp"
 #include "depthcue/renderer/line_splitting.hpp"
@@ -12,24 +14,6 @@ namespace depthcue::renderer {
 
 namespace {
 
-void clearViewport(const glm::vec4& background, int x, int y, int w, int h) {
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(x, y, w, h);
-  glClearColor(background.r, background.g, background.b, background.a);
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glDisable(GL_SCISSOR_TEST);
-}
-
-Image8 cropTopDown(const Image8& frame, int x, int y, int w, int h) {
-  Image8 out(w, h, frame.channels);
-  for (int row = 0; row < h; ++row) {
-    std::copy_n(&frame.at(x, y + row, 0), static_cast<std::size_t>(w) * frame.channels,
-                &out.at(0, row, 0));
-  }
-  return out;
-}
-
 void prepareDepth() {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -39,7 +23,7 @@ Image8 renderCamera(const glm::dmat4& viewProjection, int widthPx, int heightPx,
                     const GeometryRenderer& geometry, const RenderOptions& options) {
   Framebuffer target(widthPx, heightPx);
   target.bind();
-  clearViewport(options.background, 0, 0, widthPx, heightPx);
+  clearRect(options.background, 0, 0, widthPx, heightPx);
   prepareDepth();
   geometry.drawCamera(viewProjection);
   GlContext::checkErrors("camera rendering");
@@ -79,19 +63,9 @@ LightFieldRenderer::LightFieldRenderer(const protocols::LightFieldDisplay& displ
     : layout_(frameletLayoutOf(display)), options_(options) {
   layout_.validate();
   state_ = std::make_unique<State>(layout_, options.lightFieldTarget);
-  for (int p = 0; p < static_cast<int>(display.projectors.size()); ++p) {
-    const auto params = lightFieldProjectionParams(display, p);
-    if (params.widthPx != layout_.viewWidthPx || params.heightPx != layout_.viewHeightPx) {
-      throw InputError(fmt::format("projector {} is {}x{} px, the framelet views {}x{}", p,
-                                   params.widthPx, params.heightPx, layout_.viewWidthPx,
-                                   layout_.viewHeightPx));
-    }
-    state_->projectors.push_back(params);
-    const auto& table = display.projectors[static_cast<std::size_t>(p)].correctionTable;
-    state_->corrections.push_back(
-        table ? std::optional(loadCorrectionTable(*table, params.widthPx, params.heightPx))
-              : std::nullopt);
-  }
+  ProjectorViews views = loadProjectorViews(display, layout_);
+  state_->projectors = std::move(views.projectors);
+  state_->corrections = std::move(views.corrections);
   state_->maxErrorMm = screenErrorMmFromPixels(state_->projectors, options.maxSplitErrorPx);
 }
 
@@ -114,7 +88,7 @@ LightFieldFrame LightFieldRenderer::renderPerView() const {
   frame.views.reserve(projectors.size());
   for (std::size_t p = 0; p < projectors.size(); ++p) {
     target.bind();
-    clearViewport(options_.background, 0, 0, target.width(), target.height());
+    clearRect(options_.background, 0, 0, target.width(), target.height());
     prepareDepth();
     state_->geometry.drawLightField(projectors[p]);
     Image8 view = target.readRgba8();
@@ -136,46 +110,24 @@ LightFieldFrame LightFieldRenderer::renderFrameletTiles() const {
   // framelet instead of one per projector.
   LightFieldFrame frame;
   frame.views.resize(projectors.size());
+  const int count = static_cast<int>(projectors.size());
   const int perFramelet = layout.viewsPerFramelet();
-  const int framelets = (static_cast<int>(projectors.size()) + perFramelet - 1) / perFramelet;
+  const int framelets = frameletCount(layout, count);
   for (int f = 0; f < framelets; ++f) {
-    target.bind();
-    clearViewport({0, 0, 0, 1}, 0, 0, layout.frameWidthPx, layout.frameHeightPx);
-    prepareDepth();
-    for (int slot = 0; slot < perFramelet; ++slot) {
-      const int p = f * perFramelet + slot;
-      if (p >= static_cast<int>(projectors.size())) {
-        break;
-      }
-      const int x = (slot % layout.viewColumns) * layout.viewWidthPx;
-      const int yTop = layout.headerRows + (slot / layout.viewColumns) * layout.viewHeightPx;
-      const int yGl = layout.frameHeightPx - yTop - layout.viewHeightPx;
-      clearViewport(options_.background, x, yGl, layout.viewWidthPx, layout.viewHeightPx);
-      target.bindViewport(x, yGl, layout.viewWidthPx, layout.viewHeightPx);
-      state_->geometry.drawLightField(projectors[static_cast<std::size_t>(p)]);
-    }
+    drawFrameletTiles(target, layout, f, count, options_.background,
+                      [&](int p, const ViewportPx& tile) {
+                        prepareDepth();
+                        target.bindViewport(tile.x, tile.y, tile.width, tile.height);
+                        state_->geometry.drawLightField(projectors[static_cast<std::size_t>(p)]);
+                      });
     GlContext::checkErrors("light field rendering");
     // The read-back frame already holds the views in their tiles: the framelet is it plus
     // its header, with no repacking.
     Image8 image = target.readRgba8();
+    cropFrameletViews(image, layout, f, state_->corrections, true, frame.views);
     FrameletHeader header{f, framelets, {}};
-    for (int slot = 0; slot < perFramelet; ++slot) {
-      const int p = f * perFramelet + slot;
-      if (p >= static_cast<int>(projectors.size())) {
-        break;
-      }
+    for (int p = f * perFramelet; p < std::min(count, (f + 1) * perFramelet); ++p) {
       header.projectors.push_back(p);
-      const int x = (slot % layout.viewColumns) * layout.viewWidthPx;
-      const int yTop = layout.headerRows + (slot / layout.viewColumns) * layout.viewHeightPx;
-      Image8 view = cropTopDown(image, x, yTop, layout.viewWidthPx, layout.viewHeightPx);
-      if (const auto& table = state_->corrections[static_cast<std::size_t>(p)]) {
-        view = applyCorrection(view, *table);
-        for (int row = 0; row < view.height; ++row) {
-          std::copy_n(&view.at(0, row, 0), static_cast<std::size_t>(view.width) * 4,
-                      &image.at(x, yTop + row, 0));
-        }
-      }
-      frame.views[static_cast<std::size_t>(p)] = std::move(view);
     }
     encodeFrameletHeader(image, layout, header);
     frame.framelets.push_back(std::move(image));

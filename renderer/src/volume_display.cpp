@@ -1,5 +1,7 @@
 #include "depthcue/renderer/volume_display.hpp"
 
+#include "framelet_tiles.hpp"
+
 #include "depthcue/renderer/gl_context.hpp"
 #include "depthcue/renderer/projector_correction.hpp"
 
@@ -10,23 +12,6 @@
 namespace depthcue::renderer {
 
 namespace {
-
-void clearRect(const glm::vec4& colour, int x, int y, int w, int h) {
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(x, y, w, h);
-  glClearColor(colour.r, colour.g, colour.b, colour.a);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glDisable(GL_SCISSOR_TEST);
-}
-
-Image8 cropTopDown(const Image8& frame, int x, int y, int w, int h) {
-  Image8 out(w, h, frame.channels);
-  for (int row = 0; row < h; ++row) {
-    std::copy_n(&frame.at(x, y + row, 0), static_cast<std::size_t>(w) * frame.channels,
-                &out.at(0, row, 0));
-  }
-  return out;
-}
 
 Image8 renderCameraImage8(VolumeRaycaster& raycaster, const CameraMatrices& camera, int w, int h,
                           const VolumeFrame& frame) {
@@ -79,21 +64,11 @@ struct VolumeLightFieldRenderer::State {
   // Draws framelet f's views into the target.
   void drawFramelet(VolumeRaycaster& raycaster, const FrameletLayout& layout, int f,
                     const VolumeFrame& frame) const {
-    target.bind();
-    clearRect({0, 0, 0, 1}, 0, 0, layout.frameWidthPx, layout.frameHeightPx);
-    const int perFramelet = layout.viewsPerFramelet();
-    for (int slot = 0; slot < perFramelet; ++slot) {
-      const int p = f * perFramelet + slot;
-      if (p >= static_cast<int>(projectors.size())) {
-        break;
-      }
-      const int x = (slot % layout.viewColumns) * layout.viewWidthPx;
-      const int yTop = layout.headerRows + (slot / layout.viewColumns) * layout.viewHeightPx;
-      const int yGl = layout.frameHeightPx - yTop - layout.viewHeightPx;
-      clearRect(frame.background, x, yGl, layout.viewWidthPx, layout.viewHeightPx);
-      raycaster.drawLightField(projectors[static_cast<std::size_t>(p)],
-                               {x, yGl, layout.viewWidthPx, layout.viewHeightPx}, frame, p);
-    }
+    drawFrameletTiles(target, layout, f, static_cast<int>(projectors.size()), frame.background,
+                      [&](int p, const ViewportPx& tile) {
+                        raycaster.drawLightField(projectors[static_cast<std::size_t>(p)], tile,
+                                                 frame, p);
+                      });
   }
 };
 
@@ -101,19 +76,9 @@ VolumeLightFieldRenderer::VolumeLightFieldRenderer(const protocols::LightFieldDi
     : layout_(frameletLayoutOf(display)) {
   layout_.validate();
   state_ = std::make_unique<State>(layout_);
-  for (int p = 0; p < static_cast<int>(display.projectors.size()); ++p) {
-    const auto params = lightFieldProjectionParams(display, p);
-    if (params.widthPx != layout_.viewWidthPx || params.heightPx != layout_.viewHeightPx) {
-      throw InputError(fmt::format("projector {} is {}x{} px, the framelet views {}x{}", p,
-                                   params.widthPx, params.heightPx, layout_.viewWidthPx,
-                                   layout_.viewHeightPx));
-    }
-    state_->projectors.push_back(params);
-    const auto& table = display.projectors[static_cast<std::size_t>(p)].correctionTable;
-    state_->corrections.push_back(
-        table ? std::optional(loadCorrectionTable(*table, params.widthPx, params.heightPx))
-              : std::nullopt);
-  }
+  ProjectorViews views = loadProjectorViews(display, layout_);
+  state_->projectors = std::move(views.projectors);
+  state_->corrections = std::move(views.corrections);
 }
 
 VolumeLightFieldRenderer::~VolumeLightFieldRenderer() = default;
@@ -123,9 +88,7 @@ int VolumeLightFieldRenderer::projectorCount() const {
 }
 
 void VolumeLightFieldRenderer::draw(VolumeRaycaster& raycaster, const VolumeFrame& frame) const {
-  const int perFramelet = layout_.viewsPerFramelet();
-  const int count = projectorCount();
-  const int framelets = (count + perFramelet - 1) / perFramelet;
+  const int framelets = frameletCount(layout_, projectorCount());
   for (int f = 0; f < framelets; ++f) {
     state_->drawFramelet(raycaster, layout_, f, frame);
   }
@@ -135,28 +98,15 @@ void VolumeLightFieldRenderer::draw(VolumeRaycaster& raycaster, const VolumeFram
 LightFieldFrame VolumeLightFieldRenderer::render(VolumeRaycaster& raycaster,
                                                  const VolumeFrame& frame) const {
   const FrameletLayout& layout = layout_;
-  const int perFramelet = layout.viewsPerFramelet();
   const int count = projectorCount();
-  const int framelets = (count + perFramelet - 1) / perFramelet;
+  const int framelets = frameletCount(layout, count);
   LightFieldFrame out;
   out.views.resize(static_cast<std::size_t>(count));
   for (int f = 0; f < framelets; ++f) {
     state_->drawFramelet(raycaster, layout, f, frame);
     GlContext::checkErrors("volume light field rendering");
-    const Image8 image = state_->target.readRgba8();
-    for (int slot = 0; slot < perFramelet; ++slot) {
-      const int p = f * perFramelet + slot;
-      if (p >= count) {
-        break;
-      }
-      const int x = (slot % layout.viewColumns) * layout.viewWidthPx;
-      const int yTop = layout.headerRows + (slot / layout.viewColumns) * layout.viewHeightPx;
-      Image8 view = cropTopDown(image, x, yTop, layout.viewWidthPx, layout.viewHeightPx);
-      if (const auto& table = state_->corrections[static_cast<std::size_t>(p)]) {
-        view = applyCorrection(view, *table);
-      }
-      out.views[static_cast<std::size_t>(p)] = std::move(view);
-    }
+    Image8 image = state_->target.readRgba8();
+    cropFrameletViews(image, layout, f, state_->corrections, false, out.views);
   }
   out.framelets = packFramelets(out.views, layout);
   return out;

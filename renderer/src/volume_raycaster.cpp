@@ -15,6 +15,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <map>
 #include <optional>
+#include <tuple>
 
 namespace depthcue::renderer {
 
@@ -93,6 +94,42 @@ CellCriterion criterionOf(const RaycastOptions& o) {
   return CellCriterion::AnyOpacity;
 }
 
+// A trilinear sample at mip level L reads texels 2^L voxels wide, so it can see level-0
+// voxels up to 2^L (2^L + 1 for odd sizes) beyond its macro cell, more than the grid's
+// one-voxel border. Widening every cell's range by its neighbours within `radius` cells gives
+// a border of 8 radius + 1 voxels, enough for radius = ceil(2^L / 8).
+MacroCellGrid dilatedCells(const MacroCellGrid& grid, int radius) {
+  MacroCellGrid out = grid;
+  const glm::ivec3 d = grid.dims;
+  auto index = [&](glm::ivec3 c) {
+    return static_cast<std::size_t>(c.x) +
+           static_cast<std::size_t>(d.x) *
+               (static_cast<std::size_t>(c.y) + static_cast<std::size_t>(d.y) * c.z);
+  };
+  // Separable: the box's min / max is the per-axis window's, applied axis by axis.
+  for (int axis = 0; axis < 3; ++axis) {
+    const std::vector<float> lo = out.minValue;
+    const std::vector<float> hi = out.maxValue;
+    for (glm::ivec3 c(0); c.z < d.z; ++c.z) {
+      for (c.y = 0; c.y < d.y; ++c.y) {
+        for (c.x = 0; c.x < d.x; ++c.x) {
+          float a = lo[index(c)];
+          float b = hi[index(c)];
+          glm::ivec3 n = c;
+          for (n[axis] = std::max(0, c[axis] - radius);
+               n[axis] <= std::min(d[axis] - 1, c[axis] + radius); ++n[axis]) {
+            a = std::min(a, lo[index(n)]);
+            b = std::max(b, hi[index(n)]);
+          }
+          out.minValue[index(c)] = a;
+          out.maxValue[index(c)] = b;
+        }
+      }
+    }
+  }
+  return out;
+}
+
 struct RaySource {
   bool lightField = false;
   glm::dmat4 invViewProjection{1.0};
@@ -143,7 +180,7 @@ struct VolumeRaycaster::State {
   GLuint noiseTex = 0;
   // What the lazily built resources were built for.
   std::optional<double> preintLength;
-  std::optional<std::pair<CellCriterion, double>> cellsFor;
+  std::optional<std::tuple<CellCriterion, double, int>> cellsFor; // and the dilation radius
   glm::vec3 activeLo{0.0f}; // box of the active cells (texture coordinates); empty: lo > hi
   glm::vec3 activeHi{0.0f};
   glm::vec2 mipRange{-1.0f, 2.0f};
@@ -297,11 +334,16 @@ void VolumeRaycaster::prepare() {
       o.classification == Classification::WhiteTimesValue ? nullptr : &s.table, s.cells);
   s.mipRange = glm::vec2(static_cast<float>(mip.floor), static_cast<float>(mip.ceiling));
   const CellCriterion criterion = criterionOf(o);
-  const std::pair<CellCriterion, double> cellKey{
-      criterion, criterion == CellCriterion::AboveThreshold ? s.mipRange.x : o.isoValue};
+  const int radius =
+      o.mipLevel > 0 ? ((1 << o.mipLevel) + s.cells.cellVoxels - 1) / s.cells.cellVoxels : 0;
+  const std::tuple<CellCriterion, double, int> cellKey{
+      criterion, criterion == CellCriterion::AboveThreshold ? s.mipRange.x : o.isoValue, radius};
   if (s.cellsFor != cellKey) {
-    const auto active = activeMacroCells(s.cells, cellKey.first, s.table, cellKey.second);
-    const CellBox box = activeCellBox(s.cells, active);
+    const MacroCellGrid dilated = radius > 0 ? dilatedCells(s.cells, radius) : MacroCellGrid{};
+    const MacroCellGrid& cells = radius > 0 ? dilated : s.cells;
+    const auto active =
+        activeMacroCells(cells, std::get<0>(cellKey), s.table, std::get<1>(cellKey));
+    const CellBox box = activeCellBox(cells, active);
     // A hundredth of a cell of margin: samples on the box's faces follow the per-cell test.
     const glm::dvec3 cellTex = static_cast<double>(s.cells.cellVoxels) / glm::dvec3(s.dims);
     s.activeLo = glm::vec3((glm::dvec3(box.lo) - 0.01) * cellTex);
@@ -312,7 +354,7 @@ void VolumeRaycaster::prepare() {
     }
     std::vector<glm::vec4> texels(s.cells.cellCount());
     for (std::size_t c = 0; c < texels.size(); ++c) {
-      texels[c] = {s.cells.minValue[c], s.cells.maxValue[c], active[c], 0.0f};
+      texels[c] = {cells.minValue[c], cells.maxValue[c], active[c], 0.0f};
     }
     glTextureSubImage3D(s.cellTex, 0, 0, 0, 0, s.cells.dims.x, s.cells.dims.y, s.cells.dims.z,
                         GL_RGBA, GL_FLOAT, texels.data());
@@ -353,7 +395,8 @@ void VolumeRaycaster::State::drawView(double stepMm, const RaySource& source,
     const int w = std::max(1, static_cast<int>(std::ceil(target.width * o.resolutionScale)));
     const int h = std::max(1, static_cast<int>(std::ceil(target.height * o.resolutionScale)));
     if (!s.scratch || s.scratch->width() < w || s.scratch->height() < h) {
-      s.scratch = std::make_unique<Framebuffer>(w, h);
+      // Float, whatever the target: X-ray sums above 1 and hit positions must survive.
+      s.scratch = std::make_unique<Framebuffer>(w, h, ColourFormat::Rgba32F);
     }
     viewport = {0, 0, w, h};
     s.scratch->bindViewport(0, 0, w, h);

@@ -20,8 +20,10 @@ void setSampling(GLuint texture) {
 }
 
 void enableLevels(GLuint texture, int levels) {
-  glGenerateTextureMipmap(texture);
+  // The maximum level first: glGenerateMipmap only fills levels up to GL_TEXTURE_MAX_LEVEL,
+  // which is still 0 here (setSampling), so the other order left levels 1… undefined.
   glTextureParameteri(texture, GL_TEXTURE_MAX_LEVEL, levels - 1);
+  glGenerateTextureMipmap(texture);
   glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
 }
 

@@ -1,5 +1,6 @@
 #include "depthcue/results/csv_reader.hpp"
 #include "run_command.hpp"
+#include "session_fixtures.hpp"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -14,21 +15,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) {
-    path =
-        fs::temp_directory_path() / ("depthcue-render-" + name + "-" + std::to_string(::getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-    std::ofstream(path / "small.xml")
-        << "<depthcue-display version=\"1\" kind=\"monitor-2d\" name=\"small monitor\">\n"
-           "  <screen widthMm=\"531.36\" heightMm=\"298.89\" widthPx=\"64\" heightPx=\"36\" "
-           "refreshHz=\"60\"/>\n"
-           "  <viewing distanceMm=\"600\" projection=\"perspective\"/>\n"
-           "</depthcue-display>\n";
-  }
-  ~TempDir() { fs::remove_all(path); }
+struct TempDir : depthcue::test::SmallMonitorDir {
+  explicit TempDir(const std::string& name) : SmallMonitorDir("render", name) {}
 };
 
 // `design` is a <conditions>/<design> or <adaptive> block.

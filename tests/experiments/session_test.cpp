@@ -6,6 +6,7 @@
 #include "depthcue/experiments/trial_plan.hpp"
 #include "depthcue/results/csv_reader.hpp"
 #include "depthcue/results/session_writer.hpp"
+#include "session_fixtures.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -21,22 +22,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) {
-    path =
-        fs::temp_directory_path() / ("depthcue-session-" + name + "-" + std::to_string(::getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-    // A small 60 Hz monitor keeps the GL work of a test session tiny.
-    std::ofstream(path / "small.xml")
-        << "<depthcue-display version=\"1\" kind=\"monitor-2d\" name=\"small monitor\">\n"
-           "  <screen widthMm=\"531.36\" heightMm=\"298.89\" widthPx=\"96\" heightPx=\"54\" "
-           "refreshHz=\"60\"/>\n"
-           "  <viewing distanceMm=\"600\" projection=\"perspective\"/>\n"
-           "</depthcue-display>\n";
-  }
-  ~TempDir() { fs::remove_all(path); }
+struct TempDir : depthcue::test::SmallMonitorDir {
+  explicit TempDir(const std::string& name) : SmallMonitorDir("session", name, 96, 54) {}
 };
 
 protocols::Protocol protocolIn(const TempDir& dir, const std::string& design,
@@ -263,4 +250,38 @@ TEST_CASE("an aborted staircase session resumes to the rows of an uninterrupted 
                                        edited.sha256()) != std::string::npos);
     }
   }
+}
+
+TEST_CASE("a staircase that has stopped gives no more trials, and its seeds stay reserved",
+          "[gl]") {
+  TempDir dir("stop");
+  const auto protocol = protocolIn(dir, R"(  <adaptive interleave="alternate">
+    <staircase id="a" parameter="depthMm" start="60" up="1" down="1" stepSizes="10" min="1" max="100" stopReversals="2" maxTrials="20" thresholdReversals="2"/>
+  </adaptive>)");
+  const auto controller = makeController("depth-discrimination");
+  controller->configure(protocol);
+  ModelObserver observer(protocol, protocols::DisplayKind::Monitor2d, "S01");
+  SessionOptions options;
+  options.subjectId = "S01";
+  options.outDir = dir.path / "out";
+  const SessionResult result = runSession(protocol, *controller, observer, options);
+  CHECK(result.rowsWritten + result.skippedTrials == 20);
+  REQUIRE(result.skippedTrials > 0);
+  // Replay the levels: a 1-up-1-down staircase reverses where the step direction changes; it
+  // stops with the answer that makes the second reversal, i.e. the last row.
+  const results::Table t = results::readCsvFile(result.resultsFile);
+  std::vector<double> levels;
+  for (std::size_t r = 0; r < t.rowCount(); ++r) {
+    levels.push_back(*t.number(r, t.columnIndex("stimulus_level")));
+    CHECK(t.cell(r, t.columnIndex("trial")) == std::to_string(r)); // trials 0.. in order
+  }
+  const double last = *t.number(t.rowCount() - 1, t.columnIndex("correct"));
+  levels.push_back(levels.back() + (last == 1.0 ? -10.0 : 10.0)); // the step after the last
+  int reversals = 0;
+  for (std::size_t i = 2; i < levels.size(); ++i) {
+    const bool down = levels[i] < levels[i - 1];
+    const bool wasDown = levels[i - 1] < levels[i - 2];
+    reversals += down != wasDown ? 1 : 0;
+  }
+  CHECK(reversals == 2);
 }

@@ -518,7 +518,7 @@ FitRequest parseFitRequest(Args& args) {
       if (*text == "free") {
         isFree = true;
       } else {
-        value = args.toDouble(*text, fmt::format("--{}", name));
+        value = args.toReal(*text, fmt::format("--{}", name));
         if (value < 0.0 || value >= 1.0) {
           args.fail(fmt::format("--{} {}: expected a rate in [0, 1) or 'free'", name, *text));
         }
@@ -532,7 +532,7 @@ FitRequest parseFitRequest(Args& args) {
       args.fail(
           fmt::format("--lapse-max {}: only with --lapse free (it bounds the free lapse)", *text));
     }
-    o.lapseMax = args.toDouble(*text, "--lapse-max");
+    o.lapseMax = args.toReal(*text, "--lapse-max");
     if (!(o.lapseMax > 0.0 && o.lapseMax < 1.0)) {
       args.fail(fmt::format("--lapse-max {}: expected a rate in (0, 1)", *text));
     }

@@ -74,7 +74,7 @@ std::optional<double> Args::number(std::string_view name) {
   if (!text) {
     return std::nullopt;
   }
-  return toDouble(*text, fmt::format("--{}", name));
+  return toReal(*text, fmt::format("--{}", name));
 }
 
 std::optional<long long> Args::integer(std::string_view name) {
@@ -148,7 +148,7 @@ std::optional<long long> Args::parseInteger(std::string_view text) {
   return depthcue::parseInteger(text);
 }
 
-double Args::toDouble(std::string_view text, std::string_view what) const {
+double Args::toReal(std::string_view text, std::string_view what) const {
   auto value = parseDouble(text);
   if (!value) {
     fail(fmt::format("{}: {} is not a number", what, quotedText(text)));

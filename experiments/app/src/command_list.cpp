@@ -6,9 +6,18 @@ namespace depthcue::app {
 
 std::span<const Command> commands() {
   // The one readable list of subcommands, in the order --help shows them.
+  // Running experiments first, then analysis, then stimuli and displays, then benchmarks.
   static const std::vector<Command> list = {
-      analyzeCommand(),  benchCommand(), displayCommand(), renderSceneCommand(), statsCommand(),
-      stimulusCommand(), demoCommand(),  renderCommand(),  runCommand(),         validateCommand(),
+      runCommand(),         // a subject's session
+      demoCommand(),        // the demo protocol for model subjects
+      validateCommand(),    // check a protocol, list its trials
+      renderCommand(),      // re-render one trial from its seed
+      analyzeCommand(),     // pooled ANOVA and psychometric fits
+      statsCommand(),       // p-values, power, binomial tests
+      stimulusCommand(),    // generate stimuli from seeds
+      displayCommand(),     // display models, analytics, simulation
+      renderSceneCommand(), // render a scene file through a display
+      benchCommand(),       // benchmarks
   };
   return list;
 }

@@ -35,9 +35,9 @@ int fPValue(Args& args, Streams& io) {
   const std::string df1Text = args.positional("DF1 (usage: depthcue stats f-pvalue F DF1 DF2)");
   const std::string df2Text = args.positional("DF2 (usage: depthcue stats f-pvalue F DF1 DF2)");
   args.finish();
-  const double f = args.toDouble(fText, "F");
-  const double df1 = args.toDouble(df1Text, "DF1");
-  const double df2 = args.toDouble(df2Text, "DF2");
+  const double f = args.toReal(fText, "F");
+  const double df1 = args.toReal(df1Text, "DF1");
+  const double df2 = args.toReal(df2Text, "DF2");
   try {
     io.out << fmt::format("{:.17g}\n", an::fUpperTailP(f, df1, df2));
   } catch (const DomainError& e) {

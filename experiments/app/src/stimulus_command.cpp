@@ -86,9 +86,9 @@ auto withContext(std::string_view sub, Work&& work) {
 }
 
 int runPerlin(Args& args, Streams& io) {
-  const double x = args.toDouble(args.positional("X"), "X");
-  const double y = args.toDouble(args.positional("Y"), "Y");
-  const double z = args.toDouble(args.positional("Z"), "Z");
+  const double x = args.toReal(args.positional("X"), "X");
+  const double y = args.toReal(args.positional("Y"), "Y");
+  const double z = args.toReal(args.positional("Z"), "Z");
   args.finish();
   io.out << fmt::format("{:.17g}\n", perlinNoise(x, y, z));
   return 0;

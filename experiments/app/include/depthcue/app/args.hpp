@@ -38,7 +38,7 @@ public:
   // Strict parsing helpers shared by commands (whole text must be a number).
   static std::optional<double> parseDouble(std::string_view text);
   static std::optional<long long> parseInteger(std::string_view text);
-  double toDouble(std::string_view text, std::string_view what) const;
+  double toReal(std::string_view text, std::string_view what) const;
   // "a,b,c": exactly `count` comma-separated numbers; `what` names the option and the shape
   // in the error, e.g. "--eye: '1,2' is not X,Y,Z (numbers in mm)".
   std::vector<double> toNumberList(std::string_view text, std::size_t count, std::string_view what,

@@ -1,0 +1,39 @@
+#pragma once
+
+// A scratch directory for session and CLI tests (tests/app/render_command_test.cpp,
+// run_command_test.cpp, tests/experiments/session_test.cpp) that holds `small.xml`, a small
+// 60 Hz 2D monitor, so a protocol written next to it keeps the GL work of a test tiny.
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+namespace depthcue::test {
+
+struct SmallMonitorDir {
+  std::filesystem::path path;
+
+  // <temp>/depthcue-<prefix>-<name>-<pid>, emptied first; the monitor is widthPx × heightPx
+  // on a 531.36 × 298.89 mm screen viewed from 600 mm.
+  SmallMonitorDir(const std::string& prefix, const std::string& name, int widthPx = 64,
+                  int heightPx = 36) {
+    path = std::filesystem::temp_directory_path() /
+           ("depthcue-" + prefix + "-" + name + "-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(path);
+    std::filesystem::create_directories(path);
+    std::ofstream(path / "small.xml")
+        << "<depthcue-display version=\"1\" kind=\"monitor-2d\" name=\"small monitor\">\n"
+           "  <screen widthMm=\"531.36\" heightMm=\"298.89\" widthPx=\""
+        << widthPx << "\" heightPx=\"" << heightPx
+        << "\" "
+           "refreshHz=\"60\"/>\n"
+           "  <viewing distanceMm=\"600\" projection=\"perspective\"/>\n"
+           "</depthcue-display>\n";
+  }
+  ~SmallMonitorDir() { std::filesystem::remove_all(path); }
+  SmallMonitorDir(const SmallMonitorDir&) = delete;
+  SmallMonitorDir& operator=(const SmallMonitorDir&) = delete;
+};
+
+} // namespace depthcue::test
