@@ -9,6 +9,10 @@ used ("vtk-setup: ..."), and VTK is set up from that line. Prints medians and th
                          [--frames N] [--sizes 1280x1024,320x240] [--modes dvr,mip]
                          [--light-field protocols/displays/holovizio-96.xml]
 
+Both render the same volume extent: depthcue's box is n * spacing wide per axis, and VTK's data
+gets the origin and sample spacing that make its bounds (first to last sample) that same box
+(spacing n * s / (n - 1), origin -n * s / 2); opacity unit and sample distances stay depthcue's.
+
 Needs Debian's python3-vtk9 (run with /usr/bin/python3). Only NRRD volumes of uint8 with raw
 or gzip encoding are read here (embryo.nrrd is one).
 """
@@ -70,9 +74,12 @@ def vtk_ms(sizes, raw, mode, setup, frames, renders_per_frame=1):
     importer.SetNumberOfScalarComponents(1)
     importer.SetWholeExtent(0, sizes[0] - 1, 0, sizes[1] - 1, 0, sizes[2] - 1)
     importer.SetDataExtentToWholeExtent()
-    importer.SetDataSpacing(*spacing)
-    # Centre the voxel grid on the origin like depthcue's box.
-    importer.SetDataOrigin(*[-(n - 1) * s / 2 for n, s in zip(sizes, spacing)])
+    # The same box as depthcue's: depthcue's proxy box is n * s wide (voxel centres half a voxel
+    # inside it), VTK's spans its first to its last sample, (n - 1) * spacing. Samples n * s /
+    # (n - 1) apart from -n * s / 2 make VTK's box exactly depthcue's, centred on the origin.
+    box = [n * s for n, s in zip(sizes, spacing)]
+    importer.SetDataSpacing(*[b / max(n - 1, 1) for b, n in zip(box, sizes)])
+    importer.SetDataOrigin(*[-b / 2 for b in box])
     colour = vtk.vtkColorTransferFunction()
     opacity = vtk.vtkPiecewiseFunction()
     for value, (r, g, b, a) in TF_POINTS:

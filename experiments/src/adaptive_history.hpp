@@ -7,10 +7,21 @@
 #include "depthcue/protocols/xml_reader.hpp"
 
 #include <fmt/format.h>
+#include <string>
 #include <string_view>
 #include <vector>
 
 namespace depthcue::experiments::detail {
+
+// The inverse of parseHistory: "tag" then "<level>:<0|1>;" per answer.
+template <typename Answer>
+inline std::string formatHistory(std::string_view tag, const std::vector<Answer>& answers) {
+  std::string text(tag);
+  for (const Answer& a : answers) {
+    text += fmt::format("{:.17g}:{};", a.level, a.correct ? 1 : 0);
+  }
+  return text;
+}
 
 // Splits "tag;a:1;b:0;" into the answers after checking the tag.
 template <typename Answer>

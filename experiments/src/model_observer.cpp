@@ -132,11 +132,14 @@ std::string ListedSettingsObserver::description() const {
 
 std::optional<Answer> ListedSettingsObserver::answer(const ObserverQuestion& question) {
   if (!settings_.empty()) {
-    if (next_ >= settings_.size()) {
-      throw InputError(fmt::format("--focus-settings lists {} settings; trial {} needs one more",
-                                   settings_.size(), question.spec.trialIndex));
+    // Indexed by the trial's index in the plan, not by call order: a resumed session starts
+    // in the middle of the plan and must still get each trial's own entry.
+    const std::size_t index = question.spec.trialIndex;
+    if (index >= settings_.size()) {
+      throw InputError(fmt::format("--focus-settings lists {} settings; trial {} has none",
+                                   settings_.size(), index));
     }
-    return Answer{settings_[next_++], std::nullopt};
+    return Answer{settings_[index], std::nullopt};
   }
   for (const auto& [factor, level] : question.spec.conditionLevels) {
     if (factor == "focusSetting") {

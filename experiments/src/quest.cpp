@@ -121,11 +121,7 @@ double Quest::level() const {
 }
 
 std::string Quest::serialize() const {
-  std::string text = "quest/1;";
-  for (const Answer& a : history_) {
-    text += fmt::format("{:.17g}:{};", a.level, a.correct ? 1 : 0);
-  }
-  return text;
+  return detail::formatHistory("quest/1;", history_);
 }
 
 Quest Quest::restore(protocols::QuestDefinition definition, std::string_view state) {

@@ -47,6 +47,8 @@ std::optional<std::size_t> parseIndex(std::string_view text) {
 struct ResumePoint {
   std::optional<std::size_t> lastTrial;
   std::string adaptiveState;
+  std::size_t adaptiveStateLine = 0; // the file line it came from (header: line 1)
+  std::string firstStartedUtc;       // the first row's started_utc ("" without rows)
 };
 
 ResumePoint checkResumedRows(const fs::path& file, const results::SessionFileContents& contents,
@@ -60,7 +62,11 @@ ResumePoint checkResumedRows(const fs::path& file, const results::SessionFileCon
   const std::size_t cTrial = col("trial");
   const std::size_t cSeed = col("trial_seed");
   const std::size_t cState = col("adaptive_state");
+  const std::size_t cStarted = col("started_utc");
   ResumePoint point;
+  if (!contents.rows.empty()) {
+    point.firstStartedUtc = contents.rows.front()[cStarted];
+  }
   for (std::size_t r = 0; r < contents.rows.size(); ++r) {
     const auto& row = contents.rows[r];
     const std::string where = fmt::format("{}:{}", file.string(), r + 2);
@@ -93,6 +99,7 @@ ResumePoint checkResumedRows(const fs::path& file, const results::SessionFileCon
     point.lastTrial = index;
     if (!row[cState].empty()) {
       point.adaptiveState = row[cState];
+      point.adaptiveStateLine = r + 2;
     }
   }
   return point;
@@ -100,6 +107,24 @@ ResumePoint checkResumedRows(const fs::path& file, const results::SessionFileCon
 
 std::string nowUtc() {
   return results::utcNow();
+}
+
+// The sidecar names the display file's SHA-256 and the refresh rate the session ran at; a
+// display file edited in place keeps its name, so the name check alone would let a resumed
+// session go on with other stimuli.
+void checkResumedDisplay(const fs::path& sidecar, const results::KeptProvenance& kept,
+                         const protocols::Protocol& protocol, double refreshHz) {
+  if (kept.displaySha256 && *kept.displaySha256 != protocol.displaySha256()) {
+    throw InputError(fmt::format("{}:{}: the session ran on a display file with SHA-256 {}; {} "
+                                 "has {} (resume with the display file the session started with)",
+                                 sidecar.string(), kept.displaySha256Line, *kept.displaySha256,
+                                 protocol.displayFile().string(), protocol.displaySha256()));
+  }
+  if (kept.refreshHz && *kept.refreshHz != refreshHz) {
+    throw InputError(fmt::format("{}:{}: the session ran at {:.17g} Hz; this display runs at "
+                                 "{:.17g} Hz",
+                                 sidecar.string(), kept.refreshHzLine, *kept.refreshHz, refreshHz));
+  }
 }
 
 } // namespace
@@ -134,20 +159,49 @@ SessionResult runSession(const protocols::Protocol& protocol, const Controller& 
   ResumePoint resumeAt;
   results::Provenance provenance;
   provenance.startedUtc = nowUtc();
+  results::SessionFileContents resumed;
   if (options.resumeFile) {
-    results::SessionFileContents contents;
-    writer.emplace(results::SessionWriter::resume(*options.resumeFile, header, contents));
-    resumeAt = checkResumedRows(*options.resumeFile, contents, protocol, plan, options.subjectId);
+    // Every check comes before anything opens the file for writing: a refused resume leaves
+    // the file as it was, torn tail included.
+    const fs::path& file = *options.resumeFile;
+    resumed = results::readSessionFile(file);
+    results::checkSessionHeader(file, resumed, header);
+    resumeAt = checkResumedRows(file, resumed, protocol, plan, options.subjectId);
     if (!resumeAt.adaptiveState.empty()) {
-      tracks.restore(resumeAt.adaptiveState);
+      try {
+        tracks.restore(resumeAt.adaptiveState);
+      } catch (const InputError& e) {
+        std::string_view what(e.what());
+        constexpr std::string_view kPrefix = "adaptive state: ";
+        if (what.substr(0, kPrefix.size()) == kPrefix) {
+          what.remove_prefix(kPrefix.size());
+        }
+        throw InputError(fmt::format("{}:{}: column 'adaptive_state': {}", file.string(),
+                                     resumeAt.adaptiveStateLine, what));
+      }
     }
-    result.rowsResumed = contents.rows.size();
-    result.tornBytesDropped = contents.tornBytes;
-    if (auto kept = results::readKeptProvenance(results::sidecarPath(*options.resumeFile))) {
+    result.rowsResumed = resumed.rows.size();
+    result.tornBytesDropped = resumed.tornBytes;
+    const fs::path sidecar = results::sidecarPath(file);
+    if (auto kept = results::readKeptProvenance(sidecar)) {
+      checkResumedDisplay(sidecar, *kept, protocol, plan.exposure.refreshHz);
       provenance.startedUtc = kept->startedUtc;
       provenance.resumedUtc = kept->resumedUtc;
+    } else if (!resumeAt.firstStartedUtc.empty()) {
+      // No sidecar (lost, or killed before it was written): the session began with its first
+      // trial, whose start the file holds.
+      provenance.startedUtc = resumeAt.firstStartedUtc;
     }
     provenance.resumedUtc.push_back(nowUtc());
+  }
+
+  // GL before any file: a machine without GL must not leave an empty session file behind.
+  renderer::GlContext context;
+  const renderer::GlInfo& gl = context.info();
+  DisplayPresenter presenter(display);
+
+  if (options.resumeFile) {
+    writer.emplace(results::SessionWriter::resumeChecked(*options.resumeFile, header, resumed));
   } else {
     writer.emplace(results::SessionWriter::createUnique(
         options.outDir, sessionStem(protocol, options.subjectId), header));
@@ -155,9 +209,6 @@ SessionResult runSession(const protocols::Protocol& protocol, const Controller& 
   result.resultsFile = writer->path();
   result.sidecarFile = results::sidecarPath(writer->path());
   const std::string session = writer->path().stem().string();
-
-  renderer::GlContext context;
-  const renderer::GlInfo& gl = context.info();
   result.glRenderer = gl.renderer;
   provenance.session = session;
   provenance.subject = options.subjectId;
@@ -200,7 +251,6 @@ SessionResult runSession(const protocols::Protocol& protocol, const Controller& 
   const double exposureMs = plan.exposure.shownMs;
 
   try {
-    DisplayPresenter presenter(display);
     const protocols::Screens& screens = protocol.screens();
     if (screens.instructions) {
       observer.showScreen(ScreenKind::Instructions, *screens.instructions);
@@ -233,6 +283,7 @@ SessionResult runSession(const protocols::Protocol& protocol, const Controller& 
       const auto renderStart = std::chrono::steady_clock::now();
       presenter.setTrial(shown.prepared);
       int framesShown = 0;
+      const std::optional<int> framesDropped; // headless: not measured
       for (int f = 0; f < frames; ++f) {
         const PresentedFrame frame = presenter.render(static_cast<double>(f) / frameRateHz);
         if (f == 0 && !controller.asksForAnswer()) {
@@ -251,8 +302,16 @@ SessionResult runSession(const protocols::Protocol& protocol, const Controller& 
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - renderStart)
               .count();
 
-      const ObserverQuestion question{shown.spec,     shown.prepared, protocol.responses(),
-                                      display.kind(), framesShown,    exposureMs};
+      // After the exposure: a black frame through the display, or the last frame held.
+      std::optional<PresentedFrame> afterFrame;
+      if (protocol.exposure().after == protocols::AfterExposure::Black) {
+        presenter.setTrial(PreparedTrial{});
+        afterFrame = presenter.render(static_cast<double>(frames) / frameRateHz);
+      }
+
+      const ObserverQuestion question{
+          shown.spec,  shown.prepared, protocol.responses(),     display.kind(),
+          framesShown, exposureMs,     protocol.exposure().after};
       const std::optional<Answer> answer = observer.answer(question);
       if (!answer) {
         result.aborted = true;
@@ -296,16 +355,19 @@ SessionResult runSession(const protocols::Protocol& protocol, const Controller& 
       row.push_back(optionalNumber(answer->reactionTimeMs));
       row.push_back(fmt::format("{:.17g}", framesShown * 1000.0 / frameRateHz));
       row.push_back(std::to_string(framesShown));
-      row.emplace_back("0"); // virtual clock: no deadline to miss (see result_schema.cpp)
+      // The virtual clock has no deadline to miss, so there is nothing to count: missing, not
+      // 0 (a presenter on a real display would report what it measured here).
+      row.push_back(framesDropped ? std::to_string(*framesDropped) : std::string());
       row.push_back(fmt::format("{:.3f}", renderMs));
       row.push_back(startedUtc);
       writer->appendRow(row); // synced before the next trial starts
       ++result.rowsWritten;
 
       if (options.onTrial) {
-        const TrialProgress progress{trial.index,     plan.trials.size(), &shown.spec,
-                                     &shown.prepared, &*answer,           &score,
-                                     &shown.digest};
+        const TrialProgress progress{trial.index,   plan.trials.size(),
+                                     &shown.spec,   &shown.prepared,
+                                     &*answer,      &score,
+                                     &shown.digest, afterFrame ? &*afterFrame : nullptr};
         options.onTrial(progress);
       }
     }
@@ -313,7 +375,12 @@ SessionResult runSession(const protocols::Protocol& protocol, const Controller& 
       observer.showScreen(ScreenKind::End, *screens.end);
     }
   } catch (...) {
-    finish("aborted");
+    // The sidecar is bookkeeping: a failure to write it must not replace the error that
+    // stopped the session, which is the one the user needs to see.
+    try {
+      finish("aborted");
+    } catch (...) {
+    }
     throw;
   }
   finish("complete");

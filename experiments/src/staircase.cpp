@@ -71,11 +71,7 @@ std::optional<double> Staircase::threshold() const {
 }
 
 std::string Staircase::serialize() const {
-  std::string text = "staircase/1;";
-  for (const Answer& a : history_) {
-    text += fmt::format("{:.17g}:{};", a.level, a.correct ? 1 : 0);
-  }
-  return text;
+  return detail::formatHistory("staircase/1;", history_);
 }
 
 Staircase Staircase::restore(protocols::StaircaseDefinition definition, std::string_view state) {

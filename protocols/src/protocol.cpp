@@ -541,6 +541,17 @@ ModelObserverDefinition parseModelObserver(const XmlElement& e) {
   return m;
 }
 
+// The exposure must round to at least one frame at the display's frame rate; checked when
+// the protocol is read and again for `--display FILE` (Protocol::withDisplay).
+void checkExposureOnDisplay(double durationMs, const DisplayDescription& display,
+                            const std::string& prefix) {
+  const double rateHz = exposureFrameRateHz(display);
+  if (std::round(durationMs * rateHz / 1000.0) < 1.0) {
+    throw XmlError(fmt::format("{}{} ms is less than half a frame at {} Hz ({:.2f} ms per frame)",
+                               prefix, durationMs, rateHz, 1000.0 / rateHz));
+  }
+}
+
 Protocol fromDocument(const XmlDocument& document, const std::filesystem::path& baseDirectory) {
   const XmlElement root = document.root("depthcue-protocol");
   // The version comes first: a newer file may use elements this build does not know.
@@ -612,6 +623,20 @@ Protocol fromDocument(const XmlDocument& document, const std::filesystem::path& 
                               "applies to <adaptive> protocols only (practice of a <design> "
                               "uses its conditions)");
     }
+    if (d.adaptive && p.level) {
+      // One level stands for every practice trial, whichever track it cycles through: it
+      // means something only when all tracks drive the same stimulus parameter.
+      const auto& tracks = d.adaptive->tracks;
+      for (const AdaptiveTrack& track : tracks) {
+        if (track.parameter() != tracks.front().parameter()) {
+          practice->failAttribute(
+              "level", fmt::format("one level for tracks that drive different parameters "
+                                   "('{}': '{}', '{}': '{}')",
+                                   tracks.front().id(), tracks.front().parameter(), track.id(),
+                                   track.parameter()));
+        }
+      }
+    }
     d.practice = p;
   }
 
@@ -634,13 +659,14 @@ Protocol fromDocument(const XmlDocument& document, const std::filesystem::path& 
   exposure.expectChildren({});
   d.exposure.durationMs = exposure.requiredNumber("durationMs", NumberRange::positive());
   d.exposure.after = static_cast<AfterExposure>(exposure.requiredChoice("after", kAfterNames));
-  const double rateHz = exposureFrameRateHz(*d.display);
-  if (std::round(d.exposure.durationMs * rateHz / 1000.0) < 1.0) {
-    exposure.failAttribute("durationMs",
-                           fmt::format("{} ms is less than half a frame at {} Hz ({:.2f} ms per "
-                                       "frame)",
-                                       d.exposure.durationMs, rateHz, 1000.0 / rateHz));
+  // The located prefix failAttribute would write ("FILE:LINE:COL: element <exposure>
+  // attribute 'durationMs': "), kept for the check on another display.
+  try {
+    exposure.failAttribute("durationMs", "");
+  } catch (const XmlError& e) {
+    d.exposureDurationLocation = e.what();
   }
+  checkExposureOnDisplay(d.exposure.durationMs, *d.display, d.exposureDurationLocation);
 
   if (const auto responses = root.optionalChild("responses")) {
     d.responses = parseResponses(*responses);
@@ -827,6 +853,7 @@ const ModelObserverDefinition* Protocol::modelObserver(DisplayKind kind) const {
 }
 
 Protocol Protocol::withDisplay(DisplayDescription display, std::string displaySha256) const {
+  checkExposureOnDisplay(data_.exposure.durationMs, display, data_.exposureDurationLocation);
   Data copy = data_;
   copy.displayFile = display.sourceName();
   copy.displaySha256 = std::move(displaySha256);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <limits>
 
 namespace depthcue::renderer {
@@ -129,6 +130,41 @@ std::vector<ProjectorRange> projectorRanges(const protocols::LightFieldDisplay& 
     ranges.push_back(range);
   }
   return ranges;
+}
+
+std::optional<BoxMm> sceneBoundingBox(const stimuli::Scene& scene) {
+  std::optional<BoxMm> box;
+  const auto add = [&](const glm::dvec3& centre, const glm::dvec3& halfSize) {
+    const glm::dvec3 lo = centre - glm::abs(halfSize);
+    const glm::dvec3 hi = centre + glm::abs(halfSize);
+    if (!box) {
+      box = BoxMm{lo, hi};
+    } else {
+      box->minMm = glm::min(box->minMm, lo);
+      box->maxMm = glm::max(box->maxMm, hi);
+    }
+  };
+  for (const stimuli::Polyline& line : scene.polylines) {
+    for (const glm::dvec3& p : line.pointsMm) {
+      add(p, glm::dvec3(0.5 * line.widthMm));
+    }
+  }
+  for (const stimuli::Box& b : scene.boxes) {
+    add(b.centreMm, 0.5 * b.sizeMm);
+  }
+  for (const stimuli::Rectangle& r : scene.rectangles) {
+    add(r.centreMm, glm::dvec3(0.5 * r.widthMm, 0.5 * r.heightMm, 0.0));
+  }
+  for (const stimuli::Marker& m : scene.markers) {
+    add(m.positionMm, glm::dvec3(0.5 * m.sizeMm));
+  }
+  for (const stimuli::VolumeInstance& v : scene.volumes) {
+    const glm::dvec3 half = 0.5 * v.volume.extentMm();
+    // A still volume is axis-aligned about its centre; a spinning one sweeps its bounding
+    // sphere at most.
+    add(v.centreMm, v.spinDegPerS == 0.0 ? half : glm::dvec3(glm::length(half)));
+  }
+  return box;
 }
 
 std::vector<ProjectorRange> projectorsOutOfRange(const protocols::LightFieldDisplay& display,

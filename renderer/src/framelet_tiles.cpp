@@ -8,21 +8,6 @@
 
 namespace depthcue::renderer {
 
-namespace {
-
-// Tile `slot` of a framelet: its left column and its top row (top-down).
-struct TileOrigin {
-  int x;
-  int yTop;
-};
-
-TileOrigin tileOrigin(const FrameletLayout& layout, int slot) {
-  return {(slot % layout.viewColumns) * layout.viewWidthPx,
-          layout.headerRows + (slot / layout.viewColumns) * layout.viewHeightPx};
-}
-
-} // namespace
-
 ProjectorViews loadProjectorViews(const protocols::LightFieldDisplay& display,
                                   const FrameletLayout& layout) {
   ProjectorViews out;
@@ -76,7 +61,7 @@ void drawFrameletTiles(const Framebuffer& target, const FrameletLayout& layout, 
     if (p >= projectorCount) {
       break;
     }
-    const TileOrigin tile = tileOrigin(layout, slot);
+    const FrameletLayout::TileOrigin tile = layout.tileOrigin(slot);
     const int yGl = layout.frameHeightPx - tile.yTop - layout.viewHeightPx;
     clearRect(background, tile.x, yGl, layout.viewWidthPx, layout.viewHeightPx);
     draw(p, {tile.x, yGl, layout.viewWidthPx, layout.viewHeightPx});
@@ -92,7 +77,7 @@ void cropFrameletViews(Image8& image, const FrameletLayout& layout, int f,
     if (p >= static_cast<int>(corrections.size())) {
       break;
     }
-    const TileOrigin tile = tileOrigin(layout, slot);
+    const FrameletLayout::TileOrigin tile = layout.tileOrigin(slot);
     Image8 view = cropTopDown(image, tile.x, tile.yTop, layout.viewWidthPx, layout.viewHeightPx);
     if (const auto& table = corrections[static_cast<std::size_t>(p)]) {
       view = applyCorrection(view, *table);

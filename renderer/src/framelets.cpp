@@ -226,11 +226,10 @@ std::vector<Image8> packFramelets(std::span<const Image8> views, const FrameletL
                                 projector, view.width, view.height, view.channels,
                                 layout.viewWidthPx, layout.viewHeightPx));
       }
-      const int originX = (slot % layout.viewColumns) * layout.viewWidthPx;
-      const int originY = layout.headerRows + (slot / layout.viewColumns) * layout.viewHeightPx;
+      const FrameletLayout::TileOrigin tile = layout.tileOrigin(slot);
       for (int y = 0; y < view.height; ++y) {
         std::copy_n(&view.at(0, y, 0), static_cast<std::size_t>(view.width) * 4,
-                    &frame.at(originX, originY + y, 0));
+                    &frame.at(tile.x, tile.yTop + y, 0));
       }
       header.projectors.push_back(projector);
     }
@@ -251,13 +250,9 @@ std::vector<Image8> unpackFramelets(std::span<const Image8> framelets,
         views.resize(projector + 1);
       }
       Image8 view(layout.viewWidthPx, layout.viewHeightPx, 4);
-      const int originX = static_cast<int>(slot % static_cast<std::size_t>(layout.viewColumns)) *
-                          layout.viewWidthPx;
-      const int originY = layout.headerRows +
-                          static_cast<int>(slot / static_cast<std::size_t>(layout.viewColumns)) *
-                              layout.viewHeightPx;
+      const FrameletLayout::TileOrigin tile = layout.tileOrigin(static_cast<int>(slot));
       for (int y = 0; y < view.height; ++y) {
-        std::copy_n(&frame.at(originX, originY + y, 0), static_cast<std::size_t>(view.width) * 4,
+        std::copy_n(&frame.at(tile.x, tile.yTop + y, 0), static_cast<std::size_t>(view.width) * 4,
                     &view.at(0, y, 0));
       }
       views[projector] = std::move(view);

@@ -3,34 +3,13 @@
 #include "depthcue/renderer/light_field_projection.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fmt/format.h>
 #include <numeric>
 #include <vector>
 
 namespace depthcue::renderer {
-
-namespace {
-
-// Bilinear sample of an RGBA8 view at continuous pixel coordinates (u right, v down, pixel
-// centres at +0.5), edges clamped; returns linear [0, 1] values.
-void sampleBilinear(const Image8& view, double u, double v, float* rgba) {
-  const double x = std::clamp(u - 0.5, 0.0, view.width - 1.0);
-  const double y = std::clamp(v - 0.5, 0.0, view.height - 1.0);
-  const int x0 = static_cast<int>(x);
-  const int y0 = static_cast<int>(y);
-  const int x1 = std::min(x0 + 1, view.width - 1);
-  const int y1 = std::min(y0 + 1, view.height - 1);
-  const double fx = x - x0;
-  const double fy = y - y0;
-  for (int c = 0; c < 4; ++c) {
-    const double top = view.at(x0, y0, c) * (1.0 - fx) + view.at(x1, y0, c) * fx;
-    const double bottom = view.at(x0, y1, c) * (1.0 - fx) + view.at(x1, y1, c) * fx;
-    rgba[c] = static_cast<float>((top * (1.0 - fy) + bottom * fy) / 255.0);
-  }
-}
-
-} // namespace
 
 glm::dvec2 simulatedPixelCentreMm(const protocols::LightFieldDisplay& display,
                                   const SimulatorOptions& options, double column, double row) {
@@ -110,11 +89,11 @@ ImageF simulateLightFieldView(const protocols::LightFieldDisplay& display,
           continue;
         }
         const Image8& view = views[c.projector];
-        float rgba[4];
-        sampleBilinear(view, 0.5 * (hit.ndc.x + 1.0) * view.width,
-                       0.5 * (1.0 - hit.ndc.y) * view.height, rgba);
+        const std::array<double, 4> rgba = sampleBilinear(
+            view, 0.5 * (hit.ndc.x + 1.0) * view.width, 0.5 * (1.0 - hit.ndc.y) * view.height);
         for (int ch = 0; ch < 4; ++ch) {
-          sum[ch] += c.weight * rgba[ch];
+          // Linear [0, 1], rounded to float as the views' values always were.
+          sum[ch] += c.weight * static_cast<float>(rgba[static_cast<std::size_t>(ch)] / 255.0);
         }
       }
       for (int ch = 0; ch < 4; ++ch) {

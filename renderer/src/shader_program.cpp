@@ -190,7 +190,7 @@ ShaderProgram& ShaderProgram::operator=(ShaderProgram&& other) noexcept {
 }
 
 GLint ShaderProgram::uniform(std::string_view name) const {
-  const auto it = uniforms_.find(std::string(name));
+  const auto it = uniforms_.find(name);
   if (it == uniforms_.end()) {
     throw ShaderError(
         fmt::format("program {}: uniform '{}' was not declared at construction", label_, name));

@@ -188,6 +188,12 @@ struct VolumeRaycaster::State {
   std::unique_ptr<Framebuffer> scratch; // reduced-resolution views
   // Kept until the gradients are built (only modes with shading need them).
   std::optional<stimuli::VolumeData> gradientSource;
+  // The voxel type of the volume set, which fixes the 1D table's size (kept apart from
+  // gradientSource, which is released once the gradients are on the GPU).
+  std::optional<stimuli::VoxelType> voxelType;
+  // What prepare() builds is current for the options, function and volume set: draws skip it.
+  bool prepared = false;
+  GLuint program = 0; // the compiled program for the current mode and defines
 
   State() {
     glCreateVertexArrays(1, &vao);
@@ -200,8 +206,8 @@ struct VolumeRaycaster::State {
     glTextureParameteri(noiseTex, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   }
   ~State() {
-    for (const auto& [key, program] : programs) {
-      glDeleteProgram(program);
+    for (const auto& [key, id] : programs) {
+      glDeleteProgram(id);
     }
     glDeleteVertexArrays(1, &vao);
     glDeleteBuffers(1, &ubo);
@@ -229,6 +235,8 @@ void VolumeRaycaster::setVolume(const stimuli::VolumeInstance& instance) {
   s.dims = instance.volume.dims;
   s.spacingMm = instance.volume.spacingMm;
   s.gradientSource = instance.volume;
+  s.voxelType = instance.volume.type();
+  s.prepared = false;
   stimuli::VolumeInstance placement = instance;
   placement.volume.voxels = std::vector<std::uint8_t>{};
   s.instance = std::move(placement);
@@ -249,9 +257,7 @@ void VolumeRaycaster::setTransferFunction(const TransferFunction& function) {
   validateTransferFunction(function);
   s.function = function;
   s.haveFunction = true;
-  const int bits = !s.gradientSource                                       ? 8
-                   : s.gradientSource->type() == stimuli::VoxelType::UInt8 ? 8
-                                                                           : 16;
+  const int bits = !s.voxelType || *s.voxelType == stimuli::VoxelType::UInt8 ? 8 : 16;
   s.table = sampleTransferFunction(function, transferFunctionEntries(bits));
   glDeleteTextures(1, &s.tableTex);
   s.tableTex = createTexture(GL_TEXTURE_1D);
@@ -261,11 +267,17 @@ void VolumeRaycaster::setTransferFunction(const TransferFunction& function) {
   s.preintLength.reset();
   s.correctedFor.reset();
   s.cellsFor.reset();
+  s.prepared = false;
 }
 
 void VolumeRaycaster::setOptions(const RaycastOptions& options) {
   validateRaycastOptions(options);
   state_->options = options;
+  state_->prepared = false;
+}
+
+std::size_t VolumeRaycaster::transferTableEntries() const {
+  return state_->table.size();
 }
 
 const RaycastOptions& VolumeRaycaster::options() const {
@@ -279,6 +291,9 @@ double VolumeRaycaster::stepMm() const {
 void VolumeRaycaster::prepare() {
   State& s = *state_;
   const RaycastOptions& o = s.options;
+  if (s.prepared) {
+    return; // nothing changed since the last call: per-view draws pay nothing here
+  }
   if (!s.instance) {
     throw Error("ray casting: no volume set");
   }
@@ -288,10 +303,14 @@ void VolumeRaycaster::prepare() {
     setTransferFunction(identity);
   }
   const auto programKey = std::pair(o.mode, raycastDefines(o));
-  if (!s.programs.contains(programKey)) {
-    s.programs.emplace(programKey,
-                       compileRaycastProgram(fragmentShaderOf(o.mode), programKey.second));
+  auto program = s.programs.find(programKey);
+  if (program == s.programs.end()) {
+    program =
+        s.programs
+            .emplace(programKey, compileRaycastProgram(fragmentShaderOf(o.mode), programKey.second))
+            .first;
   }
+  s.program = program->second;
   if (usesGradients(o) && o.gradient == GradientSource::Precomputed && !s.volume.hasGradients()) {
     s.volume.uploadGradients(*s.gradientSource);
   }
@@ -378,6 +397,7 @@ void VolumeRaycaster::prepare() {
     s.noiseSeed = o.jitterSeed;
   }
   GlContext::checkErrors("ray caster preparation");
+  s.prepared = true;
 }
 
 // One draw: the parameter block for this view, then a full-viewport triangle (through a
@@ -452,7 +472,7 @@ void VolumeRaycaster::State::drawView(double stepMm, const RaySource& source,
   u.mipRange = glm::vec4(s.mipRange, 0.0f, 0.0f);
   glNamedBufferSubData(s.ubo, 0, sizeof(u), &u);
 
-  glUseProgram(s.programs.at(std::pair(o.mode, raycastDefines(o))));
+  glUseProgram(s.program);
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, s.ubo);
   glBindTextureUnit(0, s.volume.values());
   glBindTextureUnit(1, s.volume.hasGradients() ? s.volume.gradients() : s.volume.values());

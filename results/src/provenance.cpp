@@ -4,6 +4,7 @@
 #include "depthcue/core/json_text.hpp"
 #include "depthcue/results/session_writer.hpp"
 
+#include <charconv>
 #include <chrono>
 #include <ctime>
 #include <fmt/format.h>
@@ -137,6 +138,21 @@ std::optional<KeptProvenance> readKeptProvenance(const fs::path& path) {
         throw bad();
       }
       kept.startedUtc = *s;
+    } else if (strip("display_sha256")) {
+      auto s = unescape(v);
+      if (!s) {
+        throw bad();
+      }
+      kept.displaySha256 = *s;
+      kept.displaySha256Line = number;
+    } else if (strip("refresh_hz")) {
+      double hz = 0.0;
+      const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), hz);
+      if (ec != std::errc() || end != v.data() + v.size()) {
+        throw bad();
+      }
+      kept.refreshHz = hz;
+      kept.refreshHzLine = number;
     } else if (strip("resumed_utc")) {
       if (v.size() < 2 || v.front() != '[' || v.back() != ']') {
         throw bad();

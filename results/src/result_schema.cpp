@@ -47,8 +47,9 @@ constexpr std::array kTrailing = {
     ResultColumn{"exposure_ms", "ms", "frames_shown / refresh rate, the exposure actually shown"},
     ResultColumn{"frames_shown", "", "frames rendered and presented during the exposure"},
     ResultColumn{"frames_dropped", "",
-                 "frames that missed their refresh; a headless session runs on a virtual clock "
-                 "with no deadline, so it drops none (0)"},
+                 "frames that missed their refresh, as measured by a presenter on a real "
+                 "display; empty for a headless session (a virtual clock has no deadline to "
+                 "miss, so nothing is measured)"},
     ResultColumn{"render_ms", "ms", "wall-clock time spent rendering the exposure (this machine)"},
     ResultColumn{"started_utc", "", "wall-clock start of the trial, ISO 8601 UTC"},
 };
@@ -97,6 +98,15 @@ std::vector<std::string> resultHeader(std::span<const std::string> factorNames) 
 std::size_t columnPosition(std::span<const std::string> header, std::string_view name) {
   const auto it = std::find(header.begin(), header.end(), name);
   assert(it != header.end());
+  return static_cast<std::size_t>(it - header.begin());
+}
+
+std::size_t columnPosition(std::string_view file, std::span<const std::string> header,
+                           std::string_view name) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  if (it == header.end()) {
+    throw InputError(fmt::format("{}:1: no column '{}'; not a depthcue session file", file, name));
+  }
   return static_cast<std::size_t>(it - header.begin());
 }
 

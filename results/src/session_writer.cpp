@@ -156,10 +156,22 @@ SessionWriter SessionWriter::create(const fs::path& path, std::span<const std::s
 
 SessionWriter SessionWriter::createUnique(const fs::path& directory, const std::string& stem,
                                           std::span<const std::string> header) {
+  // The folders this call creates, outermost first: each new entry lives in its parent, so
+  // every parent is synced for the new folders (and the file in them) to survive a crash.
+  std::vector<fs::path> created;
+  for (fs::path p = directory; !p.empty() && !fs::exists(p); p = p.parent_path()) {
+    created.insert(created.begin(), p);
+    if (p == p.parent_path()) {
+      break;
+    }
+  }
   std::error_code ec;
   fs::create_directories(directory, ec);
   if (ec) {
     throw IoError(fmt::format("{}: cannot create folder: {}", directory.string(), ec.message()));
+  }
+  for (const fs::path& folder : created) {
+    syncDirectory(folder.parent_path());
   }
   for (int n = 1;; ++n) {
     const fs::path candidate =
@@ -179,14 +191,25 @@ SessionWriter SessionWriter::createUnique(const fs::path& directory, const std::
   }
 }
 
-SessionWriter SessionWriter::resume(const fs::path& path, std::span<const std::string> header,
-                                    SessionFileContents& contents) {
-  contents = readSessionFile(path);
+void checkSessionHeader(const fs::path& path, const SessionFileContents& contents,
+                        std::span<const std::string> header) {
   const std::string difference = headerDifference(contents.header, header);
   if (!difference.empty()) {
     throw InputError(fmt::format("{}: header differs from this protocol's result columns: {}",
                                  path.string(), difference));
   }
+}
+
+SessionWriter SessionWriter::resume(const fs::path& path, std::span<const std::string> header,
+                                    SessionFileContents& contents) {
+  contents = readSessionFile(path);
+  return resumeChecked(path, header, contents);
+}
+
+SessionWriter SessionWriter::resumeChecked(const fs::path& path,
+                                           std::span<const std::string> header,
+                                           const SessionFileContents& contents) {
+  checkSessionHeader(path, contents, header);
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd < 0) {
     throw IoError(fmt::format("{}: cannot open for appending: {}", path.string(), errnoText()));

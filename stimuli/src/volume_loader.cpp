@@ -625,7 +625,9 @@ LoadedVolume loadRawInf(const std::filesystem::path& rawPath) {
                                  layout.dims.y, layout.dims.z, piece.values));
   }
   layout.pieces.push_back(piece);
-  return readVolume(layout, "raw+inf");
+  LoadedVolume loaded = readVolume(layout, "raw+inf");
+  loaded.info.spacingNote = "spacing not stored in RAW + .inf: 1 mm assumed on every axis";
+  return loaded;
 }
 
 LoadedVolume loadVolumeFile(const std::filesystem::path& path) {

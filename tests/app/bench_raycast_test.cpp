@@ -67,3 +67,13 @@ TEST_CASE("bench table rejects a bad frame count and a missing volume file") {
                     "depthcue bench: --volume '/nonexistent/head.nrrd': no such file (run from "
                     "the repository root, or give --volume FILE or generated:256)");
 }
+
+TEST_CASE("bench display rejects a frame count out of range, even one that overflows an int") {
+  requireUsageError({"bench", "display", "--frames", "0"},
+                    "depthcue bench: --frames must be between 1 and 1000");
+  requireUsageError({"bench", "display", "--frames", "1001"},
+                    "depthcue bench: --frames must be between 1 and 1000");
+  // 2^32 + 5 would be 5 after a cast to int: checked before any narrowing.
+  requireUsageError({"bench", "display", "--frames", "4294967301"},
+                    "depthcue bench: --frames must be between 1 and 1000");
+}

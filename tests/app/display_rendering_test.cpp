@@ -173,3 +173,93 @@ TEST_CASE("a scene file with a wrong field is reported with the field's path") {
   CHECK_THAT(r.err, Catch::StartsWith(edited + ": field 'digest': the file says 0000000000000000 "
                                                "but its content hashes to "));
 }
+
+TEST_CASE("render-scene refuses a scene whose volumes carry no voxels, in one line") {
+  TempDir dir;
+  const std::string scene = dir.write(
+      "volume.json", "{\"kind\": \"cylinder\", \"volumes\": [{\"dims\": [8, 8, 8], \"spacingMm\": "
+                     "[1, 1, 1], \"centreMm\": [0, 0, 0], \"spinAxis\": [0, 1, 0], "
+                     "\"spinDegPerS\": 0}]}");
+  const auto r = runDepthcue({"render-scene", "--display", kDisplays + "monitor-2d.xml", "--scene",
+                              scene, "--out", (dir.path() / "o").string()});
+  CHECK(r.exitCode == 2);
+  CHECK(r.err == scene +
+                     ": holds 1 volume(s) without voxels; render-scene draws geometry; volumes are "
+                     "rendered by depthcue render from a protocol\n");
+  CHECK_FALSE(fs::exists(dir.path() / "o" / "manifest.json"));
+}
+
+TEST_CASE("render-scene reports the light field projectors that cannot hold the scene", "[gl]") {
+  TempDir dir;
+  // A box x 240..245, y -1..1, z 0..100 mm. Its corner (245, y, 100) lands, for an emitter at
+  // x = E_x, z = -3000, at x_s = E_x + (245 - E_x) 3000 / 3100, beyond the rectangle's right
+  // edge 250 when E_x > 400 mm. Emitters at -1648.923 + 34.71416 i: i >= 60 (E_60 = 433.9,
+  // E_59 = 399.2). Vertically y_s = 1000 / 900 mm stays well inside.
+  const std::string scene =
+      dir.write("box.json", "{\"kind\": \"x\", \"boxes\": [{\"centreMm\": [242.5, 0, 50], "
+                            "\"sizeMm\": [5, 2, 100], \"colour\": [1, 1, 1, 1]}]}");
+  const fs::path out = dir.path() / "lf";
+  const auto r = runDepthcue({"render-scene", "--display", kDisplays + "holovizio-96.xml",
+                              "--scene", scene, "--out", out.string()});
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  std::string ids;
+  for (int i = 60; i < 96; ++i) {
+    ids += (i == 60 ? "" : ", ") + std::to_string(i);
+  }
+  CHECK_THAT(r.out, Catch::Contains("projectors out of range: 36 (ids " + ids + ")\n"));
+  std::ifstream in(out / "manifest.json");
+  const std::string manifest{std::istreambuf_iterator<char>(in), {}};
+  CHECK_THAT(manifest, Catch::Contains("\"projectorsOutOfRange\": [" + ids + "]"));
+}
+
+TEST_CASE("display distortion-test lists its options and refuses a depth no projector can show") {
+  TempDir dir;
+  auto r = runDepthcue({"display", "--help"});
+  CHECK_THAT(r.out, Catch::Contains("--cube-mm A   side of the cubes in mm (default 100)"));
+  CHECK_THAT(r.out, Catch::Contains("--depth-mm D  depth of their front face in front of the "
+                                    "screen in mm (default 50)"));
+  // The design viewer is at z = 1000 mm and the emitters at z = -3000 mm: a face at 1200 mm
+  // (viewer beyond it at 2000 mm) or at -3500 mm lies outside what any projector can draw.
+  r = runDepthcue({"display", "distortion-test", kDisplays + "holovizio-96.xml", "--viewer",
+                   "0,2000", "--depth-mm", "1200", "--out", dir.path().string()});
+  CHECK(r.exitCode == 2);
+  CHECK(r.err == "depthcue display: --depth-mm 1200: projector 0 cannot project that depth (it "
+                 "must lie between the emitter at z = -3000 mm and the design viewer at z = 1000 "
+                 "mm)\n");
+  r = runDepthcue({"display", "distortion-test", kDisplays + "holovizio-96.xml", "--viewer",
+                   "0,800", "--depth-mm", "-3500", "--out", dir.path().string()});
+  CHECK(r.exitCode == 2);
+  CHECK(r.err == "depthcue display: --depth-mm -3500: projector 0 cannot project that depth (it "
+                 "must lie between the emitter at z = -3000 mm and the design viewer at z = 1000 "
+                 "mm)\n");
+}
+
+TEST_CASE("display analytics --box lists the projectors out of range for that box") {
+  // The box of the render-scene test above: projectors 60..95 (worked out there).
+  auto r = runDepthcue(
+      {"display", "analytics", kDisplays + "holovizio-96.xml", "--box", "240,-1,0,245,1,100"});
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  std::string ids;
+  for (int i = 60; i < 96; ++i) {
+    ids += (i == 60 ? "" : ", ") + std::to_string(i);
+  }
+  CHECK_THAT(r.out, Catch::Contains("box (240, -1, 0) .. (245, 1, 100) mm: projectors out of "
+                                    "range: 36 (ids " +
+                                    ids + ")\n"));
+  // A box in the screen plane maps onto itself for every projector: inside all rectangles.
+  r = runDepthcue(
+      {"display", "analytics", kDisplays + "holovizio-96.xml", "--box", "-10,-10,0,10,10,0"});
+  CHECK_THAT(r.out, Catch::Contains("mm: projectors out of range: none\n"));
+  r = runDepthcue({"display", "analytics", kDisplays + "holovizio-96.xml", "--json", "--box",
+                   "240,-1,0,245,1,100"});
+  CHECK_THAT(r.out, Catch::Contains("\"projectors_out_of_range\": [" + ids + "]\n}\n"));
+  r = runDepthcue(
+      {"display", "analytics", kDisplays + "holovizio-96.xml", "--box", "10,0,0,-10,1,1"});
+  CHECK(r.exitCode == 2);
+  CHECK(r.err == "depthcue display: --box: the first corner (10, 0, 0) must not exceed the "
+                 "second (-10, 1, 1) in any coordinate\n");
+  r = runDepthcue({"display", "analytics", kDisplays + "holovizio-96.xml", "--box", "1,2,3"});
+  CHECK(r.err == "depthcue display: --box: '1,2,3' is not X0,Y0,Z0,X1,Y1,Z1 (numbers in mm)\n");
+}

@@ -222,3 +222,53 @@ TEST_CASE("the rotating cylinder's frames follow time while its digest stays", "
   // 2 frames at 60 Hz = 1/30 s at 90 deg/s: the cylinder has turned 3 degrees.
   CHECK(images[0] != images[1]);
 }
+
+TEST_CASE("render refuses a results row of another protocol or seed before writing anything",
+          "[gl]") {
+  TempDir dir("mismatch");
+  const fs::path protocol = writeProtocol(dir, "fixed.xml", kFixed);
+  REQUIRE(runDepthcue(
+              {"run", protocol.string(), "--subject", "S02", "--out", (dir.path / "out").string()})
+              .exitCode == 0);
+  const fs::path csv = dir.path / "out" / "fixed_S02.csv";
+  const depthcue::results::Table t = depthcue::results::readCsvFile(csv);
+  std::size_t row0 = t.rowCount();
+  for (std::size_t r = 0; r < t.rowCount(); ++r) {
+    if (t.cell(r, t.columnIndex("trial")) == "0") {
+      row0 = r;
+    }
+  }
+  REQUIRE(row0 < t.rowCount());
+  const std::string line = std::to_string(row0 + 2); // the header is line 1
+  const fs::path out = dir.path / "r";
+
+  SECTION("a protocol edited since the session") {
+    const std::string sha = std::string(t.cell(row0, t.columnIndex("protocol_sha256")));
+    std::ofstream(protocol, std::ios::app) << "<!-- edited -->\n";
+    const auto r = runDepthcue({"render", protocol.string(), "--trial", "0", "--results",
+                                csv.string(), "--out", out.string()});
+    CHECK(r.exitCode == 2);
+    CHECK(r.err.rfind(csv.string() + ":" + line +
+                          ": column 'protocol_sha256': written by a protocol with SHA-256 " + sha +
+                          "; ",
+                      0) == 0);
+    CHECK(r.err.find("(render with the protocol file the session ran)\n") != std::string::npos);
+  }
+  SECTION("a trial seed that is not the plan's") {
+    const std::string seed = std::string(t.cell(row0, t.columnIndex("trial_seed")));
+    std::ifstream in(csv, std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    const std::size_t at = text.find("," + seed + ",");
+    REQUIRE(at != std::string::npos);
+    text.replace(at, seed.size() + 2, ",12345,");
+    std::ofstream(csv, std::ios::binary | std::ios::trunc) << text;
+    const auto r = runDepthcue({"render", protocol.string(), "--trial", "0", "--results",
+                                csv.string(), "--out", out.string()});
+    CHECK(r.exitCode == 2);
+    CHECK(r.err == csv.string() + ":" + line +
+                       ": column 'trial_seed': '12345' differs from the plan's seed " + seed +
+                       " for trial 0\n");
+  }
+  CHECK_FALSE(fs::exists(out));
+}

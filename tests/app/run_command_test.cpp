@@ -5,8 +5,10 @@
 
 #include <catch2/catch.hpp>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -14,6 +16,7 @@
 #include <vector>
 
 using depthcue::test::runDepthcue;
+using depthcue::test::timelessRows;
 namespace fs = std::filesystem;
 
 namespace {
@@ -50,25 +53,11 @@ void writeStaircaseProtocol(const fs::path& file, int maxTrials = 30) {
 )";
 }
 
-std::vector<std::vector<std::string>> timelessRows(const fs::path& file) {
-  const auto contents = depthcue::results::readSessionFile(file);
-  std::vector<std::vector<std::string>> rows;
-  for (const auto& row : contents.rows) {
-    std::vector<std::string> kept;
-    for (std::size_t i = 0; i < row.size(); ++i) {
-      if (contents.header[i] != "render_ms" && contents.header[i] != "started_utc") {
-        kept.push_back(row[i]);
-      }
-    }
-    rows.push_back(kept);
-  }
-  return rows;
-}
-
 // Starts `depthcue args...` with stdout on a pipe, reads it until `lines` lines starting with
 // "trial " have arrived, then kills the child with SIGKILL. Returns whether the child died of
-// the signal (rather than finishing first).
-bool killAfterTrialLines(const std::vector<std::string>& args, int lines) {
+// the signal (rather than finishing first). With `delayMs`, waits that long after the last of
+// those lines before the kill, so it lands while the next trial is being rendered.
+bool killAfterTrialLines(const std::vector<std::string>& args, int lines, int delayMs = 0) {
   int pipeFds[2];
   REQUIRE(::pipe(pipeFds) == 0);
   const pid_t pid = ::fork();
@@ -104,6 +93,9 @@ bool killAfterTrialLines(const std::vector<std::string>& args, int lines) {
       seen += line.rfind("trial ", 0) == 0 ? 1 : 0;
     }
   }
+  if (delayMs > 0) {
+    ::usleep(static_cast<useconds_t>(delayMs) * 1000);
+  }
   ::kill(pid, SIGKILL);
   ::close(pipeFds[0]);
   int status = 0;
@@ -124,7 +116,8 @@ TEST_CASE("a session killed with SIGKILL stays readable and resumes to the unint
   REQUIRE(whole.exitCode == 0);
   const fs::path reference = dir.path / "whole" / "kill_S04.csv";
   CHECK(whole.out.rfind("results: " + reference.string() + "\n", 0) == 0);
-  CHECK(depthcue::test::lineCount(whole.out) == 1 + 60 + 1);
+  // "results: ...", the note that S04 is subject number 4, 60 trial lines, "done: ...".
+  CHECK(depthcue::test::lineCount(whole.out) == 1 + 1 + 60 + 1);
 
   const fs::path killed = dir.path / "killed" / "kill_S04.csv";
   REQUIRE(killAfterTrialLines(
@@ -251,4 +244,103 @@ TEST_CASE("focus squares saves each trial's images and records the settings ente
   CHECK(tooFew.err ==
         "depthcue run: --focus-settings lists 1 setting(s); the session has 2 trials\n");
   CHECK_FALSE(fs::exists(out + "/focus_1-3.csv"));
+
+  // A session stopped after trial 0 and resumed with the same list: trial 1 still gets the
+  // second entry (the list is indexed by trial, not by the answers asked since the start).
+  const fs::path cut = out + "/focus_1-2.csv";
+  std::ifstream in(cut, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const std::size_t secondRow = text.find('\n', text.find('\n') + 1) + 1;
+  std::ofstream(cut, std::ios::binary | std::ios::trunc) << text.substr(0, secondRow);
+  REQUIRE(depthcue::results::readCsvFile(cut).rowCount() == 1);
+  const auto resumed = runDepthcue({"run", protocol.string(), "--subject", "1", "--resume",
+                                    cut.string(), "--focus-settings", "0.6 m,1.2 m"});
+  INFO(resumed.err);
+  REQUIRE(resumed.exitCode == 0);
+  const depthcue::results::Table c = depthcue::results::readCsvFile(cut);
+  REQUIRE(c.rowCount() == 2);
+  CHECK(c.cell(0, c.columnIndex("response")) == "0.6 m");
+  CHECK(c.cell(1, c.columnIndex("response")) == "1.2 m");
+}
+
+TEST_CASE("run without GL fails before it creates a session file") {
+  TempDir dir("no-gl");
+  const fs::path protocol = dir.path / "p.xml";
+  writeStaircaseProtocol(protocol, 2);
+  const fs::path out = dir.path / "out";
+  // No machine has a hundredth EGL device: context creation fails on every host.
+  ::setenv("DEPTHCUE_EGL_PLATFORM", "device", 1);
+  ::setenv("DEPTHCUE_EGL_DEVICE", "99", 1);
+  const auto r = runDepthcue({"run", protocol.string(), "--subject", "S1", "--out", out.string()});
+  ::unsetenv("DEPTHCUE_EGL_PLATFORM");
+  ::unsetenv("DEPTHCUE_EGL_DEVICE");
+  INFO(r.err);
+  CHECK(r.exitCode == 2);
+  // The device count after it depends on the machine.
+  CHECK(r.err.rfind("EGL: device index 99 requested, ", 0) == 0);
+  CHECK(r.out.empty());
+  CHECK(depthcue::test::lineCount(r.err) == 1);
+  // Nothing was written: no CSV, no sidecar (the folder may not even exist).
+  std::size_t files = 0;
+  if (fs::exists(out)) {
+    for ([[maybe_unused]] const auto& entry : fs::directory_iterator(out)) {
+      ++files;
+    }
+  }
+  CHECK(files == 0);
+}
+
+TEST_CASE("run says which subject number an id maps to when the id is not that number", "[gl]") {
+  TempDir dir("subject-number");
+  const fs::path protocol = dir.path / "p.xml";
+  writeStaircaseProtocol(protocol, 1);
+  const std::string out = (dir.path / "out").string();
+  const auto named = runDepthcue({"run", protocol.string(), "--subject", "S007", "--out", out});
+  REQUIRE(named.exitCode == 0);
+  CHECK(named.out.find("\nnote: subject 'S007' is number 7 (trial order and stimuli follow the "
+                       "number: any id with number 7 gets the same ones)\n") != std::string::npos);
+  const auto plain = runDepthcue({"run", protocol.string(), "--subject", "7", "--out", out});
+  REQUIRE(plain.exitCode == 0);
+  CHECK(plain.out.find("note: subject") == std::string::npos);
+  // The same number, the same stimuli: the digests of the two sessions agree row by row.
+  const auto a = depthcue::results::readCsvFile(out + "/p_S007.csv");
+  const auto b = depthcue::results::readCsvFile(out + "/p_7.csv");
+  REQUIRE(a.rowCount() == b.rowCount());
+  for (std::size_t r = 0; r < a.rowCount(); ++r) {
+    CHECK(a.cell(r, a.columnIndex("trial_seed")) == b.cell(r, b.columnIndex("trial_seed")));
+  }
+}
+
+TEST_CASE("a session killed in the middle of an exposure loses at most that trial", "[gl]") {
+  TempDir dir("kill-mid");
+  const fs::path protocol = dir.path / "kill.xml";
+  writeStaircaseProtocol(protocol);
+  const auto whole = runDepthcue(
+      {"run", protocol.string(), "--subject", "S04", "--out", (dir.path / "whole").string()});
+  REQUIRE(whole.exitCode == 0);
+  const auto referenceRows = timelessRows(dir.path / "whole" / "kill_S04.csv");
+  REQUIRE(referenceRows.size() == 60);
+
+  // 40 ms after the 5th "trial" line the child is normally inside the 15-frame exposure of
+  // the next trial; on a loaded machine it may be anywhere later, or (rarely) already
+  // finished. Only what holds in every case is asserted.
+  const fs::path killed = dir.path / "killed" / "kill_S04.csv";
+  killAfterTrialLines(
+      {"run", protocol.string(), "--subject", "S04", "--out", (dir.path / "killed").string()}, 5,
+      40);
+  // The file parses; every reported row is in it, and every row in it is the uninterrupted
+  // run's row (a row is on disk before its line is printed, so there may be more than 5).
+  const auto partialRows = timelessRows(killed);
+  CHECK(partialRows.size() >= 5);
+  REQUIRE(partialRows.size() <= referenceRows.size());
+  for (std::size_t r = 0; r < partialRows.size(); ++r) {
+    CHECK(partialRows[r] == referenceRows[r]);
+  }
+  const auto resumed =
+      runDepthcue({"run", protocol.string(), "--subject", "S04", "--resume", killed.string()});
+  INFO(resumed.err);
+  REQUIRE(resumed.exitCode == 0);
+  CHECK((resumed.err.empty() || resumed.err.rfind("note: dropped a torn last line (", 0) == 0));
+  CHECK(timelessRows(killed) == referenceRows);
 }

@@ -84,8 +84,9 @@ TEST_CASE("validate checks the experiment parameters through the named controlle
       writeProtocol("depthcue_validate_controller.xml", R"(<experiment controller="lines"/>)");
   const auto r = runDepthcue({"validate", unknown});
   CHECK(r.exitCode == 2);
-  CHECK(r.err == "unknown experiment controller 'lines' (known: rotating-cylinder, focus-squares, "
-                 "depth-discrimination, branch-counting)\n");
+  // Located at <experiment> (line 2, column 3 of the file writeProtocol writes).
+  CHECK(r.err == unknown + ":2:3: unknown experiment controller 'lines' (known: rotating-cylinder, "
+                           "focus-squares, depth-discrimination, branch-counting)\n");
   const std::string missing = writeProtocol("depthcue_validate_parameter.xml",
                                             R"(<experiment controller="depth-discrimination">
     <parameter name="baseSizeMm" value="-4"/>

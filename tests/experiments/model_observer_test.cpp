@@ -198,16 +198,24 @@ TEST_CASE("the model observer reports what it lacks") {
         std::string::npos);
 }
 
-TEST_CASE("focus settings come from the list in order, else from the focusSetting factor") {
+TEST_CASE("focus settings come from the list by trial index, else from the focusSetting factor") {
   PreparedTrial trial;
   protocols::ResponseMapping none;
   TrialSpec spec;
   spec.conditionLevels = {{"focusSetting", "near"}};
   const ObserverQuestion q{spec, trial, none, protocols::DisplayKind::LightField, 1, 80.0};
+  TrialSpec second = spec;
+  second.trialIndex = 1;
+  const ObserverQuestion q1{second, trial, none, protocols::DisplayKind::LightField, 1, 80.0};
+  TrialSpec third = spec;
+  third.trialIndex = 2;
+  const ObserverQuestion q3{third, trial, none, protocols::DisplayKind::LightField, 1, 80.0};
   ListedSettingsObserver listed({"0.5m", "1m"});
+  // A resumed session asks from the middle of the plan: trial 1 first still gets entry 1.
+  CHECK(listed.answer(q1)->response == "1m");
   CHECK(listed.answer(q)->response == "0.5m");
-  CHECK(listed.answer(q)->response == "1m");
-  CHECK_THROWS_WITH(listed.answer(q), "--focus-settings lists 2 settings; trial 0 needs one more");
+  CHECK(listed.answer(q1)->response == "1m");
+  CHECK_THROWS_WITH(listed.answer(q3), "--focus-settings lists 2 settings; trial 2 has none");
   ListedSettingsObserver fromFactor({});
   CHECK(fromFactor.answer(q)->response == "near");
   TrialSpec bare;

@@ -1,5 +1,6 @@
 #include "depthcue/analysis/psychometric.hpp"
 #include "depthcue/core/random.hpp"
+#include "depthcue/experiments/adaptive_tracks.hpp"
 #include "depthcue/experiments/controller.hpp"
 #include "depthcue/experiments/model_observer.hpp"
 #include "depthcue/experiments/session.hpp"
@@ -75,22 +76,6 @@ std::string slurp(const fs::path& p) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-// Rows without the columns that hold wall-clock times.
-std::vector<std::vector<std::string>> timeless(const fs::path& file) {
-  const results::SessionFileContents c = results::readSessionFile(file);
-  std::vector<std::vector<std::string>> rows;
-  for (const auto& row : c.rows) {
-    std::vector<std::string> kept;
-    for (std::size_t i = 0; i < row.size(); ++i) {
-      if (c.header[i] != "render_ms" && c.header[i] != "started_utc") {
-        kept.push_back(row[i]);
-      }
-    }
-    rows.push_back(kept);
-  }
-  return rows;
 }
 
 const std::string kStaircase = R"(  <adaptive interleave="alternate">
@@ -224,7 +209,8 @@ TEST_CASE("an aborted staircase session resumes to the rows of an uninterrupted 
   CHECK(second.resultsFile == first.resultsFile);
   CHECK(second.rowsResumed == 9);
   CHECK(second.rowsWritten == 15);
-  CHECK(timeless(second.resultsFile) == timeless(reference.resultsFile));
+  CHECK(depthcue::test::timelessRows(second.resultsFile) ==
+        depthcue::test::timelessRows(reference.resultsFile));
   const std::string sidecar = slurp(second.sidecarFile);
   CHECK(sidecar.find("\"status\": \"complete\"") != std::string::npos);
   CHECK(sidecar.find("\"resumed_utc\": [\"") != std::string::npos);
@@ -284,4 +270,426 @@ TEST_CASE("a staircase that has stopped gives no more trials, and its seeds stay
     reversals += down != wasDown ? 1 : 0;
   }
   CHECK(reversals == 2);
+}
+
+namespace {
+
+// A session of kStaircase for S02 stopped before trial `stopAt`: its file and its sidecar.
+SessionResult stoppedSession(const protocols::Protocol& protocol, const Controller& controller,
+                             const fs::path& outDir, std::size_t stopAt) {
+  ModelObserver model(protocol, protocols::DisplayKind::Monitor2d, "S02");
+  StoppingObserver stopping(model, stopAt);
+  SessionOptions options;
+  options.subjectId = "S02";
+  options.outDir = outDir;
+  return runSession(protocol, controller, stopping, options);
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    out.push_back(line);
+  }
+  return out;
+}
+
+// The 1-based number of the first line of `text` that contains `needle` (0: none).
+std::size_t lineWith(const std::string& text, const std::string& needle) {
+  const std::vector<std::string> all = lines(text);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (all[i].find(needle) != std::string::npos) {
+      return i + 1;
+    }
+  }
+  return 0;
+}
+
+void spit(const fs::path& p, const std::string& bytes) {
+  std::ofstream(p, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+} // namespace
+
+TEST_CASE("a refused resume leaves the file byte for byte as it was, torn tail included", "[gl]") {
+  TempDir dir("refused");
+  const auto protocol = protocolIn(dir, kStaircase);
+  const auto controller = makeController("depth-discrimination");
+  controller->configure(protocol);
+  const SessionResult first = stoppedSession(protocol, *controller, dir.path / "out", 4);
+  REQUIRE(first.rowsWritten == 4);
+  // A torn record, as a kill in the middle of a write would leave it.
+  const std::string torn = slurp(first.resultsFile) + "S02,S02,p.xml,abc";
+  spit(first.resultsFile, torn);
+
+  ModelObserver other(protocol, protocols::DisplayKind::Monitor2d, "S05");
+  SessionOptions wrong;
+  wrong.subjectId = "S05";
+  wrong.resumeFile = first.resultsFile;
+  CHECK_THROWS_WITH(runSession(protocol, *controller, other, wrong),
+                    first.resultsFile.string() + ":2: the session is subject 'S02', not 'S05'");
+  CHECK(slurp(first.resultsFile) == torn);
+}
+
+TEST_CASE("a resume on a display file edited under the same name is refused", "[gl]") {
+  TempDir dir("display-edit");
+  const auto protocol = protocolIn(dir, kStaircase);
+  const auto controller = makeController("depth-discrimination");
+  controller->configure(protocol);
+  const SessionResult first = stoppedSession(protocol, *controller, dir.path / "out", 3);
+  const std::string before = slurp(first.resultsFile);
+
+  // Same name, same refresh rate, other bytes (a viewing distance changed in place).
+  std::string displayXml = slurp(dir.path / "small.xml");
+  const std::string from = "distanceMm=\"600\"";
+  REQUIRE(displayXml.find(from) != std::string::npos);
+  displayXml.replace(displayXml.find(from), from.size(), "distanceMm=\"700\"");
+  spit(dir.path / "small.xml", displayXml);
+  const auto edited = protocols::loadProtocol(dir.path / "p.xml");
+  REQUIRE(edited.display().name() == protocol.display().name());
+  REQUIRE(edited.sha256() == protocol.sha256());
+  const auto c2 = makeController("depth-discrimination");
+  c2->configure(edited);
+
+  ModelObserver again(edited, protocols::DisplayKind::Monitor2d, "S02");
+  SessionOptions resume;
+  resume.subjectId = "S02";
+  resume.resumeFile = first.resultsFile;
+  const std::string sidecar = slurp(first.sidecarFile);
+  const std::size_t line = lineWith(sidecar, "\"display_sha256\"");
+  REQUIRE(line > 0);
+  CHECK_THROWS_WITH(runSession(edited, *c2, again, resume),
+                    first.sidecarFile.string() + ":" + std::to_string(line) +
+                        ": the session ran on a display file with SHA-256 " +
+                        protocol.displaySha256() + "; " + edited.displayFile().string() + " has " +
+                        edited.displaySha256() +
+                        " (resume with the display file the session started with)");
+  CHECK(slurp(first.resultsFile) == before);
+}
+
+TEST_CASE("a resumed file whose adaptive state does not parse is refused at its row and column",
+          "[gl]") {
+  TempDir dir("bad-state");
+  const auto protocol = protocolIn(dir, kStaircase);
+  const auto controller = makeController("depth-discrimination");
+  controller->configure(protocol);
+  const SessionResult first = stoppedSession(protocol, *controller, dir.path / "out", 4);
+  // Rename track "b" in the last row's state: the file has the header and rows 2..5.
+  std::vector<std::string> all = lines(slurp(first.resultsFile));
+  REQUIRE(all.size() == 5);
+  const std::size_t at = all[4].find("|b=");
+  REQUIRE(at != std::string::npos);
+  all[4].replace(at, 3, "|z=");
+  std::string text;
+  for (const std::string& l : all) {
+    text += l + "\n";
+  }
+  spit(first.resultsFile, text);
+
+  ModelObserver again(protocol, protocols::DisplayKind::Monitor2d, "S02");
+  SessionOptions resume;
+  resume.subjectId = "S02";
+  resume.resumeFile = first.resultsFile;
+  CHECK_THROWS_WITH(runSession(protocol, *controller, again, resume),
+                    first.resultsFile.string() + ":5: column 'adaptive_state': unknown track 'z'");
+  CHECK(slurp(first.resultsFile) == text);
+}
+
+TEST_CASE("a resume without a sidecar takes the session's start from its first row", "[gl]") {
+  TempDir dir("no-sidecar");
+  const auto protocol = protocolIn(dir, kStaircase);
+  const auto controller = makeController("depth-discrimination");
+  controller->configure(protocol);
+  const SessionResult first = stoppedSession(protocol, *controller, dir.path / "out", 3);
+  const results::Table rows = results::readCsvFile(first.resultsFile);
+  const std::string firstStart(rows.cell(0, rows.columnIndex("started_utc")));
+  REQUIRE(!firstStart.empty());
+  fs::remove(first.sidecarFile);
+
+  ModelObserver again(protocol, protocols::DisplayKind::Monitor2d, "S02");
+  SessionOptions resume;
+  resume.subjectId = "S02";
+  resume.resumeFile = first.resultsFile;
+  const SessionResult second = runSession(protocol, *controller, again, resume);
+  CHECK(second.rowsResumed == 3);
+  const std::string sidecar = slurp(second.sidecarFile);
+  CHECK(sidecar.find("\"started_utc\": \"" + firstStart + "\"") != std::string::npos);
+}
+
+TEST_CASE("a headless session leaves frames_dropped missing rather than 0", "[gl]") {
+  TempDir dir("dropped");
+  const auto protocol = protocolIn(
+      dir, "  <conditions><factor name=\"depthMm\"><level value=\"50\"/></factor></conditions>\n"
+           "  <design repetitions=\"2\" order=\"sequential\"/>");
+  const auto controller = makeController("depth-discrimination");
+  controller->configure(protocol);
+  ModelObserver observer(protocol, protocols::DisplayKind::Monitor2d, "S01");
+  SessionOptions options;
+  options.subjectId = "S01";
+  options.outDir = dir.path / "out";
+  const SessionResult result = runSession(protocol, *controller, observer, options);
+  const results::Table table = results::readCsvFile(result.resultsFile);
+  REQUIRE(table.rowCount() == 2);
+  for (std::size_t r = 0; r < table.rowCount(); ++r) {
+    CHECK(table.cell(r, table.columnIndex("frames_dropped")).empty());
+    // 33 ms at 60 Hz: two frames, so the row does count what it can measure.
+    CHECK(table.cell(r, table.columnIndex("frames_shown")) == "2");
+  }
+}
+
+namespace {
+
+// Records what the session shows and asks, in order: "I", "P" (after practice), "B", "E" for
+// screens, "t<index>" for each question; answers through `inner`.
+class RecordingObserver final : public Observer {
+public:
+  explicit RecordingObserver(Observer& inner, std::optional<std::size_t> stopAt = std::nullopt)
+      : inner_(inner), stopAt_(stopAt) {}
+  std::string description() const override { return inner_.description(); }
+  void showScreen(ScreenKind kind, std::string_view text) override {
+    static constexpr const char* kNames[] = {"I", "P", "B", "E"};
+    events.push_back(std::string(kNames[static_cast<int>(kind)]) + ":" + std::string(text));
+  }
+  std::optional<Answer> answer(const ObserverQuestion& q) override {
+    events.push_back("t" + std::to_string(q.spec.trialIndex));
+    if (stopAt_ && q.spec.trialIndex == *stopAt_) {
+      return std::nullopt;
+    }
+    return inner_.answer(q);
+  }
+  std::vector<std::string> events;
+
+private:
+  Observer& inner_;
+  std::optional<std::size_t> stopAt_;
+};
+
+const std::string kScreens =
+    R"(  <conditions><factor name="depthMm"><level value="50"/><level value="20"/></factor></conditions>
+  <design repetitions="2" order="sequential"/>
+  <practice trials="2"/>
+  <screens>
+    <instructions text="read me"/>
+    <after-practice text="now for real"/>
+    <break everyTrials="2" text="rest"/>
+    <end text="thanks"/>
+  </screens>)";
+
+} // namespace
+
+TEST_CASE("a session shows instructions, practice, breaks and the end screen in order", "[gl]") {
+  TempDir dir("screens");
+  const auto protocol = protocolIn(dir, kScreens);
+  const auto controller = makeController("depth-discrimination");
+  controller->configure(protocol);
+  ModelObserver model(protocol, protocols::DisplayKind::Monitor2d, "S01");
+  SessionOptions options;
+  options.subjectId = "S01";
+  options.outDir = dir.path / "out";
+
+  // Practice 0-1, main trials 2-5; the break comes before main trial 2·1 + 1, i.e. index 4.
+  RecordingObserver whole(model);
+  runSession(protocol, *controller, whole, options);
+  CHECK(whole.events == std::vector<std::string>{"I:read me", "t0", "t1", "P:now for real", "t2",
+                                                 "t3", "B:rest", "t4", "t5", "E:thanks"});
+
+  SECTION("a resume shows the instructions again but neither practice nor its end screen") {
+    ModelObserver m2(protocol, protocols::DisplayKind::Monitor2d, "S01");
+    RecordingObserver stopped(m2, 3);
+    options.outDir = dir.path / "parts";
+    const SessionResult first = runSession(protocol, *controller, stopped, options);
+    CHECK(stopped.events ==
+          std::vector<std::string>{"I:read me", "t0", "t1", "P:now for real", "t2", "t3"});
+    ModelObserver m3(protocol, protocols::DisplayKind::Monitor2d, "S01");
+    RecordingObserver resumed(m3);
+    SessionOptions resume = options;
+    resume.resumeFile = first.resultsFile;
+    runSession(protocol, *controller, resumed, resume);
+    CHECK(resumed.events ==
+          std::vector<std::string>{"I:read me", "t3", "B:rest", "t4", "t5", "E:thanks"});
+  }
+}
+
+TEST_CASE("an interleaved staircase and QUEST track converge on the model observer", "[gl]") {
+  TempDir dir("quest");
+  constexpr int kTrials = 60; // per track
+  const std::string n = std::to_string(kTrials);
+  const auto protocol = protocolIn(dir, R"(  <adaptive interleave="alternate">
+    <staircase id="s" parameter="depthMm" start="60" up="1" down="2" stepSizes="8 4 2" min="1" max="100" maxTrials=")" +
+                                            n + R"(" thresholdReversals="6"/>
+    <quest id="q" parameter="depthMm" startLevel="15" startSdLog10="0.5" gamma="0.5" min="1" max="100" maxTrials=")" +
+                                            n + R"("/>
+  </adaptive>)");
+  const auto controller = makeController("depth-discrimination");
+  controller->configure(protocol);
+  ModelObserver observer(protocol, protocols::DisplayKind::Monitor2d, "S04");
+  SessionOptions options;
+  options.subjectId = "S04";
+  options.outDir = dir.path / "out";
+  const SessionResult result = runSession(protocol, *controller, observer, options);
+  REQUIRE(result.rowsWritten == 2 * kTrials);
+
+  // Both tracks ran, alternating, each at levels of its own.
+  const results::Table t = results::readCsvFile(result.resultsFile);
+  for (std::size_t r = 0; r < t.rowCount(); ++r) {
+    CHECK(t.cell(r, t.columnIndex("adaptive")) == (r % 2 == 0 ? "s" : "q"));
+  }
+  // The thresholds after the last trial, from the state the session recorded.
+  AdaptiveTracks tracks(protocol);
+  tracks.restore(t.cell(t.rowCount() - 1, t.columnIndex("adaptive_state")));
+  const double staircase = *tracks.threshold(0);
+  const double quest = *tracks.threshold(1);
+
+  // The observer: p(d) = 0.5 + 0.5·Φ((d − 25) / 10). A 1-up-2-down staircase tracks
+  // p = 1/√2, QUEST its pThreshold 0.82 (lapse δ = 0.01 in QUEST's model, 0 in the observer's,
+  // a bias far below the bound). Target d = μ + σ·z with Φ(z) = 2p − 1.
+  const double mu = 25.0;
+  const double sigma = 10.0;
+  const auto target = [&](double p) {
+    // Φ⁻¹ by bisection on erfc, independent of the code under test.
+    const double q = 2.0 * p - 1.0;
+    double lo = -5.0, hi = 5.0;
+    for (int i = 0; i < 200; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (0.5 * std::erfc(-mid / std::sqrt(2.0)) < q ? lo : hi) = mid;
+    }
+    return mu + sigma * 0.5 * (lo + hi);
+  };
+  // The bound: 4 standard errors of the best unbiased estimate from kTrials trials all placed
+  // at the target (Cramér–Rao: 1 / √(n·I), I = ψ'(d)² / (ψ(1 − ψ)) per trial). Any real
+  // procedure places trials less well, so this is the tightest bound the trial count allows.
+  const auto bound = [&](double p) {
+    const double z = (target(p) - mu) / sigma;
+    const double slope = 0.5 * std::exp(-0.5 * z * z) / std::sqrt(2.0 * M_PI) / sigma;
+    const double info = slope * slope / (p * (1.0 - p));
+    return 4.0 / std::sqrt(kTrials * info);
+  };
+  const double pStaircase = 1.0 / std::sqrt(2.0);
+  INFO("staircase " << staircase << " vs " << target(pStaircase) << " ± " << bound(pStaircase));
+  INFO("QUEST " << quest << " vs " << target(0.82) << " ± " << bound(0.82));
+  CHECK(std::abs(staircase - target(pStaircase)) < bound(pStaircase));
+  CHECK(std::abs(quest - target(0.82)) < bound(0.82));
+  // The two procedures aim at different points of one function: QUEST's lies higher.
+  CHECK(target(0.82) - target(pStaircase) > 5.0);
+}
+
+TEST_CASE("after the exposure the session presents a black frame, or holds the last one", "[gl]") {
+  TempDir dir("after");
+  const std::string design =
+      "  <conditions><factor name=\"depthMm\"><level value=\"50\"/></factor></conditions>\n"
+      "  <design repetitions=\"2\" order=\"sequential\"/>";
+  const auto black = protocolIn(dir, design);
+  std::string xml = slurp(dir.path / "p.xml");
+  xml.replace(xml.find("after=\"black\""), 13, "after=\"hold\"");
+  spit(dir.path / "hold.xml", xml);
+  const auto hold = protocols::loadProtocol(dir.path / "hold.xml");
+
+  for (const protocols::Protocol* protocol : {&black, &hold}) {
+    const bool isBlack = protocol == &black;
+    INFO(protocol->sourceName());
+    const auto controller = makeController("depth-discrimination");
+    controller->configure(*protocol);
+    ModelObserver model(*protocol, protocols::DisplayKind::Monitor2d, "S01");
+    // The question carries what the display shows while the observer answers.
+    class AfterObserver final : public Observer {
+    public:
+      explicit AfterObserver(Observer& inner) : inner_(inner) {}
+      std::string description() const override { return inner_.description(); }
+      void showScreen(ScreenKind, std::string_view) override {}
+      std::optional<Answer> answer(const ObserverQuestion& q) override {
+        seen.push_back(q.after);
+        return inner_.answer(q);
+      }
+      std::vector<protocols::AfterExposure> seen;
+
+    private:
+      Observer& inner_;
+    } observer(model);
+    int blackFrames = 0;
+    int litPixels = 0;
+    int imagePixels = 0;
+    SessionOptions options;
+    options.subjectId = "S01";
+    options.outDir = dir.path / (isBlack ? "black" : "hold");
+    options.onTrial = [&](const TrialProgress& progress) {
+      if (progress.afterFrame != nullptr) {
+        ++blackFrames;
+        REQUIRE(progress.afterFrame->monitor);
+        const renderer::Image8& image = *progress.afterFrame->monitor;
+        imagePixels += image.width * image.height;
+        for (int y = 0; y < image.height; ++y) {
+          for (int x = 0; x < image.width; ++x) {
+            for (int c = 0; c < std::min(image.channels, 3); ++c) {
+              litPixels += image.at(x, y, c) != 0 ? 1 : 0;
+            }
+          }
+        }
+      }
+    };
+    const SessionResult result = runSession(*protocol, *controller, observer, options);
+    REQUIRE(result.rowsWritten == 2);
+    const auto want = isBlack ? protocols::AfterExposure::Black : protocols::AfterExposure::Hold;
+    CHECK(observer.seen == std::vector<protocols::AfterExposure>{want, want});
+    CHECK(blackFrames == (isBlack ? 2 : 0));
+    CHECK(imagePixels == (isBlack ? 2 * 96 * 54 : 0));
+    CHECK(litPixels == 0);
+    // The black frame is not part of the exposure: 33 ms at 60 Hz is 2 frames either way.
+    const results::Table t = results::readCsvFile(result.resultsFile);
+    CHECK(t.cell(0, t.columnIndex("frames_shown")) == "2");
+  }
+}
+
+TEST_CASE("an error that stops a session is the one reported, even when the sidecar then fails",
+          "[gl]") {
+  TempDir dir("first-error");
+  const auto protocol = protocolIn(dir, kStaircase);
+  const auto controller = makeController("depth-discrimination");
+  controller->configure(protocol);
+  // On trial 2 the sidecar's name becomes a folder (so rewriting it fails), then the observer
+  // fails with an error of its own.
+  class FailingObserver final : public Observer {
+  public:
+    explicit FailingObserver(fs::path sidecar) : sidecar_(std::move(sidecar)) {}
+    std::string description() const override { return "failing"; }
+    void showScreen(ScreenKind, std::string_view) override {}
+    std::optional<Answer> answer(const ObserverQuestion& q) override {
+      if (q.spec.trialIndex == 2) {
+        fs::remove(sidecar_);
+        fs::create_directories(sidecar_ / "in-the-way");
+        throw InputError("the observer gave up");
+      }
+      return Answer{"left", 500.0};
+    }
+
+  private:
+    fs::path sidecar_;
+  } observer(dir.path / "out" / "p_S02.json");
+  SessionOptions options;
+  options.subjectId = "S02";
+  options.outDir = dir.path / "out";
+  CHECK_THROWS_WITH(runSession(protocol, *controller, observer, options), "the observer gave up");
+  // The rows before the error are kept.
+  CHECK(results::readSessionFile(dir.path / "out" / "p_S02.csv").rows.size() == 2);
+}
+
+TEST_CASE("a resume at another refresh rate than the sidecar's is refused", "[gl]") {
+  TempDir dir("refresh");
+  const auto protocol = protocolIn(dir, kStaircase);
+  const auto controller = makeController("depth-discrimination");
+  controller->configure(protocol);
+  const SessionResult first = stoppedSession(protocol, *controller, dir.path / "out", 3);
+  std::string sidecar = slurp(first.sidecarFile);
+  const std::string from = "\"refresh_hz\": 60,";
+  REQUIRE(sidecar.find(from) != std::string::npos);
+  sidecar.replace(sidecar.find(from), from.size(), "\"refresh_hz\": 75,");
+  spit(first.sidecarFile, sidecar);
+  const std::size_t line = lineWith(sidecar, "\"refresh_hz\"");
+
+  ModelObserver again(protocol, protocols::DisplayKind::Monitor2d, "S02");
+  SessionOptions resume;
+  resume.subjectId = "S02";
+  resume.resumeFile = first.resultsFile;
+  CHECK_THROWS_WITH(runSession(protocol, *controller, again, resume),
+                    first.sidecarFile.string() + ":" + std::to_string(line) +
+                        ": the session ran at 75 Hz; this display runs at 60 Hz");
 }

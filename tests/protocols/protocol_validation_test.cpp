@@ -370,3 +370,31 @@ TEST_CASE("Protocol rule: model observers are complete, consistent and one per d
         "p.xml:17:17: element <model-observer> attribute 'display': a model observer for "
         "monitor-2d is already defined at p.xml:13:3");
 }
+
+TEST_CASE("Protocol rule: the exposure is checked again on a display given instead") {
+  // 20 ms is one frame at 60 Hz, but a quarter of a frame on the light field, whose 3D frame
+  // rate is its 75 Hz framelet rate over 6 framelets: 12.5 Hz.
+  const Protocol p =
+      parseProtocol(replaced(R"(durationMs="1000")", R"(durationMs="20")"), "p.xml", kDisplays);
+  const DisplayDescription lightField = loadDisplay(kDisplays / "holovizio-96.xml");
+  CHECK_THROWS_WITH(p.withDisplay(lightField, "00"),
+                    "p.xml:10:13: element <exposure> attribute 'durationMs': 20 ms is less than "
+                    "half a frame at 12.5 Hz (80.00 ms per frame)");
+  // The same display it was read on is fine.
+  CHECK(p.withDisplay(loadDisplay(kDisplays / "monitor-2d.xml"), "00").exposure().durationMs == 20);
+}
+
+TEST_CASE("Protocol rule: a practice level needs all tracks to drive one parameter") {
+  const std::string other =
+      sub(kStaircase, R"(id="s" parameter="depthMm")", R"(id="t" parameter="baseSizeMm")");
+  const std::string practice = R"(<practice trials="2" level="30"/>)";
+  CHECK(errorWith(kDesign, adaptive(kStaircase + sub(kStaircase, R"(id="s")", R"(id="u")")) +
+                               practice) == "(no error)");
+  // Line 9 is "  " followed by the replacement; the column is that of level="30".
+  const std::string line9 = "  " + adaptive(kStaircase + other) + practice;
+  const std::size_t column = line9.find(R"(level="30")") + 1;
+  CHECK(errorWith(kDesign, adaptive(kStaircase + other) + practice) ==
+        "p.xml:9:" + std::to_string(column) +
+            ": element <practice> attribute 'level': one level for tracks that drive different "
+            "parameters ('s': 'depthMm', 't': 'baseSizeMm')");
+}

@@ -62,3 +62,56 @@ TEST_CASE("an 8-bit PNG is refused as a correction table") {
                     path.string() + ": a correction table must be a 16-bit RGBA PNG");
   std::filesystem::remove(path);
 }
+
+TEST_CASE("a gain file next to a correction table scales red, green and blue separately") {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto path = dir / "depthcue-correction-rgb.png";
+  CHECK(channelGainPath(path) == dir / "depthcue-correction-rgb.gain.png");
+  CorrectionTable table = identityCorrection(12, 8);
+  table.gain.assign(table.gain.size(), 0.5f);
+  table.channelGain.assign(table.gain.size(), {1.5f, 1.0f, 0.25f});
+  writeCorrectionTable(path, table);
+  REQUIRE(std::filesystem::exists(channelGainPath(path)));
+  const CorrectionTable back = loadCorrectionTable(path, 12, 8);
+  REQUIRE(back.channelGain.size() == table.channelGain.size());
+  CHECK(back.channelGain == table.channelGain);
+  const Image8 out = applyCorrection(gradient(12, 8), back);
+  // View at (3, 4): red 30, green 40, blue 100; gains 0.5 × (1.5, 1, 0.25).
+  CHECK(out.at(3, 4, 0) == 23); // 22.5 rounds away from zero
+  CHECK(out.at(3, 4, 1) == 20);
+  CHECK(out.at(3, 4, 2) == 13); // 12.5 rounds away from zero
+  CHECK(out.at(3, 4, 3) == 255);
+  // Writing the table without channel gains removes the gain file that went with it.
+  writeCorrectionTable(path, identityCorrection(12, 8));
+  CHECK_FALSE(std::filesystem::exists(channelGainPath(path)));
+  CHECK(loadCorrectionTable(path, 12, 8).channelGain.empty());
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("a gain file of the wrong size or format is refused naming it") {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto path = dir / "depthcue-correction-badgain.png";
+  writeCorrectionTable(path, identityCorrection(6, 4));
+  const auto gainPath = channelGainPath(path);
+  writePng(gainPath, Image16(5, 4, 3));
+  CHECK_THROWS_WITH(loadCorrectionTable(path, 6, 4),
+                    gainPath.string() + ": colour gain table is 5x4, the projector is 6x4");
+  writePng(gainPath, Image16(6, 4, 4));
+  CHECK_THROWS_WITH(loadCorrectionTable(path, 6, 4),
+                    gainPath.string() + ": a colour gain table must be a 16-bit RGB PNG");
+  std::filesystem::remove(gainPath);
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("a truncated correction table is reported as corrupt, naming the file") {
+  const auto path = std::filesystem::temp_directory_path() / "depthcue-correction-cut.png";
+  writeCorrectionTable(path, identityCorrection(64, 48));
+  // Keep the header and the start of the pixel data only.
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
+  CHECK_THROWS_WITH(loadCorrectionTable(path, 64, 48),
+                    path.string() + ": corrupt or truncated PNG");
+  std::filesystem::resize_file(path, 20); // signature and part of the IHDR chunk
+  CHECK_THROWS_WITH(loadCorrectionTable(path, 64, 48),
+                    path.string() + ": corrupt or truncated PNG");
+  std::filesystem::remove(path);
+}

@@ -3,6 +3,7 @@
 #include "depthcue/renderer/framebuffer.hpp"
 #include "depthcue/renderer/gl_context.hpp"
 #include "depthcue/renderer/volume_display.hpp"
+#include "raycast_fixtures.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -11,47 +12,7 @@
 
 using namespace depthcue;
 using namespace depthcue::renderer;
-
-namespace {
-
-// A float volume of `dims` voxels of `spacingMm`, centred on the origin, with values
-// f(position of the voxel centre in mm).
-stimuli::VolumeInstance volumeOf(glm::uvec3 dims, glm::dvec3 spacingMm,
-                                 const std::function<float(const glm::dvec3&)>& f) {
-  stimuli::VolumeInstance instance;
-  instance.volume.dims = dims;
-  instance.volume.spacingMm = spacingMm;
-  std::vector<float> voxels(instance.volume.voxelCount());
-  std::size_t i = 0;
-  for (unsigned z = 0; z < dims.z; ++z) {
-    for (unsigned y = 0; y < dims.y; ++y) {
-      for (unsigned x = 0; x < dims.x; ++x, ++i) {
-        const glm::dvec3 p = (glm::dvec3(x, y, z) + 0.5 - glm::dvec3(dims) * 0.5) * spacingMm;
-        voxels[i] = f(p);
-      }
-    }
-  }
-  instance.volume.voxels = std::move(voxels);
-  return instance;
-}
-
-// An orthographic camera looking down −z at a square window of `sizeMm` centred on the z axis.
-CameraMatrices orthoCamera(double sizeMm) {
-  CameraMatrices c;
-  c.eyeMm = {0.0, 0.0, 500.0};
-  c.view = glm::lookAt(c.eyeMm, glm::dvec3(0.0), glm::dvec3(0.0, 1.0, 0.0));
-  c.projection = glm::ortho(-sizeMm / 2, sizeMm / 2, -sizeMm / 2, sizeMm / 2, 1.0, 1000.0);
-  return c;
-}
-
-// World (x, y) of pixel (px, py) of an n × n image of the orthographic window (row 0 on top).
-glm::dvec2 pixelMm(int px, int py, int n, double sizeMm) {
-  return {-sizeMm / 2 + (px + 0.5) * sizeMm / n, sizeMm / 2 - (py + 0.5) * sizeMm / n};
-}
-
-constexpr VolumeFrame kTransparent{0.0, {0.0f, 0.0f, 0.0f, 0.0f}};
-
-} // namespace
+using namespace depthcue::test;
 
 TEST_CASE("DVR + ISO composites Beer-Lambert in front of a shaded iso crossing, in both variants",
           "[gl]") {

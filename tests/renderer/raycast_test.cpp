@@ -5,6 +5,7 @@
 #include "depthcue/renderer/volume_display.hpp"
 #include "raycast_fixtures.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
@@ -407,4 +408,98 @@ TEST_CASE("ray-casting options out of range are rejected with the field named") 
   CHECK(lod.stepVoxels == 2.0);
   CHECK(lod.mipLevel == 1);
   CHECK(lod.resolutionScale == 0.5);
+}
+
+TEST_CASE("a 16-bit volume keeps its large transfer table after its gradients are uploaded",
+          "[gl]") {
+  GlContext context;
+  stimuli::VolumeInstance instance;
+  instance.volume.dims = {8, 8, 8};
+  instance.volume.voxels = std::vector<std::uint16_t>(512, 30000);
+  VolumeRaycaster raycaster;
+  raycaster.setVolume(instance);
+  RaycastOptions options;
+  options.mode = CompositingMode::Dvr;
+  options.lighting.enabled = true; // shaded DVR: precomputed gradients are uploaded
+  options.gradient = GradientSource::Precomputed;
+  raycaster.setOptions(options);
+  raycaster.setTransferFunction(constantFunction({1.0, 1.0, 1.0, 0.5}));
+  CHECK(raycaster.transferTableEntries() == 4096);
+  raycaster.prepare(); // uploads the gradients and releases the CPU copy of the voxels
+  raycaster.setTransferFunction(constantFunction({1.0, 0.0, 0.0, 0.5}));
+  CHECK(raycaster.transferTableEntries() == 4096);
+  // And an 8-bit volume set afterwards gets the 256-entry table.
+  instance.volume.voxels = std::vector<std::uint8_t>(512, 100);
+  raycaster.setVolume(instance);
+  CHECK(raycaster.transferTableEntries() == 256);
+}
+
+TEST_CASE("pre-integrated DVR of a ramp slab matches the segment model integrated numerically",
+          "[gl]") {
+  GlContext context;
+  // Values rise with depth, from 0.2 at the front voxel centres (z = 19.5 mm) to 0.8 at the
+  // back ones (z = -19.5 mm), constant beyond them (the texture's clamped edge): every segment
+  // but the first has front value f != back value b.
+  const auto value = [](double z) { return std::clamp(0.2 + 0.6 * (19.5 - z) / 39.0, 0.2, 0.8); };
+  const auto instance = volumeOf(
+      {8, 8, 40}, {1, 1, 1}, [&](const glm::dvec3& p) { return static_cast<float>(value(p.z)); });
+  // Colour (s, 1 - s, 0.5), opacity 0.1 s per mm: both vary along every segment.
+  TransferFunction ramp;
+  ramp.points = {{0.0, {0.0, 1.0, 0.5, 0.0}}, {1.0, {1.0, 0.0, 0.5, 0.1}}};
+  const auto colourOf = [](double s) { return glm::dvec3(s, 1.0 - s, 0.5); };
+  const auto tauOf = [](double s) { return -std::log(1.0 - 0.1 * s); };
+  const double stepMm = 0.7; // 40 / 0.7 is not an integer: the sample count is unambiguous
+  // The model of preintegration.hpp for one segment of stepMm reference lengths, integrated by
+  // Simpson's rule on the continuous function (not on any table): α = 1 − exp(−d ∫τ),
+  // colour = α ∫cτ / ∫τ (no attenuation inside the segment).
+  const auto segment = [&](double f, double b) {
+    const int m = 400;
+    double integralTau = 0.0;
+    glm::dvec3 integralTauColour(0.0);
+    for (int i = 0; i <= m; ++i) {
+      const double w = (i == 0 || i == m) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
+      const double s = f + (b - f) * i / m;
+      integralTau += w * tauOf(s);
+      integralTauColour += w * tauOf(s) * colourOf(s);
+    }
+    integralTau /= 3.0 * m;
+    integralTauColour /= 3.0 * m;
+    const double alpha = 1.0 - std::exp(-stepMm * integralTau);
+    return glm::dvec4(integralTauColour / integralTau * alpha, alpha);
+  };
+  // The ray caster's segments: samples from the front face (z = 20) every stepMm while inside
+  // the box; the first sample is a segment with f = b, each later one runs from the previous
+  // sample's value to its own. Front-to-back compositing of premultiplied segments.
+  glm::dvec4 expected(0.0);
+  const int samples = static_cast<int>(std::ceil(40.0 / stepMm));
+  double previous = value(20.0);
+  for (int k = 0; k < samples; ++k) {
+    const double v = value(20.0 - k * stepMm);
+    expected += (1.0 - expected.a) * segment(previous, v);
+    previous = v;
+  }
+  REQUIRE(expected.a > 0.5); // a substantial, far from saturated accumulation
+
+  VolumeRaycaster raycaster;
+  raycaster.setVolume(instance);
+  raycaster.setTransferFunction(ramp);
+  RaycastOptions options;
+  options.mode = CompositingMode::Dvr;
+  options.classification = Classification::PreIntegrated;
+  options.lighting.enabled = false;
+  options.stepVoxels = stepMm;
+  options.earlyTerminationAlpha = 1.0;
+  raycaster.setOptions(options);
+  const int n = 8;
+  const ImageF image =
+      renderVolumeCamera(raycaster, orthoCamera(6.0), n, n, ColourFormat::Rgba32F, kTransparent);
+  for (int y = 0; y < n; ++y) {
+    for (int x = 0; x < n; ++x) {
+      INFO("pixel " << x << ", " << y);
+      REQUIRE(image.at(x, y, 3) == Approx(expected.a).margin(1e-3));
+      for (int c = 0; c < 3; ++c) {
+        REQUIRE(image.at(x, y, c) == Approx(expected[c]).margin(1e-3));
+      }
+    }
+  }
 }

@@ -253,3 +253,17 @@ TEST_CASE("utcNow is ISO 8601 with milliseconds") {
   CHECK(now[19] == '.');
   CHECK(now.back() == 'Z');
 }
+
+TEST_CASE("createUnique creates every missing folder of a nested path, and only those") {
+  TempDir dir;
+  // Three new levels below an existing folder: each is created (and its parent synced, which
+  // only fails loudly: a folder that cannot be opened to sync would throw IoError here).
+  const fs::path nested = dir.path / "a" / "b" / "c";
+  SessionWriter writer = SessionWriter::createUnique(nested, "s", kHeader);
+  CHECK(writer.path() == nested / "s.csv");
+  CHECK(fs::is_directory(dir.path / "a" / "b"));
+  CHECK(slurp(nested / "s.csv") == "trial,response,rt\n");
+  // An existing folder: nothing new, the next free name.
+  SessionWriter second = SessionWriter::createUnique(nested, "s", kHeader);
+  CHECK(second.path() == nested / "s-2.csv");
+}

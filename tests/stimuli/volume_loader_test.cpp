@@ -123,6 +123,7 @@ TEST_CASE("an attached raw NRRD loads its bytes, sizes and spacings") {
   CHECK(loaded.info.format == "nrrd");
   CHECK(loaded.info.fileValueType == "uint8");
   CHECK(loaded.info.valueOffset == 0.0);
+  CHECK(loaded.info.spacingNote.empty()); // the file gives its spacings
   CHECK(loaded.info.minValue == 5.0);
   CHECK(loaded.info.maxValue == 115.0);
 }
@@ -441,6 +442,7 @@ TEST_CASE("a RAW + .inf export round-trips through the loader, from either file'
   CHECK(loaded.volume.spacingMm == glm::dvec3(1.0, 1.0, 1.0));
   CHECK(u8(loaded.volume) == expected12());
   CHECK(loaded.info.format == "raw+inf");
+  CHECK(loaded.info.spacingNote == "spacing not stored in RAW + .inf: 1 mm assumed on every axis");
   CHECK(u8(loadVolume(t / "cyl.inf")) == expected12());
 }
 

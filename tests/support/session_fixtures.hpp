@@ -2,12 +2,16 @@
 
 // A scratch directory for session and CLI tests (tests/app/render_command_test.cpp,
 // run_command_test.cpp, tests/experiments/session_test.cpp) that holds `small.xml`, a small
-// 60 Hz 2D monitor, so a protocol written next to it keeps the GL work of a test tiny.
+// 60 Hz 2D monitor, so a protocol written next to it keeps the GL work of a test tiny; and
+// timelessRows(), a session file's rows without its wall-clock columns.
+
+#include "depthcue/results/session_writer.hpp"
 
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 namespace depthcue::test {
 
@@ -35,5 +39,22 @@ struct SmallMonitorDir {
   SmallMonitorDir(const SmallMonitorDir&) = delete;
   SmallMonitorDir& operator=(const SmallMonitorDir&) = delete;
 };
+
+// The complete rows of a session file without the columns that hold wall-clock times
+// (render_ms, started_utc): what an interrupted and resumed session must reproduce exactly.
+inline std::vector<std::vector<std::string>> timelessRows(const std::filesystem::path& file) {
+  const results::SessionFileContents contents = results::readSessionFile(file);
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& row : contents.rows) {
+    std::vector<std::string> kept;
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      if (contents.header[i] != "render_ms" && contents.header[i] != "started_utc") {
+        kept.push_back(row[i]);
+      }
+    }
+    rows.push_back(kept);
+  }
+  return rows;
+}
 
 } // namespace depthcue::test

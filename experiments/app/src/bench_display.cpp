@@ -24,11 +24,10 @@ stimuli::Scene benchScene() {
 int runDisplayBench(Args& args, Streams& io) {
   const std::string file = args.option("display").value_or(
       std::string(DEPTHCUE_SOURCE_DIR_FOR_BENCH) + "/protocols/displays/holovizio-96.xml");
-  const int frames = static_cast<int>(args.integer("frames").value_or(10));
+  const long long framesGiven = args.integer("frames").value_or(10);
   args.finish();
-  if (frames < 1 || frames > 1000) {
-    args.fail("--frames must be between 1 and 1000");
-  }
+  const int frames =
+      checkedFrameCount(args, framesGiven, 1000, "--frames must be between 1 and 1000");
   const protocols::DisplayDescription display = protocols::loadDisplay(file);
   if (display.lightField() == nullptr) {
     args.fail(fmt::format("{}: bench display needs a light field display", file));

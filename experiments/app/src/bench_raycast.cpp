@@ -254,9 +254,7 @@ int runRaycastBench(Args& args, Streams& io) {
   if (!cls) {
     args.fail(fmt::format("--classification '{}': expected post, pre or white", classification));
   }
-  if (frames < 1 || frames > 1000) {
-    args.fail(fmt::format("--frames {}: expected 1 to 1000", frames));
-  }
+  checkedFrameCount(args, frames, 1000, "--frames {}: expected 1 to 1000");
   RaycastOptions options;
   options.mode = *mode;
   options.classification = *cls;

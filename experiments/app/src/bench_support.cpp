@@ -26,6 +26,14 @@ double Timing::maxMs() const {
   return runsMs.empty() ? 0.0 : *std::max_element(runsMs.begin(), runsMs.end());
 }
 
+int checkedFrameCount(const Args& args, long long frames, long long maxFrames,
+                      std::string_view message) {
+  if (frames < 1 || frames > maxFrames) {
+    args.fail(fmt::format(fmt::runtime(message), frames));
+  }
+  return static_cast<int>(frames);
+}
+
 std::string machineDescription() {
   std::string model = "unknown CPU";
   std::ifstream cpuinfo("/proc/cpuinfo");

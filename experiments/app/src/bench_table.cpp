@@ -51,17 +51,16 @@ std::vector<Row> tableRows() {
 }
 
 int runTableBench(Args& args, Streams& io) {
-  const std::string volumePath =
-      args.option("volume").value_or("../shared/data/volumes/embryo.nrrd");
-  const std::string lightField =
-      args.option("light-field").value_or("protocols/displays/holovizio-96.xml");
+  const std::string volumePath = args.option("volume").value_or(
+      std::string(DEPTHCUE_SOURCE_DIR_FOR_BENCH) + "/../shared/data/volumes/embryo.nrrd");
+  const std::string lightField = args.option("light-field")
+                                     .value_or(std::string(DEPTHCUE_SOURCE_DIR_FOR_BENCH) +
+                                               "/protocols/displays/holovizio-96.xml");
   const std::string desktop = args.option("desktop").value_or("desktop:1280x1024");
   const long long frames = args.integer("frames").value_or(3);
   const auto tfPath = args.option("tf");
   args.finish();
-  if (frames < 1 || frames > 100) {
-    args.fail(fmt::format("--frames {}: expected 1 to 100", frames));
-  }
+  checkedFrameCount(args, frames, 100, "--frames {}: expected 1 to 100");
   if (!volumePath.starts_with("generated:") && !std::filesystem::exists(volumePath)) {
     args.fail(fmt::format("--volume '{}': no such file (run from the repository root, or give "
                           "--volume FILE or generated:256)",
@@ -76,6 +75,8 @@ int runTableBench(Args& args, Streams& io) {
                         volumePath, v.dims.x, v.dims.y, v.dims.z, frames);
   io.out << fmt::format("{:<30} {:>22} {:>22}   {}\n", "method", "light field fps (ms)",
                         "desktop fps (ms)", "study fps (8800 GTX) LF / desktop");
+  std::string lfDescription;
+  std::string desktopDescription;
   for (const Row& row : tableRows()) {
     const Measurement lf =
         measure(lightField, instance, function, row.options, static_cast<int>(frames));
@@ -85,9 +86,13 @@ int runTableBench(Args& args, Streams& io) {
                           1000.0 / lf.timing.medianMs(), lf.timing.medianMs(),
                           1000.0 / dt.timing.medianMs(), dt.timing.medianMs(), row.study);
     io.out.flush();
+    lfDescription = lf.description;
+    desktopDescription = dt.description;
   }
-  io.out << "light field: 96 views of 320x240 (holovizio-96.xml); desktop: 1280x1024, 30 deg "
-            "vertical field of view; volume scaled to 0.8 x the screen height\n";
+  // What was measured, as the measurement describes it (not what the defaults would be).
+  io.out << fmt::format("columns: {} ({}); {}; volume scaled to 0.8 x the screen "
+                        "height\n",
+                        lfDescription, lightField, desktopDescription);
   return 0;
 }
 

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -178,10 +179,22 @@ int runAnalytics(Args& args, Streams& io) {
   const bool json = args.flag("json");
   const double wanted = args.number("point-size-mm").value_or(kDefaultWantedPointSizeMm);
   const auto plotDir = args.option("plot");
+  std::optional<rd::BoxMm> box;
+  if (const auto boxText = args.option("box")) {
+    const auto v = args.toNumberList(*boxText, 6, "--box", "X0,Y0,Z0,X1,Y1,Z1 (numbers in mm)");
+    box = rd::BoxMm{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+    if (v[0] > v[3] || v[1] > v[4] || v[2] > v[5]) {
+      args.fail(fmt::format("--box: the first corner ({}, {}, {}) must not exceed the second "
+                            "({}, {}, {}) in any coordinate",
+                            v[0], v[1], v[2], v[3], v[4], v[5]));
+    }
+  }
   const std::string file = args.positional("display file");
   args.finish();
   const pr::DisplayDescription d = pr::loadDisplay(file);
   const pr::LightFieldDisplay& lf = needLightField(args, d);
+  const auto outOfRange =
+      box ? rd::projectorsOutOfRange(lf, *box) : std::vector<rd::ProjectorRange>{};
 
   const double n = rd::closestViewingDistanceMm(lf);
   const rd::DepthBudget budget = rd::depthBudget(lf, wanted);
@@ -248,7 +261,11 @@ int runAnalytics(Args& args, Streams& io) {
                        "\"screen_error_mm\": {}, \"angle_deg\": {}}}\n",
                        num(worst.viewerYMm), num(worst.viewerZMm), num(worst.screenErrorMm),
                        num(worst.angleRad * kDegPerRad));
-    out += "  }\n}\n";
+    out += box ? "  },\n" : "  }\n";
+    if (box) {
+      out += fmt::format("  \"projectors_out_of_range\": {}\n", outOfRangeJson(outOfRange));
+    }
+    out += "}\n";
     io.out << out;
     return 0;
   }
@@ -282,6 +299,11 @@ int runAnalytics(Args& args, Streams& io) {
                         "y = {:.6g} mm, z = {:.6g} mm\n",
                         worst.angleRad * kDegPerRad, worst.screenErrorMm, worst.viewerYMm,
                         worst.viewerZMm);
+  if (box) {
+    io.out << fmt::format("box ({}, {}, {}) .. ({}, {}, {}) mm: {}\n", box->minMm.x, box->minMm.y,
+                          box->minMm.z, box->maxMm.x, box->maxMm.y, box->maxMm.z,
+                          outOfRangeLine(outOfRange));
+  }
   return 0;
 }
 
@@ -313,6 +335,7 @@ constexpr const char* kDisplayUsage =
     "usage: depthcue display info FILE\n"
     "       depthcue display project FILE --projector I --point X,Y,Z\n"
     "       depthcue display analytics FILE [--point-size-mm S] [--json] [--plot DIR]\n"
+    "                                       [--box X0,Y0,Z0,X1,Y1,Z1]\n"
     "       depthcue display simulate FILE --scene SCENE.json --eye X,Y,Z --out FILE.png\n"
     "       depthcue display distortion-test FILE --viewer Y,Z --out DIR\n\n"
     "info       summary of a display file (protocols/displays/*.xml) and derived quantities\n"
@@ -327,6 +350,9 @@ constexpr const char* kDisplayUsage =
     "  --point-size-mm S  wanted point size in mm (>= the screen's point size)\n"
     "  --json             print the analytics as JSON (17 significant digits)\n"
     "  --plot DIR         also write distortion_angle.{png,svg} and point_size.{png,svg}\n"
+    "  --box X0,Y0,Z0,X1,Y1,Z1  a scene's bounding box in mm: also list the projectors that\n"
+    "                     would project part of it outside their rectangle (or cannot project\n"
+    "                     it at all), as 'projectors out of range: N (ids ...)' or 'none'\n"
     "simulate   light field only: what an eye at (X,Y,Z) mm sees of a scene (below)\n"
     "distortion-test  light field only: the study's two-cube distortion test (below)\n";
 

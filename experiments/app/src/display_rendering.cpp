@@ -8,6 +8,7 @@
 #include "depthcue/renderer/display_analytics.hpp"
 #include "depthcue/renderer/display_renderer.hpp"
 #include "depthcue/renderer/gl_context.hpp"
+#include "depthcue/renderer/light_field_projection.hpp"
 #include "depthcue/renderer/light_field_simulator.hpp"
 #include "depthcue/stimuli/digest.hpp"
 #include "depthcue/stimuli/export.hpp"
@@ -32,12 +33,15 @@ const char* const kDisplaySimulateUsage =
 
 const char* const kDisplayDistortionTestUsage =
     "usage: depthcue display distortion-test FILE --viewer Y,Z --out DIR [--cube-mm A]\n"
-    "                                        [--depth-mm Z]\n\n"
-    "The study's distortion test: the front faces of two wireframe cubes of side A (default\n"
-    "100 mm) at depth Z (default 50 mm), one (white) projected for the display's design viewer,\n"
-    "one (yellow) for a viewer at height Y and distance Z; the gap between them is the\n"
-    "fixed-viewer distortion. Writes the light field views and framelets, and what the viewer\n"
-    "at (0, Y, Z) sees through the simulator.\n";
+    "                                        [--depth-mm D]\n\n"
+    "The study's distortion test: the front faces of two wireframe cubes, one (white) projected\n"
+    "for the display's design viewer, one (yellow) for a viewer at height Y and distance Z; the\n"
+    "gap between them is the fixed-viewer distortion. Writes the light field views and\n"
+    "framelets, and what the viewer at (0, Y, Z) sees through the simulator.\n"
+    "  --cube-mm A   side of the cubes in mm (default 100)\n"
+    "  --depth-mm D  depth of their front face in front of the screen in mm (default 50); every\n"
+    "                projector must be able to project it (between its emitter and the design\n"
+    "                viewer), and the viewer must be beyond it\n";
 
 namespace {
 
@@ -121,12 +125,20 @@ int runRenderScene(Args& args, Streams& io) {
   const protocols::DisplayDescription display = protocols::loadDisplay(*displayPath);
   const LoadedScene loaded = readSceneJson(*scenePath);
   if (loaded.volumesWithoutVoxels > 0) {
-    io.err << fmt::format("note: {} volume(s) in {} carry no voxels in JSON and are not drawn\n",
-                          loaded.volumesWithoutVoxels, *scenePath);
+    // Drawing the geometry alone would be a silently wrong picture of this scene.
+    throw InputError(fmt::format(
+        "{}: holds {} volume(s) without voxels; render-scene draws geometry; volumes are "
+        "rendered by depthcue render from a protocol",
+        *scenePath, loaded.volumesWithoutVoxels));
   }
   renderer::GlContext context;
   std::vector<std::string> files;
+  std::string rangeJson; // light field only: the projectors that cannot hold the scene
   if (const auto* lightField = display.lightField()) {
+    const auto box = renderer::sceneBoundingBox(loaded.scene);
+    const auto outOfRange = box ? renderer::projectorsOutOfRange(*lightField, *box)
+                                : std::vector<renderer::ProjectorRange>{};
+    rangeJson = fmt::format(",\n  \"projectorsOutOfRange\": {}", outOfRangeJson(outOfRange));
     const auto frame = renderer::renderLightField(*lightField, loaded.scene, options);
     writeViews(out, frame);
     const glm::dvec3 eye(0.0, lightField->viewer.yMm, lightField->viewer.zMm);
@@ -135,8 +147,8 @@ int runRenderScene(Args& args, Streams& io) {
         renderer::toImage8(renderer::simulateLightFieldView(*lightField, frame.views, eye)));
     files = {"views/view_000.png ...", "framelets/framelet_0.png ...",
              "simulated_design_viewer.png"};
-    io.out << fmt::format("{} views, {} framelets, simulated design-viewer image\n",
-                          frame.views.size(), frame.framelets.size());
+    io.out << fmt::format("{} views, {} framelets, simulated design-viewer image\n{}\n",
+                          frame.views.size(), frame.framelets.size(), outOfRangeLine(outOfRange));
   } else if (const auto* monitor = display.monitor2d()) {
     renderer::writePng(out / "monitor.png",
                        renderer::renderMonitor(*monitor, loaded.scene, options));
@@ -157,14 +169,33 @@ int runRenderScene(Args& args, Streams& io) {
   stimuli::writeFileAtomically(
       out / "manifest.json",
       fmt::format("{{\n  \"display\": \"{}\",\n  \"scene\": \"{}\",\n  \"digest\": \"{}\",\n"
-                  "  \"digest_verified\": {},\n  \"gl\": {},\n  \"files\": [{}]\n}}\n",
+                  "  \"digest_verified\": {},\n  \"gl\": {},\n  \"files\": [{}]{}\n}}\n",
                   jsonEscape(display.sourceName()), jsonEscape(*scenePath), digest,
-                  loaded.digestVerified, glInfoJson(context.info()), fileList));
+                  loaded.digestVerified, glInfoJson(context.info()), fileList, rangeJson));
   io.out << fmt::format("digest {}\nwrote {}\n", digest, out.string());
   return 0;
 }
 
 } // namespace
+
+std::string outOfRangeLine(const std::vector<renderer::ProjectorRange>& outOfRange) {
+  if (outOfRange.empty()) {
+    return "projectors out of range: none";
+  }
+  std::string ids;
+  for (const auto& r : outOfRange) {
+    ids += fmt::format("{}{}", ids.empty() ? "" : ", ", r.projector);
+  }
+  return fmt::format("projectors out of range: {} (ids {})", outOfRange.size(), ids);
+}
+
+std::string outOfRangeJson(const std::vector<renderer::ProjectorRange>& outOfRange) {
+  std::string ids;
+  for (const auto& r : outOfRange) {
+    ids += fmt::format("{}{}", ids.empty() ? "" : ", ", r.projector);
+  }
+  return "[" + ids + "]";
+}
 
 int runDisplaySimulate(Args& args, Streams& io) {
   const std::string file = args.positional("display FILE");
@@ -243,6 +274,14 @@ int runDisplayDistortionTest(Args& args, Streams& io) {
   }
   const protocols::DisplayDescription display = protocols::loadDisplay(file);
   const auto& design = requireLightField(display, args);
+  for (std::size_t p = 0; p < design.projectors.size(); ++p) {
+    const auto params = renderer::lightFieldProjectionParams(design, static_cast<int>(p));
+    if (!renderer::isProjectable(params, glm::dvec3(0.0, 0.0, depthMm))) {
+      args.fail(fmt::format("--depth-mm {}: projector {} cannot project that depth (it must lie "
+                            "between the emitter at z = {} mm and the design viewer at z = {} mm)",
+                            depthMm, p, params.emitterMm.z, design.viewer.zMm));
+    }
+  }
   // The same front face drawn twice: white through the display as described (vertical from
   // the design viewer), yellow through a copy whose design viewer is the given position.
   auto frontFace = [&](const glm::vec4& colour) {
@@ -294,9 +333,13 @@ const Command& renderSceneCommand() {
       "                             [--orbit-yaw-deg Y] [--orbit-pitch-deg P]\n\n"
       "Renders the geometry of a scene written by 'depthcue stimulus ...' through the display:\n"
       "a light field gives every projector view (views/), the framelets of the video signal\n"
-      "(framelets/) and what the design viewer sees (simulated_design_viewer.png); a 2D monitor\n"
-      "gives monitor.png; a stereo monitor left.png, right.png and composed.png. manifest.json,\n"
-      "written last, records the scene digest and the GL driver.\n",
+      "(framelets/) and what the design viewer sees (simulated_design_viewer.png), and prints\n"
+      "the projectors that would project part of the scene's bounding box outside their\n"
+      "rectangle ('projectors out of range: N (ids ...)' or 'none'); a 2D monitor gives\n"
+      "monitor.png; a stereo monitor left.png, right.png and composed.png. manifest.json,\n"
+      "written last, records the scene digest, the GL driver and, for a light field,\n"
+      "projectorsOutOfRange (the ids). Volumes are not drawn here: a scene that holds any is\n"
+      "refused (depthcue render renders them from a protocol).\n",
       runRenderScene};
   return command;
 }

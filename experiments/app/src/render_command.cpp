@@ -52,16 +52,12 @@ int runRender(Args& args, Streams& io) {
   std::string subject = subjectOption.value_or("");
   std::optional<double> rowLevel;
   std::string rowDigest;
+  std::string rowSeed;
+  std::size_t rowLine = 0; // the row's line in the results file (header: line 1)
   if (resultsFile) {
     const results::SessionFileContents contents = results::readSessionFile(*resultsFile);
-    const auto col = [&](std::string_view name) -> std::size_t {
-      for (std::size_t i = 0; i < contents.header.size(); ++i) {
-        if (contents.header[i] == name) {
-          return i;
-        }
-      }
-      throw InputError(
-          fmt::format("{}:1: no column '{}'; not a depthcue session file", *resultsFile, name));
+    const auto col = [&](std::string_view name) {
+      return results::columnPosition(*resultsFile, contents.header, name);
     };
     const std::size_t cTrial = col("trial");
     const std::size_t cSubject = col("subject");
@@ -70,9 +66,10 @@ int runRender(Args& args, Streams& io) {
     const std::size_t cLevel = col("stimulus_level");
     const std::size_t cDigest = col("stimulus_digest");
     const std::vector<std::string>* found = nullptr;
-    for (const auto& row : contents.rows) {
-      if (row[cTrial] == std::to_string(trialIndex)) {
-        found = &row;
+    for (std::size_t r = 0; r < contents.rows.size(); ++r) {
+      if (contents.rows[r][cTrial] == std::to_string(trialIndex)) {
+        found = &contents.rows[r];
+        rowLine = r + 2;
       }
     }
     if (found == nullptr) {
@@ -85,8 +82,18 @@ int runRender(Args& args, Streams& io) {
                                    *resultsFile, trialIndex, quotedText(row[cDisplay]),
                                    protocol.display().name()));
     }
+    const std::size_t cSha = col("protocol_sha256");
+    const std::size_t cSeed = col("trial_seed");
+    if (row[cSha] != protocol.sha256()) {
+      throw InputError(fmt::format("{}:{}: column 'protocol_sha256': written by a protocol with "
+                                   "SHA-256 {}; {}'s is {} (render with the protocol file the "
+                                   "session ran)",
+                                   *resultsFile, rowLine, row[cSha], protocol.sourceName(),
+                                   protocol.sha256()));
+    }
     subject = row[cSubject];
     rowDigest = row[cDigest];
+    rowSeed = row[cSeed];
     if (!row[cAdaptive].empty()) {
       double level = 0.0;
       const std::string& text = row[cLevel];
@@ -107,6 +114,12 @@ int runRender(Args& args, Streams& io) {
                           plan.trials.size(), plan.trials.size() - 1));
   }
   const experiments::PlannedTrial& trial = plan.trials[trialIndex];
+  if (resultsFile && rowSeed != std::to_string(trial.seed)) {
+    throw InputError(fmt::format("{}:{}: column 'trial_seed': {} differs from the plan's seed {} "
+                                 "for trial {}",
+                                 *resultsFile, rowLine, quotedText(rowSeed), trial.seed,
+                                 trialIndex));
+  }
   if (trial.track && !rowLevel) {
     args.fail(fmt::format("--trial {}: its level comes from adaptive track '{}' at run time; "
                           "pass --results FILE (the session's CSV) to re-render it",

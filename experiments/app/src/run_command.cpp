@@ -79,6 +79,15 @@ int runRun(Args& args, Streams& io) {
     } else {
       io.out << fmt::format("results: {}\n", file.string());
     }
+    // Seeds and counterbalancing use the id's number only, so "S7", "S07" and "7" get the same
+    // trial order and stimuli. That is what numbering subjects means, so it is a note, not an
+    // error, but it must be visible: two people given ids with one number see the same session.
+    const int number = experiments::subjectNumberFromId(*subject);
+    if (*subject != std::to_string(number)) {
+      io.out << fmt::format("note: subject {} is number {} (trial order and stimuli follow the "
+                            "number: any id with number {} gets the same ones)\n",
+                            quotedText(*subject), number, number);
+    }
     io.out.flush();
   };
   options.onTrial = [&](const experiments::TrialProgress& progress) {

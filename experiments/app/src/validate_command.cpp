@@ -3,6 +3,7 @@
 // for that subject would run.
 
 #include "command_list.hpp"
+#include "session_support.hpp"
 
 #include "depthcue/core/error.hpp"
 #include "depthcue/experiments/controller.hpp"
@@ -57,8 +58,8 @@ int runValidate(Args& args, Streams& io) {
   const int subject = subjectId ? ex::subjectNumberFromId(*subjectId) : 1;
 
   const pr::Protocol protocol = pr::loadProtocol(path);
-  auto controller = ex::makeController(protocol.controller());
-  controller->configure(protocol);
+  // The same lookup `run` does, so an unknown controller names its <experiment> element.
+  auto controller = configuredController(protocol);
   const ex::TrialPlan plan = ex::planTrials(protocol, subject);
 
   auto& out = io.out;

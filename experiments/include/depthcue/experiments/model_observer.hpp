@@ -54,7 +54,7 @@ private:
 std::uint64_t fnv1a64(std::string_view text);
 
 // The experimenter's entries for experiments without a subject answer (focus squares): the
-// focus setting recorded for each trial, taken from `settings` in trial order when given
+// focus setting recorded for each trial, taken from `settings` by trial index when given
 // (`--focus-settings`), else from the trial's `focusSetting` factor level. Throws InputError
 // when neither gives one.
 class ListedSettingsObserver final : public Observer {
@@ -66,7 +66,6 @@ public:
 
 private:
   std::vector<std::string> settings_;
-  std::size_t next_ = 0;
 };
 
 } // namespace depthcue::experiments

@@ -23,6 +23,9 @@ struct ObserverQuestion {
   protocols::DisplayKind display;
   int framesShown = 0;
   double exposureMs = 0.0;
+  // What the display shows between the exposure and the answer (<exposure after>): a black
+  // frame (the session has presented it when the question comes), or the last frame held.
+  protocols::AfterExposure after = protocols::AfterExposure::Black;
 };
 
 enum class ScreenKind { Instructions, AfterPractice, Break, End };

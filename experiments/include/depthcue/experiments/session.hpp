@@ -9,8 +9,18 @@
 // t = f / frame rate (experiments::displayFrameRateHz), whatever the rendering costs, and the
 // exposure lasts frames / frame rate (the frames the protocol's duration rounds to). Reaction
 // times count from the end of the exposure.
+//
+// After the exposure (<exposure after>): "black" presents one frame of an empty scene through
+// the display at t = frames / frame rate, before the observer is asked; "hold" leaves the last
+// exposure frame. The black frame is not part of the exposure: frames_shown and exposure_ms
+// count exposure frames only.
+//
+// Screens: the instructions come before the first trial of every run, a resumed one included
+// (the subject is coming back); practice trials already in a resumed file are not repeated,
+// and the after-practice screen comes only when the file ends inside practice.
 
 #include "depthcue/experiments/controller.hpp"
+#include "depthcue/experiments/display_presenter.hpp"
 #include "depthcue/experiments/observer.hpp"
 #include "depthcue/experiments/trial_plan.hpp"
 #include "depthcue/protocols/protocol.hpp"
@@ -42,6 +52,8 @@ struct TrialProgress {
   const Answer* answer = nullptr;
   const Score* score = nullptr;
   const std::string* digest = nullptr;
+  // <exposure after="black">: the black frame presented after the exposure (null for "hold").
+  const PresentedFrame* afterFrame = nullptr;
 };
 
 struct SessionOptions {

@@ -264,6 +264,9 @@ public:
     std::string sha256;     // of the protocol file's bytes, lowercase hex
     std::string controller; // <experiment controller="..">
     std::string experimentLocation;
+    // "FILE:LINE:COL: element <exposure> attribute 'durationMs': ", for checks on another
+    // display.
+    std::string exposureDurationLocation;
     std::vector<RawParameter> parameters;
     std::filesystem::path displayFile; // resolved against the protocol's folder
     std::string displaySha256;
@@ -318,7 +321,8 @@ public:
   const ModelObserverDefinition* modelObserver(DisplayKind kind) const;
 
   // The same protocol on another display (`depthcue run --display FILE`): the file's own
-  // values, without the protocol's overrides.
+  // values, without the protocol's overrides. The exposure is checked again at that display's
+  // frame rate (XmlError at <exposure durationMs> when it is less than half a frame there).
   Protocol withDisplay(DisplayDescription display, std::string displaySha256) const;
 
   const Data& data() const { return data_; }

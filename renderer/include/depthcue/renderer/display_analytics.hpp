@@ -5,9 +5,11 @@
 // distortion, and out-of-range detection. Plain C++; the application layer plots them.
 
 #include "depthcue/protocols/display_description.hpp"
+#include "depthcue/stimuli/scene.hpp"
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -95,6 +97,11 @@ struct ProjectorRange {
     return !projectable || outsideLeft || outsideRight || outsideBottom || outsideTop;
   }
 };
+
+// The box around everything a scene draws: polyline points (widened by half the line width),
+// boxes, rectangles, markers (their size), and volumes (a spinning volume by the cube around
+// its bounding sphere, so the box holds it at every time). Empty for an empty scene.
+std::optional<BoxMm> sceneBoundingBox(const stimuli::Scene& scene);
 
 // Every projector's range for the box, in projector order.
 std::vector<ProjectorRange> projectorRanges(const protocols::LightFieldDisplay& display,

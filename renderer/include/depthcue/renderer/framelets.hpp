@@ -40,6 +40,15 @@ struct FrameletLayout {
   int headerRows = 64; // frameHeightPx − viewRows × viewHeightPx
 
   int viewsPerFramelet() const { return viewColumns * viewRows; }
+  // Tile `slot` of a framelet: its left column and its top row (image rows, top-down; the
+  // header rows come first).
+  struct TileOrigin {
+    int x = 0;
+    int yTop = 0;
+  };
+  TileOrigin tileOrigin(int slot) const {
+    return {(slot % viewColumns) * viewWidthPx, headerRows + (slot / viewColumns) * viewHeightPx};
+  }
   // Checks that the views and header fit the frame; throws InputError otherwise.
   void validate() const;
 };

@@ -12,6 +12,12 @@
 // (the opacity is exact; the colour is the extinction-weighted mean colour, exact when the
 // colour or the extinction is constant across the segment, and never above α). s_f = s_b
 // takes the limits τ(s), c(s). Entries are premultiplied RGBA.
+//
+// So colour = (∫ c τ / ∫ τ) · α: the segment's light is not attenuated by the segment itself
+// (no self-attenuation; the full emission-absorption integral ∫ c τ exp(−∫τ) ds would be
+// smaller where opacity rises within the segment). It is the same approximation as
+// post-classified compositing of one sample per step, with the segment's mean colour, and the
+// one the ray caster's tests integrate numerically (tests/renderer/raycast_test.cpp).
 
 #include "depthcue/renderer/transfer_function.hpp"
 

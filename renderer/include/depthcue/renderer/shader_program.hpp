@@ -11,6 +11,8 @@
 #include "depthcue/core/error.hpp"
 #include "depthcue/renderer/gl.hpp"
 
+#include <cstddef>
+#include <functional>
 #include <initializer_list>
 #include <string>
 #include <string_view>
@@ -49,9 +51,17 @@ public:
   GLint uniform(std::string_view name) const;
 
 private:
+  // Transparent hash and equality: uniform(string_view) looks names up without building a
+  // std::string per call (the geometry renderer asks three times per projector per frame).
+  struct NameHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view name) const noexcept {
+      return std::hash<std::string_view>{}(name);
+    }
+  };
   GLuint program_ = 0;
   std::string label_;
-  std::unordered_map<std::string, GLint> uniforms_;
+  std::unordered_map<std::string, GLint, NameHash, std::equal_to<>> uniforms_;
 };
 
 } // namespace depthcue::renderer

@@ -12,6 +12,7 @@
 #include "depthcue/renderer/transfer_function.hpp"
 #include "depthcue/stimuli/scene.hpp"
 
+#include <cstddef>
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 #include <memory>
@@ -52,8 +53,13 @@ public:
   void setOptions(const RaycastOptions& options);
   const RaycastOptions& options() const;
 
+  // Entries of the 1D table the current function was sampled into (256 for 8-bit volumes,
+  // 4096 for 16-bit and float ones, whatever has been built or released since).
+  std::size_t transferTableEntries() const;
+
   // Builds whatever the current options need (programs, gradients, mip levels, tables, cell
-  // flags), so the first timed draw does not pay for it. Draws call it too.
+  // flags), so the first timed draw does not pay for it. Draws call it too; it does the work
+  // once per change of volume, function or options and returns at once otherwise.
   void prepare();
 
   // Draws into the bound framebuffer's viewport. viewIndex selects the jitter window.

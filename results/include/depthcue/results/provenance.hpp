@@ -52,10 +52,15 @@ std::filesystem::path sidecarPath(const std::filesystem::path& resultsFile);
 void writeProvenance(const std::filesystem::path& path, const Provenance& provenance);
 
 // Reads back the fields written by provenanceJson that a resumed session keeps (started_utc,
-// resumed_utc); nullopt when the file is missing. InputError when a line is not ours.
+// resumed_utc) or checks (display_sha256, refresh_hz, with the sidecar's line of each for
+// error messages); nullopt when the file is missing. InputError when a line is not ours.
 struct KeptProvenance {
   std::string startedUtc;
   std::vector<std::string> resumedUtc;
+  std::optional<std::string> displaySha256;
+  std::size_t displaySha256Line = 0;
+  std::optional<double> refreshHz;
+  std::size_t refreshHzLine = 0;
 };
 std::optional<KeptProvenance> readKeptProvenance(const std::filesystem::path& path);
 

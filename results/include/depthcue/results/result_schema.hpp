@@ -31,6 +31,11 @@ std::vector<std::string> resultHeader(std::span<const std::string> factorNames);
 // Index of a fixed column in a header built by resultHeader (asserts it exists).
 std::size_t columnPosition(std::span<const std::string> header, std::string_view name);
 
+// Index of column `name` in the header of `file`, a session file read back; InputError
+// "FILE:1: no column 'NAME'; not a depthcue session file" when it has none.
+std::size_t columnPosition(std::string_view file, std::span<const std::string> header,
+                           std::string_view name);
+
 // The schema version written into every sidecar ("results_format").
 inline constexpr int kResultFormatVersion = 1;
 

@@ -47,6 +47,12 @@ public:
   // columns: ..." when the header is not `header`. The rows read are in `contents`.
   static SessionWriter resume(const std::filesystem::path& path,
                               std::span<const std::string> header, SessionFileContents& contents);
+  // The same for contents already read with readSessionFile() and checked by the caller (a
+  // session checks subject, protocol and seeds before anything changes the file): checks the
+  // header again, then cuts the torn tail and opens for appending.
+  static SessionWriter resumeChecked(const std::filesystem::path& path,
+                                     std::span<const std::string> header,
+                                     const SessionFileContents& contents);
 
   SessionWriter(SessionWriter&& other) noexcept;
   SessionWriter& operator=(SessionWriter&& other) noexcept;
@@ -70,6 +76,11 @@ private:
   std::size_t columns_ = 0;
   std::size_t rows_ = 0;
 };
+
+// InputError "PATH: header differs from this protocol's result columns: ..." when the header
+// read back is not `header`. Changes nothing.
+void checkSessionHeader(const std::filesystem::path& path, const SessionFileContents& contents,
+                        std::span<const std::string> header);
 
 // fsync of a folder, so a new or renamed entry in it survives a crash (IoError on failure).
 void syncDirectory(const std::filesystem::path& directory);

@@ -31,6 +31,10 @@ struct VolumeFileInfo {
   double valueOffset = 0.0;  // file value = stored voxel value + valueOffset (-32768 for int16)
   double minValue = 0.0;     // smallest value present, in file units (NaN voxels ignored)
   double maxValue = 0.0;     // largest value present, in file units
+  // Empty when the file states the voxel spacing; otherwise what was assumed and why, one
+  // line for the user (RAW + .inf: "spacing not stored in RAW + .inf: 1 mm assumed on every
+  // axis").
+  std::string spacingNote;
 };
 
 struct LoadedVolume {
@@ -58,7 +62,10 @@ LoadedVolume loadMetaImage(const std::filesystem::path& path);
 
 // The study's format: `rawPath` holds unsigned bytes alone, x fastest, exactly nx·ny·nz of
 // them; the .inf beside it (same name, extension .inf) holds the three dimensions separated
-// by white space, as writeRawInf writes them ("nx ny nz\n"). Spacing 1 mm.
+// by white space, as writeRawInf writes them ("nx ny nz\n"). The format stores no spacing:
+// it is 1 mm on every axis (the study's volumes are isotropic and its renderer worked in
+// voxels), said so in info.spacingNote; set VolumeData::spacingMm afterwards when the real
+// spacing is known.
 LoadedVolume loadRawInf(const std::filesystem::path& rawPath);
 
 } // namespace depthcue::stimuli

@@ -1,7 +1,10 @@
 #pragma once
 
+#include "depthcue/app/args.hpp"
+
 #include <chrono>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace depthcue::app {
@@ -29,6 +32,11 @@ Timing timeRuns(int repeats, Work&& work, bool warmUp = true) {
   }
   return timing;
 }
+
+// The --frames count of a benchmark, checked after args.finish(): a value outside
+// [1, maxFrames] fails (usage error) with `message`, where "{}" stands for the value given.
+int checkedFrameCount(const Args& args, long long frames, long long maxFrames,
+                      std::string_view message);
 
 // One line naming the machine: CPU model, logical cores, host name (benchmarks print it).
 std::string machineDescription();
