@@ -285,6 +285,14 @@ SessionResult stoppedSession(const protocols::Protocol& protocol, const Controll
   return runSession(protocol, controller, stopping, options);
 }
 
+// Options that resume `first` as its subject, S02.
+SessionOptions resumeOf(const SessionResult& first) {
+  SessionOptions options;
+  options.subjectId = "S02";
+  options.resumeFile = first.resultsFile;
+  return options;
+}
+
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
   std::istringstream in(text);
@@ -352,9 +360,7 @@ TEST_CASE("a resume on a display file edited under the same name is refused", "[
   c2->configure(edited);
 
   ModelObserver again(edited, protocols::DisplayKind::Monitor2d, "S02");
-  SessionOptions resume;
-  resume.subjectId = "S02";
-  resume.resumeFile = first.resultsFile;
+  const SessionOptions resume = resumeOf(first);
   const std::string sidecar = slurp(first.sidecarFile);
   const std::size_t line = lineWith(sidecar, "\"display_sha256\"");
   REQUIRE(line > 0);
@@ -387,9 +393,7 @@ TEST_CASE("a resumed file whose adaptive state does not parse is refused at its 
   spit(first.resultsFile, text);
 
   ModelObserver again(protocol, protocols::DisplayKind::Monitor2d, "S02");
-  SessionOptions resume;
-  resume.subjectId = "S02";
-  resume.resumeFile = first.resultsFile;
+  const SessionOptions resume = resumeOf(first);
   CHECK_THROWS_WITH(runSession(protocol, *controller, again, resume),
                     first.resultsFile.string() + ":5: column 'adaptive_state': unknown track 'z'");
   CHECK(slurp(first.resultsFile) == text);
@@ -407,9 +411,7 @@ TEST_CASE("a resume without a sidecar takes the session's start from its first r
   fs::remove(first.sidecarFile);
 
   ModelObserver again(protocol, protocols::DisplayKind::Monitor2d, "S02");
-  SessionOptions resume;
-  resume.subjectId = "S02";
-  resume.resumeFile = first.resultsFile;
+  const SessionOptions resume = resumeOf(first);
   const SessionResult second = runSession(protocol, *controller, again, resume);
   CHECK(second.rowsResumed == 3);
   const std::string sidecar = slurp(second.sidecarFile);
@@ -686,9 +688,7 @@ TEST_CASE("a resume at another refresh rate than the sidecar's is refused", "[gl
   const std::size_t line = lineWith(sidecar, "\"refresh_hz\"");
 
   ModelObserver again(protocol, protocols::DisplayKind::Monitor2d, "S02");
-  SessionOptions resume;
-  resume.subjectId = "S02";
-  resume.resumeFile = first.resultsFile;
+  const SessionOptions resume = resumeOf(first);
   CHECK_THROWS_WITH(runSession(protocol, *controller, again, resume),
                     first.sidecarFile.string() + ":" + std::to_string(line) +
                         ": the session ran at 75 Hz; this display runs at 60 Hz");
