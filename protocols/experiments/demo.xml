@@ -5,7 +5,8 @@
   exposure is 1 frame on the light field (12.5 3D frames per second) and 3 frames at 60 Hz,
   so a session renders little. The model observers follow the seed study's result: on the
   light field depth is seen from motion parallax (50 % + half of Phi((d - 25 mm) / 12 mm)),
-  on the 2D monitor it is not (chance).
+  on the 2D monitor it is not (chance). A stereo monitor (binocular disparity) is modelled
+  too, for running this protocol on ../displays/stereo-monitor.xml with depthcue run.
 -->
 <depthcue-protocol version="1" name="Demo: depth discrimination">
   <experiment controller="depth-discrimination">
@@ -33,6 +34,10 @@
   <model-observer display="light-field" seed="1">
     <psychometric shape="gauss" mu="25" sigma="12" guess="0.5" lapse="0.02"/>
     <reaction-time distribution="log-normal" medianMs="1500" spread="0.35"/>
+  </model-observer>
+  <model-observer display="stereo-monitor" seed="3">
+    <psychometric shape="gauss" mu="15" sigma="8" guess="0.5" lapse="0.02"/>
+    <reaction-time distribution="log-normal" medianMs="1400" spread="0.35"/>
   </model-observer>
   <model-observer display="monitor-2d" seed="2">
     <psychometric shape="gauss" mu="1000" sigma="100" guess="0.5" lapse="0.02"/>
