@@ -15,8 +15,8 @@ struct DisplayPresenter::State {
   renderer::RenderOptions options;
   std::unique_ptr<renderer::LightFieldRenderer> geometryLightField;
   std::unique_ptr<renderer::VolumeLightFieldRenderer> volumeLightField;
+  std::unique_ptr<renderer::CameraRenderer> geometryCamera; // 2D and stereo monitors
   std::unique_ptr<renderer::VolumeRaycaster> raycaster;
-  stimuli::Scene scene; // geometry of the current trial (monitor and stereo re-upload it)
   bool hasVolume = false;
 };
 
@@ -27,7 +27,6 @@ DisplayPresenter::~DisplayPresenter() = default;
 
 void DisplayPresenter::setTrial(const PreparedTrial& trial) {
   State& s = *state_;
-  s.scene = trial.scene;
   s.hasVolume = !trial.scene.volumes.empty();
   if (s.hasVolume) {
     if (trial.scene.volumes.size() > 1) {
@@ -56,6 +55,15 @@ void DisplayPresenter::setTrial(const PreparedTrial& trial) {
       s.geometryLightField = std::make_unique<renderer::LightFieldRenderer>(*lightField, s.options);
     }
     s.geometryLightField->setScene(trial.scene);
+  } else {
+    // Programs and target are made once per session; each trial only uploads its scene.
+    if (!s.geometryCamera) {
+      const auto* monitor = s.display.monitor2d() != nullptr ? s.display.monitor2d()
+                                                             : &s.display.stereoMonitor()->monitor;
+      s.geometryCamera = std::make_unique<renderer::CameraRenderer>(monitor->widthPx,
+                                                                    monitor->heightPx, s.options);
+    }
+    s.geometryCamera->setScene(trial.scene);
   }
 }
 
@@ -78,9 +86,9 @@ PresentedFrame DisplayPresenter::render(double timeS) {
   if (s.display.lightField() != nullptr) {
     frame.lightField = s.geometryLightField->render();
   } else if (const auto* monitor = s.display.monitor2d()) {
-    frame.monitor = renderer::renderMonitor(*monitor, s.scene, s.options);
+    frame.monitor = s.geometryCamera->renderMonitor(*monitor);
   } else if (const auto* stereo = s.display.stereoMonitor()) {
-    frame.stereo = renderer::renderStereo(*stereo, s.scene, s.options);
+    frame.stereo = s.geometryCamera->renderStereo(*stereo);
   }
   return frame;
 }

@@ -19,17 +19,6 @@ void prepareDepth() {
   glDepthFunc(GL_LESS);
 }
 
-Image8 renderCamera(const glm::dmat4& viewProjection, int widthPx, int heightPx,
-                    const GeometryRenderer& geometry, const RenderOptions& options) {
-  Framebuffer target(widthPx, heightPx);
-  target.bind();
-  clearRect(options.background, 0, 0, widthPx, heightPx);
-  prepareDepth();
-  geometry.drawCamera(viewProjection);
-  GlContext::checkErrors("camera rendering");
-  return target.readRgba8();
-}
-
 } // namespace
 
 FrameletLayout frameletLayoutOf(const protocols::LightFieldDisplay& display) {
@@ -142,28 +131,58 @@ LightFieldFrame renderLightField(const protocols::LightFieldDisplay& display,
   return renderer.render();
 }
 
+struct CameraRenderer::State {
+  GeometryRenderer geometry;
+  Framebuffer target;
+
+  State(int widthPx, int heightPx) : target(widthPx, heightPx) {}
+};
+
+CameraRenderer::CameraRenderer(int widthPx, int heightPx, const RenderOptions& options)
+    : state_(std::make_unique<State>(widthPx, heightPx)), options_(options) {}
+
+CameraRenderer::~CameraRenderer() = default;
+
+void CameraRenderer::setScene(const stimuli::Scene& scene) {
+  state_->geometry.upload(buildGeometryMesh(scene, straightSegments()));
+}
+
+Image8 CameraRenderer::draw(const glm::dmat4& viewProjection) const {
+  const Framebuffer& target = state_->target;
+  target.bind();
+  clearRect(options_.background, 0, 0, target.width(), target.height());
+  prepareDepth();
+  state_->geometry.drawCamera(viewProjection);
+  GlContext::checkErrors("camera rendering");
+  return target.readRgba8();
+}
+
+Image8 CameraRenderer::renderMonitor(const protocols::MonitorDisplay& display) const {
+  const CameraMatrices camera = monitorCamera(display, options_.orbit, options_.clip);
+  return draw(camera.projection * camera.view);
+}
+
+StereoFrame CameraRenderer::renderStereo(const protocols::StereoMonitorDisplay& display) const {
+  const StereoCameras cameras = stereoCameras(display, options_.orbit, options_.clip);
+  StereoFrame frame;
+  frame.left = draw(cameras.left.projection * cameras.left.view);
+  frame.right = draw(cameras.right.projection * cameras.right.view);
+  frame.composed = composeStereo(frame.left, frame.right, display.output);
+  return frame;
+}
+
 Image8 renderMonitor(const protocols::MonitorDisplay& display, const stimuli::Scene& scene,
                      const RenderOptions& options) {
-  GeometryRenderer geometry;
-  geometry.upload(buildGeometryMesh(scene, straightSegments()));
-  const CameraMatrices camera = monitorCamera(display, options.orbit, options.clip);
-  return renderCamera(camera.projection * camera.view, display.widthPx, display.heightPx, geometry,
-                      options);
+  CameraRenderer renderer(display.widthPx, display.heightPx, options);
+  renderer.setScene(scene);
+  return renderer.renderMonitor(display);
 }
 
 StereoFrame renderStereo(const protocols::StereoMonitorDisplay& display,
                          const stimuli::Scene& scene, const RenderOptions& options) {
-  GeometryRenderer geometry;
-  geometry.upload(buildGeometryMesh(scene, straightSegments()));
-  const StereoCameras cameras = stereoCameras(display, options.orbit, options.clip);
-  const int w = display.monitor.widthPx;
-  const int h = display.monitor.heightPx;
-  StereoFrame frame;
-  frame.left = renderCamera(cameras.left.projection * cameras.left.view, w, h, geometry, options);
-  frame.right =
-      renderCamera(cameras.right.projection * cameras.right.view, w, h, geometry, options);
-  frame.composed = composeStereo(frame.left, frame.right, display.output);
-  return frame;
+  CameraRenderer renderer(display.monitor.widthPx, display.monitor.heightPx, options);
+  renderer.setScene(scene);
+  return renderer.renderStereo(display);
 }
 
 Image8 composeStereo(const Image8& left, const Image8& right, protocols::StereoOutput output) {

@@ -75,15 +75,39 @@ private:
 LightFieldFrame renderLightField(const protocols::LightFieldDisplay& display,
                                  const stimuli::Scene& scene, const RenderOptions& options = {});
 
-Image8 renderMonitor(const protocols::MonitorDisplay& display, const stimuli::Scene& scene,
-                     const RenderOptions& options = {});
-
 struct StereoFrame {
   Image8 left;
   Image8 right;
   Image8 composed; // in the display's output format
 };
 
+// What rendering through a linear camera needs across frames: the programs, a target of the
+// monitor's resolution and the uploaded scene. Serves the 2D monitor (one camera) and the
+// stereo monitor (two eyes into the same target, one after the other).
+class CameraRenderer {
+public:
+  CameraRenderer(int widthPx, int heightPx, const RenderOptions& options);
+  ~CameraRenderer();
+  CameraRenderer(const CameraRenderer&) = delete;
+  CameraRenderer& operator=(const CameraRenderer&) = delete;
+
+  // Tessellates and uploads the scene's geometry (once per scene).
+  void setScene(const stimuli::Scene& scene);
+
+  Image8 renderMonitor(const protocols::MonitorDisplay& display) const;
+  StereoFrame renderStereo(const protocols::StereoMonitorDisplay& display) const;
+
+private:
+  Image8 draw(const glm::dmat4& viewProjection) const;
+
+  struct State;
+  std::unique_ptr<State> state_;
+  RenderOptions options_;
+};
+
+// One-shot conveniences: a CameraRenderer for one scene and one frame.
+Image8 renderMonitor(const protocols::MonitorDisplay& display, const stimuli::Scene& scene,
+                     const RenderOptions& options = {});
 StereoFrame renderStereo(const protocols::StereoMonitorDisplay& display,
                          const stimuli::Scene& scene, const RenderOptions& options = {});
 
