@@ -57,6 +57,8 @@ foreach(case leaky_module clean_module)
   add_test(NAME "build: configuring ${case} runs the display-dependency check"
     COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/cmake/${case}
       -B ${CMAKE_CURRENT_BINARY_DIR}/cmake-check/${case}
+      # The main build's generator: a machine with ninja need not have make.
+      -G ${CMAKE_GENERATOR}
       -DDEPTHCUE_CMAKE_DIR=${PROJECT_SOURCE_DIR}/cmake)
   set_tests_properties("build: configuring ${case} runs the display-dependency check"
     PROPERTIES LABELS "cpu;build")

@@ -139,11 +139,11 @@ std::optional<Answer> ListedSettingsObserver::answer(const ObserverQuestion& que
       throw InputError(fmt::format("--focus-settings lists {} settings; trial {} has none",
                                    settings_.size(), index));
     }
-    return Answer{settings_[index], std::nullopt};
+    return Answer{settings_[index]};
   }
   for (const auto& [factor, level] : question.spec.conditionLevels) {
     if (factor == "focusSetting") {
-      return Answer{level, std::nullopt};
+      return Answer{level};
     }
   }
   throw InputError(fmt::format("trial {}: no focus setting: the protocol has no focusSetting "

@@ -84,6 +84,16 @@ std::string provenanceJson(const Provenance& p) {
   add("gl_renderer", jsonString(p.glRenderer));
   add("gl_version", jsonString(p.glVersion));
   add("refresh_hz", fmt::format("{:.17g}", p.refreshHz));
+  add("clock", jsonString(p.clock));
+  add("measured_refresh_hz",
+      p.measuredRefreshHz ? fmt::format("{:.17g}", *p.measuredRefreshHz) : std::string("null"));
+  add("vblank_timing", jsonString(p.vblankTiming));
+  add("screen", jsonString(p.screen));
+  std::string warnings = "[";
+  for (std::size_t i = 0; i < p.warnings.size(); ++i) {
+    warnings += (i > 0 ? ", " : "") + jsonString(p.warnings[i]);
+  }
+  add("warnings", warnings + "]");
   add("session_seed", jsonString(std::to_string(p.sessionSeed)));
   add("observer", jsonString(p.observer));
   add("host", jsonString(p.host));

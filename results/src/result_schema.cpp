@@ -43,13 +43,29 @@ constexpr std::array kTrailing = {
     ResultColumn{"correct", "", "1 or 0; empty where there is nothing to score"},
     ResultColumn{"error_size", "", "|response - expected| for counting answers; empty otherwise"},
     ResultColumn{"reaction_time_ms", "ms",
-                 "from the end of the exposure to the response; empty when not measured"},
+                 "from the stimulus's first flip to the response (a person: the key event; a "
+                 "model observer: its simulated time); empty when not measured"},
     ResultColumn{"exposure_ms", "ms", "frames_shown / refresh rate, the exposure actually shown"},
     ResultColumn{"frames_shown", "", "frames rendered and presented during the exposure"},
     ResultColumn{"frames_dropped", "",
                  "frames that missed their refresh, as measured by a presenter on a real "
                  "display; empty for a headless session (a virtual clock has no deadline to "
                  "miss, so nothing is measured)"},
+    ResultColumn{"onset_s", "s",
+                 "the stimulus's first flip on the session clock (sidecar 'clock'); empty on "
+                 "a virtual clock"},
+    ResultColumn{"response_s", "s",
+                 "the answer's key or mouse event on the session clock; empty when not measured"},
+    ResultColumn{"flip_times_ms", "ms",
+                 "every exposure flip after the first, from the first, space-separated; empty "
+                 "on a virtual clock"},
+    ResultColumn{"early_responses", "",
+                 "response keys pressed after the trial began but before the stimulus's first "
+                 "flip (they do not answer); empty when not measured"},
+    ResultColumn{"rotation_deg", "deg",
+                 "2D with mouse: total arcball rotation during the trial; empty otherwise"},
+    ResultColumn{"rotation_ms", "ms",
+                 "2D with mouse: time spent rotating (button held and moving); empty otherwise"},
     ResultColumn{"render_ms", "ms", "wall-clock time spent rendering the exposure (this machine)"},
     ResultColumn{"started_utc", "", "wall-clock start of the trial, ISO 8601 UTC"},
 };

@@ -4,6 +4,8 @@
 
 #include "depthcue/stimuli/focus_squares.hpp"
 
+#include <fmt/format.h>
+
 namespace depthcue::experiments {
 
 namespace {
@@ -52,6 +54,16 @@ private:
   // The camera settings the experimenter photographs at are labels of this factor.
   bool doAcceptsFactor(std::string_view name) const override { return name == "focusSetting"; }
   bool doAsksForAnswer() const override { return false; }
+  // The photographs are the evidence: each trial's frame is saved under its focus setting.
+  std::optional<std::string> doEvidenceImagesName(const TrialSpec& spec) const override {
+    std::string setting = "setting";
+    for (const auto& [factor, level] : spec.conditionLevels) {
+      if (factor == "focusSetting") {
+        setting = level;
+      }
+    }
+    return fmt::format("trial_{:03d}_{}", spec.trialIndex, setting);
+  }
 
   PreparedTrial doPrepare(const TrialSpec& spec) const override {
     stimuli::FocusSquaresParams params;

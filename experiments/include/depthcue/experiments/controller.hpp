@@ -86,8 +86,19 @@ struct PreparedTrial {
 };
 
 struct Answer {
+  // Most answers are a response and perhaps a reaction time; the rest is filled in by name.
+  Answer(std::string response_ = {}, std::optional<double> reactionTimeMs_ = {})
+      : response(std::move(response_)), reactionTimeMs(reactionTimeMs_) {}
+
   std::string response;                 // a response name, or the number as text
-  std::optional<double> reactionTimeMs; // empty when not measured
+  std::optional<double> reactionTimeMs; // from the stimulus's first flip; empty: not measured
+  // A person's answer (the subject window): the event's time on the session clock, response
+  // keys pressed before the stimulus's first flip (they do not answer), and the 2D monitor's
+  // mouse rotation during the trial.
+  std::optional<double> responseS;
+  std::optional<int> earlyResponses;
+  std::optional<double> rotationDeg;
+  std::optional<double> rotationMs;
 };
 
 struct Score {
@@ -123,6 +134,11 @@ public:
   Score score(const PreparedTrial& trial, const Answer& answer) const;
   // False for experiments without a subject answer (focus squares).
   bool asksForAnswer() const { return doAsksForAnswer(); }
+  // Experiments whose evidence is images rather than answers (focus squares) name the folder
+  // a session saves each trial's first frame in; nullopt: no images.
+  std::optional<std::string> evidenceImagesName(const TrialSpec& spec) const {
+    return doEvidenceImagesName(spec);
+  }
 
 protected:
   Controller(ControllerInfo info, std::vector<ParameterInfo> parameters)
@@ -143,6 +159,9 @@ private:
   virtual PreparedTrial doPrepare(const TrialSpec& spec) const = 0;
   virtual Score doScore(const PreparedTrial& trial, const Answer& answer) const = 0;
   virtual bool doAsksForAnswer() const { return true; }
+  virtual std::optional<std::string> doEvidenceImagesName(const TrialSpec&) const {
+    return std::nullopt;
+  }
 
   // Canonical text of a raw value of parameter `info` (throws at raw's location).
   static std::string canonical(const ParameterInfo& info, const protocols::RawParameter& raw);

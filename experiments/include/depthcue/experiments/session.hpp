@@ -1,27 +1,23 @@
 #pragma once
 
-// The session runner: drives one subject through a protocol's trial plan on one display —
-// instructions, practice, blocks, breaks, abort — renders every frame of each exposure,
-// asks the observer, scores the answer through the controller, and appends one synced row
-// per trial to the session's CSV (results/session_writer.hpp), with a provenance sidecar.
+// The headless session: runSession drives a SessionRunner (session_runner.hpp) in a loop,
+// with the EGL presenter on a virtual clock and an Observer that answers in-process (a model
+// observer, scripted answers, the experimenter's entries).
 //
-// Time base: a headless session runs on a virtual clock; frame f of an exposure is drawn at
-// t = f / frame rate (experiments::displayFrameRateHz), whatever the rendering costs, and the
-// exposure lasts frames / frame rate (the frames the protocol's duration rounds to). Reaction
-// times count from the end of the exposure.
+// Time base: frame f of an exposure is drawn at t = f / frame rate
+// (experiments::displayFrameRateHz), whatever the rendering costs, and the exposure lasts
+// frames / frame rate (the frames the protocol's duration rounds to).
 //
 // After the exposure (<exposure after>): "black" presents one frame of an empty scene through
 // the display at t = frames / frame rate, before the observer is asked; "hold" leaves the last
 // exposure frame. The black frame is not part of the exposure: frames_shown and exposure_ms
 // count exposure frames only.
-//
-// Screens: the instructions come before the first trial of every run, a resumed one included
-// (the subject is coming back); practice trials already in a resumed file are not repeated,
-// and the after-practice screen comes only when the file ends inside practice.
 
 #include "depthcue/experiments/controller.hpp"
 #include "depthcue/experiments/display_presenter.hpp"
 #include "depthcue/experiments/observer.hpp"
+#include "depthcue/experiments/presenter.hpp"
+#include "depthcue/experiments/session_runner.hpp"
 #include "depthcue/experiments/trial_plan.hpp"
 #include "depthcue/protocols/protocol.hpp"
 
@@ -32,16 +28,6 @@
 #include <string>
 
 namespace depthcue::experiments {
-
-// One trial regenerated from the protocol, the plan and its index alone (what a session
-// shows and what `depthcue render` re-renders).
-struct RegeneratedTrial {
-  TrialSpec spec;
-  PreparedTrial prepared;
-  std::string digest; // stimuli::digestHex(sceneDigest(prepared.scene))
-};
-RegeneratedTrial regenerateTrial(const Controller& controller, const TrialPlan& plan,
-                                 const PlannedTrial& trial, std::optional<double> adaptiveLevel);
 
 // What the session reports after each recorded trial.
 struct TrialProgress {
@@ -71,15 +57,19 @@ struct SessionOptions {
   std::function<void(const TrialProgress&)> onTrial;
 };
 
-struct SessionResult {
-  std::filesystem::path resultsFile;
-  std::filesystem::path sidecarFile;
-  std::size_t rowsResumed = 0; // complete rows found in a resumed file
-  std::size_t rowsWritten = 0; // rows this run added
-  std::size_t tornBytesDropped = 0;
-  std::size_t skippedTrials = 0; // adaptive trials whose track had already finished
-  bool aborted = false;
-  std::string glRenderer;
+// The EGL presenter on a virtual clock: frame t flips at exactly the exposure's start + t.
+// Keeps the last frame it presented for images and tests.
+class HeadlessPresenter final : public Presenter {
+public:
+  explicit HeadlessPresenter(const protocols::DisplayDescription& display);
+  void setTrial(const PreparedTrial& trial) override;
+  Flip present(double exposureTimeS) override;
+  bool measuresFlips() const override { return false; }
+  const PresentedFrame& lastFrame() const { return last_; }
+
+private:
+  DisplayPresenter presenter_;
+  PresentedFrame last_;
 };
 
 // Runs (or resumes) a session. `controller` must be configured with `protocol`. Throws
@@ -87,6 +77,9 @@ struct SessionResult {
 // rows disagree with the plan (trial seeds); IoError for files; GlUnavailableError without GL.
 SessionResult runSession(const protocols::Protocol& protocol, const Controller& controller,
                          Observer& observer, const SessionOptions& options);
+
+// `text` with characters outside [A-Za-z0-9._-] replaced by '_'.
+std::string sanitisedFileName(std::string_view text);
 
 // The session file name stem for a new session: "<protocol file stem>_<subject>" with
 // characters outside [A-Za-z0-9._-] replaced by '_' (createUnique adds -2, -3, ...).

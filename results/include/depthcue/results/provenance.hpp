@@ -30,6 +30,15 @@ struct Provenance {
   std::string glRenderer;
   std::string glVersion;
   double refreshHz = 0.0;
+  // Presentation timing: the clock every timestamp in the CSV is on, the refresh rate
+  // measured by timing swaps at session start (empty for a virtual clock), whether the
+  // platform reports vertical-blank timing, the screen the subject saw, and every warning the
+  // session raised about them (display file vs screen, nominal vs measured rate).
+  std::string clock;
+  std::optional<double> measuredRefreshHz;
+  std::string vblankTiming;
+  std::string screen;
+  std::vector<std::string> warnings;
   std::uint64_t sessionSeed = 0;
   std::string observer; // "model (seed 12345)", later "gui"
   std::string host;
