@@ -4,4 +4,5 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src)
   depthcue_add_module(experiments DEPS depthcue::core depthcue::analysis depthcue::results
     depthcue::stimuli depthcue::protocols depthcue::renderer fmt::fmt)
 endif()
+add_subdirectory(gui)
 add_subdirectory(app)

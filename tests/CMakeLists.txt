@@ -49,6 +49,12 @@ foreach(module analysis results stimuli protocols renderer experiments)
   endif()
 endforeach()
 depthcue_add_module_tests(core depthcue::core)
+if(TARGET depthcue_gui)
+  find_package(X11 REQUIRED COMPONENTS Xtst)
+  depthcue_add_module_tests(gui depthcue::gui)
+  # The [gui] tests type through the X server (XTEST), as a keyboard would.
+  target_link_libraries(depthcue_tests_gui PRIVATE X11::X11 X11::Xtst)
+endif()
 depthcue_add_module_tests(app depthcue::app)
 
 # The configure-time dependency check itself: a leaky module fails configuration, a clean one

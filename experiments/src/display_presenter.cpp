@@ -67,12 +67,21 @@ void DisplayPresenter::setTrial(const PreparedTrial& trial) {
   }
 }
 
+void DisplayPresenter::setOrbit(const renderer::OrbitRotation& orbit) {
+  State& s = *state_;
+  s.options.orbit = orbit;
+  if (s.geometryCamera) {
+    s.geometryCamera->setOrbit(orbit);
+  }
+}
+
 PresentedFrame DisplayPresenter::render(double timeS) {
   State& s = *state_;
   PresentedFrame frame;
   if (s.hasVolume) {
     renderer::VolumeViewOptions view;
     view.frame.timeS = timeS;
+    view.orbit = s.options.orbit;
     if (s.display.lightField() != nullptr) {
       frame.lightField = s.volumeLightField->render(*s.raycaster, view.frame);
     } else if (const auto* monitor = s.display.monitor2d()) {

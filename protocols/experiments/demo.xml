@@ -25,6 +25,10 @@
     </factor>
   </conditions>
   <design repetitions="6" order="shuffled"/>
+  <screens continueKey="Space">
+    <instructions text="Two rectangles appear for a moment. Press the Left arrow if the left one is in front, the Right arrow if the right one is. Guess when unsure."/>
+    <end text="Thank you: the session is complete."/>
+  </screens>
   <exposure durationMs="50" after="black"/>
   <responses>
     <key response="left" key="Left"/>

@@ -14,8 +14,8 @@ namespace {
 constexpr std::array<std::string_view, 3> kKindNames = {"light-field", "monitor-2d",
                                                         "stereo-monitor"};
 constexpr std::array<std::string_view, 2> kProjectionNames = {"perspective", "orthographic"};
-constexpr std::array<std::string_view, 4> kStereoOutputNames = {"anaglyph-red-cyan", "side-by-side",
-                                                                "top-bottom", "row-interleaved"};
+constexpr std::array<std::string_view, 5> kStereoOutputNames = {
+    "anaglyph-red-cyan", "side-by-side", "top-bottom", "row-interleaved", "quad-buffered"};
 
 // Pixel counts: at least one, and small enough that products stay far from int overflow.
 const IntegerRange kPixels = IntegerRange::between(1, 65536);

@@ -1,6 +1,7 @@
 #include "depthcue/protocols/protocol.hpp"
 
 #include "depthcue/core/sha256.hpp"
+#include "depthcue/protocols/key_names.hpp"
 #include "depthcue/protocols/xml_reader.hpp"
 
 #include <algorithm>
@@ -444,6 +445,19 @@ BreakRule parseBreak(const XmlElement& e) {
   return b;
 }
 
+// A key name attribute in Qt's canonical spelling; Escape is the pause key.
+std::string keyNameOf(const XmlElement& e, std::string_view attribute) {
+  const std::string given = e.requiredString(attribute);
+  if (const auto canonical = canonicalKeyName(given)) {
+    return *canonical;
+  }
+  if (given == "Escape" || given == "Esc") {
+    e.failAttribute(attribute, "Escape pauses the session and cannot be a response");
+  }
+  e.failAttribute(attribute,
+                  fmt::format("'{}' is not a key name (known: {})", given, keyNamesSummary()));
+}
+
 ResponseMapping parseResponses(const XmlElement& e) {
   e.expectAttributes({});
   e.expectChildren({"key", "number"});
@@ -451,7 +465,7 @@ ResponseMapping parseResponses(const XmlElement& e) {
   for (const XmlElement& k : e.children("key")) {
     k.expectAttributes({"response", "key"});
     k.expectChildren({});
-    KeyResponse kr{k.requiredString("response"), k.requiredString("key")};
+    KeyResponse kr{k.requiredString("response"), keyNameOf(k, "key")};
     for (const KeyResponse& earlier : r.keys) {
       if (earlier.name == kr.name) {
         k.failAttribute("response", fmt::format("response '{}' is mapped twice", kr.name));
@@ -641,7 +655,10 @@ Protocol fromDocument(const XmlDocument& document, const std::filesystem::path& 
   }
 
   if (const auto screens = root.optionalChild("screens")) {
-    screens->expectAttributes({});
+    screens->expectAttributes({"continueKey"});
+    if (screens->optionalString("continueKey")) {
+      d.screens.continueKey = keyNameOf(*screens, "continueKey");
+    }
     screens->expectChildren({"instructions", "after-practice", "break", "end"});
     d.screens.instructions = screenText(*screens, "instructions");
     d.screens.afterPractice = screenText(*screens, "after-practice");

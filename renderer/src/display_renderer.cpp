@@ -236,6 +236,11 @@ Image8 composeStereo(const Image8& left, const Image8& right, protocols::StereoO
       std::copy_n(&eye.at(0, y, 0), static_cast<std::size_t>(w) * 4, &out.at(0, y, 0));
     }
     break;
+  case protocols::StereoOutput::QuadBuffered:
+    // One image cannot hold both eyes: the window sends them to two back buffers. Offscreen
+    // renders (and images on disk) show the left eye.
+    out = left;
+    break;
   }
   return out;
 }

@@ -179,8 +179,7 @@ TEST_CASE("run reports every usage and input error in one line") {
         "depthcue run: --out and --resume exclude each other (a resumed session stays in its "
         "file)");
   check({"run", p, "--subject", "S1", "--observer", "gui"},
-        "depthcue run: --observer 'gui': unknown observer (known: model; the GUI observer comes "
-        "with the GUI)");
+        "depthcue run: --observer 'gui': unknown observer (known: model, human)");
   check({"run", p, "--subject", "S1", "--focus-settings", "a,b"},
         "depthcue run: --focus-settings: experiment 'depth-discrimination' asks for answers; "
         "focus settings belong to focus-squares");

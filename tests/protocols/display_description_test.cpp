@@ -232,7 +232,7 @@ TEST_CASE("a stereo monitor's eye separation is optional with the documented 63 
 TEST_CASE("stereo and monitor files reject what their kind does not allow") {
   CHECK(errorFor(replaced(kStereo, R"(output="side-by-side")", R"(output="interlaced")")) ==
         "t.xml:4:32: element <stereo> attribute 'output': 'interlaced' is not one of: "
-        "anaglyph-red-cyan, side-by-side, top-bottom, row-interleaved");
+        "anaglyph-red-cyan, side-by-side, top-bottom, row-interleaved, quad-buffered");
   CHECK(
       errorFor(replaced(kStereo, R"(projection="perspective")", R"(projection="orthographic")")) ==
       "t.xml:3:29: element <viewing> attribute 'projection': orthographic gives both eyes the "

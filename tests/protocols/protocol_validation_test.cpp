@@ -398,3 +398,25 @@ TEST_CASE("Protocol rule: a practice level needs all tracks to drive one paramet
             ": element <practice> attribute 'level': one level for tracks that drive different "
             "parameters ('s': 'depthMm', 't': 'baseSizeMm')");
 }
+
+TEST_CASE("Protocol rule: response and continue keys are Qt key names, Escape excepted") {
+  CHECK(errorWith(R"(key="Right")", R"(key="Rigth")") ==
+        "p.xml:11:69: element <key> attribute 'key': 'Rigth' is not a key name (known: letters "
+        "A-Z, digits 0-9, F1-F24, Left, Right, Up, Down, Space, Return, Enter, Tab, Backspace, "
+        "Home, End, PgUp, PgDown, Ins, Del, , . / ; ' [ ] - = \\ ` * +)");
+  CHECK(errorWith(R"(key="Right")", R"(key="Escape")") ==
+        "p.xml:11:69: element <key> attribute 'key': Escape pauses the session and cannot be a "
+        "response");
+  CHECK_THAT(
+      errorWith(kDesign, kDesign + R"(<screens continueKey="Spacebar"/>)"),
+      Catch::StartsWith("p.xml:9:54: element <screens> attribute 'continueKey': 'Spacebar' is "
+                        "not a key name"));
+  // Names match without regard to case and are kept in Qt's spelling.
+  const Protocol p =
+      parseProtocol(replaced(R"(key="Right")", R"(key="right")"), "p.xml", kDisplays);
+  CHECK(p.responses().keys[1].key == "Right");
+  CHECK(p.screens().continueKey == "Space");
+  const Protocol q = parseProtocol(
+      replaced(kDesign, kDesign + R"(<screens continueKey="return"/>)"), "p.xml", kDisplays);
+  CHECK(q.screens().continueKey == "Return");
+}

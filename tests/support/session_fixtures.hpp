@@ -7,6 +7,7 @@
 
 #include "depthcue/results/session_writer.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -55,6 +56,33 @@ inline std::vector<std::vector<std::string>> timelessRows(const std::filesystem:
     rows.push_back(kept);
   }
   return rows;
+}
+
+// The complete rows of a session file without `dropped` columns (e.g. the timing columns a
+// person's session measures and a headless one leaves empty).
+inline std::vector<std::vector<std::string>> rowsWithout(const std::filesystem::path& file,
+                                                         const std::vector<std::string>& dropped) {
+  const results::SessionFileContents contents = results::readSessionFile(file);
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& row : contents.rows) {
+    std::vector<std::string> kept;
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      if (std::find(dropped.begin(), dropped.end(), contents.header[i]) == dropped.end()) {
+        kept.push_back(row[i]);
+      }
+    }
+    rows.push_back(kept);
+  }
+  return rows;
+}
+
+// What a session on a real screen measures and a headless one cannot: its answers' and flips'
+// times, and the wall clock.
+inline const std::vector<std::string>& measuredColumns() {
+  static const std::vector<std::string> columns = {
+      "reaction_time_ms", "frames_dropped",  "onset_s",   "response_s",
+      "flip_times_ms",    "early_responses", "render_ms", "started_utc"};
+  return columns;
 }
 
 } // namespace depthcue::test

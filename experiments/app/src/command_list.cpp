@@ -9,6 +9,8 @@ std::span<const Command> commands() {
   // Running experiments first, then analysis, then stimuli and displays, then benchmarks.
   static const std::vector<Command> list = {
       runCommand(),         // a subject's session
+      consoleCommand(),     // the experimenter console
+      screensCommand(),     // the screens a subject window can use
       demoCommand(),        // the demo protocol for model subjects
       validateCommand(),    // check a protocol, list its trials
       renderCommand(),      // re-render one trial from its seed

@@ -1,10 +1,14 @@
 #include "command_list.hpp"
+#include "gui_support.hpp"
 #include "session_support.hpp"
 
 #include "depthcue/app/build_info.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/quoted_text.hpp"
 #include "depthcue/experiments/trial_plan.hpp"
+#include "depthcue/gui/human_session.hpp"
+
+#include <QApplication>
 
 #include <fmt/format.h>
 #include <ostream>
@@ -26,6 +30,68 @@ std::vector<std::string> splitList(std::string_view text) {
   return items;
 }
 
+std::string reportLine(const gui::TrialReport& r) {
+  std::string line = fmt::format("trial {}/{}", r.trialIndex + 1, r.plannedTrials);
+  line += r.practice ? "  practice" : fmt::format("  block {}", r.block);
+  if (!r.condition.empty()) {
+    line += "  " + r.condition;
+  }
+  if (r.level) {
+    line += fmt::format("  level {:.6g}", *r.level);
+  }
+  line += fmt::format("  response {}", r.response);
+  if (r.correct) {
+    line += fmt::format("  correct {}", *r.correct ? 1 : 0);
+  }
+  if (r.reactionTimeMs) {
+    line += fmt::format("  rt {:.1f} ms", *r.reactionTimeMs);
+  }
+  if (r.framesDropped) {
+    line += fmt::format("  dropped {}", *r.framesDropped);
+  }
+  return line;
+}
+
+// A person at the subject window: the session runs in Qt's event loop until it ends, is
+// aborted (Escape, then A; or the window closed) or fails.
+int runHuman(const protocols::Protocol& protocol, const experiments::Controller& controller,
+             const experiments::SessionOptions& options, gui::SubjectWindowOptions windowOptions,
+             Streams& io) {
+  gui::SubjectWindow window(protocol.display(), windowOptions);
+  window.open();
+  io.out << fmt::format("subject window: {}  ({}; {})\n", window.screenDescription(),
+                        window.glRenderer(), window.timing().vblankTiming);
+  for (const std::string& w : window.timing().warnings) {
+    io.err << "warning: " << w << '\n';
+  }
+  gui::HumanSession session(protocol, controller, options, window);
+  QObject::connect(&session, &gui::HumanSession::trialRecorded,
+                   [&](const gui::TrialReport& report) {
+                     io.out << reportLine(report) << '\n';
+                     io.out.flush();
+                   });
+  QObject::connect(&session, &gui::HumanSession::sessionFinished, [] { QApplication::quit(); });
+  QObject::connect(&session, &gui::HumanSession::sessionFailed, [] { QApplication::quit(); });
+  session.start();
+  options.onStart(session.result().resultsFile, options.resumeFile.has_value(),
+                  session.result().rowsResumed);
+  QApplication::exec();
+  window.close();
+  if (session.failure()) {
+    std::rethrow_exception(session.failure());
+  }
+  const experiments::SessionResult& result = session.result();
+  if (result.aborted) {
+    io.out << fmt::format("aborted after {} trial(s); continue with --resume {}\n",
+                          result.rowsResumed + result.rowsWritten, result.resultsFile.string());
+    return 1;
+  }
+  io.out << fmt::format("done: {} trial(s) in {} (provenance {})\n",
+                        result.rowsResumed + result.rowsWritten, result.resultsFile.string(),
+                        result.sidecarFile.string());
+  return 0;
+}
+
 int runRun(Args& args, Streams& io) {
   const auto subject = args.option("subject");
   const auto display = args.option("display");
@@ -33,6 +99,9 @@ int runRun(Args& args, Streams& io) {
   const auto out = args.option("out");
   const auto resume = args.option("resume");
   const auto settingsText = args.option("focus-settings");
+  const bool human = observerName == "human";
+  const gui::SubjectWindowOptions windowOptions =
+      human ? subjectWindowOptions(args) : gui::SubjectWindowOptions{};
   const std::string protocolFile = args.positional("PROTOCOL.xml");
   args.finish();
   if (!subject) {
@@ -62,8 +131,10 @@ int runRun(Args& args, Streams& io) {
                             settings.size(), plan.trials.size()));
     }
   }
-  const auto observer =
-      makeObserver(args, observerName, protocol, *controller, *subject, std::move(settings));
+  if (human && !settings.empty()) {
+    args.fail("--focus-settings: with --observer human the experimenter types each setting in "
+              "the subject window");
+  }
 
   experiments::SessionOptions options;
   options.subjectId = *subject;
@@ -90,6 +161,12 @@ int runRun(Args& args, Streams& io) {
     }
     io.out.flush();
   };
+  if (human) {
+    ensureGuiApplication(args);
+    return runHuman(protocol, *controller, options, windowOptions, io);
+  }
+  const auto observer =
+      makeObserver(args, observerName, protocol, *controller, *subject, std::move(settings));
   options.onTrial = [&](const experiments::TrialProgress& progress) {
     io.out << progressLine(progress) << '\n';
     io.out.flush(); // a supervisor (or a test) watches the lines as they come
@@ -116,8 +193,10 @@ int runRun(Args& args, Streams& io) {
 const Command& runCommand() {
   static const Command command{
       "run", "run one subject's session of a protocol headless and write its result CSV",
-      "usage: depthcue run PROTOCOL.xml --subject ID [--display FILE] [--observer model]\n"
-      "                    [--out DIR] [--resume FILE] [--focus-settings A,B,...]\n\n"
+      "usage: depthcue run PROTOCOL.xml --subject ID [--display FILE] [--observer model|human]\n"
+      "                    [--out DIR] [--resume FILE] [--focus-settings A,B,...]\n"
+      "                    [--screen NAME|INDEX] [--windowed]\n"
+      "                    [--light-field-view framelets|pilot] [--eye X,Y,Z]\n\n"
       "Runs the protocol's trials for subject ID (its trailing number counterbalances and\n"
       "seeds the session) on the protocol's display, or on display FILE. Every frame of each\n"
       "exposure is rendered offscreen; the model observer (the only one without the GUI, and\n"
@@ -128,7 +207,15 @@ const Command& runCommand() {
       "--resume FILE continues a session after its last complete trial with identical stimuli\n"
       "and the adaptive procedures' state restored. focus-squares records the focus setting of\n"
       "each trial from --focus-settings (one per trial, in order) or its focusSetting factor,\n"
-      "and saves each trial's images next to the CSV. Columns: docs/results-format.md.\n",
+      "and saves each trial's images next to the CSV. Columns: docs/results-format.md.\n\n"
+      "--observer human opens the subject window full screen on --screen (see 'depthcue\n"
+      "screens'; default the primary screen): screens wait for the protocol's continue key,\n"
+      "answers come from its <responses> keys (or a typed number and Enter), Escape pauses\n"
+      "(C continues, A aborts and keeps every answer). Reaction times run from the stimulus's\n"
+      "first flip; every flip is stamped and late frames are counted (frames_dropped). A light\n"
+      "field shows its framelet stream, or with --light-field-view pilot what a simulated eye\n"
+      "at --eye (mm; default the design viewer) would see. --windowed opens a window of the\n"
+      "image's size instead of full screen.\n",
       runRun};
   return command;
 }

@@ -35,9 +35,8 @@ std::unique_ptr<experiments::Observer> makeObserver(const Args& args, const std:
                                                     const std::string& subjectId,
                                                     std::vector<std::string> focusSettings) {
   if (name != "model") {
-    args.fail(fmt::format("--observer {}: unknown observer (known: model; the GUI observer "
-                          "comes with the GUI)",
-                          quotedText(name)));
+    args.fail(
+        fmt::format("--observer {}: unknown observer (known: model, human)", quotedText(name)));
   }
   if (!controller.asksForAnswer()) {
     return std::make_unique<experiments::ListedSettingsObserver>(std::move(focusSettings));

@@ -35,6 +35,9 @@ public:
   void setTrial(const PreparedTrial& trial);
   // Renders the frame at `timeS` seconds after the exposure started.
   PresentedFrame render(double timeS);
+  // 2D and stereo monitors: the mouse rotation of the scene for the frames that follow (the
+  // light field needs none: the subject walks around the scene).
+  void setOrbit(const renderer::OrbitRotation& orbit);
 
 private:
   struct State;

@@ -98,7 +98,9 @@ struct MonitorDisplay {
   MonitorProjection projection = MonitorProjection::Perspective;
 };
 
-enum class StereoOutput { AnaglyphRedCyan, SideBySide, TopBottom, RowInterleaved };
+// QuadBuffered: each eye to its own back buffer (GL_BACK_LEFT / GL_BACK_RIGHT) of a stereo
+// surface, for shutter glasses or a stereo projector; only the subject window can show it.
+enum class StereoOutput { AnaglyphRedCyan, SideBySide, TopBottom, RowInterleaved, QuadBuffered };
 std::string_view stereoOutputName(StereoOutput output);
 
 // Eye separation used when a stereo file leaves `eyeSeparationMm` out (schema default).

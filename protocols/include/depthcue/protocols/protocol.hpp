@@ -85,6 +85,9 @@ struct Screens {
   std::optional<std::string> instructions;  // <instructions text=".."/>: before the first trial
   std::optional<std::string> afterPractice; // <after-practice text=".."/>
   std::optional<std::string> end;           // <end text=".."/>
+  // <screens continueKey="..">: the key that leaves a screen (a key name, key_names.hpp);
+  // schema default Space.
+  std::string continueKey = "Space";
 };
 
 // <break everyTrials="N" betweenBlocks="true|false" text=".."/>: a break screen before main

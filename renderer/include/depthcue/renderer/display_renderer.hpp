@@ -94,6 +94,9 @@ public:
   // Tessellates and uploads the scene's geometry (once per scene).
   void setScene(const stimuli::Scene& scene);
 
+  // The "2D with mouse" rotation for the frames that follow.
+  void setOrbit(const OrbitRotation& orbit) { options_.orbit = orbit; }
+
   Image8 renderMonitor(const protocols::MonitorDisplay& display) const;
   StereoFrame renderStereo(const protocols::StereoMonitorDisplay& display) const;
 
@@ -115,7 +118,8 @@ StereoFrame renderStereo(const protocols::StereoMonitorDisplay& display,
 //   anaglyph red–cyan: red from the left eye, green and blue from the right;
 //   side-by-side / top-bottom: each eye squeezed to half the width / height (nearest
 //     column / row pairs averaged), left or top first;
-//   row-interleaved: even rows (0, 2, …) from the left eye, odd rows from the right.
+//   row-interleaved: even rows (0, 2, …) from the left eye, odd rows from the right;
+//   quad-buffered: the left eye (the subject window shows each eye in its own back buffer).
 Image8 composeStereo(const Image8& left, const Image8& right, protocols::StereoOutput output);
 
 } // namespace depthcue::renderer

@@ -1,0 +1,347 @@
+// A person's session in a real subject window under Xvfb: key presses go through the X
+// server (XTEST), the window's pixels are read back, and the rows are held against a headless
+// session that got the same answers from a scripted observer through the same SessionRunner.
+
+#include "gui_fixtures.hpp"
+#include "session_fixtures.hpp"
+
+#include "depthcue/core/sha256.hpp"
+#include "depthcue/experiments/controller.hpp"
+#include "depthcue/experiments/session.hpp"
+#include "depthcue/gui/human_session.hpp"
+#include "depthcue/gui/subject_window.hpp"
+#include "depthcue/renderer/gl_context.hpp"
+#include "depthcue/renderer/light_field_simulator.hpp"
+#include "depthcue/results/provenance.hpp"
+#include "depthcue/results/result_schema.hpp"
+#include "depthcue/results/session_writer.hpp"
+
+#include <QTimer>
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+#include <fstream>
+
+using namespace depthcue;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kSource(DEPTHCUE_SOURCE_DIR);
+const fs::path kDemo = kSource / "protocols" / "experiments" / "demo.xml";
+
+protocols::Protocol demoOn(const std::string& displayFile) {
+  const fs::path display = kSource / "tests" / "gui" / "data" / displayFile;
+  return protocols::loadProtocol(kDemo).withDisplay(protocols::loadDisplay(display),
+                                                    sha256FileHex(display));
+}
+
+// The answer the scripted subject gives to trial i: right for every third trial, else the
+// correct one, so the rows hold both correct and wrong answers.
+std::string scriptedResponse(const experiments::PreparedTrial& trial, std::size_t index) {
+  if (index % 3 == 0) {
+    return trial.expected == "left" ? "right" : "left";
+  }
+  return trial.expected;
+}
+
+class ScriptedObserver final : public experiments::Observer {
+public:
+  std::string description() const override { return "scripted"; }
+  void showScreen(experiments::ScreenKind, std::string_view) override {}
+  std::optional<experiments::Answer> answer(const experiments::ObserverQuestion& q) override {
+    return experiments::Answer{scriptedResponse(q.trial, q.spec.trialIndex)};
+  }
+};
+
+struct Dir {
+  fs::path path;
+  explicit Dir(const std::string& name)
+      : path(fs::temp_directory_path() / fmt::format("depthcue-gui-{}-{}", name, ::getpid())) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~Dir() { fs::remove_all(path); }
+};
+
+// Answers every screen with the continue key and every trial as scriptedResponse does, through
+// the X server, until the session ends or `stopAfter` trials are recorded (then Escape, A).
+struct ScriptedSubject {
+  gui::HumanSession& session;
+  const protocols::Protocol& protocol;
+  test::XKeyboard keyboard;
+  std::optional<std::size_t> stopAfter;
+  std::size_t recorded = 0;
+  bool ended = false;
+  bool aborted = false;
+  bool stopping = false;
+
+  ScriptedSubject(gui::HumanSession& s, const protocols::Protocol& p,
+                  std::optional<std::size_t> stop = std::nullopt)
+      : session(s), protocol(p), stopAfter(stop) {
+    QObject::connect(&session, &gui::HumanSession::waitingForInput, [this] {
+      // A short delay, as a person's would be, so the answer comes after the held frame.
+      QTimer::singleShot(15, [this] { respond(); });
+    });
+    QObject::connect(&session, &gui::HumanSession::trialRecorded,
+                     [this](const gui::TrialReport&) { ++recorded; });
+    QObject::connect(&session, &gui::HumanSession::sessionFinished, [this](bool wasAborted) {
+      ended = true;
+      aborted = wasAborted;
+    });
+  }
+
+  void respond() {
+    if (ended) {
+      return;
+    }
+    if (session.paused()) {
+      keyboard.tap("a");
+      return;
+    }
+    if (stopAfter && recorded >= *stopAfter && !stopping) {
+      stopping = true;
+      keyboard.tap("Escape");
+      return;
+    }
+    if (session.onScreen()) {
+      keyboard.tap(test::keysymOf(protocol.screens().continueKey));
+      return;
+    }
+    const experiments::RegeneratedTrial* trial = session.currentTrial();
+    REQUIRE(trial != nullptr);
+    const std::string response = scriptedResponse(trial->prepared, trial->spec.trialIndex);
+    keyboard.tap(test::keysymOf(protocol.responses().key(response)->key));
+  }
+};
+
+gui::SubjectWindowOptions fullScreen(gui::LightFieldView view = gui::LightFieldView::Framelets) {
+  gui::SubjectWindowOptions options;
+  options.fullScreen = true; // covers the screen: the pointer, and so the keyboard, is in it
+  options.lightField = view;
+  options.captureFrames = true;
+  return options;
+}
+
+experiments::SessionOptions sessionIn(const fs::path& dir, const std::string& subject) {
+  experiments::SessionOptions options;
+  options.subjectId = subject;
+  options.outDir = dir;
+  return options;
+}
+
+// The centre `w` x `h` of a capture (where the window draws an image of that size).
+renderer::Image8 centre(const renderer::Image8& capture, int w, int h) {
+  REQUIRE(capture.width >= w);
+  REQUIRE(capture.height >= h);
+  renderer::Image8 out(w, h, 4);
+  const int x0 = (capture.width - w) / 2;
+  const int y0 = (capture.height - h) / 2;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      for (int c = 0; c < 4; ++c) {
+        out.at(x, y, c) = capture.at(x0 + x, y0 + y, c);
+      }
+    }
+  }
+  return out;
+}
+
+int maxDifference(const renderer::Image8& a, const renderer::Image8& b) {
+  REQUIRE(a.width == b.width);
+  REQUIRE(a.height == b.height);
+  int worst = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    if (i % 4 == 3) {
+      continue; // the window's alpha is not shown
+    }
+    worst = std::max(worst, std::abs(int(a.pixels[i]) - int(b.pixels[i])));
+  }
+  return worst;
+}
+
+} // namespace
+
+TEST_CASE("a person's session of demo.xml in the subject window records what the same answers "
+          "give headless, with measured timing",
+          "[gui]") {
+  test::guiApplication();
+  const protocols::Protocol protocol = demoOn("monitor-small.xml");
+  const auto controller = experiments::makeController(protocol.controller());
+  controller->configure(protocol);
+
+  Dir headless("headless");
+  ScriptedObserver scripted;
+  const experiments::SessionResult reference =
+      experiments::runSession(protocol, *controller, scripted, sessionIn(headless.path, "S1"));
+
+  Dir human("human");
+  gui::SubjectWindow window(protocol.display(), fullScreen());
+  window.open();
+  gui::HumanSession session(protocol, *controller, sessionIn(human.path, "S1"), window);
+  ScriptedSubject subject(session, protocol);
+  session.start();
+  REQUIRE(test::pumpUntil([&] { return subject.ended; }, 300.0));
+  CHECK_FALSE(subject.aborted);
+  CHECK_FALSE(session.failure());
+
+  const fs::path file = session.result().resultsFile;
+  CHECK(file.filename() == reference.resultsFile.filename());
+  const auto guiRows = test::rowsWithout(file, test::measuredColumns());
+  const auto headlessRows = test::rowsWithout(reference.resultsFile, test::measuredColumns());
+  REQUIRE(guiRows.size() == 24);
+  CHECK(guiRows == headlessRows);
+
+  // Every row of the person's session carries its timing, consistent within itself.
+  const results::SessionFileContents contents = results::readSessionFile(file);
+  const auto col = [&](std::string_view name) {
+    return results::columnPosition(contents.header, name);
+  };
+  for (const auto& row : contents.rows) {
+    const double onset = std::stod(row[col("onset_s")]);
+    const double response = std::stod(row[col("response_s")]);
+    const double rt = std::stod(row[col("reaction_time_ms")]);
+    CHECK(rt == Approx((response - onset) * 1000.0).margin(1e-3));
+    CHECK(rt > 0.0);
+    CHECK(row[col("frames_shown")] == "3");
+    CHECK_FALSE(row[col("frames_dropped")].empty());
+    CHECK(std::count(row[col("flip_times_ms")].begin(), row[col("flip_times_ms")].end(), ' ') ==
+          1); // two flips after the first
+    CHECK(row[col("early_responses")] == "0");
+  }
+  // The headless session measured none of it.
+  const results::SessionFileContents virtualRows = results::readSessionFile(reference.resultsFile);
+  CHECK(virtualRows.rows.front()[col("onset_s")].empty());
+  CHECK(virtualRows.rows.front()[col("frames_dropped")].empty());
+
+  std::ifstream sidecar(results::sidecarPath(file));
+  const std::string json((std::istreambuf_iterator<char>(sidecar)), {});
+  CHECK_THAT(json, Catch::Contains("\"clock\": \"std::chrono::steady_clock (CLOCK_MONOTONIC)"));
+  CHECK_THAT(json, Catch::Contains("\"vblank_timing\": \"unavailable: swaps return at once"));
+  CHECK_THAT(json, Catch::Contains("display file 'small test monitor' is 320x180 px"));
+  CHECK_THAT(json, Catch::Contains("\"status\": \"complete\""));
+}
+
+TEST_CASE("the subject window shows the pixels the headless renderer draws, per display kind",
+          "[gui]") {
+  test::guiApplication();
+  struct Case {
+    std::string display;
+    gui::LightFieldView view;
+    std::string shot;
+  };
+  for (const Case& c : {Case{"monitor-small.xml", gui::LightFieldView::Framelets, "monitor"},
+                        Case{"stereo-small.xml", gui::LightFieldView::Framelets, "anaglyph"},
+                        Case{"", gui::LightFieldView::Pilot, "light-field-pilot"},
+                        Case{"", gui::LightFieldView::Framelets, "light-field-framelets"}}) {
+    INFO(c.shot);
+    const protocols::Protocol protocol =
+        c.display.empty() ? protocols::loadProtocol(kDemo) : demoOn(c.display);
+    const auto controller = experiments::makeController(protocol.controller());
+    controller->configure(protocol);
+    const experiments::TrialPlan plan = experiments::planTrials(protocol, 1);
+    const experiments::RegeneratedTrial trial =
+        experiments::regenerateTrial(*controller, plan, plan.trials.front(), std::nullopt);
+
+    // Headless first, in an EGL context of its own.
+    renderer::Image8 expected;
+    {
+      renderer::GlContext context;
+      experiments::DisplayPresenter presenter(protocol.display());
+      presenter.setTrial(trial.prepared);
+      const experiments::PresentedFrame frame = presenter.render(0.0);
+      if (frame.monitor) {
+        expected = *frame.monitor;
+      } else if (frame.stereo) {
+        expected = frame.stereo->composed;
+      } else if (c.view == gui::LightFieldView::Pilot) {
+        const auto& lf = *protocol.display().lightField();
+        expected = renderer::toImage8(renderer::simulateLightFieldView(
+            lf, frame.lightField->views, glm::dvec3(0.0, lf.viewer.yMm, lf.viewer.zMm)));
+      } else {
+        expected = frame.lightField->framelets.back(); // the last one the window shows
+      }
+    }
+    gui::SubjectWindow window(protocol.display(), fullScreen(c.view));
+    window.open();
+    window.setTrial(trial.prepared);
+    window.present(0.0);
+    const renderer::Image8 shown = centre(window.lastCapture(), expected.width, expected.height);
+    CHECK(maxDifference(shown, expected) == 0);
+    renderer::writePng(test::screenshotDir() / ("subject-trial-" + c.shot + ".png"),
+                       window.lastCapture());
+  }
+}
+
+TEST_CASE("quad-buffered stereo without stereo buffers is refused with what the surface offers",
+          "[gui]") {
+  test::guiApplication();
+  const protocols::Protocol protocol = demoOn("stereo-quad-small.xml");
+  gui::SubjectWindow window(protocol.display(), fullScreen());
+  CHECK_THROWS_WITH(window.open(),
+                    "quad-buffered stereo: this screen's OpenGL surface offers no stereo "
+                    "(left/right) back buffers; use another output (anaglyph-red-cyan, "
+                    "side-by-side, top-bottom, row-interleaved) or a driver with stereo visuals");
+}
+
+TEST_CASE("Escape pauses with a menu; abort keeps every answer and the session resumes from its "
+          "file without losing or repeating a trial",
+          "[gui]") {
+  test::guiApplication();
+  const protocols::Protocol protocol = demoOn("stereo-small.xml");
+  const auto controller = experiments::makeController(protocol.controller());
+  controller->configure(protocol);
+  // The uninterrupted reference first: EGL cannot be made current while a window's context is.
+  Dir headless("abort-headless");
+  ScriptedObserver scripted;
+  const experiments::SessionResult reference =
+      experiments::runSession(protocol, *controller, scripted, sessionIn(headless.path, "S2"));
+  Dir dir("abort");
+  fs::path file;
+  {
+    gui::SubjectWindow window(protocol.display(), fullScreen());
+    window.open();
+    gui::HumanSession session(protocol, *controller, sessionIn(dir.path, "S2"), window);
+    ScriptedSubject subject(session, protocol, 5);
+    bool sawPause = false;
+    QObject::connect(&session, &gui::HumanSession::pausedChanged, [&](bool paused) {
+      if (paused) {
+        sawPause = true;
+        renderer::writePng(test::screenshotDir() / "subject-pause-menu.png", window.lastCapture());
+      }
+    });
+    bool sawInstructions = false;
+    QObject::connect(&session, &gui::HumanSession::waitingForInput, [&] {
+      if (session.onScreen() && !sawInstructions) {
+        // The instructions screen, as the subject sees it first.
+        sawInstructions = true;
+        renderer::writePng(test::screenshotDir() / "subject-instructions.png",
+                           window.lastCapture());
+      }
+    });
+    session.start();
+    REQUIRE(test::pumpUntil([&] { return subject.ended; }, 120.0));
+    CHECK(subject.aborted);
+    CHECK(sawPause);
+    CHECK(sawInstructions);
+    CHECK(session.result().rowsWritten == 5);
+    file = session.result().resultsFile;
+  }
+  std::ifstream sidecar(results::sidecarPath(file));
+  const std::string json((std::istreambuf_iterator<char>(sidecar)), {});
+  CHECK_THAT(json, Catch::Contains("\"status\": \"aborted\""));
+
+  // Resume from the file: the remaining trials, then the whole equals one uninterrupted run.
+  gui::SubjectWindow window(protocol.display(), fullScreen());
+  window.open();
+  experiments::SessionOptions resume = sessionIn(dir.path, "S2");
+  resume.resumeFile = file;
+  gui::HumanSession session(protocol, *controller, resume, window);
+  ScriptedSubject subject(session, protocol);
+  session.start();
+  REQUIRE(test::pumpUntil([&] { return subject.ended; }, 300.0));
+  CHECK_FALSE(subject.aborted);
+  CHECK(session.result().rowsResumed == 5);
+  CHECK(session.result().rowsWritten == 19);
+  CHECK(test::rowsWithout(file, test::measuredColumns()) ==
+        test::rowsWithout(reference.resultsFile, test::measuredColumns()));
+}
