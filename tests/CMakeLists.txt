@@ -37,8 +37,14 @@ function(depthcue_add_module_tests module target)
       endif()
     endforeach()
     if(tagged)
+      # [gui] tests share one X display and type into whichever window has the keyboard:
+      # they run one at a time.
+      set(lock "")
+      if(tier STREQUAL "gui")
+        set(lock RESOURCE_LOCK x-display)
+      endif()
       catch_discover_tests(${exe} TEST_SPEC "[${tier}]" TEST_PREFIX "${module}: "
-        PROPERTIES LABELS "${tier};${module}")
+        PROPERTIES LABELS "${tier};${module}" ${lock})
     endif()
   endforeach()
 endfunction()
