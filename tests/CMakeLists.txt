@@ -25,8 +25,10 @@ function(depthcue_add_module_tests module target)
   if(module STREQUAL "app")
     add_dependencies(${exe} depthcue)
   endif()
+  # One label per test: catch_discover_tests flattens a list value into the property pairs
+  # (a second label would be read as a property name); the "module: " prefix names the module.
   catch_discover_tests(${exe} TEST_SPEC "~[gl]~[gui]" TEST_PREFIX "${module}: "
-    PROPERTIES LABELS "cpu;${module}")
+    PROPERTIES LABELS cpu)
   # Discover a tier only where a source carries its tag, so no empty discovery warns.
   foreach(tier gl gui)
     set(tagged FALSE)
@@ -44,7 +46,7 @@ function(depthcue_add_module_tests module target)
         set(lock RESOURCE_LOCK x-display)
       endif()
       catch_discover_tests(${exe} TEST_SPEC "[${tier}]" TEST_PREFIX "${module}: "
-        PROPERTIES LABELS "${tier};${module}" ${lock})
+        PROPERTIES LABELS ${tier} ${lock})
     endif()
   endforeach()
 endfunction()

@@ -283,7 +283,7 @@ TEST_CASE("quad-buffered stereo without stereo buffers is refused with what the 
                     "side-by-side, top-bottom, row-interleaved) or a driver with stereo visuals");
 }
 
-TEST_CASE("Escape pauses with a menu; abort keeps every answer and the session resumes from its "
+TEST_CASE("Escape pauses with a menu, abort keeps every answer, and the session resumes from its "
           "file without losing or repeating a trial",
           "[gui]") {
   test::guiApplication();

@@ -180,6 +180,11 @@ void SubjectWindow::open() {
   for (int i = 0; i < 300 && (!isExposed() || size() != wanted); ++i) {
     QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
   }
+  // The subject's keys must reach this window, whatever had the keyboard before.
+  requestActivate();
+  for (int i = 0; i < 100 && !isActive(); ++i) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+  }
   makeCurrent();
   glVendor_ = reinterpret_cast<const char*>(glGetString(GL_VENDOR));
   glRenderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
