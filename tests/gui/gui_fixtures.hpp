@@ -5,14 +5,20 @@
 // gets them as it would from a keyboard, X server time stamps included), and an event pump
 // with a deadline.
 
+#include "depthcue/experiments/observer.hpp"
+#include "depthcue/gui/human_session.hpp"
+
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QTimer>
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <unistd.h>
 
 namespace depthcue::test {
 
@@ -28,7 +34,8 @@ inline QApplication& guiApplication() {
   return application;
 }
 
-// Presses and releases keys through the X server (XTEST); x_keyboard.cpp, which alone
+// Presses and releases keys, moves the pointer and presses its buttons through the X server
+// (XTEST); x_keyboard.cpp, which alone
 // includes Xlib (its macros clash with Catch and Qt).
 class XKeyboard {
 public:
@@ -44,6 +51,9 @@ public:
     press(keysym);
     release(keysym);
   }
+  // The pointer, in screen pixels, and the left button.
+  void moveTo(int x, int y);
+  void leftButton(bool down);
 
 private:
   void send(const std::string& keysym, bool down);
@@ -80,5 +90,87 @@ inline std::filesystem::path screenshotDir() {
   std::filesystem::create_directories(dir);
   return dir;
 }
+
+// The answer the scripted subject gives to trial i: the wrong one for every third trial, else
+// the correct one, so the rows hold both correct and wrong answers.
+inline std::string scriptedResponse(const experiments::PreparedTrial& trial, std::size_t index) {
+  if (index % 3 == 0) {
+    return trial.expected == "left" ? "right" : "left";
+  }
+  return trial.expected;
+}
+
+// The same answers, headless.
+class ScriptedObserver final : public experiments::Observer {
+public:
+  std::string description() const override { return "scripted"; }
+  void showScreen(experiments::ScreenKind, std::string_view) override {}
+  std::optional<experiments::Answer> answer(const experiments::ObserverQuestion& q) override {
+    return experiments::Answer{scriptedResponse(q.trial, q.spec.trialIndex)};
+  }
+};
+
+// A scratch folder, removed afterwards.
+struct Dir {
+  std::filesystem::path path;
+  explicit Dir(const std::string& name)
+      : path(std::filesystem::temp_directory_path() /
+             ("depthcue-gui-" + name + "-" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path);
+    std::filesystem::create_directories(path);
+  }
+  ~Dir() { std::filesystem::remove_all(path); }
+};
+
+// Answers every screen with the continue key and every trial as scriptedResponse does, through
+// the X server, until the session ends or `stopAfter` trials are recorded (then Escape, A).
+struct ScriptedSubject {
+  gui::HumanSession& session;
+  const protocols::Protocol& protocol;
+  XKeyboard keyboard;
+  std::optional<std::size_t> stopAfter;
+  std::size_t recorded = 0;
+  bool ended = false;
+  bool aborted = false;
+  bool stopping = false;
+
+  ScriptedSubject(gui::HumanSession& s, const protocols::Protocol& p,
+                  std::optional<std::size_t> stop = std::nullopt)
+      : session(s), protocol(p), stopAfter(stop) {
+    QObject::connect(&session, &gui::HumanSession::waitingForInput, [this] {
+      // A short delay, as a person's would be, so the answer comes after the held frame.
+      QTimer::singleShot(15, [this] { respond(); });
+    });
+    QObject::connect(&session, &gui::HumanSession::trialRecorded,
+                     [this](const gui::TrialReport&) { ++recorded; });
+    QObject::connect(&session, &gui::HumanSession::sessionFinished, [this](bool wasAborted) {
+      ended = true;
+      aborted = wasAborted;
+    });
+  }
+
+  void respond() {
+    if (ended) {
+      return;
+    }
+    if (session.paused()) {
+      keyboard.tap("a");
+      return;
+    }
+    if (stopAfter && recorded >= *stopAfter && !stopping) {
+      stopping = true;
+      keyboard.tap("Escape");
+      return;
+    }
+    if (session.onScreen()) {
+      keyboard.tap(keysymOf(protocol.screens().continueKey));
+      return;
+    }
+    const experiments::RegeneratedTrial* trial = session.currentTrial();
+    REQUIRE(trial != nullptr);
+    const std::string response = scriptedResponse(trial->prepared, trial->spec.trialIndex);
+    keyboard.tap(keysymOf(protocol.responses().key(response)->key));
+  }
+};
 
 } // namespace depthcue::test

@@ -24,6 +24,11 @@
 using namespace depthcue;
 namespace fs = std::filesystem;
 
+using test::Dir;
+using test::ScriptedObserver;
+using test::scriptedResponse;
+using test::ScriptedSubject;
+
 namespace {
 
 const fs::path kSource(DEPTHCUE_SOURCE_DIR);
@@ -34,85 +39,6 @@ protocols::Protocol demoOn(const std::string& displayFile) {
   return protocols::loadProtocol(kDemo).withDisplay(protocols::loadDisplay(display),
                                                     sha256FileHex(display));
 }
-
-// The answer the scripted subject gives to trial i: right for every third trial, else the
-// correct one, so the rows hold both correct and wrong answers.
-std::string scriptedResponse(const experiments::PreparedTrial& trial, std::size_t index) {
-  if (index % 3 == 0) {
-    return trial.expected == "left" ? "right" : "left";
-  }
-  return trial.expected;
-}
-
-class ScriptedObserver final : public experiments::Observer {
-public:
-  std::string description() const override { return "scripted"; }
-  void showScreen(experiments::ScreenKind, std::string_view) override {}
-  std::optional<experiments::Answer> answer(const experiments::ObserverQuestion& q) override {
-    return experiments::Answer{scriptedResponse(q.trial, q.spec.trialIndex)};
-  }
-};
-
-struct Dir {
-  fs::path path;
-  explicit Dir(const std::string& name)
-      : path(fs::temp_directory_path() / fmt::format("depthcue-gui-{}-{}", name, ::getpid())) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Dir() { fs::remove_all(path); }
-};
-
-// Answers every screen with the continue key and every trial as scriptedResponse does, through
-// the X server, until the session ends or `stopAfter` trials are recorded (then Escape, A).
-struct ScriptedSubject {
-  gui::HumanSession& session;
-  const protocols::Protocol& protocol;
-  test::XKeyboard keyboard;
-  std::optional<std::size_t> stopAfter;
-  std::size_t recorded = 0;
-  bool ended = false;
-  bool aborted = false;
-  bool stopping = false;
-
-  ScriptedSubject(gui::HumanSession& s, const protocols::Protocol& p,
-                  std::optional<std::size_t> stop = std::nullopt)
-      : session(s), protocol(p), stopAfter(stop) {
-    QObject::connect(&session, &gui::HumanSession::waitingForInput, [this] {
-      // A short delay, as a person's would be, so the answer comes after the held frame.
-      QTimer::singleShot(15, [this] { respond(); });
-    });
-    QObject::connect(&session, &gui::HumanSession::trialRecorded,
-                     [this](const gui::TrialReport&) { ++recorded; });
-    QObject::connect(&session, &gui::HumanSession::sessionFinished, [this](bool wasAborted) {
-      ended = true;
-      aborted = wasAborted;
-    });
-  }
-
-  void respond() {
-    if (ended) {
-      return;
-    }
-    if (session.paused()) {
-      keyboard.tap("a");
-      return;
-    }
-    if (stopAfter && recorded >= *stopAfter && !stopping) {
-      stopping = true;
-      keyboard.tap("Escape");
-      return;
-    }
-    if (session.onScreen()) {
-      keyboard.tap(test::keysymOf(protocol.screens().continueKey));
-      return;
-    }
-    const experiments::RegeneratedTrial* trial = session.currentTrial();
-    REQUIRE(trial != nullptr);
-    const std::string response = scriptedResponse(trial->prepared, trial->spec.trialIndex);
-    keyboard.tap(test::keysymOf(protocol.responses().key(response)->key));
-  }
-};
 
 gui::SubjectWindowOptions fullScreen(gui::LightFieldView view = gui::LightFieldView::Framelets) {
   gui::SubjectWindowOptions options;
@@ -344,4 +270,99 @@ TEST_CASE("Escape pauses with a menu, abort keeps every answer, and the session 
   CHECK(session.result().rowsWritten == 19);
   CHECK(test::rowsWithout(file, test::measuredColumns()) ==
         test::rowsWithout(reference.resultsFile, test::measuredColumns()));
+}
+
+TEST_CASE("branch counting on the 2D monitor: a typed count with Backspace and Enter, and the "
+          "mouse rotation logged in the row",
+          "[gui]") {
+  test::guiApplication();
+  const fs::path display = kSource / "tests" / "gui" / "data" / "monitor-small.xml";
+  const protocols::Protocol protocol =
+      protocols::loadProtocol(kSource / "protocols" / "experiments" / "branch_counting.xml")
+          .withDisplay(protocols::loadDisplay(display), sha256FileHex(display));
+  const auto controller = experiments::makeController(protocol.controller());
+  controller->configure(protocol);
+  Dir dir("branches");
+  gui::SubjectWindow window(protocol.display(), fullScreen());
+  window.open();
+  gui::HumanSession session(protocol, *controller, sessionIn(dir.path, "S3"), window);
+  test::XKeyboard input;
+  std::vector<gui::TrialReport> reports;
+  bool ended = false;
+  bool typedShot = false;
+  int step = 0;
+  QObject::connect(&session, &gui::HumanSession::trialRecorded,
+                   [&](const gui::TrialReport& r) { reports.push_back(r); });
+  QObject::connect(&session, &gui::HumanSession::sessionFinished, [&](bool) { ended = true; });
+  // Screens: Space. Trial 0: drag 100 px to the right in 10 steps, then type the true count
+  // with a wrong digit corrected. Trial 1: the true count plus one. Then Escape, A.
+  QObject::connect(&session, &gui::HumanSession::waitingForInput, [&] {
+    QTimer::singleShot(15, [&] {
+      if (ended) {
+        return;
+      }
+      if (session.paused()) {
+        input.tap("a");
+        return;
+      }
+      if (session.onScreen()) {
+        input.tap("space");
+        return;
+      }
+      if (reports.size() >= 2) {
+        input.tap("Escape");
+        return;
+      }
+      if (step++ > 0) {
+        return; // the typed keys below each redraw the entry: answer once per trial
+      }
+      const int truth = *session.currentTrial()->prepared.expectedNumber;
+      if (reports.empty()) {
+        input.moveTo(640, 512);
+        input.leftButton(true);
+        for (int i = 1; i <= 10; ++i) {
+          input.moveTo(640 + 10 * i, 512);
+          test::pumpUntil([] { return false; }, 0.02);
+        }
+        input.leftButton(false);
+        test::pumpUntil([] { return false; }, 0.05);
+        for (const char digit : std::to_string(truth)) {
+          input.tap(std::string(1, digit));
+        }
+        input.tap("9");
+        test::pumpUntil([] { return false; }, 0.05);
+        renderer::writePng(test::screenshotDir() / "subject-number-entry.png",
+                           window.lastCapture());
+        typedShot = true;
+        input.tap("BackSpace");
+        input.tap("Return");
+      } else {
+        for (const char digit : std::to_string(truth + 1)) {
+          input.tap(std::string(1, digit));
+        }
+        input.tap("KP_Enter");
+      }
+    });
+  });
+  QObject::connect(&session, &gui::HumanSession::trialRecorded, [&] { step = 0; });
+  session.start();
+  REQUIRE(test::pumpUntil([&] { return ended; }, 120.0));
+  REQUIRE(reports.size() == 2);
+  CHECK(typedShot);
+  CHECK(reports[0].correct == true);
+  CHECK(reports[1].correct == false);
+
+  const results::SessionFileContents contents =
+      results::readSessionFile(session.result().resultsFile);
+  const auto col = [&](std::string_view name) {
+    return results::columnPosition(contents.header, name);
+  };
+  REQUIRE(contents.rows.size() == 2);
+  CHECK(contents.rows[0][col("error_size")] == "0");
+  CHECK(contents.rows[1][col("error_size")] == "1");
+  // 100 px of yaw at 0.25 degrees per pixel.
+  CHECK(std::stod(contents.rows[0][col("rotation_deg")]) == Approx(25.0).margin(1e-6));
+  CHECK(std::stod(contents.rows[0][col("rotation_ms")]) > 0.0);
+  CHECK(std::stod(contents.rows[1][col("rotation_deg")]) == 0.0);
+  CHECK(contents.rows[0][col("frames_shown")] == "60");
 }

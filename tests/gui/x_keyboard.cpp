@@ -30,4 +30,16 @@ void XKeyboard::send(const std::string& keysym, bool down) {
   XFlush(display);
 }
 
+void XKeyboard::moveTo(int x, int y) {
+  auto* display = static_cast<Display*>(display_);
+  XTestFakeMotionEvent(display, -1, x, y, CurrentTime);
+  XFlush(display);
+}
+
+void XKeyboard::leftButton(bool down) {
+  auto* display = static_cast<Display*>(display_);
+  XTestFakeButtonEvent(display, 1, down ? True : False, CurrentTime);
+  XFlush(display);
+}
+
 } // namespace depthcue::test

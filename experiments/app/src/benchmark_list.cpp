@@ -6,7 +6,7 @@ namespace depthcue::app {
 
 std::span<const Benchmark> benchmarks() {
   static const std::vector<Benchmark> list = {
-      analyzeBenchmark(), displayBenchmark(), raycastBenchmark(),
+      analyzeBenchmark(), displayBenchmark(), presentationBenchmark(), raycastBenchmark(),
       stimuliBenchmark(), tableBenchmark(),   volumesBenchmark(),
   };
   return list;

@@ -283,6 +283,7 @@ ConsoleWindow::ConsoleWindow(ConsoleServices services, QWidget* parent)
   analysis_ = new QPlainTextEdit(this);
   analysis_->setReadOnly(true);
   analysis_->setFont(QFont("DejaVu Sans Mono", 8));
+  analysis_->setMinimumHeight(220);
   left->addWidget(analysis_, 1);
 
   auto* live = new QGroupBox("Progress", this);
@@ -322,7 +323,7 @@ ConsoleWindow::ConsoleWindow(ConsoleServices services, QWidget* parent)
   connect(abortButton_, &QPushButton::clicked, this, &ConsoleWindow::abortSession);
   connect(analyzeButton_, &QPushButton::clicked, this, &ConsoleWindow::analyze);
   updateButtons();
-  resize(1100, 720);
+  resize(1200, 880);
 }
 
 ConsoleWindow::~ConsoleWindow() {
@@ -499,6 +500,13 @@ void ConsoleWindow::identifyScreens() {
     label->setGeometry(g.center().x() - 150, g.center().y() - 150, 300, 300);
     label->show();
     QTimer::singleShot(2000, label, &QWidget::close);
+  }
+}
+
+void ConsoleWindow::setDisplayFile(const QString& path) {
+  displayEdit_->setText(path);
+  if (!protocolEdit_->text().isEmpty()) {
+    loadProtocol(protocolEdit_->text());
   }
 }
 

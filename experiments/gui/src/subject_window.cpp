@@ -559,13 +559,13 @@ std::vector<std::string> screenMismatches(const protocols::DisplayDescription& d
   }
   const std::string name = screen.name().toStdString();
   if (px.width() != widthPx || px.height() != heightPx) {
-    out.push_back(fmt::format("display file '{}' is {}x{} px; screen {} is {}x{} px",
+    out.push_back(fmt::format("display file '{}' is {}x{} px; screen '{}' is {}x{} px",
                               display.name(), widthPx, heightPx, name, px.width(), px.height()));
   }
   if (widthMm > 0.0 && mm.width() > 0.0 &&
       (std::abs(mm.width() - widthMm) > 0.02 * widthMm ||
        std::abs(mm.height() - heightMm) > 0.02 * heightMm)) {
-    out.push_back(fmt::format("display file '{}' is {:.1f} x {:.1f} mm; screen {} reports "
+    out.push_back(fmt::format("display file '{}' is {:.1f} x {:.1f} mm; screen '{}' reports "
                               "{:.0f} x {:.0f} mm (sizes in mm set the stimuli's geometry)",
                               display.name(), widthMm, heightMm, name, mm.width(), mm.height()));
   }

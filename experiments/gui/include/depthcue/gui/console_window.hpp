@@ -55,6 +55,7 @@ public:
 
   // What the buttons and fields do, callable by tests and by the command line's arguments.
   void loadProtocol(const QString& path);
+  void setDisplayFile(const QString& path); // "" for the protocol's own; reloads the protocol
   void setSubject(const QString& id);
   void setOutputFolder(const QString& folder);
   void setObserver(const QString& observer); // "human" or "model"

@@ -1,0 +1,174 @@
+// The experimenter console as an experimenter uses it: a real Qt Widgets window and a real
+// subject window under Xvfb, answers typed through the X server.
+
+#include "gui_fixtures.hpp"
+#include "session_fixtures.hpp"
+
+#include "depthcue/core/sha256.hpp"
+#include "depthcue/experiments/session.hpp"
+#include "depthcue/gui/console_window.hpp"
+#include "depthcue/results/session_writer.hpp"
+
+#include <QPixmap>
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <sstream>
+
+using namespace depthcue;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kSource(DEPTHCUE_SOURCE_DIR);
+const fs::path kDemo = kSource / "protocols" / "experiments" / "demo.xml";
+const fs::path kSmall = kSource / "tests" / "gui" / "data" / "monitor-small.xml";
+
+// The console's Analyze through the real command line binary (the console in `depthcue
+// console` calls the same command in-process).
+std::string analyzeWithBinary(const std::vector<std::string>& args) {
+  std::string command = std::string(DEPTHCUE_BINARY) + " analyze";
+  for (const std::string& a : args) {
+    command += " '" + a + "'";
+  }
+  command += " 2>&1";
+  std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  char buffer[4096];
+  while (const std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) {
+    out.append(buffer, n);
+  }
+  if (pclose(pipe) != 0) {
+    throw InputError(out);
+  }
+  return out;
+}
+
+gui::ConsoleServices services() {
+  gui::ConsoleServices s;
+  s.analyze = analyzeWithBinary;
+  s.depthcueVersion = "test";
+  return s;
+}
+
+void saveScreenshot(QWidget& widget, const std::string& name) {
+  QCoreApplication::processEvents();
+  REQUIRE(widget.grab().save(QString::fromStdString((test::screenshotDir() / name).string())));
+}
+
+} // namespace
+
+TEST_CASE("the console shows a broken protocol's error at its file, line and column", "[gui]") {
+  test::guiApplication();
+  test::Dir dir("console-broken");
+  std::ifstream in(kDemo);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  xml.replace(xml.find(R"(repetitions="6")"), 15, R"(repetitions="six")");
+  // The bundled layout: protocols in experiments/, the display files they name in displays/.
+  fs::create_directories(dir.path / "experiments");
+  fs::copy(kSource / "protocols" / "displays", dir.path / "displays", fs::copy_options::recursive);
+  const fs::path broken = dir.path / "experiments" / "broken.xml";
+  std::ofstream(broken) << xml;
+
+  gui::ConsoleWindow console(services());
+  console.show();
+  console.loadProtocol(QString::fromStdString(broken.string()));
+  CHECK_FALSE(console.protocolValid());
+  CHECK_THAT(console.validationText().toStdString(),
+             Catch::StartsWith(broken.string() + ":") &&
+                 Catch::Contains("element <design> attribute 'repetitions'"));
+  CHECK_FALSE(console.start());
+  CHECK(console.statusText() == "load a valid protocol first");
+  saveScreenshot(console, "console-validation-error.png");
+
+  console.loadProtocol(QString::fromStdString(kDemo.string()));
+  CHECK(console.protocolValid());
+  CHECK_THAT(console.validationText().toStdString(),
+             Catch::StartsWith("valid: Demo: depth discrimination (Depth discrimination)") &&
+                 Catch::Contains("24 trials (0 practice, 1 blocks)"));
+}
+
+TEST_CASE("the console runs a session end to end, refuses an existing subject unless resuming, "
+          "and resumes a session aborted in the subject window",
+          "[gui]") {
+  test::guiApplication();
+  test::Dir dir("console-session");
+  const protocols::Protocol protocol = protocols::loadProtocol(kDemo).withDisplay(
+      protocols::loadDisplay(kSmall), sha256FileHex(kSmall));
+  const auto controller = experiments::makeController(protocol.controller());
+  controller->configure(protocol);
+  test::Dir reference("console-reference");
+  test::ScriptedObserver scripted;
+  experiments::SessionOptions referenceOptions;
+  referenceOptions.subjectId = "S01";
+  referenceOptions.outDir = reference.path;
+  const experiments::SessionResult expected =
+      experiments::runSession(protocol, *controller, scripted, referenceOptions);
+
+  gui::ConsoleWindow console(services());
+  console.show();
+  console.setOutputFolder(QString::fromStdString(dir.path.string()));
+  console.setDisplayFile(QString::fromStdString(kSmall.string()));
+  console.loadProtocol(QString::fromStdString(kDemo.string()));
+  REQUIRE(console.protocolValid());
+  CHECK(console.suggestedSubject() == "S01");
+  console.setSubject("S01");
+
+  // First run: four trials, then the subject presses Escape and A.
+  REQUIRE(console.start());
+  bool ended = false;
+  bool aborted = false;
+  QObject::connect(&console, &gui::ConsoleWindow::sessionEnded, [&](bool a) {
+    ended = true;
+    aborted = a;
+  });
+  {
+    test::ScriptedSubject subject(*console.session(), protocol, 4);
+    REQUIRE(test::pumpUntil([&] { return ended; }, 120.0));
+  }
+  CHECK(aborted);
+  CHECK_THAT(console.summaryText().toStdString(), Catch::StartsWith("aborted after 4 trial(s)"));
+  const fs::path file = dir.path / "demo_S01.csv";
+  REQUIRE(fs::exists(file));
+
+  // The same subject again: refused unless resumed; the next free ID is suggested.
+  CHECK(console.suggestedSubject() == "S02");
+  console.setSubject("S01");
+  CHECK_FALSE(console.start());
+  CHECK_THAT(console.statusText().toStdString(),
+             Catch::StartsWith("subject S01 already has a session file") &&
+                 Catch::Contains("tick resume to continue it"));
+
+  console.setResume(true);
+  ended = false;
+  REQUIRE(console.start());
+  CHECK_THAT(console.statusText().toStdString(), Catch::Contains("(resumed after 4 trial(s))"));
+  {
+    test::ScriptedSubject subject(*console.session(), protocol);
+    bool shot = false;
+    QObject::connect(console.session(), &gui::HumanSession::trialRecorded,
+                     [&](const gui::TrialReport& r) {
+                       if (r.trialsInFile == 12 && !shot) {
+                         shot = true;
+                         saveScreenshot(console, "console-running.png");
+                       }
+                     });
+    REQUIRE(test::pumpUntil([&] { return ended; }, 300.0));
+    CHECK(shot);
+  }
+  CHECK_FALSE(aborted);
+  CHECK_THAT(console.summaryText().toStdString(), Catch::StartsWith("complete: 24 trial(s)"));
+  CHECK_THAT(console.progressText().toStdString(), Catch::StartsWith("trial 24 of 24"));
+
+  // No trial lost or repeated: the file equals one uninterrupted session with the same answers.
+  CHECK(test::rowsWithout(file, test::measuredColumns()) ==
+        test::rowsWithout(expected.resultsFile, test::measuredColumns()));
+
+  console.analyze();
+  const std::string analysis = console.analysisText().toStdString();
+  CHECK_THAT(analysis, Catch::Contains("Analysis of variance: correct ~ depthMm"));
+  CHECK_THAT(analysis, Catch::Contains("psychometric fit (gauss): correct ~ stimulus_level"));
+  saveScreenshot(console, "console-analyzed.png");
+}
