@@ -62,6 +62,7 @@ if(TARGET depthcue_gui)
   depthcue_add_module_tests(gui depthcue::gui)
   # The [gui] tests type through the X server (XTEST), as a keyboard would.
   target_link_libraries(depthcue_tests_gui PRIVATE X11::X11 X11::Xtst)
+  add_dependencies(depthcue_tests_gui depthcue) # command_test.cpp runs the binary
 endif()
 depthcue_add_module_tests(app depthcue::app)
 

@@ -2,6 +2,7 @@
 
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/json_text.hpp"
+#include "depthcue/results/result_schema.hpp"
 #include "depthcue/results/session_writer.hpp"
 
 #include <charconv>
@@ -67,7 +68,7 @@ std::string provenanceJson(const Provenance& p) {
   const auto add = [&out](std::string_view key, const std::string& value, bool last = false) {
     out += fmt::format("  \"{}\": {}{}\n", key, value, last ? "" : ",");
   };
-  add("results_format", "1");
+  add("results_format", std::to_string(kResultFormatVersion));
   add("session", jsonString(p.session));
   add("subject", jsonString(p.subject));
   add("results_file", jsonString(p.resultsFile));

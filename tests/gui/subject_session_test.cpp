@@ -142,7 +142,9 @@ TEST_CASE("a person's session of demo.xml in the subject window records what the
   std::ifstream sidecar(results::sidecarPath(file));
   const std::string json((std::istreambuf_iterator<char>(sidecar)), {});
   CHECK_THAT(json, Catch::Contains("\"clock\": \"std::chrono::steady_clock (CLOCK_MONOTONIC)"));
-  CHECK_THAT(json, Catch::Contains("\"vblank_timing\": \"unavailable: swaps return at once"));
+  CHECK_THAT(json,
+             Catch::Contains(
+                 "\"vblank_timing\": \"unavailable: swaps return at once, not once per refresh"));
   CHECK_THAT(json, Catch::Contains("display file 'small test monitor' is 320x180 px"));
   CHECK_THAT(json, Catch::Contains("\"status\": \"complete\""));
 }

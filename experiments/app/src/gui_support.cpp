@@ -47,6 +47,7 @@ gui::SubjectWindowOptions subjectWindowOptions(Args& args) {
     }
   }
   if (screen) {
+    ensureGuiApplication(args); // the screens are the window system's
     try {
       options.screen = gui::findScreen(*screen);
     } catch (const gui::GuiError& e) {

@@ -120,6 +120,10 @@ int runRun(Args& args, Streams& io) {
     }
   }
 
+  if (human && !settings.empty()) {
+    args.fail("--focus-settings: with --observer human the experimenter types each setting in "
+              "the subject window");
+  }
   const protocols::Protocol protocol = loadProtocolOn(protocolFile, display);
   const auto controller = configuredController(protocol);
   if (!settings.empty() && !controller->asksForAnswer()) {
@@ -130,10 +134,6 @@ int runRun(Args& args, Streams& io) {
       args.fail(fmt::format("--focus-settings lists {} setting(s); the session has {} trials",
                             settings.size(), plan.trials.size()));
     }
-  }
-  if (human && !settings.empty()) {
-    args.fail("--focus-settings: with --observer human the experimenter types each setting in "
-              "the subject window");
   }
 
   experiments::SessionOptions options;

@@ -206,13 +206,21 @@ void SubjectWindow::open() {
   for (std::size_t i = 1; i < stamps.size(); ++i) {
     intervals.push_back(stamps[i] - stamps[i - 1]);
   }
-  std::nth_element(intervals.begin(), intervals.begin() + intervals.size() / 2, intervals.end());
+  std::sort(intervals.begin(), intervals.end());
   const double medianS = intervals[intervals.size() / 2];
+  const double iqrS = intervals[intervals.size() * 3 / 4] - intervals[intervals.size() / 4];
   const double nominalPeriodS = 1.0 / timing_.nominalRefreshHz;
-  timing_.vsync = medianS > 0.5 * nominalPeriodS;
+  // Swaps that wait for the vertical blank come once per refresh, tightly: the median within
+  // 10 % of a refresh period (the display file's, or the rate the screen reports) and the
+  // interquartile range under 10 % of it. A slow swap without sync (software GL under load) is
+  // neither that regular nor, but by chance, that close to a period.
+  const auto nearPeriod = [&](double hz) { return hz > 0.0 && std::abs(medianS * hz - 1.0) < 0.1; };
+  timing_.vsync = (nearPeriod(timing_.nominalRefreshHz) || nearPeriod(timing_.screenRefreshHz)) &&
+                  iqrS < 0.1 * medianS;
   if (timing_.vsync) {
     timing_.measuredRefreshHz = 1.0 / medianS;
-    timing_.vblankTiming = "swap-synchronised: each flip stamped after the swap completed "
+    timing_.vblankTiming = "swap-synchronised (swaps come once per refresh): each flip stamped "
+                           "after the swap completed "
                            "(glFinish); no hardware vertical-blank timestamps";
     const double offBy =
         std::abs(*timing_.measuredRefreshHz - timing_.nominalRefreshHz) / timing_.nominalRefreshHz;
@@ -223,10 +231,11 @@ void SubjectWindow::open() {
     }
   } else {
     timing_.vblankTiming = fmt::format(
-        "unavailable: swaps return at once (median {:.3f} ms, nominal period {:.3f} ms), so "
-        "this platform gives no vertical-blank sync or timing (Xvfb, some drivers); frames are "
-        "paced by the clock at the nominal rate and flip stamps are the swaps' return times",
-        medianS * 1000.0, nominalPeriodS * 1000.0);
+        "unavailable: swaps return at once, not once per refresh (median {:.3f} ms, "
+        "interquartile range {:.3f} ms, nominal period {:.3f} ms), so this platform gives no "
+        "vertical-blank sync or timing (Xvfb, some drivers); frames are paced by the clock at "
+        "the nominal rate and flip stamps are the swaps' return times",
+        medianS * 1000.0, iqrS * 1000.0, nominalPeriodS * 1000.0);
     timing_.warnings.push_back("no vertical-blank timing on this screen: exposure durations and "
                                "flip stamps are approximate");
   }

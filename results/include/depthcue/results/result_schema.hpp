@@ -37,6 +37,6 @@ std::size_t columnPosition(std::string_view file, std::span<const std::string> h
                            std::string_view name);
 
 // The schema version written into every sidecar ("results_format").
-inline constexpr int kResultFormatVersion = 1;
+inline constexpr int kResultFormatVersion = 2; // 2: the timing columns onset_s ... rotation_ms
 
 } // namespace depthcue::results

@@ -1,0 +1,76 @@
+// The command-line face of the subject window: flags, and the errors a user can reach before
+// (or instead of) a window opening.
+
+#include "run_command.hpp"
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <optional>
+#include <string>
+
+using depthcue::test::runDepthcue;
+
+namespace {
+
+const std::string kDemo = std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/experiments/demo.xml";
+const std::string kFocus =
+    std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/experiments/focus_squares.xml";
+
+// Unsets the display variables for the lifetime of the object (the child inherits them).
+class NoDisplay {
+public:
+  NoDisplay() {
+    for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"}) {
+      const char* value = std::getenv(name);
+      saved_.emplace_back(name, value ? std::optional<std::string>(value) : std::nullopt);
+      unsetenv(name);
+    }
+  }
+  ~NoDisplay() {
+    for (const auto& [name, value] : saved_) {
+      if (value) {
+        setenv(name.c_str(), value->c_str(), 1);
+      }
+    }
+  }
+
+private:
+  std::vector<std::pair<std::string, std::optional<std::string>>> saved_;
+};
+
+void check(const std::vector<std::string>& args, const std::string& message) {
+  const auto result = runDepthcue(args);
+  INFO(result.out);
+  CHECK(result.exitCode == 2);
+  CHECK(result.err == message + "\n");
+}
+
+} // namespace
+
+TEST_CASE("a human session without a display says how to get one, and writes nothing") {
+  const NoDisplay none;
+  check({"run", kDemo, "--subject", "S1", "--observer", "human", "--out", "/nonexistent/x"},
+        "depthcue run: no display to open windows on (neither DISPLAY nor WAYLAND_DISPLAY is "
+        "set); run it in a desktop session, or under xvfb-run for a virtual screen");
+  check({"console"}, "depthcue console: no display to open windows on (neither DISPLAY nor "
+                     "WAYLAND_DISPLAY is set); run it in a desktop session, or under xvfb-run "
+                     "for a virtual screen");
+  check({"screens"}, "depthcue screens: no display to open windows on (neither DISPLAY nor "
+                     "WAYLAND_DISPLAY is set); run it in a desktop session, or under xvfb-run "
+                     "for a virtual screen");
+}
+
+TEST_CASE("subject-window flags are checked before anything opens") {
+  check({"run", kDemo, "--subject", "S1", "--observer", "human", "--light-field-view", "eye"},
+        "depthcue run: --light-field-view 'eye': not one of: framelets, pilot");
+  check({"run", kDemo, "--subject", "S1", "--observer", "human", "--eye", "0,0,900"},
+        "depthcue run: --eye places the pilot view's simulated eye: give --light-field-view "
+        "pilot");
+  check({"run", kDemo, "--subject", "S1", "--observer", "human", "--light-field-view", "pilot",
+         "--eye", "0,900"},
+        "depthcue run: --eye: '0,900' is not X,Y,Z (numbers in mm)");
+  check({"run", kFocus, "--subject", "S1", "--observer", "human", "--focus-settings", "1,2"},
+        "depthcue run: --focus-settings: with --observer human the experimenter types each "
+        "setting in the subject window");
+  check({"console", kDemo, kFocus}, "depthcue console: takes at most one PROTOCOL.xml");
+}
