@@ -330,6 +330,7 @@ TEST_CASE("branch counting on the 2D monitor: a typed count with Backspace and E
         test::pumpUntil([] { return false; }, 0.05);
         for (const char digit : std::to_string(truth)) {
           input.tap(std::string(1, digit));
+          test::pumpUntil([] { return false; }, 0.03); // a second press of one key is no repeat
         }
         input.tap("9");
         test::pumpUntil([] { return false; }, 0.05);
@@ -341,6 +342,7 @@ TEST_CASE("branch counting on the 2D monitor: a typed count with Backspace and E
       } else {
         for (const char digit : std::to_string(truth + 1)) {
           input.tap(std::string(1, digit));
+          test::pumpUntil([] { return false; }, 0.03);
         }
         input.tap("KP_Enter");
       }
@@ -367,4 +369,93 @@ TEST_CASE("branch counting on the 2D monitor: a typed count with Backspace and E
   CHECK(std::stod(contents.rows[0][col("rotation_ms")]) > 0.0);
   CHECK(std::stod(contents.rows[1][col("rotation_deg")]) == 0.0);
   CHECK(contents.rows[0][col("frames_shown")] == "60");
+}
+
+TEST_CASE("a person's session of demo.xml on the light field's pilot view records what the same "
+          "answers give headless",
+          "[gui]") {
+  test::guiApplication();
+  const protocols::Protocol protocol = protocols::loadProtocol(kDemo); // the 96-projector display
+  const auto controller = experiments::makeController(protocol.controller());
+  controller->configure(protocol);
+  Dir headless("pilot-headless");
+  ScriptedObserver scripted;
+  const experiments::SessionResult reference =
+      experiments::runSession(protocol, *controller, scripted, sessionIn(headless.path, "S4"));
+
+  Dir human("pilot");
+  gui::SubjectWindow window(protocol.display(), fullScreen(gui::LightFieldView::Pilot));
+  window.open();
+  gui::HumanSession session(protocol, *controller, sessionIn(human.path, "S4"), window);
+  ScriptedSubject subject(session, protocol);
+  session.start();
+  REQUIRE(test::pumpUntil([&] { return subject.ended; }, 600.0));
+  CHECK_FALSE(subject.aborted);
+  CHECK(test::rowsWithout(session.result().resultsFile, test::measuredColumns()) ==
+        test::rowsWithout(reference.resultsFile, test::measuredColumns()));
+  const results::SessionFileContents contents =
+      results::readSessionFile(session.result().resultsFile);
+  const std::size_t onset = results::columnPosition(contents.header, "onset_s");
+  const std::size_t rt = results::columnPosition(contents.header, "reaction_time_ms");
+  for (const auto& row : contents.rows) {
+    CHECK_FALSE(row[onset].empty());
+    CHECK(std::stod(row[rt]) > 0.0);
+  }
+}
+
+TEST_CASE("focus squares: the experimenter types each photograph's camera focus setting", "[gui]") {
+  test::guiApplication();
+  const fs::path display = kSource / "tests" / "gui" / "data" / "monitor-small.xml";
+  const protocols::Protocol protocol =
+      protocols::loadProtocol(kSource / "protocols" / "experiments" / "focus_squares.xml")
+          .withDisplay(protocols::loadDisplay(display), sha256FileHex(display));
+  const auto controller = experiments::makeController(protocol.controller());
+  controller->configure(protocol);
+  Dir dir("focus");
+  gui::SubjectWindow window(protocol.display(), fullScreen());
+  window.open();
+  gui::HumanSession session(protocol, *controller, sessionIn(dir.path, "S5"), window);
+  test::XKeyboard input;
+  const std::vector<std::vector<std::string>> typed = {
+      {"5", "4", "0"}, {"6", "0", "0", "period", "5"}, {"6", "minus", "BackSpace", "6", "0"}};
+  std::size_t trial = 0;
+  bool ended = false;
+  QObject::connect(&session, &gui::HumanSession::sessionFinished, [&](bool) { ended = true; });
+  QObject::connect(&session, &gui::HumanSession::trialRecorded, [&] { ++trial; });
+  bool answering = false;
+  QObject::connect(&session, &gui::HumanSession::waitingForInput, [&] {
+    QTimer::singleShot(15, [&] {
+      if (ended) {
+        return;
+      }
+      if (session.onScreen()) {
+        input.tap("space");
+        return;
+      }
+      if (answering) {
+        return; // each typed key redraws the entry; the keys below are sent once
+      }
+      answering = true;
+      for (const std::string& key : typed.at(trial)) {
+        input.tap(key);
+        // A person does not hit a key twice within a millisecond; X (and Qt) would take a
+        // release and press with one time stamp for auto-repeat.
+        test::pumpUntil([] { return false; }, 0.03);
+      }
+      input.tap("Return");
+    });
+  });
+  QObject::connect(&session, &gui::HumanSession::trialRecorded, [&] { answering = false; });
+  session.start();
+  REQUIRE(test::pumpUntil([&] { return ended; }, 120.0));
+  const results::SessionFileContents contents =
+      results::readSessionFile(session.result().resultsFile);
+  const std::size_t response = results::columnPosition(contents.header, "response");
+  const std::size_t setting = results::columnPosition(contents.header, "focusSetting");
+  REQUIRE(contents.rows.size() == 3);
+  CHECK(contents.rows[0][setting] == "near");
+  CHECK(contents.rows[0][response] == "540");
+  CHECK(contents.rows[1][response] == "600.5");
+  CHECK(contents.rows[2][response] == "660");
+  CHECK(contents.rows[2][results::columnPosition(contents.header, "correct")].empty());
 }
