@@ -21,7 +21,7 @@
   <practice trials="3" level="100"/>
   <screens>
     <instructions text="Two rectangles appear. Move your head if you like, then press Left or Right for the one in front."/>
-    <break everyTrials="40" text="Short break. Press a key to go on."/>
+    <break everyTrials="40" text="Short break. Press Space to go on."/>
     <end text="Thank you."/>
   </screens>
   <exposure durationMs="4000" after="hold"/>

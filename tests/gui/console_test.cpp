@@ -172,3 +172,46 @@ TEST_CASE("the console runs a session end to end, refuses an existing subject un
   CHECK_THAT(analysis, Catch::Contains("psychometric fit (gauss): correct ~ stimulus_level"));
   saveScreenshot(console, "console-analyzed.png");
 }
+
+TEST_CASE("the console follows a model observer's staircase session live in the subject window",
+          "[gui]") {
+  test::guiApplication();
+  test::Dir dir("console-staircase");
+  std::ifstream in(kSource / "protocols" / "experiments" / "depth_discrimination_staircase.xml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  // Short: 50 ms exposures, at most 15 trials a track.
+  xml.replace(xml.find(R"(durationMs="4000")"), 17, R"(durationMs="50")");
+  for (std::size_t at = xml.find(R"(maxTrials="60")"); at != std::string::npos;
+       at = xml.find(R"(maxTrials="60")")) {
+    xml.replace(at, 14, R"(maxTrials="15")");
+  }
+  fs::create_directories(dir.path / "experiments");
+  fs::copy(kSource / "protocols" / "displays", dir.path / "displays", fs::copy_options::recursive);
+  const fs::path protocol = dir.path / "experiments" / "staircase.xml";
+  std::ofstream(protocol) << xml;
+
+  gui::ConsoleWindow console(services());
+  console.show();
+  console.setOutputFolder(QString::fromStdString((dir.path / "results").string()));
+  console.setDisplayFile(QString::fromStdString(kSmall.string()));
+  console.loadProtocol(QString::fromStdString(protocol.string()));
+  REQUIRE(console.protocolValid());
+  console.setObserver("model");
+  bool ended = false;
+  bool aborted = true;
+  QObject::connect(&console, &gui::ConsoleWindow::sessionEnded, [&](bool a) {
+    ended = true;
+    aborted = a;
+  });
+  REQUIRE(console.start());
+  REQUIRE(test::pumpUntil([&] { return ended; }, 300.0));
+  CHECK_FALSE(aborted);
+  const auto tracks = console.trackPoints();
+  CHECK(tracks.size() == 2);
+  CHECK(tracks.at("from-above") == 15);
+  CHECK(tracks.at("from-below") == 15);
+  CHECK_THAT(console.summaryText().toStdString(), Catch::StartsWith("complete: 33 trial(s)"));
+  saveScreenshot(console, "console-staircase.png");
+}

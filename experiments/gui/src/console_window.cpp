@@ -51,6 +51,13 @@ public:
     update();
   }
   bool empty() const { return series_.empty(); }
+  std::map<std::string, std::size_t> counts() const {
+    std::map<std::string, std::size_t> out;
+    for (const auto& [name, levels] : series_) {
+      out[name] = levels.size();
+    }
+    return out;
+  }
 
 protected:
   void paintEvent(QPaintEvent*) override {
@@ -766,6 +773,10 @@ void ConsoleWindow::updateButtons() {
   resumeButton_->setEnabled(running && session_->paused());
   abortButton_->setEnabled(running);
   analyzeButton_->setEnabled(!running);
+}
+
+std::map<std::string, std::size_t> ConsoleWindow::trackPoints() const {
+  return tracks_->counts();
 }
 
 QString ConsoleWindow::validationText() const {

@@ -119,6 +119,12 @@ void HumanSession::step() {
     case experiments::SessionStep::Kind::Screen:
       phase_ = Phase::Screen;
       showPhase();
+      if (model_ != nullptr) {
+        // A model observer reads the screen and goes on, as it does headless.
+        model_->showScreen(current_->screen, current_->text);
+        phase_ = Phase::Idle;
+        QTimer::singleShot(0, this, &HumanSession::step);
+      }
       return;
     case experiments::SessionStep::Kind::Trial:
       presentTrial();

@@ -75,6 +75,8 @@ public:
   QString analysisText() const;
   QString suggestedSubject() const;
   bool protocolValid() const { return controller_ != nullptr; }
+  // Points in the adaptive-track plot, per track.
+  std::map<std::string, std::size_t> trackPoints() const;
   HumanSession* session() const { return session_.get(); }
   SubjectWindow* subjectWindow() const { return window_.get(); }
 
