@@ -30,6 +30,7 @@ glm::dmat4 orbitMatrix(const OrbitRotation& orbit) {
   glm::dmat4 m = glm::translate(glm::dmat4(1.0), orbit.centreMm);
   m = glm::rotate(m, orbit.pitchRad, glm::dvec3(1.0, 0.0, 0.0));
   m = glm::rotate(m, orbit.yawRad, glm::dvec3(0.0, 1.0, 0.0));
+  m = glm::scale(m, glm::dvec3(orbit.zoom));
   return glm::translate(m, -orbit.centreMm);
 }
 

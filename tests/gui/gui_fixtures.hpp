@@ -54,6 +54,8 @@ public:
   // The pointer, in screen pixels, and the left button.
   void moveTo(int x, int y);
   void leftButton(bool down);
+  // Wheel steps away from the user (positive) or towards (negative).
+  void wheel(int steps);
 
 private:
   void send(const std::string& keysym, bool down);

@@ -292,6 +292,7 @@ TEST_CASE("branch counting on the 2D monitor: a typed count with Backspace and E
   std::vector<gui::TrialReport> reports;
   bool ended = false;
   bool typedShot = false;
+  bool zoomChanged = false;
   int step = 0;
   QObject::connect(&session, &gui::HumanSession::trialRecorded,
                    [&](const gui::TrialReport& r) { reports.push_back(r); });
@@ -328,6 +329,10 @@ TEST_CASE("branch counting on the 2D monitor: a typed count with Backspace and E
         }
         input.leftButton(false);
         test::pumpUntil([] { return false; }, 0.05);
+        const renderer::Image8 beforeZoom = window.lastCapture();
+        input.wheel(3);
+        test::pumpUntil([] { return false; }, 0.1);
+        zoomChanged = window.lastCapture().pixels != beforeZoom.pixels;
         for (const char digit : std::to_string(truth)) {
           input.tap(std::string(1, digit));
           test::pumpUntil([] { return false; }, 0.03); // a second press of one key is no repeat
@@ -353,6 +358,7 @@ TEST_CASE("branch counting on the 2D monitor: a typed count with Backspace and E
   REQUIRE(test::pumpUntil([&] { return ended; }, 120.0));
   REQUIRE(reports.size() == 2);
   CHECK(typedShot);
+  CHECK(zoomChanged); // the wheel zoomed the held scene
   CHECK(reports[0].correct == true);
   CHECK(reports[1].correct == false);
 

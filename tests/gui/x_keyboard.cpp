@@ -1,5 +1,7 @@
 #include "gui_fixtures.hpp"
 
+#include <cstdlib>
+
 #include <X11/Xlib.h>
 #include <X11/extensions/XTest.h>
 
@@ -39,6 +41,16 @@ void XKeyboard::moveTo(int x, int y) {
 void XKeyboard::leftButton(bool down) {
   auto* display = static_cast<Display*>(display_);
   XTestFakeButtonEvent(display, 1, down ? True : False, CurrentTime);
+  XFlush(display);
+}
+
+void XKeyboard::wheel(int steps) {
+  auto* display = static_cast<Display*>(display_);
+  const unsigned button = steps > 0 ? 4 : 5; // X's wheel buttons
+  for (int i = 0; i < std::abs(steps); ++i) {
+    XTestFakeButtonEvent(display, button, True, CurrentTime);
+    XTestFakeButtonEvent(display, button, False, CurrentTime);
+  }
   XFlush(display);
 }
 

@@ -396,3 +396,19 @@ TEST_CASE("out-of-range detection names the projectors that draw part of a box o
   REQUIRE(behind.size() == 2);
   CHECK_FALSE(behind[0].projectable);
 }
+
+TEST_CASE("the orbit's zoom scales the scene about its centre") {
+  pr::MonitorDisplay m;
+  m.widthMm = 500.0;
+  m.heightMm = 300.0;
+  m.viewingDistanceMm = 600.0;
+  OrbitRotation zoomed;
+  zoomed.centreMm = {0.0, 0.0, -100.0};
+  zoomed.zoom = 2.0;
+  // (10, 0, -100) is 10 mm right of the centre: twice that after the zoom, the centre stays.
+  const glm::dvec4 p = orbitMatrix(zoomed) * glm::dvec4(10, 0, -100, 1);
+  CHECK(p.x == Approx(20.0).epsilon(1e-12));
+  CHECK(p.z == Approx(-100.0).epsilon(1e-12));
+  const glm::dvec4 c = orbitMatrix(zoomed) * glm::dvec4(0, 0, -100, 1);
+  CHECK(c.x == Approx(0.0).margin(1e-12));
+}

@@ -55,6 +55,7 @@ HumanSession::HumanSession(const protocols::Protocol& protocol,
     collector_->keyReleased(name, repeat);
   };
   listener.dragged = [this](double dx, double dy, double t) { onDragged(dx, dy, t); };
+  listener.wheel = [this](double steps) { onWheel(steps); };
   listener.closeRequested = [this] {
     if (phase_ == Phase::Exposure) {
       abortAsked_ = true;
@@ -276,6 +277,22 @@ void HumanSession::onDragged(double dxPx, double dyPx, double timeS) {
   }
   lastDragS_ = timeS;
   orbit_ = next;
+  window_.setOrbit(orbit_);
+  if (phase_ == Phase::Answer) {
+    if (entryKindOf(protocol_, controller_) == EntryKind::Keys) {
+      window_.rerender();
+    } else {
+      window_.rerender(entryOverlay());
+    }
+  }
+}
+
+void HumanSession::onWheel(double steps) {
+  if (!mouseRotation_ || paused_ || (phase_ != Phase::Exposure && phase_ != Phase::Answer)) {
+    return;
+  }
+  // 10 % per wheel step, within a quarter and four times the scene's size.
+  orbit_.zoom = std::clamp(orbit_.zoom * std::pow(1.1, steps), 0.25, 4.0);
   window_.setOrbit(orbit_);
   if (phase_ == Phase::Answer) {
     if (entryKindOf(protocol_, controller_) == EntryKind::Keys) {

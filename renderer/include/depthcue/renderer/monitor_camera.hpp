@@ -29,6 +29,7 @@ struct OrbitRotation {
   double yawRad = 0.0;
   double pitchRad = 0.0;
   glm::dvec3 centreMm{0.0};
+  double zoom = 1.0; // the mouse wheel's zoom: the scene scaled by this about centreMm
 };
 
 struct CameraMatrices {
@@ -40,7 +41,7 @@ struct CameraMatrices {
 // The monitor's visible image area as a rectangle centred on the origin.
 protocols::ScreenRectMm monitorScreenRect(const protocols::MonitorDisplay& monitor);
 
-// T(c) · Rx(pitch) · Ry(yaw) · T(−c): the orbit as a model transform of the scene.
+// T(c) · Rx(pitch) · Ry(yaw) · S(zoom) · T(−c): the orbit as a model transform of the scene.
 glm::dmat4 orbitMatrix(const OrbitRotation& orbit);
 
 // Off-axis perspective frustum from `eyeMm` (z > 0) through `screen` (in the plane z = 0):

@@ -11,8 +11,8 @@
 //
 // "2D with mouse" (branch counting's rotation=mouse on a monitor): dragging with the left
 // button turns the scene (yaw with horizontal, pitch with vertical movement, 0.25° per pixel,
-// about the screen centre) and the wheel has no effect; the row logs the total rotation angle
-// and the time spent dragging.
+// about the screen centre) and the wheel zooms (10 % a step, 0.25× to 4×); the row logs the
+// total rotation angle and the time spent dragging.
 
 #include "depthcue/experiments/observer.hpp"
 #include "depthcue/experiments/session.hpp"
@@ -87,6 +87,7 @@ private:
   void presentTrial();
   void onKeyPressed(const std::string& keyName, int qtKey, bool autoRepeat, double timeS);
   void onDragged(double dxPx, double dyPx, double timeS);
+  void onWheel(double steps);
   void finishTrial(const experiments::Answer& answer);
   void showPauseMenu();
   void showPhase();
