@@ -6,6 +6,7 @@
 
 #include "depthcue/core/sha256.hpp"
 #include "depthcue/experiments/session.hpp"
+#include "depthcue/experiments/session_setup.hpp"
 #include "depthcue/gui/console_window.hpp"
 #include "depthcue/results/session_writer.hpp"
 
@@ -51,6 +52,25 @@ gui::ConsoleServices services() {
   return s;
 }
 
+// The text of a bundled protocol.
+std::string bundled(const std::string& name) {
+  std::ifstream in(kSource / "protocols" / "experiments" / name);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// `xml` as <dir>/experiments/<name> in the bundled layout (the display files it names in
+// <dir>/displays/).
+fs::path writeProtocol(const fs::path& dir, const std::string& name, const std::string& xml) {
+  fs::create_directories(dir / "experiments");
+  fs::copy(kSource / "protocols" / "displays", dir / "displays",
+           fs::copy_options::recursive | fs::copy_options::skip_existing);
+  const fs::path file = dir / "experiments" / name;
+  std::ofstream(file) << xml;
+  return file;
+}
+
 void saveScreenshot(QWidget& widget, const std::string& name) {
   QCoreApplication::processEvents();
   REQUIRE(widget.grab().save(QString::fromStdString((test::screenshotDir() / name).string())));
@@ -61,16 +81,9 @@ void saveScreenshot(QWidget& widget, const std::string& name) {
 TEST_CASE("the console shows a broken protocol's error at its file, line and column", "[gui]") {
   test::guiApplication();
   test::Dir dir("console-broken");
-  std::ifstream in(kDemo);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string xml = text.str();
+  std::string xml = bundled("demo.xml");
   xml.replace(xml.find(R"(repetitions="6")"), 15, R"(repetitions="six")");
-  // The bundled layout: protocols in experiments/, the display files they name in displays/.
-  fs::create_directories(dir.path / "experiments");
-  fs::copy(kSource / "protocols" / "displays", dir.path / "displays", fs::copy_options::recursive);
-  const fs::path broken = dir.path / "experiments" / "broken.xml";
-  std::ofstream(broken) << xml;
+  const fs::path broken = writeProtocol(dir.path, "broken.xml", xml);
 
   gui::ConsoleWindow console(services());
   console.show();
@@ -97,8 +110,7 @@ TEST_CASE("the console runs a session end to end, refuses an existing subject un
   test::Dir dir("console-session");
   const protocols::Protocol protocol = protocols::loadProtocol(kDemo).withDisplay(
       protocols::loadDisplay(kSmall), sha256FileHex(kSmall));
-  const auto controller = experiments::makeController(protocol.controller());
-  controller->configure(protocol);
+  const auto controller = experiments::configuredController(protocol);
   test::Dir reference("console-reference");
   test::ScriptedObserver scripted;
   experiments::SessionOptions referenceOptions;
@@ -177,20 +189,14 @@ TEST_CASE("the console follows a model observer's staircase session live in the 
           "[gui]") {
   test::guiApplication();
   test::Dir dir("console-staircase");
-  std::ifstream in(kSource / "protocols" / "experiments" / "depth_discrimination_staircase.xml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string xml = text.str();
+  std::string xml = bundled("depth_discrimination_staircase.xml");
   // Short: 50 ms exposures, at most 15 trials a track.
   xml.replace(xml.find(R"(durationMs="4000")"), 17, R"(durationMs="50")");
   for (std::size_t at = xml.find(R"(maxTrials="60")"); at != std::string::npos;
        at = xml.find(R"(maxTrials="60")")) {
     xml.replace(at, 14, R"(maxTrials="15")");
   }
-  fs::create_directories(dir.path / "experiments");
-  fs::copy(kSource / "protocols" / "displays", dir.path / "displays", fs::copy_options::recursive);
-  const fs::path protocol = dir.path / "experiments" / "staircase.xml";
-  std::ofstream(protocol) << xml;
+  const fs::path protocol = writeProtocol(dir.path, "staircase.xml", xml);
 
   gui::ConsoleWindow console(services());
   console.show();

@@ -8,6 +8,7 @@
 #include "depthcue/core/sha256.hpp"
 #include "depthcue/experiments/controller.hpp"
 #include "depthcue/experiments/session.hpp"
+#include "depthcue/experiments/session_setup.hpp"
 #include "depthcue/gui/human_session.hpp"
 #include "depthcue/gui/subject_window.hpp"
 #include "depthcue/renderer/gl_context.hpp"
@@ -85,6 +86,14 @@ int maxDifference(const renderer::Image8& a, const renderer::Image8& b) {
   return worst;
 }
 
+// The scripted answers' session run headless: what the person's session must record.
+experiments::SessionResult scriptedHeadless(const protocols::Protocol& protocol,
+                                            const experiments::Controller& controller,
+                                            const experiments::SessionOptions& options) {
+  ScriptedObserver scripted;
+  return experiments::runSession(protocol, controller, scripted, options);
+}
+
 } // namespace
 
 TEST_CASE("a person's session of demo.xml in the subject window records what the same answers "
@@ -92,13 +101,11 @@ TEST_CASE("a person's session of demo.xml in the subject window records what the
           "[gui]") {
   test::guiApplication();
   const protocols::Protocol protocol = demoOn("monitor-small.xml");
-  const auto controller = experiments::makeController(protocol.controller());
-  controller->configure(protocol);
+  const auto controller = experiments::configuredController(protocol);
 
   Dir headless("headless");
-  ScriptedObserver scripted;
   const experiments::SessionResult reference =
-      experiments::runSession(protocol, *controller, scripted, sessionIn(headless.path, "S1"));
+      scriptedHeadless(protocol, *controller, sessionIn(headless.path, "S1"));
 
   Dir human("human");
   gui::SubjectWindow window(protocol.display(), fullScreen());
@@ -216,13 +223,11 @@ TEST_CASE("Escape pauses with a menu, abort keeps every answer, and the session 
           "[gui]") {
   test::guiApplication();
   const protocols::Protocol protocol = demoOn("stereo-small.xml");
-  const auto controller = experiments::makeController(protocol.controller());
-  controller->configure(protocol);
+  const auto controller = experiments::configuredController(protocol);
   // The uninterrupted reference first: EGL cannot be made current while a window's context is.
   Dir headless("abort-headless");
-  ScriptedObserver scripted;
   const experiments::SessionResult reference =
-      experiments::runSession(protocol, *controller, scripted, sessionIn(headless.path, "S2"));
+      scriptedHeadless(protocol, *controller, sessionIn(headless.path, "S2"));
   Dir dir("abort");
   fs::path file;
   {
@@ -282,8 +287,7 @@ TEST_CASE("branch counting on the 2D monitor: a typed count with Backspace and E
   const protocols::Protocol protocol =
       protocols::loadProtocol(kSource / "protocols" / "experiments" / "branch_counting.xml")
           .withDisplay(protocols::loadDisplay(display), sha256FileHex(display));
-  const auto controller = experiments::makeController(protocol.controller());
-  controller->configure(protocol);
+  const auto controller = experiments::configuredController(protocol);
   Dir dir("branches");
   gui::SubjectWindow window(protocol.display(), fullScreen());
   window.open();
@@ -382,12 +386,10 @@ TEST_CASE("a person's session of demo.xml on the light field's pilot view record
           "[gui]") {
   test::guiApplication();
   const protocols::Protocol protocol = protocols::loadProtocol(kDemo); // the 96-projector display
-  const auto controller = experiments::makeController(protocol.controller());
-  controller->configure(protocol);
+  const auto controller = experiments::configuredController(protocol);
   Dir headless("pilot-headless");
-  ScriptedObserver scripted;
   const experiments::SessionResult reference =
-      experiments::runSession(protocol, *controller, scripted, sessionIn(headless.path, "S4"));
+      scriptedHeadless(protocol, *controller, sessionIn(headless.path, "S4"));
 
   Dir human("pilot");
   gui::SubjectWindow window(protocol.display(), fullScreen(gui::LightFieldView::Pilot));
@@ -415,8 +417,7 @@ TEST_CASE("focus squares: the experimenter types each photograph's camera focus 
   const protocols::Protocol protocol =
       protocols::loadProtocol(kSource / "protocols" / "experiments" / "focus_squares.xml")
           .withDisplay(protocols::loadDisplay(display), sha256FileHex(display));
-  const auto controller = experiments::makeController(protocol.controller());
-  controller->configure(protocol);
+  const auto controller = experiments::configuredController(protocol);
   Dir dir("focus");
   gui::SubjectWindow window(protocol.display(), fullScreen());
   window.open();

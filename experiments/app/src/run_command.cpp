@@ -30,6 +30,19 @@ std::vector<std::string> splitList(std::string_view text) {
   return items;
 }
 
+// The last line of a session, and the exit code: 1 for an aborted (resumable) one.
+int reportEnd(const experiments::SessionResult& result, Streams& io) {
+  if (result.aborted) {
+    io.out << fmt::format("aborted after {} trial(s); continue with --resume {}\n",
+                          result.rowsResumed + result.rowsWritten, result.resultsFile.string());
+    return 1;
+  }
+  io.out << fmt::format("done: {} trial(s) in {} (provenance {})\n",
+                        result.rowsResumed + result.rowsWritten, result.resultsFile.string(),
+                        result.sidecarFile.string());
+  return 0;
+}
+
 std::string reportLine(const gui::TrialReport& r) {
   std::string line = fmt::format("trial {}/{}", r.trialIndex + 1, r.plannedTrials);
   line += r.practice ? "  practice" : fmt::format("  block {}", r.block);
@@ -80,16 +93,7 @@ int runHuman(const protocols::Protocol& protocol, const experiments::Controller&
   if (session.failure()) {
     std::rethrow_exception(session.failure());
   }
-  const experiments::SessionResult& result = session.result();
-  if (result.aborted) {
-    io.out << fmt::format("aborted after {} trial(s); continue with --resume {}\n",
-                          result.rowsResumed + result.rowsWritten, result.resultsFile.string());
-    return 1;
-  }
-  io.out << fmt::format("done: {} trial(s) in {} (provenance {})\n",
-                        result.rowsResumed + result.rowsWritten, result.resultsFile.string(),
-                        result.sidecarFile.string());
-  return 0;
+  return reportEnd(session.result(), io);
 }
 
 int runRun(Args& args, Streams& io) {
@@ -177,15 +181,7 @@ int runRun(Args& args, Streams& io) {
     io.err << fmt::format("note: dropped a torn last line ({} bytes) of {}\n",
                           result.tornBytesDropped, result.resultsFile.string());
   }
-  if (result.aborted) {
-    io.out << fmt::format("aborted after {} trial(s); continue with --resume {}\n",
-                          result.rowsResumed + result.rowsWritten, result.resultsFile.string());
-    return 1;
-  }
-  io.out << fmt::format("done: {} trial(s) in {} (provenance {})\n",
-                        result.rowsResumed + result.rowsWritten, result.resultsFile.string(),
-                        result.sidecarFile.string());
-  return 0;
+  return reportEnd(result, io);
 }
 
 } // namespace

@@ -9,26 +9,6 @@
 
 namespace depthcue::app {
 
-protocols::Protocol loadProtocolOn(const std::string& protocolFile,
-                                   const std::optional<std::string>& displayFile) {
-  protocols::Protocol protocol = protocols::loadProtocol(protocolFile);
-  if (!displayFile) {
-    return protocol;
-  }
-  return protocol.withDisplay(protocols::loadDisplay(*displayFile), sha256FileHex(*displayFile));
-}
-
-std::unique_ptr<experiments::Controller> configuredController(const protocols::Protocol& protocol) {
-  std::unique_ptr<experiments::Controller> controller;
-  try {
-    controller = experiments::makeController(protocol.controller());
-  } catch (const InputError& e) {
-    throw InputError(fmt::format("{}: {}", protocol.experimentLocation(), e.what()));
-  }
-  controller->configure(protocol);
-  return controller;
-}
-
 std::unique_ptr<experiments::Observer> makeObserver(const Args& args, const std::string& name,
                                                     const protocols::Protocol& protocol,
                                                     const experiments::Controller& controller,

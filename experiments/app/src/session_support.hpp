@@ -7,6 +7,7 @@
 #include "depthcue/experiments/controller.hpp"
 #include "depthcue/experiments/observer.hpp"
 #include "depthcue/experiments/session.hpp"
+#include "depthcue/experiments/session_setup.hpp"
 #include "depthcue/protocols/protocol.hpp"
 
 #include <memory>
@@ -16,12 +17,8 @@
 
 namespace depthcue::app {
 
-// The protocol, on `displayFile` instead of its own display when given.
-protocols::Protocol loadProtocolOn(const std::string& protocolFile,
-                                   const std::optional<std::string>& displayFile);
-
-// The protocol's controller, configured (errors name the protocol's locations).
-std::unique_ptr<experiments::Controller> configuredController(const protocols::Protocol& protocol);
+using experiments::configuredController;
+using experiments::loadProtocolOn;
 
 // "model" gives the protocol's model observer for the display; experiments without answers
 // take the experimenter's entries (`focusSettings`, else the focusSetting factor).

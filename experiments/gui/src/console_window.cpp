@@ -5,6 +5,7 @@
 #include "depthcue/core/sha256.hpp"
 #include "depthcue/experiments/model_observer.hpp"
 #include "depthcue/experiments/session.hpp"
+#include "depthcue/experiments/session_setup.hpp"
 #include "depthcue/experiments/trial_plan.hpp"
 #include "depthcue/results/csv_reader.hpp"
 
@@ -382,18 +383,12 @@ void ConsoleWindow::loadProtocol(const QString& path) {
   protocol_.reset();
   controller_.reset();
   try {
-    protocols::Protocol protocol = protocols::loadProtocol(path.toStdString());
-    if (!displayEdit_->text().isEmpty()) {
-      const std::string display = displayEdit_->text().toStdString();
-      protocol = protocol.withDisplay(protocols::loadDisplay(display), sha256FileHex(display));
-    }
-    std::unique_ptr<experiments::Controller> controller;
-    try {
-      controller = experiments::makeController(protocol.controller());
-    } catch (const InputError& e) {
-      throw InputError(fmt::format("{}: {}", protocol.experimentLocation(), e.what()));
-    }
-    controller->configure(protocol);
+    const std::optional<std::string> display =
+        displayEdit_->text().isEmpty() ? std::nullopt
+                                       : std::optional(displayEdit_->text().toStdString());
+    protocols::Protocol protocol = experiments::loadProtocolOn(path.toStdString(), display);
+    std::unique_ptr<experiments::Controller> controller =
+        experiments::configuredController(protocol);
     const experiments::TrialPlan plan = experiments::planTrials(protocol, 1);
     std::size_t practice = 0;
     for (const experiments::PlannedTrial& t : plan.trials) {

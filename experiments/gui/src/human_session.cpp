@@ -277,13 +277,15 @@ void HumanSession::onDragged(double dxPx, double dyPx, double timeS) {
   }
   lastDragS_ = timeS;
   orbit_ = next;
+  showOrbit();
+}
+
+void HumanSession::showOrbit() {
   window_.setOrbit(orbit_);
   if (phase_ == Phase::Answer) {
-    if (entryKindOf(protocol_, controller_) == EntryKind::Keys) {
-      window_.rerender();
-    } else {
-      window_.rerender(entryOverlay());
-    }
+    // The held stimulus redrawn at once; during the exposure the next frame shows it.
+    window_.rerender(entryKindOf(protocol_, controller_) == EntryKind::Keys ? std::string()
+                                                                            : entryOverlay());
   }
 }
 
@@ -293,14 +295,7 @@ void HumanSession::onWheel(double steps) {
   }
   // 10 % per wheel step, within a quarter and four times the scene's size.
   orbit_.zoom = std::clamp(orbit_.zoom * std::pow(1.1, steps), 0.25, 4.0);
-  window_.setOrbit(orbit_);
-  if (phase_ == Phase::Answer) {
-    if (entryKindOf(protocol_, controller_) == EntryKind::Keys) {
-      window_.rerender();
-    } else {
-      window_.rerender(entryOverlay());
-    }
-  }
+  showOrbit();
 }
 
 void HumanSession::finishTrial(const experiments::Answer& given) {

@@ -88,6 +88,7 @@ private:
   void onKeyPressed(const std::string& keyName, int qtKey, bool autoRepeat, double timeS);
   void onDragged(double dxPx, double dyPx, double timeS);
   void onWheel(double steps);
+  void showOrbit();
   void finishTrial(const experiments::Answer& answer);
   void showPauseMenu();
   void showPhase();

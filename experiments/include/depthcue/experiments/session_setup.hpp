@@ -1,0 +1,22 @@
+#pragma once
+
+// What every way of starting a session shares (the command line, the console, benchmarks):
+// the protocol on a chosen display, and its controller configured.
+
+#include "depthcue/experiments/controller.hpp"
+#include "depthcue/protocols/protocol.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace depthcue::experiments {
+
+// The protocol, on `displayFile` instead of its own display when given.
+protocols::Protocol loadProtocolOn(const std::string& protocolFile,
+                                   const std::optional<std::string>& displayFile);
+
+// The protocol's controller, configured (errors name the protocol's locations).
+std::unique_ptr<Controller> configuredController(const protocols::Protocol& protocol);
+
+} // namespace depthcue::experiments

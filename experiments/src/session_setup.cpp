@@ -1,0 +1,30 @@
+#include "depthcue/experiments/session_setup.hpp"
+
+#include "depthcue/core/error.hpp"
+#include "depthcue/core/sha256.hpp"
+
+#include <fmt/format.h>
+
+namespace depthcue::experiments {
+
+protocols::Protocol loadProtocolOn(const std::string& protocolFile,
+                                   const std::optional<std::string>& displayFile) {
+  protocols::Protocol protocol = protocols::loadProtocol(protocolFile);
+  if (!displayFile) {
+    return protocol;
+  }
+  return protocol.withDisplay(protocols::loadDisplay(*displayFile), sha256FileHex(*displayFile));
+}
+
+std::unique_ptr<Controller> configuredController(const protocols::Protocol& protocol) {
+  std::unique_ptr<Controller> controller;
+  try {
+    controller = makeController(protocol.controller());
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", protocol.experimentLocation(), e.what()));
+  }
+  controller->configure(protocol);
+  return controller;
+}
+
+} // namespace depthcue::experiments
