@@ -92,10 +92,9 @@ SessionResult runSession(const protocols::Protocol& protocol, const Controller& 
       }
       const RecordedTrial recorded = runner.record(*answer, presentation);
       if (options.onTrial) {
-        const TrialProgress progress{recorded.trialIndex, recorded.plannedTrials,
-                                     recorded.spec,       recorded.prepared,
-                                     recorded.answer,     recorded.score,
-                                     recorded.digest,     black ? &presenter.lastFrame() : nullptr};
+        TrialProgress progress;
+        static_cast<RecordedTrial&>(progress) = recorded;
+        progress.afterFrame = black ? &presenter.lastFrame() : nullptr;
         options.onTrial(progress);
       }
     }

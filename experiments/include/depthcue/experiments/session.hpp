@@ -29,16 +29,9 @@
 
 namespace depthcue::experiments {
 
-// What the session reports after each recorded trial.
-struct TrialProgress {
-  std::size_t trialIndex = 0;
-  std::size_t plannedTrials = 0;
-  const TrialSpec* spec = nullptr;
-  const PreparedTrial* prepared = nullptr;
-  const Answer* answer = nullptr;
-  const Score* score = nullptr;
-  const std::string* digest = nullptr;
-  // <exposure after="black">: the black frame presented after the exposure (null for "hold").
+// What the headless session reports after each recorded trial: the runner's record and,
+// for <exposure after="black">, the black frame presented after the exposure (null for "hold").
+struct TrialProgress : RecordedTrial {
   const PresentedFrame* afterFrame = nullptr;
 };
 
