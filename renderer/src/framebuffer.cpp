@@ -34,11 +34,14 @@ Framebuffer::Framebuffer(int width, int height, ColourFormat format)
                      height);
   glTextureParameteri(colour_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(colour_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glCreateRenderbuffers(1, &depth_);
-  glNamedRenderbufferStorage(depth_, GL_DEPTH_COMPONENT32F, width, height);
+  glCreateTextures(GL_TEXTURE_2D, 1, &depth_);
+  glTextureStorage2D(depth_, 1, GL_DEPTH_COMPONENT32F, width, height);
+  // Read with texelFetch (one texel per pixel), never filtered or compared.
+  glTextureParameteri(depth_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(depth_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glCreateFramebuffers(1, &framebuffer_);
   glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT0, colour_, 0);
-  glNamedFramebufferRenderbuffer(framebuffer_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  glNamedFramebufferTexture(framebuffer_, GL_DEPTH_ATTACHMENT, depth_, 0);
   const GLenum status = glCheckNamedFramebufferStatus(framebuffer_, GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
     throw GlUnavailableError(
@@ -48,7 +51,7 @@ Framebuffer::Framebuffer(int width, int height, ColourFormat format)
 
 Framebuffer::~Framebuffer() {
   glDeleteFramebuffers(1, &framebuffer_);
-  glDeleteRenderbuffers(1, &depth_);
+  glDeleteTextures(1, &depth_);
   glDeleteTextures(1, &colour_);
 }
 

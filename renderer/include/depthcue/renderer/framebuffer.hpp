@@ -1,7 +1,8 @@
 #pragma once
 
-// An offscreen render target: one colour texture (8-bit or float RGBA) and a depth buffer,
-// with readback to CPU images.
+// An offscreen render target: one colour texture (8-bit or float RGBA) and a depth texture
+// (32-bit float; a texture rather than a renderbuffer so the ray caster can read where the
+// scene's geometry lies), with readback to CPU images.
 
 #include "depthcue/renderer/gl.hpp"
 #include "depthcue/renderer/image.hpp"
@@ -23,6 +24,7 @@ public:
   int width() const { return width_; }
   int height() const { return height_; }
   GLuint colourTexture() const { return colour_; }
+  GLuint depthTexture() const { return depth_; }
   GLuint id() const { return framebuffer_; }
 
   // Binds for drawing and sets the viewport to the whole target.
