@@ -2,7 +2,7 @@
 // sides of every branch under a mask, so options are compile-time choices, not uniforms.
 //   RC_CLASS 0 post / 1 pre / 2 white; RC_LIGHTING 0/1; RC_GRADIENT 0 precomputed / 1 value /
 //   2 opacity; RC_SKIPPING 0/1; RC_OUTPUT 0 colour / 1 position / 2 normal; RC_JITTER 0/1;
-//   RC_LOD 0 level 0 / 1 explicit level.
+//   RC_LOD 0 level 0 / 1 explicit level; RC_GEOMETRY 0/1 (scene geometry under the volume).
 // Shared state of the volume ray caster: the parameter block (mirrored by RaycastUniforms in
 // renderer/src/volume_raycaster.cpp: std140, vec4/mat4/ivec4 members only, same order), the
 // textures, and the ray set-up of each display.
@@ -39,6 +39,13 @@ layout(binding = 3) uniform sampler2D preintTex;
 layout(binding = 4) uniform sampler3D cellTex; // r min, g max, b active (1) / skip (0)
 layout(binding = 5) uniform sampler2D noiseTex;
 layout(binding = 6) uniform sampler1D correctedTableTex; // premultiplied, opacity-corrected
+#if RC_GEOMETRY
+// The scene's geometry, drawn first for this view into textures laid out like the target (the
+// fragment at window pixel (x, y) reads texel (x, y)): what the ray is composited over, and the
+// window depth (glDepthRange 0..1; 1 where nothing was drawn) where the ray must stop.
+layout(binding = 7) uniform sampler2D geometryColourTex; // premultiplied RGBA
+layout(binding = 8) uniform sampler2D geometryDepthTex;
+#endif
 
 const int kClassPost = 0;
 const int kClassPre = 1;
@@ -54,7 +61,36 @@ struct Ray {
   float t1;
 };
 
-// The ray through this fragment, clipped to the box. False when it misses.
+// What the ray's colour is composited over: the geometry at this pixel, or the background.
+vec4 backdrop() {
+#if RC_GEOMETRY
+  return texelFetch(geometryColourTex, ivec2(gl_FragCoord.xy), 0);
+#else
+  return background;
+#endif
+}
+
+#if RC_GEOMETRY
+// Distance (mm) from the ray's origin to the geometry drawn at this pixel; 1e30 where none.
+// The geometry went through the same projection as the ray, so its depth is a point on the ray.
+float geometryDistanceMm(vec2 ndc, vec3 originMm, vec3 direction) {
+  float depth = texelFetch(geometryDepthTex, ivec2(gl_FragCoord.xy), 0).r;
+  if (depth >= 1.0) {
+    return 1e30;
+  }
+  float zNdc = 2.0 * depth - 1.0;
+  if (flags.x == 0) {
+    vec4 p = invViewProjection * vec4(ndc, zNdc, 1.0);
+    return dot(p.xyz / p.w - originMm, direction);
+  }
+  // Light field: projectLightField() gives NDC z = -z / V_z, and the ray leaves the screen
+  // plane z = 0, where its origin lies.
+  return -lfViewer.y * zNdc / direction.z;
+}
+#endif
+
+// The ray through this fragment, clipped to the box (and to the geometry in front of its far
+// end). False when it misses.
 bool setupRay(out Ray r) {
   vec2 ndc = (gl_FragCoord.xy - viewport.xy) / viewport.zw * 2.0 - 1.0;
   float tMin;
@@ -80,6 +116,9 @@ bool setupRay(out Ray r) {
     tMin = lfViewer.y / r.dWorld.z;
     tMax = e.z / r.dWorld.z;
   }
+#if RC_GEOMETRY
+  tMax = min(tMax, geometryDistanceMm(ndc, r.oWorld, r.dWorld));
+#endif
   r.o = (worldToTex * vec4(r.oWorld, 1.0)).xyz;
   r.d = mat3(worldToTex) * r.dWorld;
   vec3 safeD = mix(r.d, vec3(1e-20), lessThan(abs(r.d), vec3(1e-20)));

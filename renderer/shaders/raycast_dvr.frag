@@ -8,7 +8,7 @@ out vec4 fragColour;
 void main() {
   Ray r;
   if (!setupRay(r)) {
-    fragColour = background;
+    fragColour = backdrop();
     return;
   }
   float step = stepMm();
@@ -52,5 +52,5 @@ void main() {
       }
     }
   }
-  fragColour = acc + (1.0 - acc.a) * background;
+  fragColour = acc + (1.0 - acc.a) * backdrop();
 }

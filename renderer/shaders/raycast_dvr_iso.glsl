@@ -7,7 +7,7 @@ out vec4 fragColour;
 void main() {
   Ray r;
   if (!setupRay(r)) {
-    fragColour = background;
+    fragColour = backdrop();
     return;
   }
   float iso = params0.x;
@@ -69,5 +69,5 @@ void main() {
     prevV = v;
     havePrev = true;
   }
-  fragColour = acc + (1.0 - acc.a) * background;
+  fragColour = acc + (1.0 - acc.a) * backdrop();
 }

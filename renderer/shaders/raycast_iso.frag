@@ -9,7 +9,7 @@ out vec4 fragColour;
 void main() {
   Ray r;
   if (!setupRay(r)) {
-    fragColour = RC_OUTPUT == 0 ? background : vec4(0.0);
+    fragColour = RC_OUTPUT == 0 ? backdrop() : vec4(0.0);
     return;
   }
   float iso = params0.x;
@@ -54,7 +54,7 @@ void main() {
     havePrev = true;
   }
   if (tHit < 0.0) {
-    fragColour = RC_OUTPUT == 0 ? background : vec4(0.0);
+    fragColour = RC_OUTPUT == 0 ? backdrop() : vec4(0.0);
     return;
   }
   vec3 pHit = r.o + r.d * tHit;

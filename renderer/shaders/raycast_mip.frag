@@ -11,7 +11,7 @@ out vec4 fragColour;
 void main() {
   Ray r;
   if (!setupRay(r)) {
-    fragColour = background;
+    fragColour = backdrop();
     return;
   }
   float step = stepMm();
@@ -42,7 +42,7 @@ void main() {
     ++k;
   }
   if (vMax <= floorV) {
-    fragColour = background;
+    fragColour = backdrop();
     return;
   }
 #else
@@ -51,15 +51,19 @@ void main() {
     vMax = max(vMax, sampleValue(r.o + r.d * (tStart + float(k) * step)));
   }
   if (vMax < 0.0) {
-    fragColour = background;
+    fragColour = backdrop();
     return;
   }
 #endif
-#if RC_CLASS == 2
+#if RC_CLASS == 2 && RC_GEOMETRY
+  // White x value over geometry: the value is the opacity too (as in DVR's white class), or
+  // the box's empty parts would cover the geometry behind them in black.
+  vec4 c = vec4(vec3(vMax), clamp(vMax, 0.0, 1.0));
+#elif RC_CLASS == 2
   vec4 c = vec4(vec3(vMax), 1.0);
 #else
   vec4 t = tableColour(vMax);
   vec4 c = vec4(t.rgb * t.a, t.a);
 #endif
-  fragColour = c + (1.0 - c.a) * background;
+  fragColour = c + (1.0 - c.a) * backdrop();
 }

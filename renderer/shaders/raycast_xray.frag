@@ -1,12 +1,13 @@
 #version 450 core
-// X-ray: the weighted sum of the colour along the ray (order independent).
+// X-ray: the weighted sum of the colour along the ray (order independent). Emission without
+// absorption: it adds to what lies behind (the background, or the scene's geometry).
 #include "raycast_common.glsl"
 #include "raycast_classify.glsl"
 out vec4 fragColour;
 void main() {
   Ray r;
   if (!setupRay(r)) {
-    fragColour = background;
+    fragColour = backdrop();
     return;
   }
   float step = stepMm();
@@ -40,5 +41,5 @@ void main() {
     sum += c.rgb * c.a;
 #endif
   }
-  fragColour = vec4(background.rgb + sum * step * params1.x, 1.0);
+  fragColour = vec4(backdrop().rgb + sum * step * params1.x, 1.0);
 }

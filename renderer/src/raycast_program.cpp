@@ -36,13 +36,14 @@ GLuint compile(GLenum stage, const std::string& source, const char* name) {
 
 } // namespace
 
-std::string raycastDefines(const RaycastOptions& o) {
+std::string raycastDefines(const RaycastOptions& o, bool overGeometry) {
   return fmt::format("#define RC_CLASS {}\n#define RC_LIGHTING {}\n#define RC_GRADIENT {}\n"
                      "#define RC_SKIPPING {}\n#define RC_OUTPUT {}\n#define RC_JITTER {}\n"
-                     "#define RC_LOD {}\n",
+                     "#define RC_LOD {}\n#define RC_GEOMETRY {}\n",
                      static_cast<int>(o.classification), o.lighting.enabled ? 1 : 0,
                      static_cast<int>(o.gradient), o.emptySpaceSkipping ? 1 : 0,
-                     static_cast<int>(o.output), o.jitter ? 1 : 0, o.mipLevel > 0 ? 1 : 0);
+                     static_cast<int>(o.output), o.jitter ? 1 : 0, o.mipLevel > 0 ? 1 : 0,
+                     overGeometry ? 1 : 0);
 }
 
 GLuint compileRaycastProgram(const char* fragmentFile, const std::string& defines) {

@@ -1,5 +1,6 @@
 #include "depthcue/renderer/volume_raycaster.hpp"
 
+#include "depthcue/core/error.hpp"
 #include "depthcue/core/random.hpp"
 #include "depthcue/renderer/framebuffer.hpp"
 #include "depthcue/renderer/gl_context.hpp"
@@ -51,6 +52,9 @@ struct RaycastUniforms {
 static_assert(sizeof(RaycastUniforms) == 3 * 64 + 20 * 16);
 
 constexpr int kNoiseSize = 64;
+// Texture units of the geometry layer's colour and depth (raycast_common.glsl).
+constexpr GLuint kGeometryColourUnit = 7;
+constexpr GLuint kGeometryDepthUnit = 8;
 // Pre-integration tables are n × n: larger 1D tables are resampled to this many entries.
 constexpr std::size_t kMaxPreintegrationEntries = 512;
 
@@ -194,6 +198,9 @@ struct VolumeRaycaster::State {
   // What prepare() builds is current for the options, function and volume set: draws skip it.
   bool prepared = false;
   GLuint program = 0; // the compiled program for the current mode and defines
+  // Its variant over a geometry layer: compiled at the first such draw, so volume-only
+  // sessions never pay for it.
+  GLuint geometryProgram = 0;
 
   State() {
     glCreateVertexArrays(1, &vao);
@@ -221,9 +228,21 @@ struct VolumeRaycaster::State {
   State& operator=(const State&) = delete;
 
   double referenceMm() const { return std::min({spacingMm.x, spacingMm.y, spacingMm.z}); }
+  // The program of the current options (over a geometry layer or not), compiled once.
+  GLuint cachedProgram(bool overGeometry);
   void drawView(double stepMm, const RaySource& source, const ViewportPx& target,
-                const VolumeFrame& frame, int viewIndex);
+                const VolumeFrame& frame, int viewIndex, const Framebuffer* geometry);
 };
+
+GLuint VolumeRaycaster::State::cachedProgram(bool overGeometry) {
+  const auto key = std::pair(options.mode, raycastDefines(options, overGeometry));
+  auto found = programs.find(key);
+  if (found == programs.end()) {
+    found = programs.emplace(key, compileRaycastProgram(fragmentShaderOf(options.mode), key.second))
+                .first;
+  }
+  return found->second;
+}
 
 VolumeRaycaster::VolumeRaycaster() : state_(std::make_unique<State>()) {}
 VolumeRaycaster::~VolumeRaycaster() = default;
@@ -302,15 +321,8 @@ void VolumeRaycaster::prepare() {
     identity.points = {{0.0, {1.0, 1.0, 1.0, 0.0}}, {1.0, {1.0, 1.0, 1.0, 1.0}}};
     setTransferFunction(identity);
   }
-  const auto programKey = std::pair(o.mode, raycastDefines(o));
-  auto program = s.programs.find(programKey);
-  if (program == s.programs.end()) {
-    program =
-        s.programs
-            .emplace(programKey, compileRaycastProgram(fragmentShaderOf(o.mode), programKey.second))
-            .first;
-  }
-  s.program = program->second;
+  s.program = s.cachedProgram(false);
+  s.geometryProgram = 0;
   if (usesGradients(o) && o.gradient == GradientSource::Precomputed && !s.volume.hasGradients()) {
     s.volume.uploadGradients(*s.gradientSource);
   }
@@ -404,9 +416,17 @@ void VolumeRaycaster::prepare() {
 // reduced-resolution scratch target and a linear blit when the level of detail asks for it).
 void VolumeRaycaster::State::drawView(double stepMm, const RaySource& source,
                                       const ViewportPx& target, const VolumeFrame& frame,
-                                      int viewIndex) {
+                                      int viewIndex, const Framebuffer* geometry) {
   State& s = *this;
   const RaycastOptions& o = s.options;
+  if (geometry != nullptr && o.resolutionScale < 1.0) {
+    throw InputError(
+        "ray casting over scene geometry needs resolutionScale 1: the geometry layer is read "
+        "pixel for pixel");
+  }
+  if (geometry != nullptr && s.geometryProgram == 0) {
+    s.geometryProgram = s.cachedProgram(true);
+  }
   ViewportPx viewport = target;
   GLint targetFramebuffer = 0;
   const bool reduced = o.resolutionScale < 1.0;
@@ -472,7 +492,7 @@ void VolumeRaycaster::State::drawView(double stepMm, const RaySource& source,
   u.mipRange = glm::vec4(s.mipRange, 0.0f, 0.0f);
   glNamedBufferSubData(s.ubo, 0, sizeof(u), &u);
 
-  glUseProgram(s.program);
+  glUseProgram(geometry != nullptr ? s.geometryProgram : s.program);
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, s.ubo);
   glBindTextureUnit(0, s.volume.values());
   glBindTextureUnit(1, s.volume.hasGradients() ? s.volume.gradients() : s.volume.values());
@@ -481,10 +501,19 @@ void VolumeRaycaster::State::drawView(double stepMm, const RaySource& source,
   glBindTextureUnit(4, s.cellTex);
   glBindTextureUnit(5, s.noiseTex);
   glBindTextureUnit(6, s.correctedTableTex);
+  if (geometry != nullptr) {
+    glBindTextureUnit(kGeometryColourUnit, geometry->colourTexture());
+    glBindTextureUnit(kGeometryDepthUnit, geometry->depthTexture());
+  }
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   glBindVertexArray(s.vao);
   glDrawArrays(GL_TRIANGLES, 0, 3);
+  if (geometry != nullptr) {
+    // The layer is drawn into again for the next view: leave it bound to no unit meanwhile.
+    glBindTextureUnit(kGeometryColourUnit, 0);
+    glBindTextureUnit(kGeometryDepthUnit, 0);
+  }
 
   if (reduced) {
     glBlitNamedFramebuffer(s.scratch->id(), static_cast<GLuint>(targetFramebuffer), 0, 0,
@@ -497,21 +526,22 @@ void VolumeRaycaster::State::drawView(double stepMm, const RaySource& source,
 }
 
 void VolumeRaycaster::drawCamera(const CameraMatrices& camera, const ViewportPx& viewport,
-                                 const VolumeFrame& frame, int viewIndex) {
+                                 const VolumeFrame& frame, int viewIndex,
+                                 const Framebuffer* geometry) {
   prepare();
   RaySource source;
   source.invViewProjection = glm::inverse(camera.projection * camera.view);
-  state_->drawView(stepMm(), source, viewport, frame, viewIndex);
+  state_->drawView(stepMm(), source, viewport, frame, viewIndex, geometry);
 }
 
 void VolumeRaycaster::drawLightField(const LightFieldProjectionParams& projector,
                                      const ViewportPx& viewport, const VolumeFrame& frame,
-                                     int viewIndex) {
+                                     int viewIndex, const Framebuffer* geometry) {
   prepare();
   RaySource source;
   source.lightField = true;
   source.projector = projector;
-  state_->drawView(stepMm(), source, viewport, frame, viewIndex);
+  state_->drawView(stepMm(), source, viewport, frame, viewIndex, geometry);
 }
 
 } // namespace depthcue::renderer

@@ -12,8 +12,9 @@
 
 namespace depthcue::renderer {
 
-// The defines of `options` ("#define RC_CLASS 1\n..."), also the program cache key.
-std::string raycastDefines(const RaycastOptions& options);
+// The defines of `options` ("#define RC_CLASS 1\n..."), also the program cache key;
+// `overGeometry` selects the variant that reads a geometry layer (VolumeRaycaster's draws).
+std::string raycastDefines(const RaycastOptions& options, bool overGeometry = false);
 
 // Compiles fullscreen.vert and `fragmentFile` with `defines` inserted after its #version
 // line; throws ShaderError with the compiler's log naming the file.

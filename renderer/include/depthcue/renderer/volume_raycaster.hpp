@@ -19,6 +19,8 @@
 
 namespace depthcue::renderer {
 
+class Framebuffer; // framebuffer.hpp
+
 // A view's rectangle in the bound framebuffer, GL style (x, y from the bottom-left).
 struct ViewportPx {
   int x = 0;
@@ -63,10 +65,18 @@ public:
   void prepare();
 
   // Draws into the bound framebuffer's viewport. viewIndex selects the jitter window.
+  // `geometry`: the scene's geometry, already drawn for this view (same camera or projector,
+  // depth-tested) into another target laid out like the bound one, so the fragment at window
+  // pixel (x, y) reads its texel (x, y). Each ray then ends at the geometry's depth and is
+  // composited over its colour instead of frame.background: geometry in front hides the
+  // volume, volume in front is blended over the geometry. Needs resolutionScale 1 (InputError
+  // otherwise: a reduced-resolution ray would not meet its geometry pixel).
   void drawCamera(const CameraMatrices& camera, const ViewportPx& viewport,
-                  const VolumeFrame& frame, int viewIndex = 0);
+                  const VolumeFrame& frame, int viewIndex = 0,
+                  const Framebuffer* geometry = nullptr);
   void drawLightField(const LightFieldProjectionParams& projector, const ViewportPx& viewport,
-                      const VolumeFrame& frame, int viewIndex);
+                      const VolumeFrame& frame, int viewIndex,
+                      const Framebuffer* geometry = nullptr);
 
   // The sample distance: stepVoxels × the smallest voxel spacing (the reference length of
   // the transfer function's opacities).
