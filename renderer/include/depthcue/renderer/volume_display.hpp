@@ -3,10 +3,16 @@
 // Volume ray casting through a whole display, following display_renderer.hpp: every
 // projector of a light field drawn into its framelet tile (corrected, packed), the 2D
 // monitor's camera, both eyes of a stereo monitor. Needs a current GlContext.
+//
+// A scene with geometry as well: each view first draws the geometry (same camera or
+// projector, depth-tested) into a layer of the target's size, then casts the rays over it
+// (VolumeRaycaster's geometry layer), so the two are depth-composited. Without geometry the
+// images are those of the volume alone, bit for bit.
 
 #include "depthcue/protocols/display_description.hpp"
 #include "depthcue/renderer/display_renderer.hpp"
 #include "depthcue/renderer/framebuffer.hpp"
+#include "depthcue/renderer/geometry_renderer.hpp"
 #include "depthcue/renderer/volume_raycaster.hpp"
 
 #include <memory>
@@ -24,12 +30,16 @@ struct VolumeViewOptions {
 ImageF renderVolumeCamera(VolumeRaycaster& raycaster, const CameraMatrices& camera, int width,
                           int height, ColourFormat format, const VolumeFrame& frame);
 
+// `geometry`: the scene's geometry (uploaded with straight segments, as CameraRenderer does)
+// drawn under the volume through the same camera; null for the volume alone.
 Image8 renderVolumeMonitor(VolumeRaycaster& raycaster, const protocols::MonitorDisplay& display,
-                           const VolumeViewOptions& view = {});
+                           const VolumeViewOptions& view = {},
+                           const GeometryRenderer* geometry = nullptr);
 
 StereoFrame renderVolumeStereo(VolumeRaycaster& raycaster,
                                const protocols::StereoMonitorDisplay& display,
-                               const VolumeViewOptions& view = {});
+                               const VolumeViewOptions& view = {},
+                               const GeometryRenderer* geometry = nullptr);
 
 // Every projector's view of a light field, like LightFieldRenderer for geometry.
 class VolumeLightFieldRenderer {
@@ -38,6 +48,12 @@ public:
   ~VolumeLightFieldRenderer();
   VolumeLightFieldRenderer(const VolumeLightFieldRenderer&) = delete;
   VolumeLightFieldRenderer& operator=(const VolumeLightFieldRenderer&) = delete;
+
+  // The scene's geometry, drawn under the volume in every view from now on: tessellated with
+  // the light field's edge splitting (largest screen error maxSplitErrorPx projector pixels,
+  // as LightFieldRenderer). A scene without geometry (volumes only) clears it.
+  void setGeometry(const stimuli::Scene& scene,
+                   double maxSplitErrorPx = RenderOptions{}.maxSplitErrorPx);
 
   // Draws every framelet (without reading it back) and waits for the GPU: the work of one 3D
   // frame as the display's video signal would need it.
