@@ -3,7 +3,9 @@
 // The session's side of the renderer: draws a prepared trial on the session's display, one
 // frame at a given time (animation, such as the cylinder's spin, is a function of time, never
 // of the frame count). Geometry goes through the display renderer, volumes through the ray
-// caster. Needs a current GlContext.
+// caster; a scene with both draws its geometry first and casts the rays over it, so the two
+// are depth-composited (the volume renderers' geometry layer, volume_display.hpp). Needs a
+// current GlContext.
 
 #include "depthcue/experiments/controller.hpp"
 #include "depthcue/protocols/display_description.hpp"
