@@ -1,7 +1,7 @@
 // DisplayPresenter with a scene that holds a volume and geometry: both are shown, depth-
 // composited (a box in front hides the volume, one behind is seen through it), on the 2D
-// monitor and every light-field view; scenes with only one of the two are drawn as the volume
-// and geometry renderers draw them alone.
+// monitor, both stereo eyes and every light-field view; scenes with only one of the two are
+// drawn as the volume and geometry renderers draw them alone.
 #include "depthcue/experiments/display_presenter.hpp"
 #include "depthcue/renderer/gl_context.hpp"
 #include "depthcue/renderer/volume_display.hpp"
@@ -31,15 +31,27 @@ const char* const kLightFieldXml = R"(<depthcue-display version="1" kind="light-
   </projectors>
 </depthcue-display>)";
 
-// The session's display kinds that draw the scene through the presenter's own renderers: the
-// 2D monitor (96 x 54 px) and the light field above.
+// The small monitor as a side-by-side stereo display.
+const char* const kStereoXml = R"(<depthcue-display version="1" kind="stereo-monitor" name="stereo">
+  <screen widthMm="531.36" heightMm="298.89" widthPx="96" heightPx="54" refreshHz="60"/>
+  <viewing distanceMm="600" projection="perspective"/>
+  <stereo eyeSeparationMm="63" output="side-by-side"/>
+</depthcue-display>)";
+
+// Every display kind: the 2D monitor (96 x 54 px), the same monitor in stereo and the light
+// field above.
 struct Displays {
   test::SmallMonitorDir dir;
   protocols::DisplayDescription monitor;
+  protocols::DisplayDescription stereo;
   protocols::DisplayDescription lightField;
   explicit Displays(const std::string& name)
       : dir("presenter", name, 96, 54), monitor(protocols::loadDisplay(dir.path / "small.xml")),
+        stereo(protocols::parseDisplay(kStereoXml, "stereo.xml", ".")),
         lightField(protocols::parseDisplay(kLightFieldXml, "lf.xml", ".")) {}
+  std::vector<const protocols::DisplayDescription*> all() const {
+    return {&monitor, &stereo, &lightField};
+  }
 };
 
 // A cube of uniform value 0.5, 80 mm across and 40 mm deep, centred on the screen: MIP shows
@@ -78,10 +90,13 @@ PreparedTrial trialOf(VolumeStyle style, bool withVolume, const std::vector<stim
   return trial;
 }
 
-// The images of a frame: the monitor's, or every projector's view.
+// The images of a frame: the monitor's, both eyes, or every projector's view.
 std::vector<Image8> imagesOf(const PresentedFrame& frame) {
   if (frame.lightField) {
     return frame.lightField->views;
+  }
+  if (frame.stereo) {
+    return {frame.stereo->left, frame.stereo->right};
   }
   REQUIRE(frame.monitor);
   return {*frame.monitor};
@@ -138,7 +153,7 @@ void forEachPixel(const Frames& frames, const std::function<void(std::size_t, in
 TEST_CASE("a box in front of a presented volume shows its own colour where it covers it", "[gl]") {
   renderer::GlContext context;
   const Displays displays("front");
-  for (const protocols::DisplayDescription* display : {&displays.monitor, &displays.lightField}) {
+  for (const protocols::DisplayDescription* display : displays.all()) {
     for (VolumeStyle style : {VolumeStyle::Mip, VolumeStyle::XRay}) {
       INFO(display->name() << ", style " << static_cast<int>(style));
       const Frames frames = presented(*display, style, {kBoxInFront});
@@ -211,7 +226,7 @@ int checkXRayOverWall(const Frames& frames) {
 TEST_CASE("a box behind a presented volume is seen through it", "[gl]") {
   renderer::GlContext context;
   const Displays displays("behind");
-  for (const protocols::DisplayDescription* display : {&displays.monitor, &displays.lightField}) {
+  for (const protocols::DisplayDescription* display : displays.all()) {
     INFO(display->name());
     const Frames mip = presented(*display, VolumeStyle::Mip, {kWallBehind});
     const int mipBetween = checkMipOverWall(mip);
@@ -235,7 +250,7 @@ TEST_CASE("volume-only and geometry-only trials are presented as each renderer d
   raycaster.setOptions(options);
   stimuli::Scene boxes;
   boxes.boxes = {kBoxInFront, kWallBehind};
-  for (const protocols::DisplayDescription* display : {&displays.monitor, &displays.lightField}) {
+  for (const protocols::DisplayDescription* display : displays.all()) {
     INFO(display->name());
     std::vector<Image8> volumeExpected;
     std::vector<Image8> boxesExpected;
@@ -243,6 +258,11 @@ TEST_CASE("volume-only and geometry-only trials are presented as each renderer d
       renderer::VolumeLightFieldRenderer volumeRenderer(*lightField);
       volumeExpected = volumeRenderer.render(raycaster, {}).views;
       boxesExpected = renderer::renderLightField(*lightField, boxes).views;
+    } else if (const auto* stereo = display->stereoMonitor()) {
+      const renderer::StereoFrame volume = renderer::renderVolumeStereo(raycaster, *stereo);
+      const renderer::StereoFrame geometry = renderer::renderStereo(*stereo, boxes);
+      volumeExpected = {volume.left, volume.right};
+      boxesExpected = {geometry.left, geometry.right};
     } else {
       volumeExpected = {renderer::renderVolumeMonitor(raycaster, *display->monitor2d())};
       boxesExpected = {renderer::renderMonitor(*display->monitor2d(), boxes)};
