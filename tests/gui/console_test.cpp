@@ -10,7 +10,9 @@
 #include "depthcue/gui/console_window.hpp"
 #include "depthcue/results/session_writer.hpp"
 
+#include <QGuiApplication>
 #include <QPixmap>
+#include <QScreen>
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <sstream>
@@ -95,6 +97,15 @@ TEST_CASE("the console shows a broken protocol's error at its file, line and col
   CHECK_FALSE(console.start());
   CHECK(console.statusText() == "load a valid protocol first");
   saveScreenshot(console, "console-validation-error.png");
+
+  // Identify: each screen shows its index, large, over everything.
+  console.identifyScreens();
+  test::pumpUntil([] { return false; }, 0.3);
+  const QImage screen = QGuiApplication::primaryScreen()->grabWindow(0).toImage();
+  REQUIRE(screen.save(
+      QString::fromStdString((test::screenshotDir() / "identify-screens.png").string())));
+  // The label's dark square sits at the screen's centre.
+  CHECK(qGray(screen.pixel(screen.width() / 2 - 140, screen.height() / 2)) < 60);
 
   console.loadProtocol(QString::fromStdString(kDemo.string()));
   CHECK(console.protocolValid());

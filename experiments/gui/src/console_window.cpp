@@ -493,7 +493,8 @@ void ConsoleWindow::refreshSubjectState() {
 void ConsoleWindow::identifyScreens() {
   const QList<QScreen*> screens = QGuiApplication::screens();
   for (int i = 0; i < screens.size(); ++i) {
-    auto* label = new QLabel(QString::number(i));
+    // Owned by the console (a window of its own all the same), so none outlives it.
+    auto* label = new QLabel(QString::number(i), this);
     label->setAttribute(Qt::WA_DeleteOnClose);
     label->setWindowFlags(Qt::FramelessWindowHint | Qt::WindowStaysOnTopHint | Qt::Tool);
     label->setAlignment(Qt::AlignCenter);

@@ -66,6 +66,7 @@ public:
   void resumeSession();
   void abortSession();
   void analyze();
+  void identifyScreens(); // flashes each screen's index for 2 s
 
   // What the console shows, for tests.
   QString validationText() const;
@@ -88,7 +89,6 @@ private:
   void browseDisplay();
   void browseOutput();
   void refreshSubjectState();
-  void identifyScreens();
   void onTrial(const TrialReport& report);
   void onFinished(bool aborted);
   void onFailed(const QString& message);
