@@ -3,6 +3,7 @@
 #include "depthcue/protocols/xml_reader.hpp"
 
 #include <array>
+#include <charconv>
 #include <fmt/format.h>
 #include <numbers>
 #include <system_error>
@@ -113,9 +114,59 @@ LightFieldProjector parseProjector(const XmlElement& e, int expectedId,
   return p;
 }
 
+// <outputs><output framelets="0 1 2" screen=".."/>...</outputs>: which video outputs carry
+// which framelets, in the order each shows them; every framelet on exactly one output.
+std::vector<LightFieldOutput> parseOutputs(const XmlElement& e, int frameletCount) {
+  e.expectAttributes({});
+  e.expectChildren({"output"});
+  std::vector<LightFieldOutput> outputs;
+  std::vector<bool> seen(static_cast<std::size_t>(frameletCount), false);
+  for (const XmlElement& o : e.children("output")) {
+    o.expectAttributes({"framelets", "screen"});
+    o.expectChildren({});
+    LightFieldOutput output;
+    output.screen = o.optionalString("screen").value_or("");
+    const std::string list = o.requiredString("framelets");
+    std::size_t at = 0;
+    while (at < list.size()) {
+      const std::size_t end = std::min(list.find(' ', at), list.size());
+      const std::string item = list.substr(at, end - at);
+      at = end + 1;
+      if (item.empty()) {
+        continue;
+      }
+      int index = -1;
+      const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), index);
+      if (ec != std::errc() || ptr != item.data() + item.size() || index < 0 ||
+          index >= frameletCount) {
+        o.failAttribute("framelets", fmt::format("'{}' is not a framelet index (0 to {})", item,
+                                                 frameletCount - 1));
+      }
+      if (seen[static_cast<std::size_t>(index)]) {
+        o.failAttribute("framelets", fmt::format("framelet {} is on two outputs", index));
+      }
+      seen[static_cast<std::size_t>(index)] = true;
+      output.framelets.push_back(index);
+    }
+    if (output.framelets.empty()) {
+      o.failAttribute("framelets", "lists no framelet");
+    }
+    outputs.push_back(std::move(output));
+  }
+  if (outputs.empty()) {
+    e.fail("needs at least one <output>");
+  }
+  for (int f = 0; f < frameletCount; ++f) {
+    if (!seen[static_cast<std::size_t>(f)]) {
+      e.fail(fmt::format("framelet {} is on no output", f));
+    }
+  }
+  return outputs;
+}
+
 LightFieldDisplay parseLightField(const XmlElement& root,
                                   const std::filesystem::path& baseDirectory) {
-  root.expectChildren({"screen", "optics", "viewer", "framelets", "projectors"});
+  root.expectChildren({"screen", "optics", "viewer", "framelets", "projectors", "outputs"});
   LightFieldDisplay d;
 
   const XmlElement screen = root.requiredChild("screen");
@@ -151,6 +202,9 @@ LightFieldDisplay parseLightField(const XmlElement& root,
   for (const XmlElement& p : list) {
     d.projectors.push_back(
         parseProjector(p, static_cast<int>(d.projectors.size()), d.framelets, baseDirectory));
+  }
+  if (const auto outputs = root.optionalChild("outputs")) {
+    d.outputs = parseOutputs(*outputs, d.frameletCount());
   }
   return d;
 }

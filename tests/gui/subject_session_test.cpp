@@ -466,3 +466,45 @@ TEST_CASE("focus squares: the experimenter types each photograph's camera focus 
   CHECK(contents.rows[2][response] == "660");
   CHECK(contents.rows[2][results::columnPosition(contents.header, "correct")].empty());
 }
+
+TEST_CASE("a light field with two outputs opens a window per output, each showing its framelets",
+          "[gui]") {
+  test::guiApplication();
+  std::ifstream in(kSource / "protocols" / "displays" / "holovizio-96.xml");
+  std::string xml((std::istreambuf_iterator<char>(in)), {});
+  xml.replace(xml.find("</depthcue-display>"), 19,
+              "  <outputs><output framelets=\"0 1 2\"/><output framelets=\"3 4 5\"/></outputs>\n"
+              "</depthcue-display>");
+  Dir dir("outputs");
+  const fs::path display = dir.path / "two-outputs.xml";
+  std::ofstream(display) << xml;
+  const protocols::Protocol protocol =
+      experiments::loadProtocolOn(kDemo.string(), display.string());
+  const auto controller = experiments::configuredController(protocol);
+  const experiments::TrialPlan plan = experiments::planTrials(protocol, 1);
+  const experiments::RegeneratedTrial trial =
+      experiments::regenerateTrial(*controller, plan, plan.trials.front(), std::nullopt);
+  std::vector<renderer::Image8> framelets;
+  {
+    renderer::GlContext context;
+    experiments::DisplayPresenter presenter(protocol.display());
+    presenter.setTrial(trial.prepared);
+    framelets = presenter.render(0.0).lightField->framelets;
+  }
+  REQUIRE(framelets.size() == 6);
+  gui::SubjectWindow window(protocol.display(), fullScreen());
+  window.open();
+  REQUIRE(window.outputs() == 2);
+  // One screen here: the second output shares it, and the session says so.
+  const auto& warnings = window.timing().warnings;
+  CHECK(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
+    return w.starts_with("light field output 1 has no screen of its own");
+  }));
+  window.setTrial(trial.prepared);
+  window.present(0.0);
+  // Three refreshes per 3D frame: each output ends on its third framelet.
+  const renderer::Image8& first = window.outputCapture(0);
+  const renderer::Image8& second = window.outputCapture(1);
+  CHECK(maxDifference(centre(first, 1280, 1024), framelets[2]) == 0);
+  CHECK(maxDifference(centre(second, 1280, 1024), framelets[5]) == 0);
+}

@@ -121,7 +121,7 @@ TEST_CASE("unknown attributes and elements are rejected with the known names") {
         "t.xml:4:30: element <viewer> attribute 'xMm': unknown (known: yMm, zMm)");
   CHECK(errorFor(replaced(kLightField, "  <viewer", "  <lens/>\n  <viewer")) ==
         "t.xml:4:3: element <lens>: unknown inside <depthcue-display> (known: screen, optics, "
-        "viewer, framelets, projectors)");
+        "viewer, framelets, projectors, outputs)");
   CHECK(errorFor(replaced(kLightField, R"(<screen widthMm="500" heightMm="400"/>)",
                           R"(<screen widthMm="500" heightMm="400">big</screen>)")) ==
         "t.xml:2:40: element <screen>: unexpected text content");
@@ -341,4 +341,42 @@ TEST_CASE("the bundled HoloVizio layout follows the derivation in its comment") 
   CHECK(exitAngles(-250.0).front() / deg == Approx(-32.3328).margin(1e-4));
   CHECK(exitAngles(-250.0).back() / deg == Approx(25.0).margin(1e-4));
   CHECK(exitAngles(0.0).back() / deg == Approx(28.7950).margin(1e-4));
+}
+
+namespace {
+
+// The two-projector file with one view per framelet (two framelets) and `outputs` added.
+std::string withOutputs(const std::string& outputs) {
+  return replaced(replaced(kLightField, R"(columns="4" rows="4")", R"(columns="1" rows="1")"),
+                  "</projectors>\n", "</projectors>\n  " + outputs + "\n");
+}
+
+} // namespace
+
+TEST_CASE("a light field's outputs name the framelets each carries, every framelet once") {
+  const DisplayDescription none = parseDisplay(kLightField, "t.xml", ".");
+  CHECK(none.lightField()->outputs.empty());
+  const DisplayDescription two = parseDisplay(
+      withOutputs(
+          R"(<outputs><output framelets="1" screen="DP-2"/><output framelets=" 0 "/></outputs>)"),
+      "t.xml", ".");
+  const auto& outputs = two.lightField()->outputs;
+  REQUIRE(outputs.size() == 2);
+  CHECK(outputs[0].framelets == std::vector<int>{1});
+  CHECK(outputs[0].screen == "DP-2");
+  CHECK(outputs[1].framelets == std::vector<int>{0});
+  CHECK(outputs[1].screen.empty());
+
+  CHECK(errorFor(withOutputs(R"(<outputs><output framelets="0 2"/></outputs>)")) ==
+        "t.xml:10:20: element <output> attribute 'framelets': '2' is not a framelet index (0 to "
+        "1)");
+  CHECK(errorFor(withOutputs(
+            R"(<outputs><output framelets="0"/><output framelets="0 1"/></outputs>)")) ==
+        "t.xml:10:43: element <output> attribute 'framelets': framelet 0 is on two outputs");
+  CHECK(errorFor(withOutputs(R"(<outputs><output framelets="1"/></outputs>)")) ==
+        "t.xml:10:3: element <outputs>: framelet 0 is on no output");
+  CHECK(errorFor(withOutputs(R"(<outputs><output framelets=" "/></outputs>)")) ==
+        "t.xml:10:20: element <output> attribute 'framelets': lists no framelet");
+  CHECK(errorFor(withOutputs(R"(<outputs/>)")) ==
+        "t.xml:10:3: element <outputs>: needs at least one <output>");
 }

@@ -81,12 +81,10 @@ SubjectWindow::SubjectWindow(const protocols::DisplayDescription& display,
 SubjectWindow::~SubjectWindow() {
   // GL objects go with the context; a window already destroyed by the platform cannot be made
   // current, and then the context's destruction frees them.
+  outputs_.clear();
   if (context_ && context_->makeCurrent(this)) {
     presenter_.reset();
-    if (texture_ != 0) {
-      glDeleteTextures(1, &texture_);
-      glDeleteFramebuffers(1, &readFramebuffer_);
-    }
+    blitter_.release();
     context_->doneCurrent();
   }
   presenter_.reset();
@@ -189,9 +187,8 @@ void SubjectWindow::open() {
   glVendor_ = reinterpret_cast<const char*>(glGetString(GL_VENDOR));
   glRenderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   glVersion_ = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-  glGenTextures(1, &texture_);
-  glGenFramebuffers(1, &readFramebuffer_);
   presenter_ = std::make_unique<experiments::DisplayPresenter>(display_);
+  openOutputs(imageSize);
 
   // Time 30 swaps of a black frame: with vertical-blank sync each waits for a refresh.
   timing_.nominalRefreshHz = nominalRefreshHz(display_, options_.lightField);
@@ -246,53 +243,178 @@ void SubjectWindow::open() {
   }
 }
 
+std::vector<protocols::LightFieldOutput> SubjectWindow::frameletRoutes() const {
+  const auto* lf = display_.lightField();
+  if (lf == nullptr) {
+    return {};
+  }
+  if (!lf->outputs.empty()) {
+    return lf->outputs;
+  }
+  protocols::LightFieldOutput all;
+  for (int f = 0; f < lf->frameletCount(); ++f) {
+    all.framelets.push_back(f);
+  }
+  return {all};
+}
+
+void SubjectWindow::openOutputs(QSize imageSize) {
+  const auto* lf = display_.lightField();
+  if (lf == nullptr || options_.lightField != LightFieldView::Framelets || lf->outputs.size() < 2) {
+    return;
+  }
+  // Output 0 is this window; each further one opens on the screen the display file names, or
+  // on the screens after this one in the window system's order.
+  const QList<QScreen*> screens = QGuiApplication::screens();
+  const qsizetype first = std::max<qsizetype>(screens.indexOf(screen()), 0);
+  for (std::size_t k = 1; k < lf->outputs.size(); ++k) {
+    QScreen* target = nullptr;
+    if (!lf->outputs[k].screen.empty()) {
+      target = findScreen(lf->outputs[k].screen);
+    } else if (first + static_cast<qsizetype>(k) < screens.size()) {
+      target = screens[first + static_cast<qsizetype>(k)];
+    } else {
+      target = screen();
+      timing_.warnings.push_back(fmt::format(
+          "light field output {} has no screen of its own: it opens on {} (name one in the "
+          "display file's <output screen=..>)",
+          k, screenDescription()));
+    }
+    outputs_.push_back(std::make_unique<OutputWindow>(target, options_.fullScreen, imageSize,
+                                                      options_.captureFrames));
+  }
+  // The subject's keys go to the first output.
+  requestActivate();
+}
+
+const renderer::Image8& SubjectWindow::outputCapture(std::size_t output) const {
+  return output == 0 ? capture_ : outputs_.at(output - 1)->lastCapture();
+}
+
 void SubjectWindow::makeCurrent() {
   if (!context_->makeCurrent(this)) {
     throw GuiError("the subject window's OpenGL context could not be made current");
   }
 }
 
-void SubjectWindow::drawImage(const renderer::Image8& image, unsigned buffer) {
-  const QSize fb = framebufferSize();
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, context_->defaultFramebufferObject());
+void ImageBlitter::draw(const renderer::Image8& image, unsigned defaultFramebuffer, QSize fb,
+                        unsigned buffer) {
+  if (texture == 0) {
+    glGenTextures(1, &texture);
+    glGenFramebuffers(1, &framebuffer);
+  }
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebuffer);
   glDrawBuffer(buffer);
   glViewport(0, 0, fb.width(), fb.height());
   glDisable(GL_SCISSOR_TEST);
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  if (image.width > 0) {
-    glBindTexture(GL_TEXTURE_2D, texture_);
-    if (image.width != textureWidth_ || image.height != textureHeight_) {
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA,
-                   GL_UNSIGNED_BYTE, nullptr);
-      textureWidth_ = image.width;
-      textureHeight_ = image.height;
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, readFramebuffer_);
-      glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
-    }
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE,
-                    image.pixels.data());
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, readFramebuffer_);
-    // Centred 1:1; texture row 0 is the image's top, so the blit flips it upright.
-    const int x0 = (fb.width() - image.width) / 2;
-    const int y0 = (fb.height() - image.height) / 2;
-    glBlitFramebuffer(0, 0, image.width, image.height, x0, y0 + image.height, x0 + image.width, y0,
-                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  if (image.width == 0) {
+    return;
   }
+  glBindTexture(GL_TEXTURE_2D, texture);
+  if (image.width != width || image.height != height) {
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, nullptr);
+    width = image.width;
+    height = image.height;
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+    glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                  image.pixels.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+  // Centred 1:1; texture row 0 is the image's top, so the blit flips it upright.
+  const int x0 = (fb.width() - image.width) / 2;
+  const int y0 = (fb.height() - image.height) / 2;
+  glBlitFramebuffer(0, 0, image.width, image.height, x0, y0 + image.height, x0 + image.width, y0,
+                    GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+renderer::Image8 ImageBlitter::readBack(unsigned defaultFramebuffer, QSize fb, unsigned buffer) {
+  renderer::Image8 out(fb.width(), fb.height(), 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, defaultFramebuffer);
+  glReadBuffer(buffer);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  std::vector<std::uint8_t> rows(out.pixels.size());
+  glReadPixels(0, 0, fb.width(), fb.height(), GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  const std::size_t stride = static_cast<std::size_t>(fb.width()) * 4;
+  for (int y = 0; y < fb.height(); ++y) {
+    std::copy_n(&rows[static_cast<std::size_t>(fb.height() - 1 - y) * stride], stride,
+                &out.at(0, y, 0));
+  }
+  return out;
+}
+
+void ImageBlitter::release() {
+  if (texture != 0) {
+    glDeleteTextures(1, &texture);
+    glDeleteFramebuffers(1, &framebuffer);
+    texture = framebuffer = 0;
+  }
+}
+
+void SubjectWindow::drawImage(const renderer::Image8& image, unsigned buffer) {
+  const QSize fb = framebufferSize();
+  blitter_.draw(image, context_->defaultFramebufferObject(), fb, buffer);
   if (options_.captureFrames && buffer != GL_BACK_RIGHT) {
-    capture_ = renderer::Image8(fb.width(), fb.height(), 4);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, context_->defaultFramebufferObject());
-    glReadBuffer(buffer);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    std::vector<std::uint8_t> rows(capture_.pixels.size());
-    glReadPixels(0, 0, fb.width(), fb.height(), GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-    const std::size_t stride = static_cast<std::size_t>(fb.width()) * 4;
-    for (int y = 0; y < fb.height(); ++y) {
-      std::copy_n(&rows[static_cast<std::size_t>(fb.height() - 1 - y) * stride], stride,
-                  &capture_.at(0, y, 0));
-    }
+    capture_ = ImageBlitter::readBack(context_->defaultFramebufferObject(), fb, buffer);
   }
+}
+
+// ---- a light field's further outputs ---------------------------------------------------------
+
+OutputWindow::OutputWindow(QScreen* onScreen, bool fullScreen, QSize imageSize, bool captureFrames)
+    : captureFrames_(captureFrames) {
+  setSurfaceType(QSurface::OpenGLSurface);
+  QSurfaceFormat format;
+  format.setVersion(4, 5);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  // Only the first output waits for the vertical blank; these follow it without waiting, so
+  // one thread can feed every output once per refresh.
+  format.setSwapInterval(0);
+  setFormat(format);
+  if (onScreen != nullptr) {
+    setScreen(onScreen);
+  }
+  setTitle("depthcue light field output");
+  setCursor(Qt::BlankCursor);
+  if (fullScreen && screen() != nullptr) {
+    setGeometry(screen()->geometry());
+    showFullScreen();
+  } else {
+    resize(imageSize / devicePixelRatio());
+    show();
+  }
+  context_ = std::make_unique<QOpenGLContext>();
+  context_->setFormat(format);
+  if (!context_->create()) {
+    throw GuiError("a light field output window: no OpenGL context could be created");
+  }
+  const QSize wanted = fullScreen && screen() != nullptr ? screen()->geometry().size() : size();
+  for (int i = 0; i < 300 && (!isExposed() || size() != wanted); ++i) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+  }
+}
+
+OutputWindow::~OutputWindow() {
+  if (context_ && context_->makeCurrent(this)) {
+    blitter_.release();
+    context_->doneCurrent();
+  }
+}
+
+void OutputWindow::showImage(const renderer::Image8& image) {
+  if (!context_->makeCurrent(this)) {
+    throw GuiError("a light field output window's OpenGL context could not be made current");
+  }
+  const QSize fb = size() * devicePixelRatio();
+  blitter_.draw(image, context_->defaultFramebufferObject(), fb, GL_BACK);
+  if (captureFrames_) {
+    capture_ = ImageBlitter::readBack(context_->defaultFramebufferObject(), fb, GL_BACK);
+  }
+  context_->swapBuffers(this);
 }
 
 double SubjectWindow::swapAndStamp() {
@@ -339,13 +461,34 @@ experiments::Flip SubjectWindow::present(double exposureTimeS) {
   const double periodS = 1.0 / timing_.nominalRefreshHz;
   double firstFlip = 0.0;
   const bool framelets = frame.lightField && options_.lightField == LightFieldView::Framelets;
-  const std::size_t flips = framelets ? images.size() : 1;
+  // Which framelet each output shows at each refresh of the 3D frame (one output: all, in
+  // order, unless the display file says otherwise).
+  const std::vector<protocols::LightFieldOutput> routes = frameletRoutes();
+  std::size_t flips = 1;
+  if (framelets) {
+    flips = 0;
+    for (const protocols::LightFieldOutput& route : routes) {
+      flips = std::max(flips, route.framelets.size());
+    }
+  }
   for (std::size_t i = 0; i < flips; ++i) {
+    const auto frameletOf = [&](std::size_t output) -> const renderer::Image8& {
+      const std::vector<int>& list = routes[output].framelets;
+      return images[static_cast<std::size_t>(list[std::min(i, list.size() - 1)])];
+    };
+    if (framelets) {
+      for (std::size_t k = 1; k < routes.size(); ++k) {
+        outputs_[k - 1]->showImage(frameletOf(k));
+      }
+    }
+    makeCurrent();
     if (quadBuffered(display_)) {
       drawImage(images[1], GL_BACK_RIGHT);
       drawImage(images[0], GL_BACK_LEFT);
+    } else if (framelets) {
+      drawImage(frameletOf(0), GL_BACK);
     } else {
-      drawImage(images.empty() ? renderer::Image8() : images[i], GL_BACK);
+      drawImage(images.empty() ? renderer::Image8() : images[0], GL_BACK);
     }
     if (!timing_.vsync && exposureStartS_) {
       waitUntil(*exposureStartS_ + exposureTimeS + static_cast<double>(i) * periodS);

@@ -71,6 +71,13 @@ struct FrameletLayout {
   int headerHeightPx() const { return heightPx - rows * viewHeightPx; }
 };
 
+// One video output of a light field: the framelets it carries, in the order it shows them, and
+// the screen (window-system name or index) it is connected to; "" leaves that to the session.
+struct LightFieldOutput {
+  std::vector<int> framelets;
+  std::string screen;
+};
+
 struct LightFieldDisplay {
   double screenWidthMm = 0.0;
   double screenHeightMm = 0.0;
@@ -80,6 +87,8 @@ struct LightFieldDisplay {
   DesignViewerMm viewer;
   FrameletLayout framelets;
   std::vector<LightFieldProjector> projectors; // ids 0..n−1 in order
+  // <outputs>: empty means one output carrying every framelet in order.
+  std::vector<LightFieldOutput> outputs;
 
   // Framelets per 3D frame: ceil(projectors / views per framelet).
   int frameletCount() const;

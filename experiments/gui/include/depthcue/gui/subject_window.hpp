@@ -8,8 +8,9 @@
 // resolution and centred; a stereo monitor's composed image (anaglyph, side-by-side,
 // top-bottom, row-interleaved), or each eye in its own back buffer for quad-buffered stereo;
 // a light field either as the framelet stream (every framelet of a 3D frame in sequence, one
-// per refresh, as the display's video input expects) or, in pilot mode, what a simulated eye
-// at a chosen position would see (renderer/light_field_simulator.hpp).
+// per refresh, as the display's video input expects; with the display file's <outputs>, one
+// full-screen window per output, each showing its framelets) or, in pilot mode, what a
+// simulated eye at a chosen position would see (renderer/light_field_simulator.hpp).
 //
 // Timing: after each swap the window waits for the GPU (glFinish), then reads the clock; that
 // is the flip's stamp. At open() it times 30 swaps: when they come far faster than the
@@ -78,6 +79,40 @@ struct InputListener {
   std::function<void()> closeRequested;
 };
 
+// Draws CPU images 1:1 and centred into a window's back buffer: one texture, re-allocated only
+// when the image size changes, blitted through a read framebuffer. Needs the window's context
+// current.
+struct ImageBlitter {
+  unsigned texture = 0;
+  unsigned framebuffer = 0;
+  int width = 0;
+  int height = 0;
+  void draw(const renderer::Image8& image, unsigned defaultFramebuffer, QSize framebufferSize,
+            unsigned buffer);
+  // The window's `buffer` as an image, row 0 at the top.
+  static renderer::Image8 readBack(unsigned defaultFramebuffer, QSize framebufferSize,
+                                   unsigned buffer);
+  void release();
+};
+
+// A light field's second, third, ... video output: a full-screen window that shows the
+// framelets the display file routes to it, swapping without waiting for its own vertical
+// blank (the first output's paces them all). Outputs on one genlocked graphics card stay in
+// step that way; across unsynchronised outputs a framelet may tear.
+class OutputWindow final : public QWindow {
+public:
+  OutputWindow(QScreen* screen, bool fullScreen, QSize imageSize, bool captureFrames);
+  ~OutputWindow() override;
+  void showImage(const renderer::Image8& image);
+  const renderer::Image8& lastCapture() const { return capture_; }
+
+private:
+  std::unique_ptr<QOpenGLContext> context_;
+  ImageBlitter blitter_;
+  bool captureFrames_ = false;
+  renderer::Image8 capture_; // the last image drawn, when capturing
+};
+
 class SubjectWindow final : public QWindow, public experiments::Presenter {
   Q_OBJECT
 public:
@@ -115,6 +150,9 @@ public:
   // The image the window drew last (before the swap), row 0 at the top, the window's size;
   // empty unless captureFrames.
   const renderer::Image8& lastCapture() const { return capture_; }
+  // The same for light field output `output` (0: this window); outputs() counts them.
+  const renderer::Image8& outputCapture(std::size_t output) const;
+  std::size_t outputs() const { return outputs_.size() + 1; }
   // The size of the area images are drawn in, in device pixels.
   QSize framebufferSize() const;
 
@@ -129,6 +167,8 @@ protected:
 
 private:
   void makeCurrent();
+  void openOutputs(QSize imageSize);
+  std::vector<protocols::LightFieldOutput> frameletRoutes() const;
   // Draws `image` (RGBA, row 0 at the top) centred and 1:1 into the back buffer `buffer`
   // (GL_BACK, GL_BACK_LEFT or GL_BACK_RIGHT), black around it.
   void drawImage(const renderer::Image8& image, unsigned buffer);
@@ -149,9 +189,8 @@ private:
   std::optional<double> exposureStartS_;
   std::vector<renderer::Image8> held_; // the last stimulus: one image, or left and right
   renderer::Image8 capture_;
-  unsigned texture_ = 0;
-  unsigned readFramebuffer_ = 0;
-  int textureWidth_ = 0, textureHeight_ = 0;
+  ImageBlitter blitter_;
+  std::vector<std::unique_ptr<OutputWindow>> outputs_;
   bool dragging_ = false;
   QPointF lastDragPos_;
   double currentTimeS_ = 0.0; // the exposure time of the held stimulus
