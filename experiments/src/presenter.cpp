@@ -35,8 +35,11 @@ Presentation presentExposure(Presenter& presenter, const PreparedTrial& trial, i
   const auto renderStart = std::chrono::steady_clock::now();
   presenter.setTrial(trial);
   out.flipTimesS.reserve(static_cast<std::size_t>(frames));
+  int droppedWithin = 0;
   for (int f = 0; f < frames; ++f) {
-    out.flipTimesS.push_back(presenter.present(static_cast<double>(f) / refreshHz).timeS);
+    const Flip flip = presenter.present(static_cast<double>(f) / refreshHz);
+    out.flipTimesS.push_back(flip.timeS);
+    droppedWithin += flip.droppedWithin;
     ++out.framesShown;
   }
   out.renderMs =
@@ -51,7 +54,7 @@ Presentation presentExposure(Presenter& presenter, const PreparedTrial& trial, i
     flips.push_back(presenter.present(static_cast<double>(frames) / refreshHz).timeS);
   }
   if (presenter.measuresFlips()) {
-    out.framesDropped = countDroppedFrames(flips, refreshHz);
+    out.framesDropped = countDroppedFrames(flips, refreshHz) + droppedWithin;
     if (!out.flipTimesS.empty()) {
       out.onsetS = out.flipTimesS.front();
     }

@@ -331,13 +331,15 @@ SessionStep SessionRunner::next() {
     step.trial = *s.pending;
     return step;
   }
+  // Every trial is recorded: the session is complete from here, whatever happens on the end
+  // screen (an abort there loses nothing and leaves nothing to resume).
   if (!s.endShown) {
     s.endShown = true;
+    s.finish("complete");
     if (screens.end) {
       return screen(ScreenKind::End, *screens.end);
     }
   }
-  s.finish("complete");
   return SessionStep{};
 }
 

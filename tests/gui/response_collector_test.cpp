@@ -98,3 +98,18 @@ TEST_CASE("the experimenter's focus setting accepts a decimal number") {
   REQUIRE(answer);
   CHECK(answer->response == "12.5");
 }
+
+TEST_CASE("a press delivered after the first flip but stamped before it is early, not an answer") {
+  const auto responses = leftRight();
+  ResponseCollector c(responses, EntryKind::Keys);
+  c.beginTrial();
+  c.stimulusOnset(10.0);
+  // Pressed while the first frame was drawn; the event loop delivers it after the flip.
+  CHECK_FALSE(c.keyPressed("Left", false, 9.95));
+  CHECK_FALSE(c.keyPressed("Left", true, 10.2)); // its repeat
+  c.keyReleased("Left", false);
+  const auto answer = c.keyPressed("Left", false, 10.5);
+  REQUIRE(answer);
+  CHECK(*answer->earlyResponses == 1);
+  CHECK(*answer->reactionTimeMs == Approx(500.0));
+}

@@ -508,3 +508,69 @@ TEST_CASE("a light field with two outputs opens a window per output, each showin
   CHECK(maxDifference(centre(first, 1280, 1024), framelets[2]) == 0);
   CHECK(maxDifference(centre(second, 1280, 1024), framelets[5]) == 0);
 }
+
+TEST_CASE("closing the subject window mid-session aborts it with every answer kept, and "
+          "stopping on the end screen completes it",
+          "[gui]") {
+  test::guiApplication();
+  const protocols::Protocol protocol = demoOn("monitor-small.xml");
+  const auto controller = experiments::configuredController(protocol);
+  Dir dir("close");
+  {
+    gui::SubjectWindow window(protocol.display(), fullScreen());
+    window.open();
+    gui::HumanSession session(protocol, *controller, sessionIn(dir.path, "S6"), window);
+    ScriptedSubject subject(session, protocol);
+    bool closed = false;
+    QObject::connect(&session, &gui::HumanSession::trialRecorded, [&](const gui::TrialReport& r) {
+      if (r.trialsInFile == 3 && !closed) {
+        closed = true;
+        // The window system's close (the title bar's button, a window manager's shortcut).
+        QTimer::singleShot(0, [&] { window.close(); });
+      }
+    });
+    session.start();
+    REQUIRE(test::pumpUntil([&] { return subject.ended; }, 60.0));
+    CHECK(subject.aborted);
+    CHECK_FALSE(session.failure());
+    CHECK(session.result().rowsWritten >= 3);
+    CHECK(session.result().rowsWritten <= 4); // the trial on screen at the close may finish
+  }
+  // A session stopped on its end screen (Escape, A) has every trial: it is complete.
+  Dir whole("end-screen");
+  gui::SubjectWindow window(protocol.display(), fullScreen());
+  window.open();
+  gui::HumanSession session(protocol, *controller, sessionIn(whole.path, "S7"), window);
+  test::XKeyboard keyboard;
+  bool ended = false;
+  bool aborted = true;
+  QObject::connect(&session, &gui::HumanSession::sessionFinished, [&](bool a) {
+    ended = true;
+    aborted = a;
+  });
+  QObject::connect(&session, &gui::HumanSession::waitingForInput, [&] {
+    QTimer::singleShot(15, [&] {
+      if (ended) {
+        return;
+      }
+      if (session.paused()) {
+        keyboard.tap("a");
+      } else if (session.onScreen() && session.runner().finished()) {
+        keyboard.tap("Escape"); // the end screen
+      } else if (session.onScreen()) {
+        keyboard.tap("space");
+      } else {
+        const auto* trial = session.currentTrial();
+        keyboard.tap(trial->prepared.expected == "left" ? "Left" : "Right");
+      }
+    });
+  });
+  session.start();
+  REQUIRE(test::pumpUntil([&] { return ended; }, 60.0));
+  CHECK_FALSE(aborted);
+  CHECK(session.result().rowsWritten == 24);
+  std::ifstream sidecar(results::sidecarPath(session.result().resultsFile));
+  const std::string json((std::istreambuf_iterator<char>(sidecar)), {});
+  CHECK_THAT(json, Catch::Contains("\"status\": \"complete\""));
+  CHECK_THAT(json, Catch::Contains("; 2D monitor\""));
+}

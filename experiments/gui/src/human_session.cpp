@@ -47,21 +47,36 @@ HumanSession::HumanSession(const protocols::Protocol& protocol,
     : protocol_(protocol), controller_(controller), options_(std::move(options)), window_(window),
       model_(modelObserver), collector_(std::make_unique<ResponseCollector>(
                                  protocol.responses(), entryKindOf(protocol, controller))) {
+  // Input handlers run inside Qt's event dispatch: an error there ends the session through
+  // fail(), never through Qt.
+  const auto guarded = [this](auto&& action) {
+    try {
+      action();
+    } catch (const std::exception& e) {
+      fail(e);
+    }
+  };
   InputListener listener;
-  listener.keyPressed = [this](const std::string& name, int qtKey, bool repeat, double t) {
-    onKeyPressed(name, qtKey, repeat, t);
+  listener.keyPressed = [this, guarded](const std::string& name, int qtKey, bool repeat, double t) {
+    guarded([&] { onKeyPressed(name, qtKey, repeat, t); });
   };
   listener.keyReleased = [this](const std::string& name, bool repeat, double) {
     collector_->keyReleased(name, repeat);
   };
-  listener.dragged = [this](double dx, double dy, double t) { onDragged(dx, dy, t); };
-  listener.wheel = [this](double steps) { onWheel(steps); };
-  listener.closeRequested = [this] {
-    if (phase_ == Phase::Exposure) {
-      abortAsked_ = true;
-    } else {
-      abort();
+  listener.dragged = [this, guarded](double dx, double dy, double t) {
+    guarded([&] { onDragged(dx, dy, t); });
+  };
+  listener.wheel = [this, guarded](double steps) { guarded([&] { onWheel(steps); }); };
+  listener.closeRequested = [this, guarded] {
+    if (phase_ == Phase::Done || finished()) {
+      return true;
     }
+    if (phase_ == Phase::Exposure) {
+      abortAsked_ = true; // the frame in progress finishes, then the session aborts
+    } else {
+      guarded([&] { abort(); });
+    }
+    return false; // the window stays until its owner closes it after the session has ended
   };
   window_.setListener(std::move(listener));
 }
@@ -86,13 +101,16 @@ void HumanSession::start() {
   env.clock = experiments::SteadyClock().description();
   env.measuredRefreshHz = timing.measuredRefreshHz;
   env.vblankTiming = timing.vblankTiming;
-  env.screen = window_.screenDescription();
+  env.screen = window_.screenDescription() + "; " + window_.viewDescription();
   env.warnings = timing.warnings;
   runner_ = std::make_unique<experiments::SessionRunner>(protocol_, controller_, options_, env);
   QTimer::singleShot(0, this, &HumanSession::step);
 }
 
 void HumanSession::fail(const std::exception& error) {
+  if (phase_ == Phase::Done && failure_) {
+    return; // the first error is the one to report
+  }
   phase_ = Phase::Done;
   failure_ = std::current_exception();
   try {
@@ -106,7 +124,9 @@ void HumanSession::fail(const std::exception& error) {
 }
 
 void HumanSession::step() {
-  if (paused_ || phase_ == Phase::Done || finished()) {
+  // Only from Idle (a recorded trial, a left screen, a resume) or the start: a second queued
+  // step must not ask the runner for more while a trial is on screen.
+  if (paused_ || phase_ != Phase::Idle) {
     return;
   }
   try {
@@ -222,13 +242,7 @@ void HumanSession::showPauseMenu() {
 
 void HumanSession::onKeyPressed(const std::string& keyName, int qtKey, bool autoRepeat,
                                 double timeS) {
-  if (phase_ == Phase::Done || phase_ == Phase::Idle) {
-    return;
-  }
-  if (qtKey == Qt::Key_Escape) {
-    if (!autoRepeat && !paused_) {
-      pause();
-    }
+  if (phase_ == Phase::Done) {
     return;
   }
   if (paused_) {
@@ -237,6 +251,15 @@ void HumanSession::onKeyPressed(const std::string& keyName, int qtKey, bool auto
     } else if (keyName == "A" && !autoRepeat) {
       abort();
     }
+    return;
+  }
+  if (qtKey == Qt::Key_Escape) {
+    if (!autoRepeat) {
+      pause();
+    }
+    return;
+  }
+  if (phase_ == Phase::Idle) {
     return;
   }
   if (phase_ == Phase::Screen) {
@@ -331,7 +354,7 @@ void HumanSession::finishTrial(const experiments::Answer& given) {
 }
 
 void HumanSession::pause() {
-  if (paused_ || phase_ == Phase::Done || finished()) {
+  if (paused_ || phase_ == Phase::Done || !runner_) {
     return;
   }
   if (phase_ == Phase::Exposure) {
@@ -339,7 +362,12 @@ void HumanSession::pause() {
     return;
   }
   paused_ = true;
-  showPauseMenu();
+  try {
+    showPauseMenu();
+  } catch (const std::exception& e) {
+    fail(e);
+    return;
+  }
   emit pausedChanged(true);
 }
 
@@ -349,21 +377,31 @@ void HumanSession::resume() {
   }
   paused_ = false;
   emit pausedChanged(false);
-  if (phase_ == Phase::Screen) {
-    showPhase();
-  } else if (phase_ == Phase::Answer) {
-    try {
+  const bool wasIdle = phase_ == Phase::Idle;
+  try {
+    if (phase_ == Phase::Screen) {
+      showPhase();
+    } else if (phase_ == Phase::Answer) {
       presentTrial(); // the interrupted trial again, from its first frame
-    } catch (const std::exception& e) {
-      fail(e);
     }
-  } else {
+  } catch (const std::exception& e) {
+    fail(e);
+    return;
+  }
+  if (wasIdle) {
     QTimer::singleShot(0, this, &HumanSession::step);
   }
 }
 
 void HumanSession::abort() {
-  if (phase_ == Phase::Done || !runner_ || finished()) {
+  if (phase_ == Phase::Done || !runner_) {
+    return;
+  }
+  if (finished()) {
+    // On the end screen every trial is recorded: stopping there completes the session.
+    phase_ = Phase::Done;
+    paused_ = false;
+    emit sessionFinished(runner_->result().aborted);
     return;
   }
   if (phase_ == Phase::Exposure) {

@@ -74,7 +74,12 @@ std::optional<experiments::Answer> ResponseCollector::keyPressed(std::string_vie
     return std::nullopt;
   }
   held_.insert(std::string(keyName));
-  if (!onsetS_) {
+  // Before the first flip, or delivered after it but stamped before (a key pressed while the
+  // first frame was drawn): no answer, counted, and held keys stay held.
+  if (!onsetS_ || timeS < *onsetS_) {
+    if (onsetS_) {
+      heldAtOnset_.insert(std::string(keyName));
+    }
     const bool isResponse =
         kind_ == EntryKind::Keys
             ? std::any_of(responses_.keys.begin(), responses_.keys.end(),

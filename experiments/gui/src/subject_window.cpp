@@ -94,6 +94,23 @@ QSize SubjectWindow::framebufferSize() const {
   return size() * devicePixelRatio();
 }
 
+std::string SubjectWindow::viewDescription() const {
+  if (const auto* lf = display_.lightField()) {
+    if (options_.lightField == LightFieldView::Pilot) {
+      const glm::dvec3 eye =
+          options_.pilotEyeMm.value_or(glm::dvec3(0.0, lf->viewer.yMm, lf->viewer.zMm));
+      return fmt::format("light field pilot view: a simulated eye at ({:g}, {:g}, {:g}) mm, not "
+                         "the display",
+                         eye.x, eye.y, eye.z);
+    }
+    return fmt::format("light field framelet stream on {} output(s)", outputs());
+  }
+  if (const auto* stereo = display_.stereoMonitor()) {
+    return fmt::format("stereo monitor, {}", protocols::stereoOutputName(stereo->output));
+  }
+  return "2D monitor";
+}
+
 std::string SubjectWindow::screenDescription() const {
   const QScreen* s = screen();
   if (s == nullptr) {
@@ -455,6 +472,10 @@ void SubjectWindow::setTrial(const experiments::PreparedTrial& trial) {
 }
 
 experiments::Flip SubjectWindow::present(double exposureTimeS) {
+  if (closing_) {
+    // Closing: the rest of the exposure is not shown (the session aborts without its answer).
+    return experiments::Flip{clock_.nowS(), 0};
+  }
   makeCurrent();
   const experiments::PresentedFrame frame = presenter_->render(exposureTimeS);
   std::vector<renderer::Image8> images = imagesOf(frame);
@@ -471,16 +492,13 @@ experiments::Flip SubjectWindow::present(double exposureTimeS) {
       flips = std::max(flips, route.framelets.size());
     }
   }
+  int droppedWithin = 0;
+  std::optional<double> lastStamp;
   for (std::size_t i = 0; i < flips; ++i) {
     const auto frameletOf = [&](std::size_t output) -> const renderer::Image8& {
       const std::vector<int>& list = routes[output].framelets;
       return images[static_cast<std::size_t>(list[std::min(i, list.size() - 1)])];
     };
-    if (framelets) {
-      for (std::size_t k = 1; k < routes.size(); ++k) {
-        outputs_[k - 1]->showImage(frameletOf(k));
-      }
-    }
     makeCurrent();
     if (quadBuffered(display_)) {
       drawImage(images[1], GL_BACK_RIGHT);
@@ -490,17 +508,37 @@ experiments::Flip SubjectWindow::present(double exposureTimeS) {
     } else {
       drawImage(images.empty() ? renderer::Image8() : images[0], GL_BACK);
     }
-    if (!timing_.vsync && exposureStartS_) {
-      waitUntil(*exposureStartS_ + exposureTimeS + static_cast<double>(i) * periodS);
+    // Every flip waits for its due time: without vertical-blank sync the clock paces the
+    // frames; with it, a frame due later than the next refresh (a 12.5 Hz light field pilot on
+    // a 60 Hz screen, a 60 Hz protocol on a 144 Hz monitor) must not go out early, so the
+    // swap is issued half a refresh before the due time and lands on the refresh nearest it.
+    if (exposureStartS_) {
+      const double dueS = *exposureStartS_ + exposureTimeS + static_cast<double>(i) * periodS;
+      const double screenPeriodS =
+          timing_.measuredRefreshHz ? 1.0 / *timing_.measuredRefreshHz : 0.0;
+      waitUntil(dueS - (timing_.vsync ? 0.5 * screenPeriodS : 0.0));
+    }
+    if (framelets) {
+      for (std::size_t k = 1; k < routes.size(); ++k) {
+        outputs_[k - 1]->showImage(frameletOf(k));
+      }
+      makeCurrent();
     }
     const double stamp = swapAndStamp();
     if (i == 0) {
       firstFlip = stamp;
+    } else if (lastStamp && (stamp - *lastStamp) > 1.5 * periodS) {
+      // A framelet that came late inside this frame: the refreshes it missed.
+      droppedWithin += static_cast<int>(std::lround((stamp - *lastStamp) / periodS)) - 1;
     }
+    lastStamp = stamp;
     if (!exposureStartS_) {
       // The exposure's clock starts at its first flip: later frames are due at whole periods
       // after it, however long the first frame took to draw.
       exposureStartS_ = stamp - exposureTimeS;
+    }
+    if (closing_) {
+      break; // the window is being closed: the session aborts once this frame returns
     }
   }
   if (!framelets) {
@@ -509,7 +547,7 @@ experiments::Flip SubjectWindow::present(double exposureTimeS) {
     held_.clear();
   }
   currentTimeS_ = exposureTimeS;
-  return experiments::Flip{firstFlip};
+  return experiments::Flip{firstFlip, droppedWithin};
 }
 
 void SubjectWindow::setOrbit(const renderer::OrbitRotation& orbit) {
@@ -649,7 +687,13 @@ void SubjectWindow::wheelEvent(QWheelEvent* event) {
 
 bool SubjectWindow::event(QEvent* event) {
   if (event->type() == QEvent::Close && listener_.closeRequested) {
-    listener_.closeRequested();
+    // A session is attached: it decides. Until it lets go, the window (and so its GL surface)
+    // stays, so a frame in progress can finish and every recorded row be kept.
+    if (!listener_.closeRequested()) {
+      closing_ = true;
+      event->ignore();
+      return true;
+    }
   }
   return QWindow::event(event);
 }

@@ -34,9 +34,11 @@ public:
   std::string description() const override;
 };
 
-// One presented frame: when it reached the screen on the session clock.
+// One presented frame: when it reached the screen on the session clock, and refreshes missed
+// inside it (a light field frame is several framelet flips; the presenter counts late ones).
 struct Flip {
   double timeS = 0.0;
+  int droppedWithin = 0;
 };
 
 class Presenter {

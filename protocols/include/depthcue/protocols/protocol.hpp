@@ -113,7 +113,8 @@ struct Exposure {
 
 // The rate at which whole images reach the viewer, used to turn exposures into frames:
 // monitor and stereo refreshHz; light field: framelet refreshHz / framelets per 3D frame
-// (a 3D frame needs all of its framelets: 75 Hz / 6 = 12.5 Hz for the seed display).
+// (a 3D frame needs all of its framelets: 75 Hz / 6 = 12.5 Hz for the seed display; with
+// <outputs>, the most framelets one output carries: 75 Hz / 3 on two outputs of three).
 double exposureFrameRateHz(const DisplayDescription& display);
 
 // <responses>: response names (what controllers score) mapped to keys, or one number input.

@@ -76,7 +76,9 @@ struct InputListener {
   std::function<void(const std::string& keyName, bool autoRepeat, double timeS)> keyReleased;
   std::function<void(double dxPx, double dyPx, double timeS)> dragged; // left button held
   std::function<void(double steps)> wheel;
-  std::function<void()> closeRequested;
+  // The window was asked to close; true lets it close now, false keeps it until its owner
+  // closes it again (the session aborts first).
+  std::function<bool()> closeRequested;
 };
 
 // Draws CPU images 1:1 and centred into a window's back buffer: one texture, re-allocated only
@@ -126,6 +128,8 @@ public:
   std::string glRenderer() const { return glRenderer_; }
   std::string glVersion() const { return glVersion_; }
   std::string screenDescription() const;
+  // What the subject sees, for the sidecar: "2D monitor", "light field pilot view: ...".
+  std::string viewDescription() const;
 
   void setListener(InputListener listener) { listener_ = std::move(listener); }
   // Called after each stamped flip (before queued input is delivered), with the flip's time.
@@ -194,6 +198,7 @@ private:
   bool dragging_ = false;
   QPointF lastDragPos_;
   double currentTimeS_ = 0.0; // the exposure time of the held stimulus
+  bool closing_ = false;      // a close came while a session held the window
 };
 
 // Screens the platform has, for `depthcue screens`: one line each.
