@@ -7,6 +7,8 @@
 #include "depthcue/renderer/volume_display.hpp"
 #include "session_fixtures.hpp"
 
+#include "small_displays.hpp"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
@@ -18,18 +20,7 @@ using renderer::Image8;
 
 namespace {
 
-// Three small projectors behind a 200 x 150 mm screen (framelets of two views).
-const char* const kLightFieldXml = R"(<depthcue-display version="1" kind="light-field" name="lf">
-  <screen widthMm="200" heightMm="150"/>
-  <optics angularSpreadDeg="0.8" fieldOfViewDeg="50" pointSizeMm="1.25"/>
-  <viewer yMm="0" zMm="1000"/>
-  <framelets widthPx="256" heightPx="112" columns="2" rows="1" viewWidthPx="128" viewHeightPx="96" refreshHz="75"/>
-  <projectors>
-    <projector id="0" xMm="-300" yMm="0" zMm="-1500" leftMm="-100" rightMm="100" bottomMm="-75" topMm="75" widthPx="128" heightPx="96"/>
-    <projector id="1" xMm="0" yMm="0" zMm="-1500" leftMm="-100" rightMm="100" bottomMm="-75" topMm="75" widthPx="128" heightPx="96"/>
-    <projector id="2" xMm="300" yMm="0" zMm="-1500" leftMm="-100" rightMm="100" bottomMm="-75" topMm="75" widthPx="128" heightPx="96"/>
-  </projectors>
-</depthcue-display>)";
+const char* const kLightFieldXml = test::kSmallLightFieldXml;
 
 // The small monitor as a side-by-side stereo display.
 const char* const kStereoXml = R"(<depthcue-display version="1" kind="stereo-monitor" name="stereo">

@@ -9,6 +9,8 @@
 #include "depthcue/renderer/volume_display.hpp"
 #include "raycast_fixtures.hpp"
 
+#include "small_displays.hpp"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <memory>
@@ -25,19 +27,7 @@ const char* const kMonitorXml = R"(<depthcue-display version="1" kind="monitor-2
   <viewing distanceMm="600" projection="perspective"/>
 </depthcue-display>)";
 
-// Three small projectors (one framelet of 2 views, then a second framelet) behind a
-// 200 x 150 mm screen.
-const char* const kLightFieldXml = R"(<depthcue-display version="1" kind="light-field" name="lf">
-  <screen widthMm="200" heightMm="150"/>
-  <optics angularSpreadDeg="0.8" fieldOfViewDeg="50" pointSizeMm="1.25"/>
-  <viewer yMm="0" zMm="1000"/>
-  <framelets widthPx="256" heightPx="112" columns="2" rows="1" viewWidthPx="128" viewHeightPx="96" refreshHz="75"/>
-  <projectors>
-    <projector id="0" xMm="-300" yMm="0" zMm="-1500" leftMm="-100" rightMm="100" bottomMm="-75" topMm="75" widthPx="128" heightPx="96"/>
-    <projector id="1" xMm="0" yMm="0" zMm="-1500" leftMm="-100" rightMm="100" bottomMm="-75" topMm="75" widthPx="128" heightPx="96"/>
-    <projector id="2" xMm="300" yMm="0" zMm="-1500" leftMm="-100" rightMm="100" bottomMm="-75" topMm="75" widthPx="128" heightPx="96"/>
-  </projectors>
-</depthcue-display>)";
+const char* const kLightFieldXml = test::kSmallLightFieldXml;
 
 protocols::DisplayDescription parsed(const char* xml) {
   return protocols::parseDisplay(xml, "test.xml", ".");

@@ -57,6 +57,21 @@ QFont screenFont(int pixelSize) {
   return font;
 }
 
+// Full screen on the window's screen, or a window of the image's size.
+void showOnScreen(QWindow& window, bool fullScreen, QSize imageSize) {
+  if (fullScreen) {
+    // The screen's whole geometry first: without a window manager (a bare X server, a lab
+    // machine's kiosk session) nobody else resizes a full-screen window.
+    if (window.screen() != nullptr) {
+      window.setGeometry(window.screen()->geometry());
+    }
+    window.showFullScreen();
+  } else {
+    window.resize(imageSize / window.devicePixelRatio());
+    window.show();
+  }
+}
+
 } // namespace
 
 SubjectWindow::SubjectWindow(const protocols::DisplayDescription& display,
@@ -159,17 +174,7 @@ void SubjectWindow::open() {
         display_.monitor2d() != nullptr ? display_.monitor2d() : &display_.stereoMonitor()->monitor;
     imageSize = QSize(monitor->widthPx, monitor->heightPx);
   }
-  if (options_.fullScreen) {
-    // The screen's whole geometry first: without a window manager (a bare X server, a lab
-    // machine's kiosk session) nobody else resizes a full-screen window.
-    if (screen() != nullptr) {
-      setGeometry(screen()->geometry());
-    }
-    showFullScreen();
-  } else {
-    resize(imageSize / devicePixelRatio());
-    show();
-  }
+  showOnScreen(*this, options_.fullScreen, imageSize);
   context_ = std::make_unique<QOpenGLContext>();
   context_->setFormat(format());
   if (!context_->create()) {
@@ -397,13 +402,7 @@ OutputWindow::OutputWindow(QScreen* onScreen, bool fullScreen, QSize imageSize, 
   }
   setTitle("depthcue light field output");
   setCursor(Qt::BlankCursor);
-  if (fullScreen && screen() != nullptr) {
-    setGeometry(screen()->geometry());
-    showFullScreen();
-  } else {
-    resize(imageSize / devicePixelRatio());
-    show();
-  }
+  showOnScreen(*this, fullScreen, imageSize);
   context_ = std::make_unique<QOpenGLContext>();
   context_->setFormat(format);
   if (!context_->create()) {
