@@ -27,4 +27,14 @@ std::unique_ptr<Controller> configuredController(const protocols::Protocol& prot
   return controller;
 }
 
+double expectedSessionS(const protocols::Protocol& protocol, const TrialPlan& plan) {
+  double answerS = 2.0;
+  for (const protocols::ModelObserverDefinition& m : protocol.modelObservers()) {
+    if (m.display == protocol.display().kind()) {
+      answerS = m.reactionTime.medianMs / 1000.0;
+    }
+  }
+  return static_cast<double>(plan.trials.size()) * (plan.exposure.shownMs / 1000.0 + answerS);
+}
+
 } // namespace depthcue::experiments

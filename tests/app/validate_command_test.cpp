@@ -69,6 +69,16 @@ TEST_CASE("validate lists the trials of a subject with seeds, blocks and frames"
   CHECK_THAT(r.out, Catch::Contains("rendering=xray  (break before)\n"));
 }
 
+TEST_CASE("validate estimates the session's length from exposures and answer times") {
+  // demo.xml on the light field: 24 trials of 80 ms (one 3D frame at 12.5 Hz) plus the
+  // light-field model observer's median answer of 1500 ms: 37.92 s.
+  const auto r = runDepthcue({"validate", kExperiments + "demo.xml"});
+  REQUIRE(r.exitCode == 0);
+  CHECK_THAT(r.out, Catch::Contains("expected duration: about 0.6 min (exposures and "
+                                    "model-observer answer times; breaks and screens not "
+                                    "counted)\n"));
+}
+
 TEST_CASE("validate reports a protocol error with its location and exit code 2") {
   const std::string path =
       writeProtocol("depthcue_validate_bad.xml",

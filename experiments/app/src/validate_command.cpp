@@ -126,6 +126,10 @@ int runValidate(Args& args, Streams& io) {
       "subject: {} (session seed {}{})\n", subject, plan.sessionSeed,
       plan.latinSquareRow ? fmt::format(", latin-square row {}", *plan.latinSquareRow) : "");
   out << fmt::format("trials: {} in {} block(s)\n", plan.trials.size(), plan.blockCount);
+  const double expectedS = ex::expectedSessionS(protocol, plan);
+  out << fmt::format("expected duration: about {:.1f} min (exposures and model-observer answer "
+                     "times; breaks and screens not counted)\n",
+                     expectedS / 60.0);
   out << fmt::format("{:>5}  {:>5}  {:<8}  {:>20}  {:>6}  {}\n", "index", "block", "practice",
                      "trial seed", "frames", "condition");
   for (const ex::PlannedTrial& t : plan.trials) {

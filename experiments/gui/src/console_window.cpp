@@ -395,16 +395,7 @@ void ConsoleWindow::loadProtocol(const QString& path) {
       practice += t.practice ? 1 : 0;
     }
     plannedTrials_ = plan.trials.size();
-    // Expected duration: each trial's exposure plus the answer time the protocol's model
-    // observer for this display expects (2 s per answer where it has none).
-    double answerS = 2.0;
-    for (const protocols::ModelObserverDefinition& m : protocol.modelObservers()) {
-      if (m.display == protocol.display().kind()) {
-        answerS = m.reactionTime.medianMs / 1000.0;
-      }
-    }
-    const double expectedS =
-        static_cast<double>(plan.trials.size()) * (plan.exposure.shownMs / 1000.0 + answerS);
+    const double expectedS = experiments::expectedSessionS(protocol, plan);
     validation_->setStyleSheet("color: #1a7f37;");
     validation_->setText(q(fmt::format(
         "valid: {} ({}), display '{}' ({}); {} trials ({} practice, {} blocks); exposure {} "

@@ -4,6 +4,7 @@
 // the protocol on a chosen display, and its controller configured.
 
 #include "depthcue/experiments/controller.hpp"
+#include "depthcue/experiments/trial_plan.hpp"
 #include "depthcue/protocols/protocol.hpp"
 
 #include <memory>
@@ -18,5 +19,10 @@ protocols::Protocol loadProtocolOn(const std::string& protocolFile,
 
 // The protocol's controller, configured (errors name the protocol's locations).
 std::unique_ptr<Controller> configuredController(const protocols::Protocol& protocol);
+
+// The session's expected length in seconds, for planning: every planned trial's exposure plus
+// the median answer time of the protocol's model observer for its display (2 s per answer
+// where it has none). Breaks and screens are not counted.
+double expectedSessionS(const protocols::Protocol& protocol, const TrialPlan& plan);
 
 } // namespace depthcue::experiments
