@@ -188,15 +188,15 @@ int runRun(Args& args, Streams& io) {
 
 const Command& runCommand() {
   static const Command command{
-      "run", "run one subject's session of a protocol headless and write its result CSV",
+      "run", "run one subject's session (a model observer headless, or a person) into a CSV",
       "usage: depthcue run PROTOCOL.xml --subject ID [--display FILE] [--observer model|human]\n"
       "                    [--out DIR] [--resume FILE] [--focus-settings A,B,...]\n"
       "                    [--screen NAME|INDEX] [--windowed]\n"
       "                    [--light-field-view framelets|pilot] [--eye X,Y,Z]\n\n"
       "Runs the protocol's trials for subject ID (its trailing number counterbalances and\n"
-      "seeds the session) on the protocol's display, or on display FILE. Every frame of each\n"
-      "exposure is rendered offscreen; the model observer (the only one without the GUI, and\n"
-      "the default) answers from the protocol's <model-observer> for the display's kind.\n"
+      "seeds the session) on the protocol's display, or on display FILE. With the model\n"
+      "observer (the default) every frame of each exposure is rendered offscreen on a virtual\n"
+      "clock and the protocol's <model-observer> for the display's kind answers.\n"
       "Results go to DIR/<protocol>_<ID>.csv (default DIR: results); an existing file is never\n"
       "overwritten: the next free name <protocol>_<ID>-2.csv, -3, ... is taken. Each row is\n"
       "synced to disk before the next trial; a sidecar .json records provenance.\n"
