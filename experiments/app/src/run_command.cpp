@@ -30,8 +30,13 @@ std::vector<std::string> splitList(std::string_view text) {
   return items;
 }
 
-// The last line of a session, and the exit code: 1 for an aborted (resumable) one.
+// The last lines of a session (a torn tail dropped on resume, how it ended) and the exit
+// code: 1 for an aborted (resumable) one.
 int reportEnd(const experiments::SessionResult& result, Streams& io) {
+  if (result.tornBytesDropped > 0) {
+    io.err << fmt::format("note: dropped a torn last line ({} bytes) of {}\n",
+                          result.tornBytesDropped, result.resultsFile.string());
+  }
   if (result.aborted) {
     io.out << fmt::format("aborted after {} trial(s); continue with --resume {}\n",
                           result.rowsResumed + result.rowsWritten, result.resultsFile.string());
@@ -177,10 +182,6 @@ int runRun(Args& args, Streams& io) {
   };
   const experiments::SessionResult result =
       experiments::runSession(protocol, *controller, *observer, options);
-  if (result.tornBytesDropped > 0) {
-    io.err << fmt::format("note: dropped a torn last line ({} bytes) of {}\n",
-                          result.tornBytesDropped, result.resultsFile.string());
-  }
   return reportEnd(result, io);
 }
 
