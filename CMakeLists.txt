@@ -9,6 +9,21 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Build options. The defaults build everything with warnings as errors, as CI does.
+option(DEPTHCUE_WERROR "Treat compiler warnings in depthcue's own code as errors" ON)
+option(DEPTHCUE_BUILD_TESTS "Build the test suite (tests/)" ON)
+option(DEPTHCUE_BUILD_GUI
+  "Build the Qt parts: subject window, console, plots (OFF: the command line needs no Qt)" ON)
+option(DEPTHCUE_SANITIZE
+  "Instrument everything with AddressSanitizer and UndefinedBehaviorSanitizer (a Debug tier)"
+  OFF)
+if(DEPTHCUE_SANITIZE)
+  # Any undefined behaviour stops the test that hit it, as an ASan report does.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DepthcueTargets)
 include(CheckModuleDependencies)
@@ -26,7 +41,9 @@ foreach(module analysis results stimuli protocols renderer)
   endif()
 endforeach()
 add_subdirectory(experiments)
-add_subdirectory(tests)
+if(DEPTHCUE_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
 
 # The display-free modules must stay display-free (DESIGN.md: they build without a GPU).
 depthcue_check_no_display_deps(analysis results stimuli protocols)

@@ -45,3 +45,15 @@ function(depthcue_check_no_display_deps)
     endforeach()
   endforeach()
 endfunction()
+
+# Fails configuration when `target` links Qt, directly or through another target: the command
+# line core must build with DEPTHCUE_BUILD_GUI=OFF on a machine without Qt.
+function(depthcue_check_no_qt target)
+  _depthcue_collect_links(${target} links)
+  foreach(l IN LISTS links)
+    if(l MATCHES "^Qt[0-9]*::|^Qt6|^depthcue_gui$|^depthcue::gui$|^depthcue_plots$")
+      message(FATAL_ERROR "${target} must not link Qt, but links '${l}' (the command line core "
+        "builds without Qt; Qt parts go in depthcue_app_gui or depthcue_plots).")
+    endif()
+  endforeach()
+endfunction()

@@ -1,10 +1,14 @@
 # Helpers shared by every module's CMakeLists.txt.
 
-# Warnings are errors for project code; third-party headers come in as SYSTEM includes.
+# Warnings for project code, errors unless DEPTHCUE_WERROR is OFF (a newer compiler's new
+# warnings need not stop someone's build); third-party headers come in as SYSTEM includes.
 function(depthcue_set_warnings target)
   target_compile_options(${target} PRIVATE
-    -Wall -Wextra -Wpedantic -Werror -Wshadow -Wnon-virtual-dtor -Wold-style-cast
+    -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
     -Wcast-align -Woverloaded-virtual -Wimplicit-fallthrough)
+  if(DEPTHCUE_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
 endfunction()
 
 # depthcue_add_module(<folder> [DEPS <targets>...])

@@ -4,5 +4,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src)
   depthcue_add_module(experiments DEPS depthcue::core depthcue::analysis depthcue::results
     depthcue::stimuli depthcue::protocols depthcue::renderer fmt::fmt)
 endif()
-add_subdirectory(gui)
+if(DEPTHCUE_BUILD_GUI)
+  add_subdirectory(gui)
+endif()
 add_subdirectory(app)

@@ -1,21 +1,46 @@
 #!/usr/bin/env bash
-# The whole test suite: set-up and build, the formatting check, then every ctest tier. The
-# [gui] tier needs an X display: without one, ctest runs on a virtual Xvfb screen of
+# The whole test suite, in two tiers over every ctest label (cpu, gl, gui):
+#   1. Release (-O3, -Werror), as users build it: set-up and build, the formatting check, the
+#      tests;
+#   2. Debug with AddressSanitizer and UndefinedBehaviorSanitizer (DEPTHCUE_SANITIZE), so the
+#      asserts run and any memory error or undefined behaviour fails the run.
+# The [gui] tier needs an X display: without one, ctest runs on a virtual Xvfb screen of
 # 1280 x 1024 at 24 bits (big enough for a light field framelet and the pilot view).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 scripts/setup.sh
 scripts/check-format.sh
-build_dir=${DEPTHCUE_BUILD_DIR:-build/release}
-# Qt wants a private runtime folder; give it one rather than let it warn on every test.
-if [ -z "${XDG_RUNTIME_DIR:-}" ]; then
-  export XDG_RUNTIME_DIR="$root/$build_dir/xdg-runtime"
-  mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
-fi
-run_ctest=(ctest --test-dir "$build_dir" --output-on-failure --parallel "$(nproc)")
-if [ -n "${DISPLAY:-}" ]; then
-  "${run_ctest[@]}"
-else
-  xvfb-run --auto-servernum --server-args="-screen 0 1280x1024x24 -nolisten tcp" "${run_ctest[@]}"
-fi
+
+# Runs every test of one build folder, on a virtual screen when there is no display.
+run_ctest() {
+  local build_dir=$1
+  # Qt wants a private runtime folder; give it one rather than let it warn on every test.
+  if [ -z "${XDG_RUNTIME_DIR:-}" ]; then
+    export XDG_RUNTIME_DIR="$root/$build_dir/xdg-runtime"
+    mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
+  fi
+  local ctest_cmd=(ctest --test-dir "$build_dir" --output-on-failure --parallel "$(nproc)")
+  if [ -n "${DISPLAY:-}" ]; then
+    "${ctest_cmd[@]}"
+  else
+    xvfb-run --auto-servernum --server-args="-screen 0 1280x1024x24 -nolisten tcp" \
+      "${ctest_cmd[@]}"
+  fi
+}
+
+echo "run-tests: tier 1 of 2: Release"
+run_ctest "${DEPTHCUE_BUILD_DIR:-build/release}"
+
+echo "run-tests: tier 2 of 2: Debug with AddressSanitizer and UndefinedBehaviorSanitizer"
+sanitize_dir=${DEPTHCUE_SANITIZE_BUILD_DIR:-build/sanitize}
+# -O1 keeps the sanitized tests within CI's time; Debug keeps the asserts (no NDEBUG).
+cmake -S . -B "$sanitize_dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DDEPTHCUE_SANITIZE=ON \
+  -DCMAKE_CXX_FLAGS_DEBUG="-g -O1"
+cmake --build "$sanitize_dir" --parallel "$(nproc)"
+# Leaks are checked, except inside the system's GL driver, Qt and fontconfig, whose one-time
+# allocations live until exit (scripts/lsan.supp); every report is fatal.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+run_ctest "$sanitize_dir"

@@ -27,7 +27,13 @@ function(depthcue_add_module_tests module target)
   endif()
   # One label per test: catch_discover_tests flattens a list value into the property pairs
   # (a second label would be read as a property name); the "module: " prefix names the module.
-  catch_discover_tests(${exe} TEST_SPEC "~[gl]~[gui]" TEST_PREFIX "${module}: "
+  # [needs-gui] tests check what the Qt parts do, [no-gui] ones what a build without them says.
+  if(DEPTHCUE_BUILD_GUI)
+    set(build_filter "~[no-gui]")
+  else()
+    set(build_filter "~[needs-gui]")
+  endif()
+  catch_discover_tests(${exe} TEST_SPEC "~[gl]~[gui]${build_filter}" TEST_PREFIX "${module}: "
     PROPERTIES LABELS cpu)
   # Discover a tier only where a source carries its tag, so no empty discovery warns.
   foreach(tier gl gui)
@@ -45,7 +51,7 @@ function(depthcue_add_module_tests module target)
       if(tier STREQUAL "gui")
         set(lock RESOURCE_LOCK x-display)
       endif()
-      catch_discover_tests(${exe} TEST_SPEC "[${tier}]" TEST_PREFIX "${module}: "
+      catch_discover_tests(${exe} TEST_SPEC "[${tier}]${build_filter}" TEST_PREFIX "${module}: "
         PROPERTIES LABELS ${tier} ${lock})
     endif()
   endforeach()

@@ -97,7 +97,7 @@ TEST_CASE("display distortion-test reports the screen error and writes the views
   CHECK(fs::exists(out / "framelets" / "framelet_0.png"));
 }
 
-TEST_CASE("display analytics --plot writes the study's two figures as PNG and SVG") {
+TEST_CASE("display analytics --plot writes the study's two figures as PNG and SVG", "[needs-gui]") {
   TempDir dir;
   const auto r = runDepthcue(
       {"display", "analytics", kDisplays + "holovizio-96.xml", "--plot", dir.path().string()});

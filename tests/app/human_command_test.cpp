@@ -47,7 +47,8 @@ void check(const std::vector<std::string>& args, const std::string& message) {
 
 } // namespace
 
-TEST_CASE("a human session without a display says how to get one, and writes nothing") {
+TEST_CASE("a human session without a display says how to get one, and writes nothing",
+          "[needs-gui]") {
   const NoDisplay none;
   check({"run", kDemo, "--subject", "S1", "--observer", "human", "--out", "/nonexistent/x"},
         "depthcue run: no display to open windows on (neither DISPLAY nor WAYLAND_DISPLAY is "
@@ -60,7 +61,7 @@ TEST_CASE("a human session without a display says how to get one, and writes not
                      "for a virtual screen");
 }
 
-TEST_CASE("subject-window flags are checked before anything opens") {
+TEST_CASE("subject-window flags are checked before anything opens", "[needs-gui]") {
   check({"run", kDemo, "--subject", "S1", "--observer", "human", "--light-field-view", "eye"},
         "depthcue run: --light-field-view 'eye': not one of: framelets, pilot");
   check({"run", kDemo, "--subject", "S1", "--observer", "human", "--eye", "0,0,900"},
@@ -73,4 +74,16 @@ TEST_CASE("subject-window flags are checked before anything opens") {
         "depthcue run: --focus-settings: with --observer human the experimenter types each "
         "setting in the subject window");
   check({"console", kDemo, kFocus}, "depthcue console: takes at most one PROTOCOL.xml");
+}
+
+TEST_CASE("a build without the GUI says so for every feature that needs it", "[no-gui]") {
+  check({"run", kDemo, "--subject", "S1", "--observer", "human"},
+        "depthcue run: --observer human needs the GUI, and this depthcue was built without it "
+        "(DEPTHCUE_BUILD_GUI=OFF)");
+  check({"display", "analytics",
+         std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/displays/holovizio-96.xml", "--plot",
+         "plots"},
+        "depthcue display: --plot needs the GUI, and this depthcue was built without it "
+        "(DEPTHCUE_BUILD_GUI=OFF)");
+  check({"console"}, "depthcue: unknown command 'console' (see 'depthcue --help')");
 }

@@ -65,8 +65,7 @@ TEST_CASE("trim and split use ASCII white space only") {
   CHECK(depthcue::trimmed(" \t ").empty());
   CHECK(depthcue::splitWords(" 1  2\t3\n") == std::vector<std::string_view>{"1", "2", "3"});
   CHECK(depthcue::splitWords("   ").empty());
-  CHECK(depthcue::splitWords("caf\xc3\xa9 x") ==
-        std::vector<std::string_view>{"caf\xc3\xa9", "x"});
+  CHECK(depthcue::splitWords("caf\xc3\xa9 x") == std::vector<std::string_view>{"caf\xc3\xa9", "x"});
   CHECK(depthcue::splitAt("a,,b", ',') == std::vector<std::string_view>{"a", "", "b"});
   CHECK(depthcue::splitAt("", ',') == std::vector<std::string_view>{""});
   CHECK(depthcue::asciiLowercase("RaW Ab9") == "raw ab9");

@@ -1,6 +1,7 @@
 #include "benchmark_list.hpp"
 
 #include "depthcue/app/bench_support.hpp"
+#include "depthcue/app/data_paths.hpp"
 #include "depthcue/protocols/display_description.hpp"
 #include "depthcue/renderer/display_renderer.hpp"
 #include "depthcue/renderer/gl_context.hpp"
@@ -22,8 +23,8 @@ stimuli::Scene benchScene() {
 }
 
 int runDisplayBench(Args& args, Streams& io) {
-  const std::string file = args.option("display").value_or(
-      std::string(DEPTHCUE_SOURCE_DIR_FOR_BENCH) + "/protocols/displays/holovizio-96.xml");
+  const std::string file =
+      args.option("display").value_or(bundledFile("protocols/displays/holovizio-96.xml"));
   const long long framesGiven = args.integer("frames").value_or(10);
   args.finish();
   const int frames =

@@ -2,6 +2,7 @@
 
 #include "benchmark_list.hpp"
 
+#include "depthcue/app/data_paths.hpp"
 #include "depthcue/renderer/gl_context.hpp"
 
 #include <filesystem>
@@ -51,11 +52,10 @@ std::vector<Row> tableRows() {
 }
 
 int runTableBench(Args& args, Streams& io) {
-  const std::string volumePath = args.option("volume").value_or(
-      std::string(DEPTHCUE_SOURCE_DIR_FOR_BENCH) + "/../shared/data/volumes/embryo.nrrd");
-  const std::string lightField = args.option("light-field")
-                                     .value_or(std::string(DEPTHCUE_SOURCE_DIR_FOR_BENCH) +
-                                               "/protocols/displays/holovizio-96.xml");
+  const std::string volumePath =
+      args.option("volume").value_or((sharedDataDir(args) / "volumes" / "embryo.nrrd").string());
+  const std::string lightField =
+      args.option("light-field").value_or(bundledFile("protocols/displays/holovizio-96.xml"));
   const std::string desktop = args.option("desktop").value_or("desktop:1280x1024");
   const long long frames = args.integer("frames").value_or(3);
   const auto tfPath = args.option("tf");

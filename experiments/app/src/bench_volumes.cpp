@@ -1,6 +1,7 @@
 #include "benchmark_list.hpp"
 
 #include "depthcue/app/bench_support.hpp"
+#include "depthcue/app/data_paths.hpp"
 #include "depthcue/stimuli/volume_loader.hpp"
 
 #include <filesystem>
@@ -11,13 +12,10 @@ namespace depthcue::app {
 
 namespace {
 
-// The real scans beside the clone (../shared/data/volumes from the repository root);
-// --data-dir names another folder.
+// The real scans in the shared data folder's volumes/ (see data_paths.hpp: --data-dir,
+// $DEPTHCUE_DATA_DIR, or beside the repository).
 int runVolumesBench(Args& args, Streams& io) {
-  std::filesystem::path dir = "../shared/data/volumes";
-  if (const auto given = args.option("data-dir")) {
-    dir = *given;
-  }
+  const std::filesystem::path dir = sharedDataDir(args) / "volumes";
   args.finish();
   std::size_t sink = 0;
   int loaded = 0;

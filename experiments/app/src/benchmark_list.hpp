@@ -20,7 +20,6 @@ std::span<const Benchmark> benchmarks();
 // Each benchmark's definition, one per src/bench_<name>.cpp.
 const Benchmark& analyzeBenchmark();
 const Benchmark& displayBenchmark();
-const Benchmark& presentationBenchmark();
 const Benchmark& raycastBenchmark();
 const Benchmark& stimuliBenchmark();
 const Benchmark& tableBenchmark();

@@ -12,8 +12,6 @@ const Command& displayCommand();
 const Command& renderCommand();
 const Command& renderSceneCommand();
 const Command& runCommand();
-const Command& screensCommand();
-const Command& consoleCommand();
 const Command& statsCommand();
 const Command& stimulusCommand();
 const Command& validateCommand();

@@ -1,4 +1,6 @@
 #include "command_list.hpp"
+
+#include "depthcue/app/data_paths.hpp"
 #include "session_support.hpp"
 
 #include "depthcue/app/build_info.hpp"
@@ -21,8 +23,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The bundled files, found in the source tree this binary was built from.
-const fs::path kSource(DEPTHCUE_SOURCE_DIR_FOR_BENCH);
+// The bundled files (data_paths.hpp: found at run time).
+const fs::path kSource = repositoryDir();
 
 struct SessionFile {
   std::string subject;

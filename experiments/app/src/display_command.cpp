@@ -2,7 +2,8 @@
 
 #include "command_list.hpp"
 
-#include "depthcue/app/plots.hpp"
+#include "depthcue/app/front_ends.hpp"
+#include "depthcue/app/line_chart.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/json_text.hpp"
 #include "depthcue/protocols/display_description.hpp"
@@ -29,6 +30,9 @@ namespace rd = depthcue::renderer;
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 // The study's choice of wanted point size for its distortion plot.
 constexpr double kDefaultWantedPointSizeMm = 2.5;
+// --plot's figures: a size that reads well in a paper column and on screen.
+constexpr int kChartWidthPx = 900;
+constexpr int kChartHeightPx = 600;
 constexpr std::array<double, 8> kPointSizeDepthsMm = {0, 10, 25, 50, 100, 150, 200, 300};
 constexpr std::array<double, 9> kGridViewerYMm = {-200, -150, -100, -50, 0, 50, 100, 150, 200};
 constexpr std::array<double, 8> kGridViewerZMm = {250, 500, 750, 1000, 1500, 2000, 3000, 5000};
@@ -179,6 +183,9 @@ int runAnalytics(Args& args, Streams& io) {
   const bool json = args.flag("json");
   const double wanted = args.number("point-size-mm").value_or(kDefaultWantedPointSizeMm);
   const auto plotDir = args.option("plot");
+  if (plotDir && frontEnds().writeChart == nullptr) {
+    args.fail(builtWithoutGui("--plot"));
+  }
   std::optional<rd::BoxMm> box;
   if (const auto boxText = args.option("box")) {
     const auto v = args.toNumberList(*boxText, 6, "--box", "X0,Y0,Z0,X1,Y1,Z1 (numbers in mm)");
@@ -209,10 +216,11 @@ int runAnalytics(Args& args, Streams& io) {
   const rd::ViewerDistortion& worst = grid.largest();
   if (plotDir) {
     // Plots first, so a plotting failure leaves nothing printed as if it had worked.
+    const ChartWriter write = frontEnds().writeChart;
     std::vector<std::filesystem::path> written =
-        writeLineChart(distortionChart(grid), *plotDir, "distortion_angle");
-    const auto more =
-        writeLineChart(pointSizeChart(lf, 2.0 * budget.depthMm), *plotDir, "point_size");
+        write(distortionChart(grid), *plotDir, "distortion_angle", kChartWidthPx, kChartHeightPx);
+    const auto more = write(pointSizeChart(lf, 2.0 * budget.depthMm), *plotDir, "point_size",
+                            kChartWidthPx, kChartHeightPx);
     written.insert(written.end(), more.begin(), more.end());
     for (const auto& path : written) {
       io.err << fmt::format("wrote {}\n", path.string());

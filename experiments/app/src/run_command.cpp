@@ -1,14 +1,12 @@
 #include "command_list.hpp"
-#include "gui_support.hpp"
 #include "session_support.hpp"
 
 #include "depthcue/app/build_info.hpp"
+#include "depthcue/app/front_ends.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/quoted_text.hpp"
+#include "depthcue/core/text.hpp"
 #include "depthcue/experiments/trial_plan.hpp"
-#include "depthcue/gui/human_session.hpp"
-
-#include <QApplication>
 
 #include <fmt/format.h>
 #include <ostream>
@@ -16,90 +14,6 @@
 namespace depthcue::app {
 
 namespace {
-
-std::vector<std::string> splitList(std::string_view text) {
-  std::vector<std::string> items;
-  while (true) {
-    const std::size_t comma = text.find(',');
-    items.emplace_back(text.substr(0, comma));
-    if (comma == std::string_view::npos) {
-      break;
-    }
-    text.remove_prefix(comma + 1);
-  }
-  return items;
-}
-
-// The last lines of a session (a torn tail dropped on resume, how it ended) and the exit
-// code: 1 for an aborted (resumable) one.
-int reportEnd(const experiments::SessionResult& result, Streams& io) {
-  if (result.tornBytesDropped > 0) {
-    io.err << fmt::format("note: dropped a torn last line ({} bytes) of {}\n",
-                          result.tornBytesDropped, result.resultsFile.string());
-  }
-  if (result.aborted) {
-    io.out << fmt::format("aborted after {} trial(s); continue with --resume {}\n",
-                          result.rowsResumed + result.rowsWritten, result.resultsFile.string());
-    return 1;
-  }
-  io.out << fmt::format("done: {} trial(s) in {} (provenance {})\n",
-                        result.rowsResumed + result.rowsWritten, result.resultsFile.string(),
-                        result.sidecarFile.string());
-  return 0;
-}
-
-std::string reportLine(const gui::TrialReport& r) {
-  std::string line = fmt::format("trial {}/{}", r.trialIndex + 1, r.plannedTrials);
-  line += r.practice ? "  practice" : fmt::format("  block {}", r.block);
-  if (!r.condition.empty()) {
-    line += "  " + r.condition;
-  }
-  if (r.level) {
-    line += fmt::format("  level {:.6g}", *r.level);
-  }
-  line += fmt::format("  response {}", r.response);
-  if (r.correct) {
-    line += fmt::format("  correct {}", *r.correct ? 1 : 0);
-  }
-  if (r.reactionTimeMs) {
-    line += fmt::format("  rt {:.1f} ms", *r.reactionTimeMs);
-  }
-  if (r.framesDropped) {
-    line += fmt::format("  dropped {}", *r.framesDropped);
-  }
-  return line;
-}
-
-// A person at the subject window: the session runs in Qt's event loop until it ends, is
-// aborted (Escape, then A; or the window closed) or fails.
-int runHuman(const protocols::Protocol& protocol, const experiments::Controller& controller,
-             const experiments::SessionOptions& options, gui::SubjectWindowOptions windowOptions,
-             Streams& io) {
-  gui::SubjectWindow window(protocol.display(), windowOptions);
-  window.open();
-  io.out << fmt::format("subject window: {}  ({}; {})\n", window.screenDescription(),
-                        window.glRenderer(), window.timing().vblankTiming);
-  for (const std::string& w : window.timing().warnings) {
-    io.err << "warning: " << w << '\n';
-  }
-  gui::HumanSession session(protocol, controller, options, window);
-  QObject::connect(&session, &gui::HumanSession::trialRecorded,
-                   [&](const gui::TrialReport& report) {
-                     io.out << reportLine(report) << '\n';
-                     io.out.flush();
-                   });
-  QObject::connect(&session, &gui::HumanSession::sessionFinished, [] { QApplication::quit(); });
-  QObject::connect(&session, &gui::HumanSession::sessionFailed, [] { QApplication::quit(); });
-  session.start();
-  options.onStart(session.result().resultsFile, options.resumeFile.has_value(),
-                  session.result().rowsResumed);
-  QApplication::exec();
-  window.close();
-  if (session.failure()) {
-    std::rethrow_exception(session.failure());
-  }
-  return reportEnd(session.result(), io);
-}
 
 int runRun(Args& args, Streams& io) {
   const auto subject = args.option("subject");
@@ -109,8 +23,14 @@ int runRun(Args& args, Streams& io) {
   const auto resume = args.option("resume");
   const auto settingsText = args.option("focus-settings");
   const bool human = observerName == "human";
-  const gui::SubjectWindowOptions windowOptions =
-      human ? subjectWindowOptions(args) : gui::SubjectWindowOptions{};
+  std::unique_ptr<HumanSessionFrontEnd> window;
+  if (human) {
+    if (frontEnds().humanSession == nullptr) {
+      args.fail(builtWithoutGui("--observer human"));
+    }
+    window = frontEnds().humanSession();
+    window->readOptions(args);
+  }
   const std::string protocolFile = args.positional("PROTOCOL.xml");
   args.finish();
   if (!subject) {
@@ -121,7 +41,9 @@ int runRun(Args& args, Streams& io) {
   }
   std::vector<std::string> settings;
   if (settingsText) {
-    settings = splitList(*settingsText);
+    for (const std::string_view s : splitAt(*settingsText, ',')) {
+      settings.emplace_back(s);
+    }
     for (const std::string& s : settings) {
       if (s.empty()) {
         args.fail(fmt::format("--focus-settings {}: an empty setting", quotedText(*settingsText)));
@@ -171,8 +93,7 @@ int runRun(Args& args, Streams& io) {
     io.out.flush();
   };
   if (human) {
-    ensureGuiApplication(args);
-    return runHuman(protocol, *controller, options, windowOptions, io);
+    return window->run(args, protocol, *controller, options, io);
   }
   const auto observer =
       makeObserver(args, observerName, protocol, *controller, *subject, std::move(settings));

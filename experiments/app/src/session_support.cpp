@@ -1,5 +1,7 @@
 #include "session_support.hpp"
 
+#include "depthcue/app/front_ends.hpp"
+
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/quoted_text.hpp"
 #include "depthcue/core/sha256.hpp"
@@ -51,6 +53,26 @@ std::string progressLine(const experiments::TrialProgress& p) {
   }
   line += fmt::format("  digest {}", *p.digest);
   return line;
+}
+
+int reportEnd(const experiments::SessionResult& result, Streams& io) {
+  if (result.tornBytesDropped > 0) {
+    io.err << fmt::format("note: dropped a torn last line ({} bytes) of {}\n",
+                          result.tornBytesDropped, result.resultsFile.string());
+  }
+  if (result.aborted) {
+    io.out << fmt::format("aborted after {} trial(s); continue with --resume {}\n",
+                          result.rowsResumed + result.rowsWritten, result.resultsFile.string());
+    return 1;
+  }
+  io.out << fmt::format("done: {} trial(s) in {} (provenance {})\n",
+                        result.rowsResumed + result.rowsWritten, result.resultsFile.string(),
+                        result.sidecarFile.string());
+  return 0;
+}
+
+std::string builtWithoutGui(const std::string& what) {
+  return what + " needs the GUI, and this depthcue was built without it (DEPTHCUE_BUILD_GUI=OFF)";
 }
 
 } // namespace depthcue::app

@@ -32,4 +32,8 @@ std::unique_ptr<experiments::Observer> makeObserver(const Args& args, const std:
 //  rt 512.3 ms  digest 0123456789abcdef"
 std::string progressLine(const experiments::TrialProgress& progress);
 
+// The last lines of a session (a torn tail dropped on resume, how it ended) and the exit
+// code: 1 for an aborted (resumable) one. The same for both observers.
+int reportEnd(const experiments::SessionResult& result, Streams& io);
+
 } // namespace depthcue::app

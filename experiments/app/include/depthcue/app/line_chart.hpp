@@ -1,12 +1,12 @@
 #pragma once
 
-// Plots of display analytics as PNG and SVG, drawn with Qt Charts offscreen (the application
-// layer owns plotting; renderer/ only computes the numbers).
+// The study's figures of display analytics as data: line charts that depthcue::plots draws
+// with Qt Charts (PNG and SVG). Kept free of Qt so the command line builds without it.
 
 #include "depthcue/protocols/display_description.hpp"
 #include "depthcue/renderer/display_analytics.hpp"
 
-#include <filesystem>
+#include <string>
 #include <vector>
 
 namespace depthcue::app {
@@ -24,13 +24,6 @@ struct LineChart {
   std::string yTitle;
   std::vector<LineSeries> series;
 };
-
-// Writes `<stem>.png` (widthPx × heightPx) and `<stem>.svg` into `directory` (created if
-// needed), each atomically; returns the two paths.
-std::vector<std::filesystem::path> writeLineChart(const LineChart& chart,
-                                                  const std::filesystem::path& directory,
-                                                  const std::string& stem, int widthPx = 900,
-                                                  int heightPx = 600);
 
 // The study's figures: distortion angle ε (degrees) over viewer height, one curve per viewer
 // distance; point size s(z) over depth.

@@ -2,6 +2,7 @@
 #include "gui_support.hpp"
 
 #include "depthcue/app/bench_support.hpp"
+#include "depthcue/app/data_paths.hpp"
 #include "depthcue/core/sha256.hpp"
 #include "depthcue/experiments/controller.hpp"
 #include "depthcue/experiments/presenter.hpp"
@@ -69,8 +70,7 @@ std::vector<double> flipFor(gui::SubjectWindow& window, const experiments::Prepa
 
 int runPresentationBench(Args& args, Streams& io) {
   const std::string protocolFile =
-      args.option("protocol")
-          .value_or(std::string(DEPTHCUE_SOURCE_DIR_FOR_BENCH) + "/protocols/experiments/demo.xml");
+      args.option("protocol").value_or(bundledFile("protocols/experiments/demo.xml"));
   const auto displayFile = args.option("display");
   const double seconds = args.number("seconds").value_or(5.0);
   gui::SubjectWindowOptions windowOptions = subjectWindowOptions(args);
@@ -79,8 +79,8 @@ int runPresentationBench(Args& args, Streams& io) {
     args.fail("--seconds must be above 0 and at most 600");
   }
   protocols::Protocol protocol = protocols::loadProtocol(protocolFile);
-  const std::string display = displayFile.value_or(std::string(DEPTHCUE_SOURCE_DIR_FOR_BENCH) +
-                                                   "/protocols/displays/monitor-2d.xml");
+  const std::string display =
+      displayFile.value_or(bundledFile("protocols/displays/monitor-2d.xml"));
   protocol = protocol.withDisplay(protocols::loadDisplay(display), sha256FileHex(display));
   const auto controller = experiments::makeController(protocol.controller());
   controller->configure(protocol);

@@ -1,10 +1,10 @@
-#include "depthcue/app/plots.hpp"
+#include "depthcue/plots/line_chart_writer.hpp"
 
+#include "depthcue/core/atomic_file.hpp"
 #include "depthcue/core/error.hpp"
 
 #include <QApplication>
 #include <QBuffer>
-#include <QFile>
 #include <QGraphicsScene>
 #include <QPainter>
 #include <QSvgGenerator>
@@ -14,9 +14,8 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <memory>
-#include <unistd.h>
 
-namespace depthcue::app {
+namespace depthcue::plots {
 
 namespace {
 
@@ -34,26 +33,9 @@ void ensureApplication() {
   static QApplication application(argc, argv);
 }
 
-void replaceAtomically(const QByteArray& bytes, const std::filesystem::path& path) {
-  const std::filesystem::path temporary =
-      path.parent_path() / fmt::format(".{}.{}.partial", path.filename().string(), getpid());
-  QFile file(QString::fromStdString(temporary.string()));
-  if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.flush()) {
-    throw IoError(fmt::format("{}: cannot write", path.string()));
-  }
-  fsync(file.handle());
-  file.close();
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::filesystem::remove(temporary);
-    throw IoError(fmt::format("{}: cannot rename into place: {}", path.string(), ec.message()));
-  }
-}
-
 // The chart laid out at the output size in a scene of its own (a QChartView that is never
 // shown would not lay it out).
-std::unique_ptr<QGraphicsScene> makeScene(const LineChart& spec, int widthPx, int heightPx) {
+std::unique_ptr<QGraphicsScene> makeScene(const app::LineChart& spec, int widthPx, int heightPx) {
   auto* chart = new QChart();
   chart->setTitle(QString::fromStdString(spec.title));
   auto* xAxis = new QValueAxis();
@@ -63,7 +45,7 @@ std::unique_ptr<QGraphicsScene> makeScene(const LineChart& spec, int widthPx, in
   chart->addAxis(xAxis, Qt::AlignBottom);
   chart->addAxis(yAxis, Qt::AlignLeft);
   double xMin = INFINITY, xMax = -INFINITY, yMin = INFINITY, yMax = -INFINITY;
-  for (const LineSeries& s : spec.series) {
+  for (const app::LineSeries& s : spec.series) {
     auto* series = new QLineSeries();
     series->setName(QString::fromStdString(s.name));
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
@@ -92,7 +74,7 @@ std::unique_ptr<QGraphicsScene> makeScene(const LineChart& spec, int widthPx, in
 
 } // namespace
 
-std::vector<std::filesystem::path> writeLineChart(const LineChart& chart,
+std::vector<std::filesystem::path> writeLineChart(const app::LineChart& chart,
                                                   const std::filesystem::path& directory,
                                                   const std::string& stem, int widthPx,
                                                   int heightPx) {
@@ -131,44 +113,11 @@ std::vector<std::filesystem::path> writeLineChart(const LineChart& chart,
 
   const auto pngPath = directory / (stem + ".png");
   const auto svgPath = directory / (stem + ".svg");
-  replaceAtomically(png, pngPath);
-  replaceAtomically(svg, svgPath);
+  writeFileAtomically(pngPath,
+                      std::string_view(png.constData(), static_cast<std::size_t>(png.size())));
+  writeFileAtomically(svgPath,
+                      std::string_view(svg.constData(), static_cast<std::size_t>(svg.size())));
   return {pngPath, svgPath};
 }
 
-LineChart distortionChart(const renderer::DistortionGrid& grid) {
-  LineChart chart;
-  chart.title = fmt::format("Fixed-viewer distortion at P = (y {:.0f} mm, z {:.0f} mm)",
-                            grid.budget.usableHeightMm, grid.budget.depthMm);
-  chart.xTitle = "viewer height y (mm)";
-  chart.yTitle = "distortion angle ε (degrees)";
-  for (std::size_t iz = 0; iz < grid.viewerZMm.size(); ++iz) {
-    LineSeries series;
-    series.name = fmt::format("z = {:.0f} mm", grid.viewerZMm[iz]);
-    for (std::size_t iy = 0; iy < grid.viewerYMm.size(); ++iy) {
-      series.x.push_back(grid.viewerYMm[iy]);
-      series.y.push_back(grid.cell(iy, iz).angleRad * 180.0 / M_PI);
-    }
-    chart.series.push_back(std::move(series));
-  }
-  return chart;
-}
-
-LineChart pointSizeChart(const protocols::LightFieldDisplay& display, double maxDepthMm) {
-  LineChart chart;
-  chart.title = "Point size over depth";
-  chart.xTitle = "depth z (mm; > 0 in front of the screen)";
-  chart.yTitle = "point size s(z) (mm)";
-  LineSeries series;
-  series.name = "s(z) = s0 + 2|z| tan(Φ/2)";
-  const int steps = 200;
-  for (int i = 0; i <= steps; ++i) {
-    const double z = -maxDepthMm + 2.0 * maxDepthMm * i / steps;
-    series.x.push_back(z);
-    series.y.push_back(renderer::pointSizeMm(display, z));
-  }
-  chart.series.push_back(std::move(series));
-  return chart;
-}
-
-} // namespace depthcue::app
+} // namespace depthcue::plots

@@ -1,0 +1,20 @@
+#pragma once
+
+// What depthcue::app_gui offers the executable's registry (registry/*.cpp).
+
+#include "benchmark_list.hpp"
+#include "command_list.hpp"
+
+#include "depthcue/app/front_ends.hpp"
+
+#include <memory>
+
+namespace depthcue::app {
+
+std::unique_ptr<HumanSessionFrontEnd> makeSubjectWindowFrontEnd();
+
+const Command& consoleCommand();
+const Command& screensCommand();
+const Benchmark& presentationBenchmark();
+
+} // namespace depthcue::app
