@@ -142,3 +142,10 @@ TEST_CASE("normal deviates have mean 0 and variance 1") {
   CHECK(sum / n == Approx(0.0).margin(5.0 / std::sqrt(n)));
   CHECK(sumSq / n == Approx(1.0).margin(5.0 * std::sqrt(2.0 / n)));
 }
+
+TEST_CASE("draws outside their domain name the call and the reason, in every build type") {
+  depthcue::Random random(7);
+  CHECK_THROWS_WITH(random.below(0), "Random::below: the bound must be > 0");
+  CHECK_THROWS_WITH(random.integer(3, 2), "Random::integer: low must not exceed high");
+  CHECK(random.integer(5, 5) == 5);
+}

@@ -7,8 +7,9 @@
 //
 // Generator: xoshiro256** (Blackman & Vigna, 2018), seeded through SplitMix64.
 
+#include "depthcue/core/error.hpp"
+
 #include <bit>
-#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -77,7 +78,9 @@ public:
   // Uniform integer in [0, bound), bound > 0, without modulo bias (Lemire 2019, with the
   // rejection step so every value has exactly the same probability).
   constexpr std::uint64_t below(std::uint64_t bound) {
-    assert(bound > 0);
+    if (bound == 0) { // (0 - bound) % bound would divide by zero
+      throw StateError("Random::below", "the bound must be > 0");
+    }
     auto [high, low] = multiplyWide(next(), bound);
     if (low < bound) {
       const std::uint64_t threshold = (0 - bound) % bound;
@@ -90,7 +93,9 @@ public:
 
   // Uniform integer in [low, high], both inclusive.
   constexpr std::int64_t integer(std::int64_t low, std::int64_t high) {
-    assert(low <= high);
+    if (low > high) {
+      throw StateError("Random::integer", "low must not exceed high");
+    }
     const auto span = static_cast<std::uint64_t>(high) - static_cast<std::uint64_t>(low) + 1;
     if (span == 0) { // the whole 64-bit range
       return static_cast<std::int64_t>(next());
