@@ -98,7 +98,7 @@ void AdaptiveTracks::restore(std::string_view state) {
     const std::string_view item = state.substr(start, bar - start);
     const std::size_t eq = item.find('=');
     if (eq == std::string_view::npos) {
-      throw InputError(fmt::format("adaptive state: '{}' is not <track id>=<state>", item));
+      throw InputError(fmt::format("'{}' is not <track id>=<state>", item));
     }
     const std::string_view trackId = item.substr(0, eq);
     std::size_t found = tracks_.size();
@@ -108,10 +108,10 @@ void AdaptiveTracks::restore(std::string_view state) {
       }
     }
     if (found == tracks_.size()) {
-      throw InputError(fmt::format("adaptive state: unknown track '{}'", trackId));
+      throw InputError(fmt::format("unknown track '{}'", trackId));
     }
     if (states[found]) {
-      throw InputError(fmt::format("adaptive state: track '{}' appears twice", trackId));
+      throw InputError(fmt::format("track '{}' appears twice", trackId));
     }
     states[found] = std::string(item.substr(eq + 1));
     start = bar + 1;
@@ -119,7 +119,7 @@ void AdaptiveTracks::restore(std::string_view state) {
   std::vector<std::variant<Staircase, Quest>> restored;
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     if (!states[i]) {
-      throw InputError(fmt::format("adaptive state: track '{}' is missing", id(i)));
+      throw InputError(fmt::format("track '{}' is missing", id(i)));
     }
     const auto& procedure = definitions_[i].procedure;
     if (const auto* s = std::get_if<protocols::StaircaseDefinition>(&procedure)) {

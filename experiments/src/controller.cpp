@@ -1,11 +1,10 @@
 #include "depthcue/experiments/controller.hpp"
 
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/parse_number.hpp"
 #include "depthcue/core/quoted_text.hpp"
 
 #include <algorithm>
-#include <cassert>
-#include <charconv>
 #include <fmt/format.h>
 
 namespace depthcue::experiments {
@@ -66,12 +65,9 @@ std::string specNumber(double value) {
 }
 
 double specToNumber(std::string_view text) {
-  double value = 0.0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  assert(ec == std::errc() && end == text.data() + text.size());
-  (void)end;
-  (void)ec;
-  return value;
+  const std::optional<double> value = parseDouble(text);
+  requireState(value.has_value(), "specToNumber", "the spec text is not a number");
+  return *value;
 }
 
 std::optional<std::string> Controller::doDerivedValue(std::string_view) const {
@@ -201,8 +197,9 @@ void Controller::configure(const protocols::Protocol& protocol) {
 
 TrialSpec Controller::specify(const TrialPlan& plan, const PlannedTrial& trial,
                               std::optional<double> adaptiveLevel) const {
-  assert(configured());
-  assert(trial.condition < plan.conditions.size());
+  requireState(configured(), "Controller::specify", "configure() the controller first");
+  requireState(trial.condition < plan.conditions.size(), "Controller::specify",
+               "the trial's condition is not one of the plan's");
   const PlannedCondition& condition = plan.conditions[trial.condition];
   TrialSpec spec;
   spec.trialIndex = trial.index;
@@ -215,7 +212,8 @@ TrialSpec Controller::specify(const TrialPlan& plan, const PlannedTrial& trial,
   }
   std::string drivenName;
   if (trial.track) {
-    assert(adaptiveLevel.has_value());
+    requireState(adaptiveLevel.has_value(), "Controller::specify",
+                 "an adaptive trial needs the level its track chose");
     const auto& track = protocol_->adaptive()->tracks.at(*trial.track);
     spec.adaptive = track.id();
     drivenName = track.parameter();
@@ -249,12 +247,12 @@ TrialSpec Controller::specify(const TrialPlan& plan, const PlannedTrial& trial,
 }
 
 PreparedTrial Controller::prepare(const TrialSpec& spec) const {
-  assert(configured());
+  requireState(configured(), "Controller::prepare", "configure() the controller first");
   return doPrepare(spec);
 }
 
 Score Controller::score(const PreparedTrial& trial, const Answer& answer) const {
-  assert(configured());
+  requireState(configured(), "Controller::score", "configure() the controller first");
   const protocols::ResponseMapping& responses = protocol_->responses();
   if (!responses.keys.empty() && responses.key(answer.response) == nullptr) {
     std::string names;
@@ -265,11 +263,9 @@ Score Controller::score(const PreparedTrial& trial, const Answer& answer) const 
         fmt::format("response {} is not one of: {}", quotedText(answer.response), names));
   }
   if (responses.number) {
-    long long value = 0;
     const std::string& text = answer.response;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || end != text.data() + text.size() || value < responses.number->min ||
-        value > responses.number->max) {
+    const std::optional<long long> value = parseInteger(text);
+    if (!value || *value < responses.number->min || *value > responses.number->max) {
       throw InputError(fmt::format("response {} is not a whole number in [{}, {}]",
                                    quotedText(text), responses.number->min, responses.number->max));
     }

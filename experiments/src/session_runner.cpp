@@ -1,17 +1,16 @@
 #include "depthcue/experiments/session_runner.hpp"
 
 #include "depthcue/core/error.hpp"
-#include "depthcue/core/quoted_text.hpp"
 #include "depthcue/experiments/adaptive_tracks.hpp"
 #include "depthcue/experiments/session.hpp"
 #include "depthcue/results/provenance.hpp"
 #include "depthcue/results/result_schema.hpp"
+#include "depthcue/results/resume.hpp"
 #include "depthcue/results/session_writer.hpp"
+#include "depthcue/results/trial_record.hpp"
 #include "depthcue/stimuli/digest.hpp"
 
-#include <charconv>
 #include <fmt/format.h>
-#include <stdexcept>
 
 namespace depthcue::experiments {
 
@@ -29,109 +28,31 @@ std::string sanitise(std::string_view text) {
   return out;
 }
 
-std::string optionalNumber(const std::optional<double>& value) {
-  return value ? fmt::format("{:.17g}", *value) : std::string();
+// The resume checks of results::checkResume need the plan's seeds and the display as data.
+results::ResumeExpectation resumeExpectation(const protocols::Protocol& protocol,
+                                             const TrialPlan& plan, const std::string& subject,
+                                             std::vector<std::string> header) {
+  results::ResumeExpectation expected;
+  expected.header = std::move(header);
+  expected.subject = subject;
+  expected.protocolSha256 = protocol.sha256();
+  expected.displayName = protocol.display().name();
+  expected.displayFile = protocol.displayFile().string();
+  expected.displaySha256 = protocol.displaySha256();
+  expected.refreshHz = plan.exposure.refreshHz;
+  for (const PlannedTrial& trial : plan.trials) {
+    expected.plannedSeeds.push_back(std::to_string(trial.seed));
+  }
+  return expected;
 }
 
-std::optional<std::size_t> parseIndex(std::string_view text) {
-  std::size_t value = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end != text.data() + text.size()) {
-    return std::nullopt;
-  }
-  return value;
-}
-
-// What a resumed file tells the runner: where to go on, and the adaptive state.
-struct ResumePoint {
-  std::optional<std::size_t> lastTrial;
-  std::string adaptiveState;
-  std::size_t adaptiveStateLine = 0; // the file line it came from (header: line 1)
-  std::string firstStartedUtc;       // the first row's started_utc ("" without rows)
-};
-
-ResumePoint checkResumedRows(const fs::path& file, const results::SessionFileContents& contents,
-                             const protocols::Protocol& protocol, const TrialPlan& plan,
-                             const std::string& subject) {
-  const auto& header = contents.header;
-  const auto col = [&](std::string_view name) { return results::columnPosition(header, name); };
-  const std::size_t cSubject = col("subject");
-  const std::size_t cSha = col("protocol_sha256");
-  const std::size_t cDisplay = col("display");
-  const std::size_t cTrial = col("trial");
-  const std::size_t cSeed = col("trial_seed");
-  const std::size_t cState = col("adaptive_state");
-  const std::size_t cStarted = col("started_utc");
-  ResumePoint point;
-  if (!contents.rows.empty()) {
-    point.firstStartedUtc = contents.rows.front()[cStarted];
-  }
-  for (std::size_t r = 0; r < contents.rows.size(); ++r) {
-    const auto& row = contents.rows[r];
-    const std::string where = fmt::format("{}:{}", file.string(), r + 2);
-    if (row[cSubject] != subject) {
-      throw InputError(fmt::format("{}: the session is subject {}, not {}", where,
-                                   quotedText(row[cSubject]), quotedText(subject)));
-    }
-    if (row[cSha] != protocol.sha256()) {
-      throw InputError(fmt::format(
-          "{}: written by a protocol with SHA-256 {}; this protocol's is {} (resume with the "
-          "protocol file the session started with)",
-          where, row[cSha], protocol.sha256()));
-    }
-    if (row[cDisplay] != protocol.display().name()) {
-      throw InputError(fmt::format("{}: the session ran on display {}, not '{}'", where,
-                                   quotedText(row[cDisplay]), protocol.display().name()));
-    }
-    const auto index = parseIndex(row[cTrial]);
-    if (!index || *index >= plan.trials.size() || (point.lastTrial && *index <= *point.lastTrial)) {
-      throw InputError(fmt::format("{}: column 'trial': {} is not the next trial of this "
-                                   "session's plan",
-                                   where, quotedText(row[cTrial])));
-    }
-    if (row[cSeed] != std::to_string(plan.trials[*index].seed)) {
-      throw InputError(fmt::format("{}: column 'trial_seed': {} differs from the plan's seed {} "
-                                   "for trial {}",
-                                   where, quotedText(row[cSeed]), plan.trials[*index].seed,
-                                   *index));
-    }
-    point.lastTrial = index;
-    if (!row[cState].empty()) {
-      point.adaptiveState = row[cState];
-      point.adaptiveStateLine = r + 2;
-    }
-  }
-  return point;
-}
-
-// The sidecar names the display file's SHA-256 and the refresh rate the session ran at; a
-// display file edited in place keeps its name, so the name check alone would let a resumed
-// session go on with other stimuli.
-void checkResumedDisplay(const fs::path& sidecar, const results::KeptProvenance& kept,
-                         const protocols::Protocol& protocol, double refreshHz) {
-  if (kept.displaySha256 && *kept.displaySha256 != protocol.displaySha256()) {
-    throw InputError(fmt::format("{}:{}: the session ran on a display file with SHA-256 {}; {} "
-                                 "has {} (resume with the display file the session started with)",
-                                 sidecar.string(), kept.displaySha256Line, *kept.displaySha256,
-                                 protocol.displayFile().string(), protocol.displaySha256()));
-  }
-  if (kept.refreshHz && *kept.refreshHz != refreshHz) {
-    throw InputError(fmt::format("{}:{}: the session ran at {:.17g} Hz; this display runs at "
-                                 "{:.17g} Hz",
-                                 sidecar.string(), kept.refreshHzLine, *kept.refreshHz, refreshHz));
-  }
-}
-
-std::string optionalInteger(const std::optional<int>& value) {
-  return value ? std::to_string(*value) : std::string();
-}
-
-std::string flipOffsetsMs(const std::vector<double>& flipTimesS) {
-  std::string out;
+// Flip stamps (seconds on the session clock) as the record's offsets from the first, in ms.
+std::vector<double> flipOffsetsMs(const std::vector<double>& flipTimesS) {
+  std::vector<double> offsets;
   for (std::size_t i = 1; i < flipTimesS.size(); ++i) {
-    out += fmt::format("{}{:.3f}", i > 1 ? " " : "", (flipTimesS[i] - flipTimesS[0]) * 1000.0);
+    offsets.push_back((flipTimesS[i] - flipTimesS[0]) * 1000.0);
   }
-  return out;
+  return offsets;
 }
 
 } // namespace
@@ -161,7 +82,7 @@ struct SessionRunner::State {
   std::vector<std::string> header;
   AdaptiveTracks tracks;
   std::optional<results::SessionWriter> writer;
-  ResumePoint resumeAt;
+  std::optional<std::size_t> resumedLastTrial; // the last trial a resumed file holds
   results::Provenance provenance;
   SessionResult result;
   std::string session;
@@ -203,41 +124,30 @@ SessionRunner::SessionRunner(const protocols::Protocol& protocol, const Controll
   const protocols::DisplayDescription& display = protocol.display();
   results::Provenance& provenance = s.provenance;
   provenance.startedUtc = results::utcNow();
-  results::SessionFileContents resumed;
   if (options.resumeFile) {
     // Every check comes before anything opens the file for writing: a refused resume leaves
     // the file as it was, torn tail included.
     const fs::path& file = *options.resumeFile;
-    resumed = results::readSessionFile(file);
-    results::checkSessionHeader(file, resumed, s.header);
-    s.resumeAt = checkResumedRows(file, resumed, protocol, s.plan, options.subjectId);
-    if (!s.resumeAt.adaptiveState.empty()) {
+    const results::ResumedSession resumed = results::checkResume(
+        file, resumeExpectation(protocol, s.plan, options.subjectId, s.header));
+    if (!resumed.adaptiveState.empty()) {
       try {
-        s.tracks.restore(s.resumeAt.adaptiveState);
-      } catch (const InputError& e) {
-        std::string_view what(e.what());
-        constexpr std::string_view kPrefix = "adaptive state: ";
-        if (what.substr(0, kPrefix.size()) == kPrefix) {
-          what.remove_prefix(kPrefix.size());
-        }
-        throw InputError(fmt::format("{}:{}: column 'adaptive_state': {}", file.string(),
-                                     s.resumeAt.adaptiveStateLine, what));
+        s.tracks.restore(resumed.adaptiveState);
+      } catch (InputError& e) {
+        e.withLocation(SourceLocation{file.string(), static_cast<int>(resumed.adaptiveStateLine), 0,
+                                      "column 'adaptive_state'"});
+        throw;
       }
     }
-    s.result.rowsResumed = resumed.rows.size();
-    s.result.tornBytesDropped = resumed.tornBytes;
-    const fs::path sidecar = results::sidecarPath(file);
-    if (auto kept = results::readKeptProvenance(sidecar)) {
-      checkResumedDisplay(sidecar, *kept, protocol, s.plan.exposure.refreshHz);
-      provenance.startedUtc = kept->startedUtc;
-      provenance.resumedUtc = kept->resumedUtc;
-    } else if (!s.resumeAt.firstStartedUtc.empty()) {
-      // No sidecar (lost, or killed before it was written): the session began with its first
-      // trial, whose start the file holds.
-      provenance.startedUtc = s.resumeAt.firstStartedUtc;
+    s.resumedLastTrial = resumed.lastTrial;
+    s.result.rowsResumed = resumed.records.size();
+    s.result.tornBytesDropped = resumed.contents.tornBytes;
+    if (!resumed.startedUtc.empty()) {
+      provenance.startedUtc = resumed.startedUtc;
     }
+    provenance.resumedUtc = resumed.resumedUtc;
     provenance.resumedUtc.push_back(results::utcNow());
-    s.writer.emplace(results::SessionWriter::resumeChecked(file, s.header, resumed));
+    s.writer.emplace(results::SessionWriter::resumeChecked(file, s.header, resumed.contents));
   } else {
     s.writer.emplace(results::SessionWriter::createUnique(
         options.outDir, sessionStem(protocol, options.subjectId), s.header));
@@ -281,10 +191,8 @@ SessionRunner::~SessionRunner() = default;
 
 SessionStep SessionRunner::next() {
   State& s = *state_;
-  if (s.pending) {
-    throw std::logic_error("SessionRunner::next: the trial handed out last has no answer yet "
-                           "(call record() or abort() first)");
-  }
+  requireState(!s.pending, "SessionRunner::next",
+               "the trial handed out last has no answer yet (call record() or abort() first)");
   if (s.finished) {
     return SessionStep{};
   }
@@ -304,7 +212,7 @@ SessionStep SessionRunner::next() {
   }
   for (; s.cursor < s.plan.trials.size(); ++s.cursor) {
     const PlannedTrial& trial = s.plan.trials[s.cursor];
-    if (s.resumeAt.lastTrial && trial.index <= *s.resumeAt.lastTrial) {
+    if (s.resumedLastTrial && trial.index <= *s.resumedLastTrial) {
       s.inPractice = trial.practice;
       continue;
     }
@@ -345,10 +253,8 @@ SessionStep SessionRunner::next() {
 
 RecordedTrial SessionRunner::record(const Answer& answer, const Presentation& presentation) {
   State& s = *state_;
-  if (!s.pending) {
-    throw std::logic_error("SessionRunner::record: no trial is waiting for an answer (call "
-                           "next() for one)");
-  }
+  requireState(s.pending.has_value(), "SessionRunner::record",
+               "no trial is waiting for an answer (call next() for one)");
   const PlannedTrial& trial = s.plan.trials[s.cursor];
   const RegeneratedTrial& shown = *s.pending;
   const protocols::DisplayDescription& display = s.protocol.display();
@@ -361,44 +267,43 @@ RecordedTrial SessionRunner::record(const Answer& answer, const Presentation& pr
     s.tracks.record(*trial.track, score.correct.value_or(false));
     adaptiveState = s.tracks.serialize();
   }
-  std::vector<std::string> row;
-  row.reserve(s.header.size());
-  row.push_back(s.session);
-  row.push_back(s.options.subjectId);
-  row.push_back(fs::path(s.protocol.sourceName()).filename().string());
-  row.push_back(s.protocol.sha256());
-  row.push_back(display.name());
-  row.emplace_back(protocols::displayKindName(display.kind()));
-  row.emplace_back(s.controller.info().id);
-  row.push_back(std::to_string(trial.block));
-  row.push_back(std::to_string(trial.index));
-  row.emplace_back(trial.practice ? "1" : "0");
-  row.push_back(std::to_string(trial.seed));
-  row.push_back(shown.digest);
-  for (const std::string& factorLevel : s.plan.conditions[trial.condition].levels) {
-    row.push_back(factorLevel);
-  }
-  row.push_back(optionalNumber(shown.prepared.stimulusLevel));
-  row.push_back(shown.spec.adaptive);
-  row.push_back(adaptiveState);
-  row.push_back(shown.prepared.expected);
-  row.push_back(answer.response);
-  row.emplace_back(score.correct ? (*score.correct ? "1" : "0") : "");
-  row.push_back(optionalNumber(score.errorSize));
-  row.push_back(optionalNumber(answer.reactionTimeMs));
-  row.push_back(fmt::format("{:.17g}", presentation.exposureMs));
-  row.push_back(std::to_string(presentation.framesShown));
-  // A virtual clock has no deadline to miss, so there is nothing to count: missing, not 0.
-  row.push_back(optionalInteger(presentation.framesDropped));
-  row.push_back(presentation.onsetS ? fmt::format("{:.6f}", *presentation.onsetS) : "");
-  row.push_back(answer.responseS ? fmt::format("{:.6f}", *answer.responseS) : "");
-  row.push_back(presentation.onsetS ? flipOffsetsMs(presentation.flipTimesS) : "");
-  row.push_back(optionalInteger(answer.earlyResponses));
-  row.push_back(optionalNumber(answer.rotationDeg));
-  row.push_back(optionalNumber(answer.rotationMs));
-  row.push_back(fmt::format("{:.3f}", presentation.renderMs));
-  row.push_back(presentation.startedUtc);
-  s.writer->appendRow(row); // synced before the next trial starts
+  const results::TrialRecord row{
+      .session = s.session,
+      .subject = s.options.subjectId,
+      .protocol = fs::path(s.protocol.sourceName()).filename().string(),
+      .protocolSha256 = s.protocol.sha256(),
+      .display = display.name(),
+      .displayKind = std::string(protocols::displayKindName(display.kind())),
+      .experiment = std::string(s.controller.info().id),
+      .block = trial.block,
+      .trial = trial.index,
+      .practice = trial.practice,
+      .trialSeed = std::to_string(trial.seed),
+      .stimulusDigest = shown.digest,
+      .conditions = shown.spec.conditionLevels,
+      .stimulusLevel = shown.prepared.stimulusLevel,
+      .adaptive = shown.spec.adaptive,
+      .adaptiveState = adaptiveState,
+      .expected = shown.prepared.expected,
+      .response = answer.response,
+      .correct = score.correct,
+      .errorSize = score.errorSize,
+      .reactionTimeMs = answer.reactionTimeMs,
+      .exposureMs = presentation.exposureMs,
+      .framesShown = presentation.framesShown,
+      // A virtual clock has no deadline to miss, so there is nothing to count: missing, not 0.
+      .framesDropped = presentation.framesDropped,
+      .onsetS = presentation.onsetS,
+      .responseS = answer.responseS,
+      .flipTimesMs =
+          presentation.onsetS ? flipOffsetsMs(presentation.flipTimesS) : std::vector<double>(),
+      .earlyResponses = answer.earlyResponses,
+      .rotationDeg = answer.rotationDeg,
+      .rotationMs = answer.rotationMs,
+      .renderMs = presentation.renderMs,
+      .startedUtc = presentation.startedUtc,
+  };
+  s.writer->append(row); // synced before the next trial starts
   ++s.result.rowsWritten;
 
   RecordedTrial recorded;

@@ -1,13 +1,14 @@
 #include "depthcue/experiments/trial_plan.hpp"
 
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/parse_number.hpp"
 #include "depthcue/core/random.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <fmt/format.h>
 #include <numeric>
+#include <utility>
 
 namespace depthcue::experiments {
 
@@ -186,12 +187,13 @@ int subjectNumberFromId(std::string_view subjectId) {
     --start;
   }
   const std::string_view digits = subjectId.substr(start);
-  int number = 0;
-  const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), number);
-  if (digits.empty() || ec != std::errc{} || ptr != digits.data() + digits.size()) {
+  // Digits only (no sign), so parseInteger fails only on an empty text or one beyond an int.
+  const std::optional<long long> parsed = parseInteger(digits);
+  if (!parsed || !std::in_range<int>(*parsed)) {
     throw InputError(fmt::format(
         "subject id '{}' has no number (needed for counterbalancing and seeding)", subjectId));
   }
+  const int number = static_cast<int>(*parsed);
   if (number == 0) {
     throw InputError(fmt::format("subject id '{}': the subject number must be >= 1", subjectId));
   }

@@ -1,11 +1,11 @@
 #include "depthcue/results/provenance.hpp"
 
+#include "depthcue/core/atomic_file.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/json_text.hpp"
+#include "depthcue/core/parse_number.hpp"
 #include "depthcue/results/result_schema.hpp"
-#include "depthcue/results/session_writer.hpp"
 
-#include <charconv>
 #include <chrono>
 #include <ctime>
 #include <fmt/format.h>
@@ -115,7 +115,7 @@ fs::path sidecarPath(const fs::path& resultsFile) {
 }
 
 void writeProvenance(const fs::path& path, const Provenance& provenance) {
-  writeFileDurably(path, provenanceJson(provenance));
+  writeFileAtomically(path, provenanceJson(provenance));
 }
 
 std::optional<KeptProvenance> readKeptProvenance(const fs::path& path) {
@@ -157,12 +157,10 @@ std::optional<KeptProvenance> readKeptProvenance(const fs::path& path) {
       kept.displaySha256 = *s;
       kept.displaySha256Line = number;
     } else if (strip("refresh_hz")) {
-      double hz = 0.0;
-      const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), hz);
-      if (ec != std::errc() || end != v.data() + v.size()) {
+      kept.refreshHz = parseDouble(v);
+      if (!kept.refreshHz) {
         throw bad();
       }
-      kept.refreshHz = hz;
       kept.refreshHzLine = number;
     } else if (strip("resumed_utc")) {
       if (v.size() < 2 || v.front() != '[' || v.back() != ']') {

@@ -4,6 +4,8 @@
 #include "depthcue/core/error.hpp"
 #include "depthcue/results/csv_field.hpp"
 #include "depthcue/results/csv_reader.hpp"
+#include "depthcue/results/resume.hpp"
+#include "depthcue/results/trial_record.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -55,18 +57,6 @@ std::string readWholeFile(const fs::path& path) {
   return std::move(buffer).str();
 }
 
-std::string headerDifference(std::span<const std::string> found,
-                             std::span<const std::string> wanted) {
-  for (std::size_t i = 0; i < std::max(found.size(), wanted.size()); ++i) {
-    const std::string f = i < found.size() ? found[i] : std::string("(none)");
-    const std::string w = i < wanted.size() ? wanted[i] : std::string("(none)");
-    if (f != w) {
-      return fmt::format("column {} is '{}', expected '{}'", i + 1, f, w);
-    }
-  }
-  return {};
-}
-
 } // namespace
 
 SessionFileContents readSessionFile(const fs::path& path) {
@@ -93,30 +83,13 @@ SessionFileContents readSessionFile(const fs::path& path) {
   return contents;
 }
 
-void syncDirectory(const fs::path& directory) {
-  const fs::path dir = directory.empty() ? fs::path(".") : directory;
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) {
-    throw IoError(fmt::format("{}: cannot open folder to sync it: {}", dir.string(), errnoText()));
-  }
-  const int rc = ::fsync(fd);
-  const std::string why = rc != 0 ? errnoText() : std::string();
-  ::close(fd);
-  if (rc != 0) {
-    throw IoError(fmt::format("{}: cannot sync folder: {}", dir.string(), why));
-  }
-}
-
-void writeFileDurably(const fs::path& path, const std::string& bytes) {
-  writeFileAtomically(path, bytes);
-}
-
-SessionWriter::SessionWriter(fs::path path, int fd, std::size_t columns, std::size_t rows)
-    : path_(std::move(path)), fd_(fd), columns_(columns), rows_(rows) {}
+SessionWriter::SessionWriter(fs::path path, int fd, std::span<const std::string> header,
+                             std::size_t rows)
+    : path_(std::move(path)), fd_(fd), header_(header.begin(), header.end()), rows_(rows) {}
 
 SessionWriter::SessionWriter(SessionWriter&& other) noexcept
-    : path_(std::move(other.path_)), fd_(std::exchange(other.fd_, -1)), columns_(other.columns_),
-      rows_(other.rows_) {}
+    : path_(std::move(other.path_)), fd_(std::exchange(other.fd_, -1)),
+      header_(std::move(other.header_)), rows_(other.rows_) {}
 
 SessionWriter& SessionWriter::operator=(SessionWriter&& other) noexcept {
   if (this != &other) {
@@ -125,7 +98,7 @@ SessionWriter& SessionWriter::operator=(SessionWriter&& other) noexcept {
     }
     path_ = std::move(other.path_);
     fd_ = std::exchange(other.fd_, -1);
-    columns_ = other.columns_;
+    header_ = std::move(other.header_);
     rows_ = other.rows_;
   }
   return *this;
@@ -148,7 +121,7 @@ SessionWriter SessionWriter::create(const fs::path& path, std::span<const std::s
     }
     throw IoError(fmt::format("{}: cannot create: {}", path.string(), errnoText()));
   }
-  SessionWriter writer(path, fd, header.size(), 0);
+  SessionWriter writer(path, fd, header, 0);
   writer.writeAll(csvRecord(header));
   syncDirectory(path.parent_path());
   return writer;
@@ -184,19 +157,10 @@ SessionWriter SessionWriter::createUnique(const fs::path& directory, const std::
       }
       throw IoError(fmt::format("{}: cannot create: {}", candidate.string(), errnoText()));
     }
-    SessionWriter writer(candidate, fd, header.size(), 0);
+    SessionWriter writer(candidate, fd, header, 0);
     writer.writeAll(csvRecord(header));
     syncDirectory(directory);
     return writer;
-  }
-}
-
-void checkSessionHeader(const fs::path& path, const SessionFileContents& contents,
-                        std::span<const std::string> header) {
-  const std::string difference = headerDifference(contents.header, header);
-  if (!difference.empty()) {
-    throw InputError(fmt::format("{}: header differs from this protocol's result columns: {}",
-                                 path.string(), difference));
   }
 }
 
@@ -222,7 +186,7 @@ SessionWriter SessionWriter::resumeChecked(const fs::path& path,
       throw IoError(fmt::format("{}: cannot cut off the torn last line: {}", path.string(), why));
     }
   }
-  return SessionWriter(path, fd, header.size(), contents.rows.size());
+  return SessionWriter(path, fd, header, contents.rows.size());
 }
 
 void SessionWriter::writeAll(const std::string& bytes) {
@@ -244,12 +208,16 @@ void SessionWriter::writeAll(const std::string& bytes) {
 }
 
 void SessionWriter::appendRow(std::span<const std::string> fields) {
-  if (fields.size() != columns_) {
+  if (fields.size() != header_.size()) {
     throw InputError(fmt::format("{}: a row of {} fields for {} columns", path_.string(),
-                                 fields.size(), columns_));
+                                 fields.size(), header_.size()));
   }
   writeAll(csvRecord(fields));
   ++rows_;
+}
+
+void SessionWriter::append(const TrialRecord& record) {
+  appendRow(toRow(record, header_));
 }
 
 } // namespace depthcue::results

@@ -285,3 +285,65 @@ TEST_CASE("an adaptive track may drive only a level parameter") {
   CHECK(message.find(": adaptive track 's': parameter 'aspect' cannot be driven by "
                      "depth-discrimination (drivable: depthMm)") != std::string::npos);
 }
+
+TEST_CASE("a controller's public calls in the wrong state name the call and the reason") {
+  const std::string responses =
+      "  <responses>\n    <number name=\"corners\" min=\"0\" max=\"60\"/>\n  </responses>";
+  const auto protocol = protocolFor(
+      "branch-counting", "    <parameter name=\"branches\" value=\"5\"/>\n",
+      "  <design repetitions=\"1\" order=\"sequential\"/>", responses, "monitor-2d.xml");
+  const TrialPlan plan = planTrials(protocol, 1);
+  const auto controller = makeController("branch-counting");
+  const auto stateMessage = [](const std::function<void()>& f) -> std::string {
+    try {
+      f();
+    } catch (const StateError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  // Before configure(), in every build type (an assert would vanish in Release).
+  CHECK(stateMessage([&] { controller->specify(plan, plan.trials[0], std::nullopt); }) ==
+        "Controller::specify: configure() the controller first");
+  CHECK(stateMessage([&] { controller->prepare(TrialSpec{}); }) ==
+        "Controller::prepare: configure() the controller first");
+  CHECK(stateMessage([&] { controller->score(PreparedTrial{}, Answer{"1"}); }) ==
+        "Controller::score: configure() the controller first");
+
+  controller->configure(protocol);
+  PlannedTrial elsewhere = plan.trials[0];
+  elsewhere.condition = plan.conditions.size();
+  CHECK(stateMessage([&] { controller->specify(plan, elsewhere, std::nullopt); }) ==
+        "Controller::specify: the trial's condition is not one of the plan's");
+  // A spec this controller's specify() did not make.
+  CHECK(stateMessage([&] { controller->prepare(TrialSpec{}); }) ==
+        "Controller::prepare: the spec has no parameter 'branches' (make it with specify())");
+  TrialSpec spec = controller->specify(plan, plan.trials[0], std::nullopt);
+  for (auto& [name, value] : spec.parameters) {
+    if (name == "branches") {
+      value = "five";
+    }
+  }
+  CHECK(stateMessage([&] { controller->prepare(spec); }) ==
+        "Controller::prepare: the spec's parameter 'branches' is not a whole number");
+  CHECK(stateMessage([] { specToNumber("1.5x"); }) ==
+        "specToNumber: the spec text is not a number");
+}
+
+TEST_CASE("an adaptive trial specified without its level names the call and the reason") {
+  const std::string body =
+      "  <adaptive interleave=\"alternate\">\n"
+      "    <staircase id=\"s\" parameter=\"depthMm\" start=\"60\" up=\"1\" down=\"1\" "
+      "stepSizes=\"4\" min=\"1\" max=\"100\" maxTrials=\"5\" thresholdReversals=\"1\"/>\n"
+      "  </adaptive>";
+  const auto protocol =
+      protocolFor("depth-discrimination", "    <parameter name=\"baseSizeMm\" value=\"40\"/>\n",
+                  body, kLeftRight);
+  const auto controller = makeController("depth-discrimination");
+  controller->configure(protocol);
+  const TrialPlan plan = planTrials(protocol, 1);
+  REQUIRE(plan.trials.at(0).track.has_value());
+  CHECK_THROWS_AS(controller->specify(plan, plan.trials[0], std::nullopt), StateError);
+  CHECK_THROWS_WITH(controller->specify(plan, plan.trials[0], std::nullopt),
+                    "Controller::specify: an adaptive trial needs the level its track chose");
+}

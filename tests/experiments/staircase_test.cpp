@@ -159,9 +159,9 @@ TEST_CASE("Interleaved tracks serialise and restore together") {
   CHECK(restored.level(0) == tracks.level(0));
   CHECK(restored.level(1) == tracks.level(1));
   CHECK(restored.quest(1)->posterior() == tracks.quest(1)->posterior());
-  CHECK_THROWS_WITH(restored.restore("near=staircase/1;"),
-                    "adaptive state: track 'far' is missing");
-  CHECK_THROWS_WITH(restored.restore("nearby=staircase/1;"),
-                    "adaptive state: unknown track 'nearby'");
-  CHECK_THROWS_WITH(restored.restore("near"), "adaptive state: 'near' is not <track id>=<state>");
+  // Bare messages: a caller that knows where the state came from adds the place (a resumed
+  // session: "FILE:LINE: column 'adaptive_state': ...").
+  CHECK_THROWS_WITH(restored.restore("near=staircase/1;"), "track 'far' is missing");
+  CHECK_THROWS_WITH(restored.restore("nearby=staircase/1;"), "unknown track 'nearby'");
+  CHECK_THROWS_WITH(restored.restore("near"), "'near' is not <track id>=<state>");
 }

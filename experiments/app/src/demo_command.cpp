@@ -2,6 +2,7 @@
 #include "session_support.hpp"
 
 #include "depthcue/app/build_info.hpp"
+#include "depthcue/core/atomic_file.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/sha256.hpp"
 #include "depthcue/results/csv_field.hpp"
@@ -178,7 +179,7 @@ int runDemo(Args& args, Streams& io) {
 
   // The study's analysis: one score per session, one-way ANOVA over the display.
   const fs::path summary = out / "sessions_summary.csv";
-  results::writeFileDurably(summary, sessionSummaryCsv(pooled));
+  writeFileAtomically(summary, sessionSummaryCsv(pooled));
   io.out << fmt::format("\nproportion correct per session ({}), by display:\n", summary.string());
   int rc = runAnalyzeInProcess(
       {summary.string(), "--dv", "proportion_correct", "--factor", "display_kind"}, io);

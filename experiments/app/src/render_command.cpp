@@ -1,16 +1,16 @@
 #include "command_list.hpp"
 #include "session_support.hpp"
 
+#include "depthcue/core/atomic_file.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/json_text.hpp"
 #include "depthcue/core/quoted_text.hpp"
 #include "depthcue/experiments/display_presenter.hpp"
 #include "depthcue/experiments/trial_plan.hpp"
 #include "depthcue/renderer/gl_context.hpp"
-#include "depthcue/results/result_schema.hpp"
 #include "depthcue/results/session_writer.hpp"
+#include "depthcue/results/trial_record.hpp"
 
-#include <charconv>
 #include <filesystem>
 #include <fmt/format.h>
 #include <ostream>
@@ -50,62 +50,47 @@ int runRender(Args& args, Streams& io) {
 
   // The session's row, when given: its subject, its level, its digest to compare against.
   std::string subject = subjectOption.value_or("");
-  std::optional<double> rowLevel;
-  std::string rowDigest;
-  std::string rowSeed;
+  std::optional<results::TrialRecord> row;
   std::size_t rowLine = 0; // the row's line in the results file (header: line 1)
   if (resultsFile) {
     const results::SessionFileContents contents = results::readSessionFile(*resultsFile);
-    const auto col = [&](std::string_view name) {
-      return results::columnPosition(*resultsFile, contents.header, name);
-    };
-    const std::size_t cTrial = col("trial");
-    const std::size_t cSubject = col("subject");
-    const std::size_t cDisplay = col("display");
-    const std::size_t cAdaptive = col("adaptive");
-    const std::size_t cLevel = col("stimulus_level");
-    const std::size_t cDigest = col("stimulus_digest");
-    const std::vector<std::string>* found = nullptr;
-    for (std::size_t r = 0; r < contents.rows.size(); ++r) {
-      if (contents.rows[r][cTrial] == std::to_string(trialIndex)) {
-        found = &contents.rows[r];
+    results::requireColumns(
+        *resultsFile, contents.header,
+        {"trial", "subject", "display", "adaptive", "stimulus_level", "stimulus_digest"});
+    const std::vector<results::TrialRecord> records = results::recordsOf(*resultsFile, contents);
+    for (std::size_t r = 0; r < records.size(); ++r) {
+      if (records[r].trial == trialIndex) {
+        row = records[r];
         rowLine = r + 2;
       }
     }
-    if (found == nullptr) {
+    if (!row) {
       throw InputError(fmt::format("{}: has no row for trial {}", *resultsFile, trialIndex));
     }
-    const auto& row = *found;
-    if (row[cDisplay] != protocol.display().name()) {
+    if (row->display != protocol.display().name()) {
       throw InputError(fmt::format("{}: trial {} ran on display {}, not '{}' (pass that "
                                    "display's file with --display)",
-                                   *resultsFile, trialIndex, quotedText(row[cDisplay]),
+                                   *resultsFile, trialIndex, quotedText(row->display),
                                    protocol.display().name()));
     }
-    const std::size_t cSha = col("protocol_sha256");
-    const std::size_t cSeed = col("trial_seed");
-    if (row[cSha] != protocol.sha256()) {
-      throw InputError(fmt::format("{}:{}: column 'protocol_sha256': written by a protocol with "
-                                   "SHA-256 {}; {}'s is {} (render with the protocol file the "
-                                   "session ran)",
-                                   *resultsFile, rowLine, row[cSha], protocol.sourceName(),
-                                   protocol.sha256()));
+    results::requireColumns(*resultsFile, contents.header, {"protocol_sha256", "trial_seed"});
+    if (row->protocolSha256 != protocol.sha256()) {
+      throw InputError(
+          fmt::format("written by a protocol with SHA-256 {}; {}'s is {} (render "
+                      "with the protocol file the session ran)",
+                      row->protocolSha256, protocol.sourceName(), protocol.sha256()),
+          SourceLocation{*resultsFile, static_cast<int>(rowLine), 0, "column 'protocol_sha256'"});
     }
-    subject = row[cSubject];
-    rowDigest = row[cDigest];
-    rowSeed = row[cSeed];
-    if (!row[cAdaptive].empty()) {
-      double level = 0.0;
-      const std::string& text = row[cLevel];
-      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), level);
-      if (ec != std::errc() || end != text.data() + text.size()) {
-        throw InputError(fmt::format("{}: trial {}: column 'stimulus_level': {} is not a "
-                                     "number",
-                                     *resultsFile, trialIndex, quotedText(text)));
-      }
-      rowLevel = level;
+    if (!row->adaptive.empty() && !row->stimulusLevel) {
+      throw InputError(
+          fmt::format("empty, but track '{}' chose the trial's level", row->adaptive),
+          SourceLocation{*resultsFile, static_cast<int>(rowLine), 0, "column 'stimulus_level'"});
     }
+    subject = row->subject;
   }
+  // An adaptive trial's level is the one its row records.
+  const std::optional<double> rowLevel =
+      row && !row->adaptive.empty() ? row->stimulusLevel : std::nullopt;
 
   const experiments::TrialPlan plan =
       experiments::planTrials(protocol, experiments::subjectNumberFromId(subject));
@@ -114,11 +99,11 @@ int runRender(Args& args, Streams& io) {
                           plan.trials.size(), plan.trials.size() - 1));
   }
   const experiments::PlannedTrial& trial = plan.trials[trialIndex];
-  if (resultsFile && rowSeed != std::to_string(trial.seed)) {
-    throw InputError(fmt::format("{}:{}: column 'trial_seed': {} differs from the plan's seed {} "
-                                 "for trial {}",
-                                 *resultsFile, rowLine, quotedText(rowSeed), trial.seed,
-                                 trialIndex));
+  if (row && row->trialSeed != std::to_string(trial.seed)) {
+    throw InputError(
+        fmt::format("{} differs from the plan's seed {} for trial {}", quotedText(row->trialSeed),
+                    trial.seed, trialIndex),
+        SourceLocation{*resultsFile, static_cast<int>(rowLine), 0, "column 'trial_seed'"});
   }
   if (trial.track && !rowLevel) {
     args.fail(fmt::format("--trial {}: its level comes from adaptive track '{}' at run time; "
@@ -147,7 +132,7 @@ int runRender(Args& args, Streams& io) {
     fileList += fmt::format("{}{}", fileList.empty() ? "" : ", ", jsonString(f));
   }
   // The manifest goes last: a folder with a manifest holds a complete rendering.
-  results::writeFileDurably(
+  writeFileAtomically(
       dir / "manifest.json",
       fmt::format("{{\n  \"protocol\": {},\n  \"protocol_sha256\": {},\n  \"subject\": {},\n"
                   "  \"trial\": {},\n  \"trial_seed\": \"{}\",\n  \"frame\": {},\n"
@@ -162,9 +147,9 @@ int runRender(Args& args, Streams& io) {
   io.out << fmt::format("digest {}\n", regenerated.digest);
   io.out << fmt::format("wrote {} file(s) to {}\n", files.size() + 1, dir.string());
   if (resultsFile) {
-    if (regenerated.digest != rowDigest) {
+    if (regenerated.digest != row->stimulusDigest) {
       io.err << fmt::format("digest {} differs from {}'s row for trial {} ({})\n",
-                            regenerated.digest, *resultsFile, trialIndex, rowDigest);
+                            regenerated.digest, *resultsFile, trialIndex, row->stimulusDigest);
       return 1;
     }
     io.out << fmt::format("digest matches {}'s row for trial {}\n", *resultsFile, trialIndex);

@@ -2,9 +2,9 @@
 
 #include "controller_support.hpp"
 
+#include "depthcue/core/parse_number.hpp"
 #include "depthcue/stimuli/branch_structure.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -113,9 +113,7 @@ private:
   }
 
   Score doScore(const PreparedTrial& trial, const Answer& answer) const override {
-    long long count = 0;
-    std::from_chars(answer.response.data(), answer.response.data() + answer.response.size(),
-                    count); // checked by Controller::score
+    const long long count = parseInteger(answer.response).value_or(0); // checked by score()
     const long long truth = *trial.expectedNumber;
     return {count == truth, static_cast<double>(std::llabs(count - truth))};
   }

@@ -1,14 +1,21 @@
 #include "controller_support.hpp"
 
-#include <cassert>
-#include <charconv>
+#include "depthcue/core/error.hpp"
+#include "depthcue/core/parse_number.hpp"
+
 #include <fmt/format.h>
+#include <utility>
 
 namespace depthcue::experiments::detail {
 
 const std::string& specText(const TrialSpec& spec, std::string_view name) {
   const std::string* text = spec.parameter(name);
-  assert(text != nullptr);
+  if (text == nullptr) {
+    // Every parameter a controller declares is in the specs it makes; a spec without it was
+    // not made by this controller's specify().
+    throw StateError("Controller::prepare",
+                     fmt::format("the spec has no parameter '{}' (make it with specify())", name));
+  }
   return *text;
 }
 
@@ -17,13 +24,12 @@ double specReal(const TrialSpec& spec, std::string_view name) {
 }
 
 int specInt(const TrialSpec& spec, std::string_view name) {
-  const std::string& text = specText(spec, name);
-  int value = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  assert(ec == std::errc() && end == text.data() + text.size());
-  (void)end;
-  (void)ec;
-  return value;
+  const std::optional<long long> value = parseInteger(specText(spec, name));
+  if (!value || !std::in_range<int>(*value)) {
+    throw StateError("Controller::prepare",
+                     fmt::format("the spec's parameter '{}' is not a whole number", name));
+  }
+  return static_cast<int>(*value);
 }
 
 bool specFlag(const TrialSpec& spec, std::string_view name) {

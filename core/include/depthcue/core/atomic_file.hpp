@@ -25,16 +25,19 @@ namespace detail {
   throw IoError(path.string() + ": cannot write: " + std::strerror(error));
 }
 
-// fsync of the folder holding `path`, so the directory entry of the rename is durable.
-inline bool syncFolderOf(const std::filesystem::path& path) {
-  const std::filesystem::path folder =
-      path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+// fsync of `folder`: 0, or the errno of the call that failed.
+inline int fsyncFolder(const std::filesystem::path& folder) {
   const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) {
-    return false;
+    return errno;
   }
-  const bool synced = ::fsync(fd) == 0;
-  return ::close(fd) == 0 && synced;
+  const int error = ::fsync(fd) == 0 ? 0 : errno;
+  return ::close(fd) == 0 || error != 0 ? error : errno;
+}
+
+// fsync of the folder holding `path`, so the directory entry of the rename is durable.
+inline int syncFolderOf(const std::filesystem::path& path) {
+  return fsyncFolder(path.has_parent_path() ? path.parent_path() : std::filesystem::path("."));
 }
 
 } // namespace detail
@@ -78,8 +81,17 @@ inline void renameIntoPlace(const std::string& temp, const std::filesystem::path
     std::remove(temp.c_str());
     detail::atomicWriteFailed(path, error);
   }
-  if (!detail::syncFolderOf(path)) {
-    detail::atomicWriteFailed(path, errno);
+  if (const int error = detail::syncFolderOf(path); error != 0) {
+    detail::atomicWriteFailed(path, error);
+  }
+}
+
+// fsync of a folder (empty: the current one), so a new or renamed entry in it survives a crash;
+// IoError "FOLDER: cannot sync folder: REASON" on failure.
+inline void syncDirectory(const std::filesystem::path& directory) {
+  const std::filesystem::path folder = directory.empty() ? std::filesystem::path(".") : directory;
+  if (const int error = detail::fsyncFolder(folder); error != 0) {
+    throw IoError(folder.string() + ": cannot sync folder: " + std::strerror(error));
   }
 }
 

@@ -44,7 +44,8 @@ public:
   // Staircase/Quest::serialize, which contain no '|' or '=').
   std::string serialize() const;
   // Restores every track from serialize()'s text for the same protocol. Throws InputError
-  // when an id is unknown or missing or a state is malformed.
+  // when an id is unknown or missing or a state is malformed, with a bare message ("unknown
+  // track 'z'"): the caller knows where the text came from and adds that (withLocation).
   void restore(std::string_view state);
 
 private:

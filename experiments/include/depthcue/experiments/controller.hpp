@@ -189,7 +189,8 @@ std::unique_ptr<Controller> makeController(std::string_view id);
 
 // Canonical text of a number in a spec ({:.17g}).
 std::string specNumber(double value);
-// Parses canonical spec text back (from_chars); asserts it is a number.
+// Parses canonical spec text back (core's parseDouble); StateError "specToNumber: ..." when it
+// is not a number (spec text is the controller's own, so that is a bug, not bad input).
 double specToNumber(std::string_view text);
 
 } // namespace depthcue::experiments

@@ -1,8 +1,8 @@
 #pragma once
 
 // The sidecar JSON of a session (SESSION.json next to SESSION.csv): where the data came from.
-// Written atomically (writeFileDurably) when the session starts, and rewritten when it ends,
-// is aborted, or is resumed; a reader never sees half a file.
+// Written atomically (core's writeFileAtomically) when the session starts, and rewritten when it
+// ends, is aborted, or is resumed; a reader never sees half a file.
 
 #include <cstddef>
 #include <cstdint>

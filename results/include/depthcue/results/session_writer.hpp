@@ -20,6 +20,8 @@
 
 namespace depthcue::results {
 
+struct TrialRecord;
+
 // A session file read back: its header and its complete rows.
 struct SessionFileContents {
   std::vector<std::string> header;
@@ -47,9 +49,9 @@ public:
   // columns: ..." when the header is not `header`. The rows read are in `contents`.
   static SessionWriter resume(const std::filesystem::path& path,
                               std::span<const std::string> header, SessionFileContents& contents);
-  // The same for contents already read with readSessionFile() and checked by the caller (a
-  // session checks subject, protocol and seeds before anything changes the file): checks the
-  // header again, then cuts the torn tail and opens for appending.
+  // The same for contents already read and checked (checkResume, resume.hpp: a session checks
+  // subject, protocol and seeds before anything changes the file): checks the header again,
+  // then cuts the torn tail and opens for appending.
   static SessionWriter resumeChecked(const std::filesystem::path& path,
                                      std::span<const std::string> header,
                                      const SessionFileContents& contents);
@@ -63,30 +65,21 @@ public:
   // Writes one row (exactly as many fields as the header) and syncs it to disk. An empty
   // string is a missing value. Throws IoError when the write or the sync fails.
   void appendRow(std::span<const std::string> fields);
+  // Writes `record` as a row (toRow, by the names of the header) the same way.
+  void append(const TrialRecord& record);
 
   const std::filesystem::path& path() const { return path_; }
   std::size_t rowsWritten() const { return rows_; } // rows in the file, resumed ones included
 
 private:
-  SessionWriter(std::filesystem::path path, int fd, std::size_t columns, std::size_t rows);
+  SessionWriter(std::filesystem::path path, int fd, std::span<const std::string> header,
+                std::size_t rows);
   void writeAll(const std::string& bytes);
 
   std::filesystem::path path_;
   int fd_ = -1;
-  std::size_t columns_ = 0;
+  std::vector<std::string> header_;
   std::size_t rows_ = 0;
 };
-
-// InputError "PATH: header differs from this protocol's result columns: ..." when the header
-// read back is not `header`. Changes nothing.
-void checkSessionHeader(const std::filesystem::path& path, const SessionFileContents& contents,
-                        std::span<const std::string> header);
-
-// fsync of a folder, so a new or renamed entry in it survives a crash (IoError on failure).
-void syncDirectory(const std::filesystem::path& directory);
-
-// Writes `bytes` to `path` atomically: a temporary file in the same folder, fsync, rename,
-// fsync of the folder. A reader sees the old content or the new, never a mixture.
-void writeFileDurably(const std::filesystem::path& path, const std::string& bytes);
 
 } // namespace depthcue::results
