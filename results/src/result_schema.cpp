@@ -4,14 +4,14 @@
 
 #include <algorithm>
 #include <array>
-#include <cassert>
 #include <fmt/format.h>
 
 namespace depthcue::results {
 
 namespace {
 
-constexpr std::array kLeading = {
+// Every fixed column in file order; the condition columns go after the last leading one.
+constexpr std::array kColumns = {
     ResultColumn{"session", "", "session id: the result file's name without .csv"},
     ResultColumn{"subject", "", "subject id as given to --subject"},
     ResultColumn{"protocol", "", "protocol file name"},
@@ -27,9 +27,6 @@ constexpr std::array kLeading = {
     ResultColumn{"trial_seed", "",
                  "deriveTrialSeed(session seed, trial), decimal; regenerates the stimulus"},
     ResultColumn{"stimulus_digest", "", "sceneDigest of the trial's scene, 16 hex digits"},
-};
-
-constexpr std::array kTrailing = {
     ResultColumn{"stimulus_level", "experiment's level unit (depth-discrimination: mm)",
                  "the stimulus level of an adaptive or level-driven trial; empty when none"},
     ResultColumn{"adaptive", "",
@@ -70,25 +67,34 @@ constexpr std::array kTrailing = {
     ResultColumn{"started_utc", "", "wall-clock start of the trial, ISO 8601 UTC"},
 };
 
+constexpr std::string_view kLastLeading = "stimulus_digest";
+
+constexpr std::size_t leadingCount() {
+  std::size_t n = 0;
+  while (kColumns[n].name != kLastLeading) {
+    ++n;
+  }
+  return n + 1;
+}
+
 } // namespace
 
 std::span<const ResultColumn> leadingResultColumns() {
-  return kLeading;
+  return std::span(kColumns).first(leadingCount());
 }
 
 std::span<const ResultColumn> trailingResultColumns() {
-  return kTrailing;
+  return std::span(kColumns).subspan(leadingCount());
 }
 
 std::vector<std::string> resultHeader(std::span<const std::string> factorNames) {
   std::vector<std::string> header;
-  for (const ResultColumn& c : kLeading) {
+  for (const ResultColumn& c : leadingResultColumns()) {
     header.emplace_back(c.name);
   }
   const auto isFixed = [](std::string_view name) {
-    const auto same = [&](const ResultColumn& c) { return c.name == name; };
-    return std::any_of(kLeading.begin(), kLeading.end(), same) ||
-           std::any_of(kTrailing.begin(), kTrailing.end(), same);
+    return std::any_of(kColumns.begin(), kColumns.end(),
+                       [&](const ResultColumn& c) { return c.name == name; });
   };
   for (std::size_t i = 0; i < factorNames.size(); ++i) {
     const std::string& name = factorNames[i];
@@ -105,7 +111,7 @@ std::vector<std::string> resultHeader(std::span<const std::string> factorNames) 
     }
     header.push_back(name);
   }
-  for (const ResultColumn& c : kTrailing) {
+  for (const ResultColumn& c : trailingResultColumns()) {
     header.emplace_back(c.name);
   }
   return header;
@@ -113,7 +119,9 @@ std::vector<std::string> resultHeader(std::span<const std::string> factorNames) 
 
 std::size_t columnPosition(std::span<const std::string> header, std::string_view name) {
   const auto it = std::find(header.begin(), header.end(), name);
-  assert(it != header.end());
+  if (it == header.end()) {
+    throw StateError("results::columnPosition", fmt::format("the header has no column '{}'", name));
+  }
   return static_cast<std::size_t>(it - header.begin());
 }
 

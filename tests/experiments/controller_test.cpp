@@ -42,6 +42,17 @@ const std::string kDepthFactor = "  <conditions>\n    <factor name=\"depthMm\">\
                                  "    </factor>\n  </conditions>\n"
                                  "  <design repetitions=\"2\" order=\"sequential\"/>";
 
+// Depth discrimination with one staircase "s" of five trials; `track` gives its parameter,
+// start, steps and range.
+protocols::Protocol adaptiveDepthProtocol(const std::string& track) {
+  const std::string body = "  <adaptive interleave=\"alternate\">\n    <staircase id=\"s\" " +
+                           track +
+                           " up=\"1\" down=\"1\" maxTrials=\"5\" thresholdReversals=\"1\"/>\n"
+                           "  </adaptive>";
+  return protocolFor("depth-discrimination", "    <parameter name=\"baseSizeMm\" value=\"40\"/>\n",
+                     body, kLeftRight);
+}
+
 std::string messageOf(const std::function<void()>& f) {
   try {
     f();
@@ -272,14 +283,8 @@ TEST_CASE("focus squares asks for no answer and scores nothing") {
 }
 
 TEST_CASE("an adaptive track may drive only a level parameter") {
-  const std::string body =
-      "  <adaptive interleave=\"alternate\">\n"
-      "    <staircase id=\"s\" parameter=\"aspect\" start=\"1\" up=\"1\" down=\"1\" "
-      "stepSizes=\"0.1\" min=\"0.5\" max=\"2\" maxTrials=\"5\" thresholdReversals=\"1\"/>\n"
-      "  </adaptive>";
-  const auto protocol =
-      protocolFor("depth-discrimination", "    <parameter name=\"baseSizeMm\" value=\"40\"/>\n",
-                  body, kLeftRight);
+  const auto protocol = adaptiveDepthProtocol(
+      "parameter=\"aspect\" start=\"1\" stepSizes=\"0.1\" min=\"0.5\" max=\"2\"");
   const auto controller = makeController("depth-discrimination");
   const std::string message = messageOf([&] { controller->configure(protocol); });
   CHECK(message.find(": adaptive track 's': parameter 'aspect' cannot be driven by "
@@ -331,14 +336,8 @@ TEST_CASE("a controller's public calls in the wrong state name the call and the 
 }
 
 TEST_CASE("an adaptive trial specified without its level names the call and the reason") {
-  const std::string body =
-      "  <adaptive interleave=\"alternate\">\n"
-      "    <staircase id=\"s\" parameter=\"depthMm\" start=\"60\" up=\"1\" down=\"1\" "
-      "stepSizes=\"4\" min=\"1\" max=\"100\" maxTrials=\"5\" thresholdReversals=\"1\"/>\n"
-      "  </adaptive>";
-  const auto protocol =
-      protocolFor("depth-discrimination", "    <parameter name=\"baseSizeMm\" value=\"40\"/>\n",
-                  body, kLeftRight);
+  const auto protocol = adaptiveDepthProtocol(
+      "parameter=\"depthMm\" start=\"60\" stepSizes=\"4\" min=\"1\" max=\"100\"");
   const auto controller = makeController("depth-discrimination");
   controller->configure(protocol);
   const TrialPlan plan = planTrials(protocol, 1);

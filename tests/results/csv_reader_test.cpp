@@ -18,8 +18,10 @@ Table readText(const TempDir& dir, const std::string& bytes) {
   return readCsvFile(dir.write("t.csv", bytes));
 }
 
-// The message readCsvFile throws for `bytes`, with the temp directory removed from it.
-std::string errorOf(const TempDir& dir, const std::string& bytes) {
+// The message readCsvFile throws for `bytes` (written to bad.csv in a folder of its own), with
+// the folder removed from it.
+std::string errorOf(const std::string& bytes) {
+  static const TempDir dir;
   const std::string path = dir.write("bad.csv", bytes);
   try {
     readCsvFile(path);
@@ -176,46 +178,33 @@ TEST_CASE("fields written by appendCsvField read back unchanged") {
 }
 
 TEST_CASE("an unterminated quote names the line where its record starts") {
-  TempDir dir;
-  CHECK(errorOf(dir, "a,b\n1,2\n3,\"open\n\nmore\n") ==
+  CHECK(errorOf("a,b\n1,2\n3,\"open\n\nmore\n") ==
         "bad.csv:3: field 2 ('b'): quoted field is not closed before the end of the file");
 }
 
-TEST_CASE("a quote inside an unquoted field is an error") {
-  TempDir dir;
-  CHECK(errorOf(dir, "a,b\n1,2\n3,ab\"c\n") ==
-        "bad.csv:3: field 2 ('b'): '\"' inside an unquoted field (quote the whole field and "
-        "double its quotes)");
+// The same mistake in a row and in the header: a header field has no column name to give.
+TEST_CASE("a quote inside an unquoted field is an error naming the field") {
+  const std::string why =
+      "'\"' inside an unquoted field (quote the whole field and double its quotes)";
+  CHECK(errorOf("a,b\n1,2\n3,ab\"c\n") == "bad.csv:3: field 2 ('b'): " + why);
+  CHECK(errorOf("a,b\"c\n1,2\n") == "bad.csv:1: field 2: " + why);
 }
 
 TEST_CASE("text after a closing quote is an error") {
-  TempDir dir;
-  CHECK(errorOf(dir, "a,b\n\"x\"y,2\n") ==
-        "bad.csv:2: field 1 ('a'): text after the closing quote");
-  CHECK(errorOf(dir, "a,b\n1,\"x\" \n") ==
-        "bad.csv:2: field 2 ('b'): text after the closing quote");
-}
-
-TEST_CASE("a malformed header field names the field without a column name") {
-  TempDir dir;
-  CHECK(errorOf(dir, "a,b\"c\n1,2\n") ==
-        "bad.csv:1: field 2: '\"' inside an unquoted field (quote the whole field and double its "
-        "quotes)");
+  CHECK(errorOf("a,b\n\"x\"y,2\n") == "bad.csv:2: field 1 ('a'): text after the closing quote");
+  CHECK(errorOf("a,b\n1,\"x\" \n") == "bad.csv:2: field 2 ('b'): text after the closing quote");
 }
 
 TEST_CASE("a row with too many or too few fields is an error naming its line") {
-  TempDir dir;
-  CHECK(errorOf(dir, "a,b,c\n1,2,3\n1,2\n") == "bad.csv:3: row has 2 fields, the header has 3");
-  CHECK(errorOf(dir, "a,b,c\n1,2,3,4\n") == "bad.csv:2: row has 4 fields, the header has 3");
-  CHECK(errorOf(dir, "a,b\n1,\"x\ny\"\n5\n") == "bad.csv:4: row has 1 field, the header has 2");
+  CHECK(errorOf("a,b,c\n1,2,3\n1,2\n") == "bad.csv:3: row has 2 fields, the header has 3");
+  CHECK(errorOf("a,b,c\n1,2,3,4\n") == "bad.csv:2: row has 4 fields, the header has 3");
+  CHECK(errorOf("a,b\n1,\"x\ny\"\n5\n") == "bad.csv:4: row has 1 field, the header has 2");
 }
 
 TEST_CASE("an empty line in the middle of a file of several columns is an error") {
-  TempDir dir;
-  CHECK(errorOf(dir, "a,b\n1,2\n\n3,4\n") == "bad.csv:3: empty line: the header has 2 fields");
-  CHECK(errorOf(dir, "a,b\n1,2\r\n\r\n3,4\r\n") ==
-        "bad.csv:3: empty line: the header has 2 fields");
-  CHECK(errorOf(dir, "a,b\n1,2\n\n\n3,4\n\n") == "bad.csv:3: empty line: the header has 2 fields");
+  CHECK(errorOf("a,b\n1,2\n\n3,4\n") == "bad.csv:3: empty line: the header has 2 fields");
+  CHECK(errorOf("a,b\n1,2\r\n\r\n3,4\r\n") == "bad.csv:3: empty line: the header has 2 fields");
+  CHECK(errorOf("a,b\n1,2\n\n\n3,4\n\n") == "bad.csv:3: empty line: the header has 2 fields");
 }
 
 TEST_CASE("blank lines at the end of a file are not rows") {
@@ -229,12 +218,11 @@ TEST_CASE("blank lines at the end of a file are not rows") {
 }
 
 TEST_CASE("a quoted field with a line break is escaped in messages, so they stay one line") {
-  TempDir dir;
-  CHECK(errorOf(dir, "\"r\nt\",x,\"r\nt\"\n1,2,3\n") ==
+  CHECK(errorOf("\"r\nt\",x,\"r\nt\"\n1,2,3\n") ==
         "bad.csv:1: header field 3: duplicate column name 'r\\nt' (also field 1)");
-  CHECK(errorOf(dir, "\"a\rb\",c\n1,\"x\"y\n") ==
+  CHECK(errorOf("\"a\rb\",c\n1,\"x\"y\n") ==
         "bad.csv:2: field 2 ('c'): text after the closing quote");
-  CHECK(errorOf(dir, "\"a\rb\",c\n\"x\"y,1\n") ==
+  CHECK(errorOf("\"a\rb\",c\n\"x\"y,1\n") ==
         "bad.csv:2: field 1 ('a\\rb'): text after the closing quote");
 }
 
@@ -255,17 +243,15 @@ TEST_CASE("a file read in one go keeps its last byte and the exact content") {
 }
 
 TEST_CASE("an empty file is an error") {
-  TempDir dir;
-  CHECK(errorOf(dir, "") == "bad.csv:1: empty file: expected a header row");
-  CHECK(errorOf(dir, "\xEF\xBB\xBF") == "bad.csv:1: empty file: expected a header row");
+  CHECK(errorOf("") == "bad.csv:1: empty file: expected a header row");
+  CHECK(errorOf("\xEF\xBB\xBF") == "bad.csv:1: empty file: expected a header row");
 }
 
 TEST_CASE("an empty or duplicate column name is an error") {
-  TempDir dir;
-  CHECK(errorOf(dir, "a,,c\n1,2,3\n") ==
+  CHECK(errorOf("a,,c\n1,2,3\n") ==
         "bad.csv:1: header field 2 is empty: every column needs a name");
-  CHECK(errorOf(dir, "\n") == "bad.csv:1: header field 1 is empty: every column needs a name");
-  CHECK(errorOf(dir, "rt,x,rt\n1,2,3\n") ==
+  CHECK(errorOf("\n") == "bad.csv:1: header field 1 is empty: every column needs a name");
+  CHECK(errorOf("rt,x,rt\n1,2,3\n") ==
         "bad.csv:1: header field 3: duplicate column name 'rt' (also field 1)");
 }
 

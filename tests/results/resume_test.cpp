@@ -20,16 +20,14 @@ namespace {
 const std::vector<std::string> kFactors = {"rendering"};
 
 ResumeExpectation expectation() {
-  ResumeExpectation e;
-  e.header = resultHeader(kFactors);
-  e.subject = "S02";
-  e.protocolSha256 = "p-sha";
-  e.displayName = "small monitor";
-  e.displayFile = "small.xml";
-  e.displaySha256 = "d-sha";
-  e.refreshHz = 60.0;
-  e.plannedSeeds = {"11", "12", "13"};
-  return e;
+  return ResumeExpectation{.header = resultHeader(kFactors),
+                           .subject = "S02",
+                           .protocolSha256 = "p-sha",
+                           .displayName = "small monitor",
+                           .displayFile = "small.xml",
+                           .displaySha256 = "d-sha",
+                           .refreshHz = 60.0,
+                           .plannedSeeds = {"11", "12", "13"}};
 }
 
 TrialRecord rowOf(std::size_t trial, const std::string& seed) {
@@ -92,40 +90,30 @@ TEST_CASE("a resumable file gives its rows, last trial, adaptive state and start
 
 TEST_CASE("a resume is refused at the first row that is not this session's") {
   const test::TempDir dir;
-  const ResumeExpectation e = expectation();
-  TrialRecord other = rowOf(1, "12");
-  SECTION("another subject") {
-    other.subject = "S05";
-    CHECK(refusal(sessionFile(dir, {rowOf(0, "11"), other}), e) ==
-          (dir.path() / "s.csv").string() + ":3: the session is subject 'S05', not 'S02'");
-  }
-  SECTION("another protocol") {
-    other.protocolSha256 = "edited";
-    CHECK(refusal(sessionFile(dir, {rowOf(0, "11"), other}), e) ==
-          (dir.path() / "s.csv").string() +
-              ":3: written by a protocol with SHA-256 edited; this protocol's is p-sha (resume "
-              "with the protocol file the session started with)");
-  }
-  SECTION("another display") {
-    other.display = "big monitor";
-    CHECK(refusal(sessionFile(dir, {rowOf(0, "11"), other}), e) ==
-          (dir.path() / "s.csv").string() +
-              ":3: the session ran on display 'big monitor', not 'small monitor'");
-  }
-  SECTION("a trial out of order or beyond the plan") {
-    CHECK(refusal(sessionFile(dir, {rowOf(1, "12"), rowOf(1, "12")}), e) ==
-          (dir.path() / "s.csv").string() +
-              ":3: column 'trial': '1' is not the next trial of this session's plan");
-  }
-  SECTION("a trial beyond the plan") {
-    CHECK(refusal(sessionFile(dir, {rowOf(3, "14")}), e) ==
-          (dir.path() / "s.csv").string() +
-              ":2: column 'trial': '3' is not the next trial of this session's plan");
-  }
-  SECTION("a seed that is not the plan's") {
-    CHECK(refusal(sessionFile(dir, {rowOf(0, "11"), rowOf(1, "99")}), e) ==
-          (dir.path() / "s.csv").string() +
-              ":3: column 'trial_seed': '99' differs from the plan's seed 12 for trial 1");
+  // Trial 1 (line 3) with one thing changed.
+  const auto second = [](const auto& change) {
+    TrialRecord r = rowOf(1, "12");
+    change(r);
+    return std::vector<TrialRecord>{rowOf(0, "11"), r};
+  };
+  const std::vector<std::pair<std::vector<TrialRecord>, std::string>> cases = {
+      {second([](TrialRecord& r) { r.subject = "S05"; }),
+       ":3: the session is subject 'S05', not 'S02'"},
+      {second([](TrialRecord& r) { r.protocolSha256 = "edited"; }),
+       ":3: written by a protocol with SHA-256 edited; this protocol's is p-sha (resume with the "
+       "protocol file the session started with)"},
+      {second([](TrialRecord& r) { r.display = "big monitor"; }),
+       ":3: the session ran on display 'big monitor', not 'small monitor'"},
+      {second([](TrialRecord& r) { r.trial = 0; }),
+       ":3: column 'trial': '0' is not the next trial of this session's plan"},
+      {{rowOf(3, "14")}, ":2: column 'trial': '3' is not the next trial of this session's plan"},
+      {second([](TrialRecord& r) { r.trialSeed = "99"; }),
+       ":3: column 'trial_seed': '99' differs from the plan's seed 12 for trial 1"},
+  };
+  for (const auto& [rows, message] : cases) {
+    const fs::path file = sessionFile(dir, rows);
+    CHECK(refusal(file, expectation()) == file.string() + message);
+    fs::remove(file);
   }
 }
 

@@ -48,6 +48,15 @@ void append(const fs::path& p, const std::string& bytes) {
 
 const std::vector<std::string> kHeader = {"trial", "response", "rt"};
 
+// Creates `file` with kHeader and `rows`; the rows the writer counted.
+std::size_t writeRows(const fs::path& file, const std::vector<std::vector<std::string>>& rows) {
+  SessionWriter writer = SessionWriter::create(file, kHeader);
+  for (const auto& row : rows) {
+    writer.appendRow(row);
+  }
+  return writer.rowsWritten();
+}
+
 } // namespace
 
 TEST_CASE("a session file is never overwritten") {
@@ -85,12 +94,7 @@ TEST_CASE("createUnique takes the next free name instead of overwriting") {
 TEST_CASE("missing values are written as empty cells and read back as missing") {
   TempDir dir;
   const fs::path file = dir.path / "s.csv";
-  {
-    SessionWriter writer = SessionWriter::create(file, kHeader);
-    writer.appendRow(std::vector<std::string>{"0", "left", ""});
-    writer.appendRow(std::vector<std::string>{"1", "say \"hi\", then", "2.5"});
-    CHECK(writer.rowsWritten() == 2);
-  }
+  CHECK(writeRows(file, {{"0", "left", ""}, {"1", "say \"hi\", then", "2.5"}}) == 2);
   CHECK(slurp(file) == "trial,response,rt\n0,left,\n1,\"say \"\"hi\"\", then\",2.5\n");
   const Table table = readCsvFile(file);
   REQUIRE(table.rowCount() == 2);
@@ -115,11 +119,7 @@ TEST_CASE("a row with the wrong number of fields is refused") {
 TEST_CASE("a torn last line is detected, dropped on resume, and the next row follows it") {
   TempDir dir;
   const fs::path file = dir.path / "s.csv";
-  {
-    SessionWriter writer = SessionWriter::create(file, kHeader);
-    writer.appendRow(std::vector<std::string>{"0", "left", "500"});
-    writer.appendRow(std::vector<std::string>{"1", "right", "600"});
-  }
+  writeRows(file, {{"0", "left", "500"}, {"1", "right", "600"}});
   const std::string complete = slurp(file);
   SECTION("torn in an unquoted field") {
     append(file, "2,lef");

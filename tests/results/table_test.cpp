@@ -110,8 +110,8 @@ TEST_CASE("pooled tables with the same names but a repeated one differ in size")
 
 TEST_CASE("an unknown column is an error naming the file and the known columns") {
   TempDir dir;
-  const Table t = readCsvFile(dir.write("a.csv", "subject,rt\na,1\n"));
-  CHECK(inputErrorOf(dir, [&] { t.columnIndex("time"); }) ==
+  const std::string file = dir.write("a.csv", "subject,rt\na,1\n");
+  CHECK(inputErrorOf(dir, [&] { readCsvFile(file).columnIndex("time"); }) ==
         "unknown column 'time' in a.csv (columns: subject, rt)");
 }
 

@@ -189,6 +189,10 @@ TEST_CASE("a reader names the first column a session file lacks") {
   CHECK_NOTHROW(requireColumns("a.csv", header, {"subject", "trial"}));
   CHECK_THROWS_WITH(requireColumns("a.csv", header, {"trial", "display", "adaptive"}),
                     "a.csv:1: no column 'display'; not a depthcue session file");
+  // A header built by resultHeader has every fixed column; asking for another is a bug.
+  CHECK_THROWS_AS(columnPosition(header, "display"), StateError);
+  CHECK_THROWS_WITH(columnPosition(header, "display"),
+                    "results::columnPosition: the header has no column 'display'");
 }
 
 TEST_CASE("the writer appends a record as the row of its header") {

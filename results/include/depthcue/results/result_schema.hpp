@@ -28,7 +28,7 @@ std::span<const ResultColumn> trailingResultColumns();
 // factor would shadow a fixed column, and for an empty or duplicate factor name.
 std::vector<std::string> resultHeader(std::span<const std::string> factorNames);
 
-// Index of a fixed column in a header built by resultHeader (asserts it exists).
+// Index of a fixed column in a header built by resultHeader; StateError when it has none.
 std::size_t columnPosition(std::span<const std::string> header, std::string_view name);
 
 // Index of column `name` in the header of `file`, a session file read back; InputError
