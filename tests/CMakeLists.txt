@@ -57,6 +57,8 @@ foreach(module analysis results stimuli protocols renderer experiments)
   endif()
 endforeach()
 depthcue_add_module_tests(core depthcue::core)
+# The protocols tests also check the private XML reader (line and column counting).
+target_include_directories(depthcue_tests_protocols PRIVATE ${PROJECT_SOURCE_DIR}/protocols/src)
 if(TARGET depthcue_gui)
   find_package(X11 REQUIRED COMPONENTS Xtst)
   depthcue_add_module_tests(gui depthcue::gui)

@@ -4,7 +4,8 @@
 // levels in {:.17g} so they read back exactly. Private to experiments/src.
 
 #include "depthcue/core/error.hpp"
-#include "depthcue/protocols/xml_reader.hpp"
+#include "depthcue/core/parse_number.hpp"
+#include "depthcue/core/text.hpp"
 
 #include <fmt/format.h>
 #include <string>
@@ -30,25 +31,23 @@ inline std::vector<Answer> parseHistory(std::string_view state, std::string_view
   if (state.substr(0, tag.size()) != tag) {
     throw InputError(fmt::format("{} state '{}' does not start with '{}'", what, state, tag));
   }
+  const std::vector<std::string_view> entries = splitAt(state.substr(tag.size()), ';');
   std::vector<Answer> answers;
-  std::size_t i = tag.size();
-  while (i < state.size()) {
-    const std::size_t end = state.find(';', i);
-    if (end == std::string_view::npos) {
-      throw InputError(
-          fmt::format("{} state: entry '{}' is not terminated by ';'", what, state.substr(i)));
-    }
-    const std::string_view entry = state.substr(i, end - i);
+  for (std::size_t i = 0; i + 1 < entries.size(); ++i) {
+    const std::string_view entry = entries[i];
     const std::size_t colon = entry.rfind(':');
-    const auto level = colon == std::string_view::npos
-                           ? std::nullopt
-                           : protocols::parseNumber(entry.substr(0, colon));
+    const auto level =
+        colon == std::string_view::npos ? std::nullopt : parseDouble(entry.substr(0, colon));
     const std::string_view answer = colon == std::string_view::npos ? "" : entry.substr(colon + 1);
     if (!level || (answer != "0" && answer != "1")) {
       throw InputError(fmt::format("{} state: entry '{}' is not <level>:<0|1>", what, entry));
     }
     answers.push_back({*level, answer == "1"});
-    i = end + 1;
+  }
+  // Every entry ends in ';', so the piece after the last one is empty.
+  if (!entries.back().empty()) {
+    throw InputError(
+        fmt::format("{} state: entry '{}' is not terminated by ';'", what, entries.back()));
   }
   return answers;
 }

@@ -3,8 +3,6 @@
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/sha256.hpp"
 
-#include <fmt/format.h>
-
 namespace depthcue::experiments {
 
 protocols::Protocol loadProtocolOn(const std::string& protocolFile,
@@ -20,8 +18,9 @@ std::unique_ptr<Controller> configuredController(const protocols::Protocol& prot
   std::unique_ptr<Controller> controller;
   try {
     controller = makeController(protocol.controller());
-  } catch (const InputError& e) {
-    throw InputError(fmt::format("{}: {}", protocol.experimentLocation(), e.what()));
+  } catch (InputError& e) {
+    e.withLocation(protocol.experimentSourceLocation());
+    throw;
   }
   controller->configure(protocol);
   return controller;

@@ -1,9 +1,10 @@
 #include "depthcue/protocols/display_description.hpp"
 
-#include "depthcue/protocols/xml_reader.hpp"
+#include "depthcue/core/parse_number.hpp"
+#include "depthcue/core/text.hpp"
+#include "xml_reader.hpp"
 
 #include <array>
-#include <charconv>
 #include <fmt/format.h>
 #include <numbers>
 #include <system_error>
@@ -127,21 +128,13 @@ std::vector<LightFieldOutput> parseOutputs(const XmlElement& e, int frameletCoun
     LightFieldOutput output;
     output.screen = o.optionalString("screen").value_or("");
     const std::string list = o.requiredString("framelets");
-    std::size_t at = 0;
-    while (at < list.size()) {
-      const std::size_t end = std::min(list.find(' ', at), list.size());
-      const std::string item = list.substr(at, end - at);
-      at = end + 1;
-      if (item.empty()) {
-        continue;
-      }
-      int index = -1;
-      const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), index);
-      if (ec != std::errc() || ptr != item.data() + item.size() || index < 0 ||
-          index >= frameletCount) {
+    for (const std::string_view item : splitWords(list)) {
+      const std::optional<long long> parsed = parseInteger(item);
+      if (!parsed || *parsed < 0 || *parsed >= frameletCount) {
         o.failAttribute("framelets", fmt::format("'{}' is not a framelet index (0 to {})", item,
                                                  frameletCount - 1));
       }
+      const int index = static_cast<int>(*parsed);
       if (seen[static_cast<std::size_t>(index)]) {
         o.failAttribute("framelets", fmt::format("framelet {} is on two outputs", index));
       }
@@ -257,15 +250,7 @@ namespace {
 
 DisplayDescription fromDocument(const XmlDocument& document,
                                 const std::filesystem::path& baseDirectory) {
-  const XmlElement root = document.root("depthcue-display");
-
-  // The version comes first: a newer file may use attributes this build does not know.
-  const long long version = root.requiredInteger("version", IntegerRange{});
-  if (version != kDisplayFormatVersion) {
-    root.failAttribute("version",
-                       fmt::format("unsupported version {} (this build reads version {})", version,
-                                   kDisplayFormatVersion));
-  }
+  const XmlElement root = document.versionedRoot("depthcue-display", kDisplayFormatVersion);
   root.expectAttributes({"version", "kind", "name"});
   const auto kind = static_cast<DisplayKind>(root.requiredChoice("kind", kKindNames));
   std::string name = root.requiredString("name");

@@ -1,8 +1,10 @@
 #include "depthcue/protocols/protocol.hpp"
 
+#include "depthcue/core/parse_number.hpp"
 #include "depthcue/core/sha256.hpp"
+#include "depthcue/core/text.hpp"
 #include "depthcue/protocols/key_names.hpp"
-#include "depthcue/protocols/xml_reader.hpp"
+#include "xml_reader.hpp"
 
 #include <algorithm>
 #include <array>
@@ -30,35 +32,6 @@ constexpr std::array<std::string_view, 2> kBoolNames = {"false", "true"};
 // Counts (repetitions, trials, reversals) stay far below int overflow.
 const IntegerRange kCount = IntegerRange::between(1, 100000);
 
-std::string trim(std::string_view text) {
-  const auto first = text.find_first_not_of(" \t\r\n");
-  if (first == std::string_view::npos) {
-    return {};
-  }
-  const auto last = text.find_last_not_of(" \t\r\n");
-  return std::string(text.substr(first, last - first + 1));
-}
-
-std::vector<std::string> splitSpaces(std::string_view text) {
-  std::vector<std::string> parts;
-  std::size_t i = 0;
-  while (i < text.size()) {
-    while (i < text.size() &&
-           (text[i] == ' ' || text[i] == '\t' || text[i] == '\n' || text[i] == '\r')) {
-      ++i;
-    }
-    const std::size_t start = i;
-    while (i < text.size() && text[i] != ' ' && text[i] != '\t' && text[i] != '\n' &&
-           text[i] != '\r') {
-      ++i;
-    }
-    if (i > start) {
-      parts.emplace_back(text.substr(start, i - start));
-    }
-  }
-  return parts;
-}
-
 bool optionalBool(const XmlElement& e, std::string_view attribute, bool schemaDefault) {
   if (!e.has(attribute)) {
     return schemaDefault;
@@ -75,7 +48,7 @@ RawParameter parseParameter(const XmlElement& e) {
     e.failAttribute("value", "required");
   }
   p.value = *e.optionalString("value");
-  p.location = e.location();
+  p.location = e.location().text();
   return p;
 }
 
@@ -154,7 +127,7 @@ std::vector<Factor> parseConditions(const XmlElement& e) {
     f.expectChildren({"level"});
     Factor factor;
     factor.name = f.requiredString("name");
-    factor.location = f.location();
+    factor.location = f.location().text();
     for (const Factor& earlier : factors) {
       if (earlier.name == factor.name) {
         f.failAttribute("name", fmt::format("factor '{}' is defined twice (first at {})",
@@ -201,16 +174,14 @@ std::size_t parseConditionSelector(const XmlElement& e, const std::vector<Factor
     e.failAttribute("condition", "the protocol has no factors");
   }
   std::vector<std::optional<std::size_t>> chosen(factors.size());
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    const std::string item = trim(std::string_view(text).substr(start, comma - start));
+  for (const std::string_view piece : splitAt(text, ',')) {
+    const std::string_view item = trimmed(piece);
     const std::size_t eq = item.find('=');
-    if (eq == std::string::npos) {
+    if (eq == std::string_view::npos) {
       e.failAttribute("condition", fmt::format("'{}' is not factor=level", item));
     }
-    const std::string factorName = trim(std::string_view(item).substr(0, eq));
-    const std::string levelName = trim(std::string_view(item).substr(eq + 1));
+    const std::string_view factorName = trimmed(item.substr(0, eq));
+    const std::string_view levelName = trimmed(item.substr(eq + 1));
     const auto f = std::find_if(factors.begin(), factors.end(),
                                 [&](const Factor& x) { return x.name == factorName; });
     if (f == factors.end()) {
@@ -226,7 +197,6 @@ std::size_t parseConditionSelector(const XmlElement& e, const std::vector<Factor
                       fmt::format("factor '{}' has no level '{}'", factorName, levelName));
     }
     chosen[fi] = static_cast<std::size_t>(l - f->levels.begin());
-    start = comma + 1;
   }
   std::size_t index = 0;
   for (std::size_t i = 0; i < factors.size(); ++i) {
@@ -285,7 +255,7 @@ StaircaseDefinition parseStaircase(const XmlElement& e, const std::vector<Factor
                       "stopReversals", "maxTrials", "thresholdReversals", "condition"});
   e.expectChildren({});
   StaircaseDefinition s;
-  s.location = e.location();
+  s.location = e.location().text();
   s.id = e.requiredString("id");
   s.parameter = e.requiredString("parameter");
   s.up = static_cast<int>(e.requiredInteger("up", IntegerRange::between(1, 100)));
@@ -301,8 +271,8 @@ StaircaseDefinition parseStaircase(const XmlElement& e, const std::vector<Factor
   }
   s.start = e.requiredNumber("start", NumberRange::closedInterval(s.min, s.max));
   const std::string steps = e.requiredString("stepSizes");
-  for (const std::string& part : splitSpaces(steps)) {
-    const auto value = parseNumber(part);
+  for (const std::string_view part : splitWords(steps)) {
+    const auto value = parseDouble(part);
     if (!value || !(*value > 0.0)) {
       e.failAttribute("stepSizes", fmt::format("'{}' is not a number > 0", part));
     }
@@ -329,7 +299,7 @@ QuestDefinition parseQuest(const XmlElement& e, const std::vector<Factor>& facto
                       "max", "maxTrials", "condition"});
   e.expectChildren({});
   QuestDefinition q;
-  q.location = e.location();
+  q.location = e.location().text();
   q.id = e.requiredString("id");
   q.parameter = e.requiredString("parameter");
   q.min = e.requiredNumber("min", NumberRange::positive());
@@ -389,12 +359,8 @@ AdaptiveDesign parseAdaptive(const XmlElement& e, const std::vector<Factor>& fac
     e.fail("needs at least one <staircase> or <quest>");
   }
   auto lineColumn = [](const XmlElement& x) {
-    // "file:line:column" → (line, column); the file part may itself contain ':'.
-    const std::string loc = x.location();
-    const std::size_t c2 = loc.rfind(':');
-    const std::size_t c1 = loc.rfind(':', c2 - 1);
-    return std::pair<long, long>(std::stol(loc.substr(c1 + 1, c2 - c1 - 1)),
-                                 std::stol(loc.substr(c2 + 1)));
+    const SourceLocation where = x.location();
+    return std::pair(where.line, where.column);
   };
   std::stable_sort(all.begin(), all.end(), [&](const XmlElement& x, const XmlElement& y) {
     return lineColumn(x) < lineColumn(y);
@@ -500,6 +466,7 @@ ResponseMapping parseResponses(const XmlElement& e) {
 
 std::uint64_t parseSeedValue(const XmlElement& e, std::string_view attribute) {
   const std::string text = e.requiredString(attribute);
+  // Not core's parseInteger: a seed takes the whole uint64 range, beyond long long.
   std::uint64_t value = 0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc{} || ptr != text.data() + text.size()) {
@@ -513,7 +480,7 @@ ModelObserverDefinition parseModelObserver(const XmlElement& e) {
   e.expectAttributes({"display", "seed"});
   e.expectChildren({"psychometric", "accuracy", "reaction-time", "parameter"});
   ModelObserverDefinition m;
-  m.location = e.location();
+  m.location = e.location().text();
   m.display = static_cast<DisplayKind>(e.requiredChoice("display", kKindNames));
   m.seed = parseSeedValue(e, "seed");
   const auto psychometric = e.optionalChild("psychometric");
@@ -558,11 +525,12 @@ ModelObserverDefinition parseModelObserver(const XmlElement& e) {
 // The exposure must round to at least one frame at the display's frame rate; checked when
 // the protocol is read and again for `--display FILE` (Protocol::withDisplay).
 void checkExposureOnDisplay(double durationMs, const DisplayDescription& display,
-                            const std::string& prefix) {
+                            const SourceLocation& where) {
   const double rateHz = exposureFrameRateHz(display);
   if (std::round(durationMs * rateHz / 1000.0) < 1.0) {
-    throw XmlError(fmt::format("{}{} ms is less than half a frame at {} Hz ({:.2f} ms per frame)",
-                               prefix, durationMs, rateHz, 1000.0 / rateHz));
+    throw XmlError(fmt::format("{} ms is less than half a frame at {} Hz ({:.2f} ms per frame)",
+                               durationMs, rateHz, 1000.0 / rateHz),
+                   where);
   }
 }
 
@@ -676,13 +644,8 @@ Protocol fromDocument(const XmlDocument& document, const std::filesystem::path& 
   exposure.expectChildren({});
   d.exposure.durationMs = exposure.requiredNumber("durationMs", NumberRange::positive());
   d.exposure.after = static_cast<AfterExposure>(exposure.requiredChoice("after", kAfterNames));
-  // The located prefix failAttribute would write ("FILE:LINE:COL: element <exposure>
-  // attribute 'durationMs': "), kept for the check on another display.
-  try {
-    exposure.failAttribute("durationMs", "");
-  } catch (const XmlError& e) {
-    d.exposureDurationLocation = e.what();
-  }
+  // Kept for the check on another display.
+  d.exposureDurationLocation = exposure.attributeLocation("durationMs");
   checkExposureOnDisplay(d.exposure.durationMs, *d.display, d.exposureDurationLocation);
 
   if (const auto responses = root.optionalChild("responses")) {
@@ -716,39 +679,21 @@ void RawParameter::fail(std::string_view message) const {
 }
 
 double RawParameter::number(const NumberRange& range) const {
-  const auto v = parseNumber(value);
-  if (!v) {
-    fail(fmt::format("'{}' is not a number", value));
-  }
-  if (!range.contains(*v)) {
-    fail(fmt::format("{} is out of range ({})", value, range.describe()));
-  }
-  return *v;
+  return checkedValue(value, range, parseDouble, "a number",
+                      [this](const std::string& message) { fail(message); });
 }
 
 long long RawParameter::integer(const IntegerRange& range) const {
-  const auto v = parseInteger(value);
-  if (!v) {
-    fail(fmt::format("'{}' is not a whole number", value));
-  }
-  if (!range.contains(*v)) {
-    fail(fmt::format("{} is out of range ({})", value, range.describe()));
-  }
-  return *v;
+  return checkedValue(value, range, parseInteger, "a whole number",
+                      [this](const std::string& message) { fail(message); });
 }
 
 std::vector<double> RawParameter::numbers(const NumberRange& range,
                                           std::optional<std::size_t> count) const {
   std::vector<double> values;
-  for (const std::string& part : splitSpaces(value)) {
-    const auto v = parseNumber(part);
-    if (!v) {
-      fail(fmt::format("'{}' is not a number", part));
-    }
-    if (!range.contains(*v)) {
-      fail(fmt::format("{} is out of range ({})", part, range.describe()));
-    }
-    values.push_back(*v);
+  for (const std::string_view part : splitWords(value)) {
+    values.push_back(checkedValue(part, range, parseDouble, "a number",
+                                  [this](const std::string& message) { fail(message); }));
   }
   if (count && values.size() != *count) {
     fail(fmt::format("needs {} numbers separated by spaces, got {}", *count, values.size()));
@@ -770,16 +715,12 @@ bool RawParameter::flag() const {
 }
 
 std::size_t RawParameter::choice(std::initializer_list<std::string_view> choices) const {
-  std::size_t i = 0;
-  std::string known;
-  for (std::string_view c : choices) {
-    if (value == c) {
-      return i;
-    }
-    known += known.empty() ? std::string(c) : fmt::format(", {}", c);
-    ++i;
+  const auto found = std::find(choices.begin(), choices.end(), value);
+  if (found == choices.end()) {
+    fail(
+        fmt::format("'{}' is not one of: {}", value, joinNames({choices.begin(), choices.size()})));
   }
-  fail(fmt::format("'{}' is not one of: {}", value, known));
+  return static_cast<std::size_t>(found - choices.begin());
 }
 
 // --- names ------------------------------------------------------------------------------------

@@ -1,23 +1,18 @@
 #include "depthcue/protocols/transfer_function_xml.hpp"
 
-#include "depthcue/protocols/xml_reader.hpp"
+#include "depthcue/core/atomic_file.hpp"
+#include "xml_reader.hpp"
 
-#include <cstdio>
 #include <fmt/format.h>
-#include <fstream>
+#include <string_view>
 
 namespace depthcue::protocols {
 
 namespace {
 
 TransferFunctionFile parseDocument(const XmlDocument& document) {
-  const XmlElement root = document.root("depthcue-transfer-function");
-  const long long version = root.requiredInteger("version", IntegerRange{});
-  if (version != kTransferFunctionFormatVersion) {
-    root.failAttribute("version",
-                       fmt::format("unsupported version {} (this build reads version {})", version,
-                                   kTransferFunctionFormatVersion));
-  }
+  const XmlElement root =
+      document.versionedRoot("depthcue-transfer-function", kTransferFunctionFormatVersion);
   root.expectAttributes({"version", "name"});
   root.expectChildren({"point"});
   TransferFunctionFile out;
@@ -44,24 +39,19 @@ TransferFunctionFile parseDocument(const XmlDocument& document) {
   return out;
 }
 
-std::string escapeAttribute(const std::string& text) {
+// `text` inside a double-quoted attribute: the characters XML gives meaning there as entities.
+std::string escapeAttribute(std::string_view text) {
   std::string out;
   for (const char c : text) {
-    switch (c) {
-    case '&':
-      out += "&amp;";
-      break;
-    case '<':
-      out += "&lt;";
-      break;
-    case '>':
-      out += "&gt;";
-      break;
-    case '"':
-      out += "&quot;";
-      break;
-    default:
+    const std::string_view entity = c == '&'   ? "&amp;"
+                                    : c == '<' ? "&lt;"
+                                    : c == '>' ? "&gt;"
+                                    : c == '"' ? "&quot;"
+                                               : "";
+    if (entity.empty()) {
       out += c;
+    } else {
+      out += entity;
     }
   }
   return out;
@@ -91,26 +81,7 @@ std::string formatTransferFunction(const TransferFunctionFile& function) {
 }
 
 void saveTransferFunction(const std::filesystem::path& path, const TransferFunctionFile& function) {
-  const std::string text = formatTransferFunction(function);
-  std::filesystem::path temporary = path;
-  temporary += ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      throw IoError(fmt::format("{}: cannot write transfer function", temporary.string()));
-    }
-    out << text;
-    out.flush();
-    if (!out) {
-      throw IoError(fmt::format("{}: write failed", temporary.string()));
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
-    throw IoError(fmt::format("{}: cannot write transfer function", path.string()));
-  }
+  writeFileAtomically(path, formatTransferFunction(function));
 }
 
 } // namespace depthcue::protocols

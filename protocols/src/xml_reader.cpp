@@ -1,9 +1,10 @@
-#include "depthcue/protocols/xml_reader.hpp"
+#include "xml_reader.hpp"
+
+#include "depthcue/core/parse_number.hpp"
+#include "depthcue/core/text.hpp"
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
-#include <cmath>
 #include <cstring>
 #include <fmt/format.h>
 #include <fstream>
@@ -13,57 +14,45 @@ namespace depthcue::protocols {
 
 namespace {
 
-std::string joinNames(std::initializer_list<std::string_view> names) {
+template <typename T>
+T requiredValue(const XmlElement& e, std::string_view attribute, std::optional<T> value) {
+  if (!value) {
+    e.failAttribute(attribute, "required");
+  }
+  return *std::move(value);
+}
+
+// An attribute's text, when present, as checkedValue reads it.
+template <typename T, typename Range>
+std::optional<T> optionalValue(const XmlElement& e, std::string_view attribute,
+                               const std::optional<std::string>& text, const Range& range,
+                               std::optional<T> (*parse)(std::string_view), std::string_view kind) {
+  if (!text) {
+    return std::nullopt;
+  }
+  return checkedValue(*text, range, parse, kind,
+                      [&](const std::string& message) { e.failAttribute(attribute, message); });
+}
+
+// A file alone, for problems with the whole file ("a.xml: cannot open: ...").
+SourceLocation fileLocation(const std::filesystem::path& path) {
+  SourceLocation where;
+  where.file = path.string();
+  return where;
+}
+
+std::span<const std::string_view> asSpan(std::initializer_list<std::string_view> names) {
+  return {names.begin(), names.size()};
+}
+
+} // namespace
+
+std::string joinNames(std::span<const std::string_view> names) {
   std::string joined;
   for (std::string_view n : names) {
     joined += joined.empty() ? std::string(n) : fmt::format(", {}", n);
   }
   return joined;
-}
-
-bool isXmlSpace(char c) {
-  return c == ' ' || c == '\t' || c == '\n' || c == '\r';
-}
-
-// Formats a bound without trailing zeros: 0, 0.5, 90.
-std::string bound(double value) {
-  return fmt::format("{}", value);
-}
-
-} // namespace
-
-std::optional<double> parseNumber(std::string_view text) {
-  if (text.empty()) {
-    return std::nullopt;
-  }
-  const char* begin = text.data();
-  const char* end = text.data() + text.size();
-  if (*begin == '+') {
-    ++begin; // from_chars rejects a leading '+', which XML Schema's xs:double allows
-  }
-  double value = 0.0;
-  auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec != std::errc{} || ptr != end || !std::isfinite(value)) {
-    return std::nullopt;
-  }
-  return value;
-}
-
-std::optional<long long> parseInteger(std::string_view text) {
-  if (text.empty()) {
-    return std::nullopt;
-  }
-  const char* begin = text.data();
-  const char* end = text.data() + text.size();
-  if (*begin == '+') {
-    ++begin;
-  }
-  long long value = 0;
-  auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec != std::errc{} || ptr != end) {
-    return std::nullopt;
-  }
-  return value;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -94,49 +83,6 @@ TextPosition LineIndex::position(std::size_t offset) const {
 
 // ---------------------------------------------------------------------------------------------
 
-bool NumberRange::contains(double value) const {
-  if (min && (minExclusive ? !(value > *min) : !(value >= *min))) {
-    return false;
-  }
-  if (max && (maxExclusive ? !(value < *max) : !(value <= *max))) {
-    return false;
-  }
-  return true;
-}
-
-std::string NumberRange::describe() const {
-  if (min && max) {
-    return fmt::format("must be in {}{}, {}{}", minExclusive ? "(" : "[", bound(*min), bound(*max),
-                       maxExclusive ? ")" : "]");
-  }
-  if (min) {
-    return fmt::format("must be {} {}", minExclusive ? ">" : ">=", bound(*min));
-  }
-  if (max) {
-    return fmt::format("must be {} {}", maxExclusive ? "<" : "<=", bound(*max));
-  }
-  return "any number";
-}
-
-bool IntegerRange::contains(long long value) const {
-  return (!min || value >= *min) && (!max || value <= *max);
-}
-
-std::string IntegerRange::describe() const {
-  if (min && max) {
-    return fmt::format("must be in [{}, {}]", *min, *max);
-  }
-  if (min) {
-    return fmt::format("must be >= {}", *min);
-  }
-  if (max) {
-    return fmt::format("must be <= {}", *max);
-  }
-  return "any whole number";
-}
-
-// ---------------------------------------------------------------------------------------------
-
 XmlDocument::XmlDocument(std::string text, std::string sourceName)
     : text_(std::make_unique<std::string>(std::move(text))), sourceName_(std::move(sourceName)),
       lines_(std::make_unique<LineIndex>(*text_)), dom_(std::make_unique<pugi::xml_document>()) {
@@ -145,9 +91,8 @@ XmlDocument::XmlDocument(std::string text, std::string sourceName)
   const pugi::xml_parse_result result =
       dom_->load_buffer(text_->data(), text_->size(), pugi::parse_default, pugi::encoding_utf8);
   if (!result) {
-    throw XmlError(fmt::format("{}: not well-formed XML: {}",
-                               location(static_cast<std::size_t>(result.offset)),
-                               result.description()));
+    throw XmlError(fmt::format("not well-formed XML: {}", result.description()),
+                   location(static_cast<std::size_t>(result.offset)));
   }
 }
 
@@ -158,12 +103,12 @@ XmlDocument::~XmlDocument() = default;
 XmlDocument XmlDocument::load(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw IoError(fmt::format("{}: cannot open: {}", path.string(), std::strerror(errno)));
+    throw IoError(fmt::format("cannot open: {}", std::strerror(errno)), fileLocation(path));
   }
   std::ostringstream content;
   content << in.rdbuf();
   if (in.bad()) {
-    throw IoError(fmt::format("{}: cannot read: {}", path.string(), std::strerror(errno)));
+    throw IoError(fmt::format("cannot read: {}", std::strerror(errno)), fileLocation(path));
   }
   return XmlDocument(std::move(content).str(), path.string());
 }
@@ -172,23 +117,34 @@ XmlDocument XmlDocument::parse(std::string text, std::string sourceName) {
   return XmlDocument(std::move(text), std::move(sourceName));
 }
 
-std::string XmlDocument::location(std::size_t offset) const {
+SourceLocation XmlDocument::location(std::size_t offset, std::string field) const {
   const TextPosition p = lines_->position(offset);
-  return fmt::format("{}:{}:{}", sourceName_, p.line, p.column);
+  return {sourceName_, p.line, p.column, std::move(field)};
 }
 
 XmlElement XmlDocument::root(std::string_view expectedName) const {
   const pugi::xml_node element = dom_->document_element();
   if (!element) {
-    throw XmlError(
-        fmt::format("{}: no root element, expected <{}>", location(text_->size()), expectedName));
+    throw XmlError(fmt::format("no root element, expected <{}>", expectedName),
+                   location(text_->size()));
   }
   XmlElement root(*this, element);
   if (root.name() != expectedName) {
-    throw XmlError(fmt::format("{}: root element is <{}>, expected <{}>", root.location(),
-                               root.name(), expectedName));
+    throw XmlError(fmt::format("root element is <{}>, expected <{}>", root.name(), expectedName),
+                   root.location());
   }
   return root;
+}
+
+XmlElement XmlDocument::versionedRoot(std::string_view expectedName, int supportedVersion) const {
+  const XmlElement element = root(expectedName);
+  const long long version = element.requiredInteger("version", IntegerRange{});
+  if (version != supportedVersion) {
+    element.failAttribute("version",
+                          fmt::format("unsupported version {} (this build reads version {})",
+                                      version, supportedVersion));
+  }
+  return element;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -197,24 +153,31 @@ std::string XmlElement::name() const {
   return node_.name();
 }
 
-std::string XmlElement::location() const {
+SourceLocation XmlElement::location() const {
   // pugixml's offset points at the element's name; the '<' is one byte before it.
   const std::ptrdiff_t offset = node_.offset_debug();
   return document_->location(offset > 0 ? static_cast<std::size_t>(offset - 1) : 0);
 }
 
+SourceLocation XmlElement::elementLocation() const {
+  SourceLocation where = location();
+  where.field = fmt::format("element <{}>", name());
+  return where;
+}
+
 void XmlElement::fail(std::string_view message) const {
-  throw XmlError(fmt::format("{}: element <{}>: {}", location(), name(), message));
+  throw XmlError(std::string(message), elementLocation());
 }
 
 void XmlElement::failAttribute(std::string_view attribute, std::string_view message) const {
-  throw XmlError(fmt::format("{}: element <{}> attribute '{}': {}", attributeLocation(attribute),
-                             name(), attribute, message));
+  throw XmlError(std::string(message), attributeLocation(attribute));
 }
 
-std::string XmlElement::attributeLocation(std::string_view attribute) const {
-  if (!node_.attribute(std::string(attribute).c_str())) {
-    return location();
+SourceLocation XmlElement::attributeLocation(std::string_view attribute) const {
+  SourceLocation where = location();
+  where.field = fmt::format("element <{}> attribute '{}'", name(), attribute);
+  if (!has(attribute)) {
+    return where;
   }
   // pugixml keeps no attribute offsets: scan the start tag for `attribute` followed by '='.
   const std::string& text = document_->text();
@@ -233,26 +196,27 @@ std::string XmlElement::attributeLocation(std::string_view attribute) const {
     if (c == '>') {
       break;
     }
-    if (isXmlSpace(c) && text.compare(i + 1, attribute.size(), attribute) == 0) {
+    if (isAsciiSpace(c) && text.compare(i + 1, attribute.size(), attribute) == 0) {
       std::size_t j = i + 1 + attribute.size();
-      while (j < text.size() && isXmlSpace(text[j])) {
+      while (j < text.size() && isAsciiSpace(text[j])) {
         ++j;
       }
       if (j < text.size() && text[j] == '=') {
-        return document_->location(i + 1);
+        return document_->location(i + 1, std::move(where.field));
       }
     }
   }
-  return location();
+  return where;
 }
 
 void XmlElement::expectAttributes(std::initializer_list<std::string_view> known) const {
   for (const pugi::xml_attribute& a : node_.attributes()) {
     const std::string_view attributeName = a.name();
     if (std::find(known.begin(), known.end(), attributeName) == known.end()) {
-      failAttribute(attributeName, known.size() == 0
-                                       ? std::string("unknown (this element takes none)")
-                                       : fmt::format("unknown (known: {})", joinNames(known)));
+      failAttribute(attributeName,
+                    known.size() == 0
+                        ? std::string("unknown (this element takes none)")
+                        : fmt::format("unknown (known: {})", joinNames(asSpan(known))));
     }
   }
 }
@@ -262,17 +226,17 @@ void XmlElement::expectChildren(std::initializer_list<std::string_view> known) c
     if (child.type() == pugi::node_element) {
       const std::string_view childName = child.name();
       if (std::find(known.begin(), known.end(), childName) == known.end()) {
-        const XmlElement unknown(*document_, child);
-        throw XmlError(fmt::format("{}: element <{}>: unknown inside <{}> ({})", unknown.location(),
-                                   childName, name(),
-                                   known.size() == 0 ? std::string("it takes no child elements")
-                                                     : fmt::format("known: {}", joinNames(known))));
+        throw XmlError(fmt::format("unknown inside <{}> ({})", name(),
+                                   known.size() == 0
+                                       ? std::string("it takes no child elements")
+                                       : fmt::format("known: {}", joinNames(asSpan(known)))),
+                       XmlElement(*document_, child).elementLocation());
       }
     } else if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) {
       const std::ptrdiff_t offset = child.offset_debug();
-      throw XmlError(fmt::format(
-          "{}: element <{}>: unexpected text content",
-          document_->location(offset > 0 ? static_cast<std::size_t>(offset) : 0), name()));
+      throw XmlError("unexpected text content",
+                     document_->location(offset > 0 ? static_cast<std::size_t>(offset) : 0,
+                                         fmt::format("element <{}>", name())));
     }
   }
 }
@@ -298,77 +262,36 @@ std::optional<std::string> XmlElement::optionalString(std::string_view attribute
 }
 
 std::string XmlElement::requiredString(std::string_view attribute) const {
-  auto value = optionalString(attribute);
-  if (!value) {
-    failAttribute(attribute, "required");
-  }
-  return *value;
+  return requiredValue(*this, attribute, optionalString(attribute));
 }
 
 std::optional<double> XmlElement::optionalNumber(std::string_view attribute,
                                                  const NumberRange& range) const {
-  const auto text = rawAttribute(attribute);
-  if (!text) {
-    return std::nullopt;
-  }
-  const auto value = parseNumber(*text);
-  if (!value) {
-    failAttribute(attribute, fmt::format("'{}' is not a number", *text));
-  }
-  if (!range.contains(*value)) {
-    failAttribute(attribute, fmt::format("{} is out of range ({})", *text, range.describe()));
-  }
-  return value;
+  return optionalValue(*this, attribute, rawAttribute(attribute), range, parseDouble, "a number");
 }
 
 double XmlElement::requiredNumber(std::string_view attribute, const NumberRange& range) const {
-  const auto value = optionalNumber(attribute, range);
-  if (!value) {
-    failAttribute(attribute, "required");
-  }
-  return *value;
+  return requiredValue(*this, attribute, optionalNumber(attribute, range));
 }
 
 std::optional<long long> XmlElement::optionalInteger(std::string_view attribute,
                                                      const IntegerRange& range) const {
-  const auto text = rawAttribute(attribute);
-  if (!text) {
-    return std::nullopt;
-  }
-  const auto value = parseInteger(*text);
-  if (!value) {
-    failAttribute(attribute, fmt::format("'{}' is not a whole number", *text));
-  }
-  if (!range.contains(*value)) {
-    failAttribute(attribute, fmt::format("{} is out of range ({})", *text, range.describe()));
-  }
-  return value;
+  return optionalValue(*this, attribute, rawAttribute(attribute), range, parseInteger,
+                       "a whole number");
 }
 
 long long XmlElement::requiredInteger(std::string_view attribute, const IntegerRange& range) const {
-  const auto value = optionalInteger(attribute, range);
-  if (!value) {
-    failAttribute(attribute, "required");
-  }
-  return *value;
+  return requiredValue(*this, attribute, optionalInteger(attribute, range));
 }
 
 std::size_t XmlElement::requiredChoice(std::string_view attribute,
                                        std::span<const std::string_view> choices) const {
-  const auto text = rawAttribute(attribute);
-  if (!text) {
-    failAttribute(attribute, "required");
+  const std::string text = requiredValue(*this, attribute, rawAttribute(attribute));
+  const auto found = std::find(choices.begin(), choices.end(), text);
+  if (found == choices.end()) {
+    failAttribute(attribute, fmt::format("'{}' is not one of: {}", text, joinNames(choices)));
   }
-  for (std::size_t i = 0; i < choices.size(); ++i) {
-    if (*text == choices[i]) {
-      return i;
-    }
-  }
-  std::string known;
-  for (std::string_view c : choices) {
-    known += known.empty() ? std::string(c) : fmt::format(", {}", c);
-  }
-  failAttribute(attribute, fmt::format("'{}' is not one of: {}", *text, known));
+  return static_cast<std::size_t>(found - choices.begin());
 }
 
 std::vector<XmlElement> XmlElement::children(std::string_view childName) const {
@@ -384,8 +307,8 @@ std::vector<XmlElement> XmlElement::children(std::string_view childName) const {
 std::optional<XmlElement> XmlElement::optionalChild(std::string_view childName) const {
   auto found = children(childName);
   if (found.size() > 1) {
-    throw XmlError(fmt::format("{}: element <{}>: appears more than once inside <{}>",
-                               found[1].location(), childName, name()));
+    throw XmlError(fmt::format("appears more than once inside <{}>", name()),
+                   found[1].elementLocation());
   }
   if (found.empty()) {
     return std::nullopt;

@@ -1,5 +1,5 @@
 #include "depthcue/protocols/display_description.hpp"
-#include "depthcue/protocols/xml_reader.hpp"
+#include "xml_reader.hpp" // private to protocols: LineIndex
 
 #include <algorithm>
 #include <catch2/catch.hpp>

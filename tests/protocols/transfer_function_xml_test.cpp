@@ -1,5 +1,5 @@
 #include "depthcue/protocols/transfer_function_xml.hpp"
-#include "depthcue/protocols/xml_reader.hpp"
+#include "depthcue/protocols/xml_error.hpp"
 
 #include <catch2/catch.hpp>
 #include <filesystem>

@@ -9,6 +9,8 @@
 // ((S_x − E_x)/E_z, (S_y − V_y)/V_z, −1) points from the screen away from the viewer both
 // horizontally (back towards the emitter row) and vertically (away from the viewer V).
 
+#include "depthcue/protocols/xml_error.hpp"
+
 #include <filesystem>
 #include <glm/vec3.hpp>
 #include <optional>

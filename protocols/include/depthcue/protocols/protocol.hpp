@@ -9,8 +9,10 @@
 // protocols/ does not know the experiments: the controller's parameters are kept as raw,
 // located values (RawParameter) and checked by the controller the protocol names.
 
+#include "depthcue/core/error.hpp"
 #include "depthcue/protocols/display_description.hpp"
-#include "depthcue/protocols/xml_reader.hpp"
+#include "depthcue/protocols/value_range.hpp"
+#include "depthcue/protocols/xml_error.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -35,7 +37,7 @@ struct RawParameter {
 
   // Throws XmlError "location: parameter 'name': message".
   [[noreturn]] void fail(std::string_view message) const;
-  // The value as a number (whole text, from_chars) within `range`.
+  // The value as a number (whole text, core's parseDouble / parseInteger) within `range`.
   double number(const NumberRange& range) const;
   long long integer(const IntegerRange& range) const;
   // Space-separated numbers, each within `range`; `count` (when given) is checked exactly.
@@ -263,14 +265,13 @@ struct DisplayOverrides {
 class Protocol {
 public:
   struct Data {
-    std::string name;       // <depthcue-protocol name="..">
-    std::string sourceName; // the file as given
-    std::string sha256;     // of the protocol file's bytes, lowercase hex
-    std::string controller; // <experiment controller="..">
-    std::string experimentLocation;
-    // "FILE:LINE:COL: element <exposure> attribute 'durationMs': ", for checks on another
-    // display.
-    std::string exposureDurationLocation;
+    std::string name;                  // <depthcue-protocol name="..">
+    std::string sourceName;            // the file as given
+    std::string sha256;                // of the protocol file's bytes, lowercase hex
+    std::string controller;            // <experiment controller="..">
+    SourceLocation experimentLocation; // of <experiment>
+    // Of <exposure durationMs>, for the check on another display (withDisplay).
+    SourceLocation exposureDurationLocation;
     std::vector<RawParameter> parameters;
     std::filesystem::path displayFile; // resolved against the protocol's folder
     std::string displaySha256;
@@ -294,8 +295,11 @@ public:
   const std::string& sourceName() const { return data_.sourceName; }
   const std::string& sha256() const { return data_.sha256; }
   const std::string& controller() const { return data_.controller; }
-  // "file:line:column" of <experiment>, for controller errors about missing parameters.
-  const std::string& experimentLocation() const { return data_.experimentLocation; }
+  // Where <experiment> is (file, line, column), for controller errors about missing
+  // parameters: `error.withLocation(protocol.experimentSourceLocation())`.
+  const SourceLocation& experimentSourceLocation() const { return data_.experimentLocation; }
+  // The same as "file:line:column", for messages still written as one string.
+  std::string experimentLocation() const { return data_.experimentLocation.text(); }
   const std::vector<RawParameter>& parameters() const { return data_.parameters; }
   // Null when not given.
   const RawParameter* parameter(std::string_view name) const;

@@ -11,6 +11,8 @@
 // the volume's range), strictly increasing from point to point; r, g, b, a in [0, 1] (a is the
 // opacity of one sample one voxel apart). Between points the function is linear.
 
+#include "depthcue/protocols/xml_error.hpp"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -39,7 +41,7 @@ TransferFunctionFile parseTransferFunction(std::string xml, std::string sourceNa
 
 // The XML text of `function` (numbers round-trip exactly: {:.17g}).
 std::string formatTransferFunction(const TransferFunctionFile& function);
-// Writes atomically (temporary file in the same folder, then rename); IoError on failure.
+// Writes atomically (core/atomic_file.hpp): IoError "PATH: cannot write: REASON" on failure.
 void saveTransferFunction(const std::filesystem::path& path, const TransferFunctionFile& function);
 
 } // namespace depthcue::protocols

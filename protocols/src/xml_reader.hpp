@@ -1,19 +1,24 @@
 #pragma once
 
 // A strict reading layer over pugixml, shared by every depthcue XML format (display
-// descriptions, experiment protocols). pugixml returns silent defaults for missing or
+// descriptions, experiment protocols, transfer functions) and private to protocols/, so
+// pugixml stays out of every public header. pugixml returns silent defaults for missing or
 // misspelt attributes; these helpers instead demand required attributes, parse numbers with
-// std::from_chars (whole text, locale-independent), check ranges, reject unknown elements and
-// attributes, and report every problem as one line:
+// core's parseDouble / parseInteger (whole text, locale-independent), check ranges, reject
+// unknown elements and attributes, and report every problem as an XmlError located at its
+// element or attribute:
 //
 //   file.xml:12:5: element <projector> attribute 'xMm': required
 //
 // Columns count characters (UTF-8 code points) from 1; lines count from 1.
 
 #include "depthcue/core/error.hpp"
+#include "depthcue/protocols/value_range.hpp"
+#include "depthcue/protocols/xml_error.hpp"
 
 #include <cstddef>
 #include <filesystem>
+#include <fmt/format.h>
 #include <initializer_list>
 #include <memory>
 #include <optional>
@@ -24,12 +29,6 @@
 #include <vector>
 
 namespace depthcue::protocols {
-
-// Malformed or invalid XML content; the message starts with "file:line:column: ".
-class XmlError : public InputError {
-public:
-  using InputError::InputError;
-};
 
 struct TextPosition {
   int line = 1;   // from 1
@@ -45,39 +44,6 @@ public:
 private:
   std::string_view text_;
   std::vector<std::size_t> lineStarts_;
-};
-
-// Bounds for a real-valued attribute; unset bounds are open-ended.
-struct NumberRange {
-  std::optional<double> min;
-  std::optional<double> max;
-  bool minExclusive = false;
-  bool maxExclusive = false;
-
-  static NumberRange any() { return {}; }
-  static NumberRange positive() { return {0.0, std::nullopt, true, false}; }
-  static NumberRange negative() { return {std::nullopt, 0.0, false, true}; }
-  static NumberRange atLeast(double low) { return {low, std::nullopt, false, false}; }
-  static NumberRange above(double low) { return {low, std::nullopt, true, false}; }
-  // low < x < high
-  static NumberRange openInterval(double low, double high) { return {low, high, true, true}; }
-  // low <= x <= high
-  static NumberRange closedInterval(double low, double high) { return {low, high, false, false}; }
-
-  bool contains(double value) const;
-  std::string describe() const; // "must be > 0", "must be in (0, 90)"
-};
-
-// Bounds for an integer attribute (both inclusive).
-struct IntegerRange {
-  std::optional<long long> min;
-  std::optional<long long> max;
-
-  static IntegerRange atLeast(long long low) { return {low, std::nullopt}; }
-  static IntegerRange between(long long low, long long high) { return {low, high}; }
-
-  bool contains(long long value) const;
-  std::string describe() const;
 };
 
 class XmlElement;
@@ -97,10 +63,14 @@ public:
 
   // The root element, checked to be named `expectedName` (XmlError otherwise).
   XmlElement root(std::string_view expectedName) const;
+  // The root, checked to be named `expectedName` and to have version="`supportedVersion`".
+  // The version is checked before anything else: a newer file may use what this build does
+  // not know.
+  XmlElement versionedRoot(std::string_view expectedName, int supportedVersion) const;
 
   const std::string& sourceName() const { return sourceName_; }
-  // "file:line:column" for a byte offset into the text.
-  std::string location(std::size_t offset) const;
+  // The file, line and column of a byte offset into the text, about `field`.
+  SourceLocation location(std::size_t offset, std::string field = {}) const;
   const std::string& text() const { return *text_; }
 
 private:
@@ -121,8 +91,11 @@ public:
       : document_(&document), node_(node) {}
 
   std::string name() const;
-  // "file:line:column" of the element's '<'.
-  std::string location() const;
+  // File, line and column of the element's '<' (no field).
+  SourceLocation location() const;
+  // Where `attribute` is written, about "element <name> attribute 'attribute'"; the
+  // element's place when the attribute is absent.
+  SourceLocation attributeLocation(std::string_view attribute) const;
   const XmlDocument& document() const { return *document_; }
 
   // "loc: element <name>: message"
@@ -156,16 +129,31 @@ public:
   std::vector<XmlElement> children(std::string_view childName) const;
 
 private:
-  std::string attributeLocation(std::string_view attribute) const;
+  // Where the element is, about "element <name>".
+  SourceLocation elementLocation() const;
   std::optional<std::string> rawAttribute(std::string_view attribute) const;
 
   const XmlDocument* document_;
   pugi::xml_node node_;
 };
 
-// Strict number parsing shared with other readers: the whole text must be the number
-// (an optional leading '+' is accepted), finite; nullopt otherwise.
-std::optional<double> parseNumber(std::string_view text);
-std::optional<long long> parseInteger(std::string_view text);
+// "a, b, c": the names a message lists as known.
+std::string joinNames(std::span<const std::string_view> names);
+
+// `text` parsed by `parse` (core's parseDouble or parseInteger) and checked against `range`
+// (NumberRange, IntegerRange). On a problem calls `fail(message)`, which throws: "'x' is not
+// `kind`" ("a number", "a whole number") or "5 is out of range (must be > 0)".
+template <typename Range, typename Parse, typename Fail>
+auto checkedValue(std::string_view text, const Range& range, Parse parse, std::string_view kind,
+                  Fail fail) {
+  const auto value = parse(text);
+  if (!value) {
+    fail(fmt::format("'{}' is not {}", text, kind));
+  }
+  if (!range.contains(*value)) {
+    fail(fmt::format("{} is out of range ({})", text, range.describe()));
+  }
+  return *value;
+}
 
 } // namespace depthcue::protocols
