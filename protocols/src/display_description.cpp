@@ -13,12 +13,6 @@ namespace depthcue::protocols {
 
 namespace {
 
-constexpr std::array<std::string_view, 3> kKindNames = {"light-field", "monitor-2d",
-                                                        "stereo-monitor"};
-constexpr std::array<std::string_view, 2> kProjectionNames = {"perspective", "orthographic"};
-constexpr std::array<std::string_view, 5> kStereoOutputNames = {
-    "anaglyph-red-cyan", "side-by-side", "top-bottom", "row-interleaved", "quad-buffered"};
-
 // Pixel counts: at least one, and small enough that products stay far from int overflow.
 const IntegerRange kPixels = IntegerRange::between(1, 65536);
 
@@ -217,24 +211,11 @@ MonitorDisplay parseMonitor(const XmlElement& root) {
   viewing.expectAttributes({"distanceMm", "projection"});
   viewing.expectChildren({});
   m.viewingDistanceMm = viewing.requiredNumber("distanceMm", NumberRange::positive());
-  m.projection =
-      static_cast<MonitorProjection>(viewing.requiredChoice("projection", kProjectionNames));
+  m.projection = viewing.requiredChoice("projection", monitorProjectionName);
   return m;
 }
 
 } // namespace
-
-std::string_view displayKindName(DisplayKind kind) {
-  return kKindNames[static_cast<std::size_t>(kind)];
-}
-
-std::string_view monitorProjectionName(MonitorProjection projection) {
-  return kProjectionNames[static_cast<std::size_t>(projection)];
-}
-
-std::string_view stereoOutputName(StereoOutput output) {
-  return kStereoOutputNames[static_cast<std::size_t>(output)];
-}
 
 int LightFieldDisplay::frameletCount() const {
   const int perFramelet = framelets.viewsPerFramelet();
@@ -246,13 +227,12 @@ DisplayKind DisplayDescription::kind() const {
   return static_cast<DisplayKind>(model_.index());
 }
 
-namespace {
-
-DisplayDescription fromDocument(const XmlDocument& document,
+DisplayDescription parseDisplay(std::string xml, std::string sourceName,
                                 const std::filesystem::path& baseDirectory) {
+  const XmlDocument document = XmlDocument::parse(std::move(xml), std::move(sourceName));
   const XmlElement root = document.versionedRoot("depthcue-display", kDisplayFormatVersion);
   root.expectAttributes({"version", "kind", "name"});
-  const auto kind = static_cast<DisplayKind>(root.requiredChoice("kind", kKindNames));
+  const auto kind = root.requiredChoice("kind", displayKindName);
   std::string name = root.requiredString("name");
 
   switch (kind) {
@@ -276,22 +256,15 @@ DisplayDescription fromDocument(const XmlDocument& document,
     // Optional by schema (default 63 mm, a typical adult interpupillary distance).
     s.eyeSeparationMm = stereo.optionalNumber("eyeSeparationMm", NumberRange::positive())
                             .value_or(kDefaultEyeSeparationMm);
-    s.output = static_cast<StereoOutput>(stereo.requiredChoice("output", kStereoOutputNames));
+    s.output = stereo.requiredChoice("output", stereoOutputName);
     return {std::move(name), document.sourceName(), s};
   }
   }
   root.fail("unhandled display kind"); // unreachable: requiredChoice returned a known index
 }
 
-} // namespace
-
-DisplayDescription parseDisplay(std::string xml, std::string sourceName,
-                                const std::filesystem::path& baseDirectory) {
-  return fromDocument(XmlDocument::parse(std::move(xml), std::move(sourceName)), baseDirectory);
-}
-
 DisplayDescription loadDisplay(const std::filesystem::path& path) {
-  return fromDocument(XmlDocument::load(path), path.parent_path());
+  return parseDisplay(readTextFile(path), path.string(), path.parent_path());
 }
 
 } // namespace depthcue::protocols

@@ -17,15 +17,6 @@ namespace depthcue::protocols {
 
 namespace {
 
-constexpr std::array<std::string_view, 4> kOrderNames = {"sequential", "shuffled",
-                                                         "shuffled-within-blocks", "latin-square"};
-constexpr std::array<std::string_view, 2> kAfterNames = {"black", "hold"};
-constexpr std::array<std::string_view, 2> kScaleNames = {"linear", "log"};
-constexpr std::array<std::string_view, 3> kPlacementNames = {"mean", "mode", "quantile"};
-constexpr std::array<std::string_view, 2> kInterleaveNames = {"alternate", "random"};
-constexpr std::array<std::string_view, 3> kShapeNames = {"gauss", "logistic", "weibull"};
-constexpr std::array<std::string_view, 3> kKindNames = {"light-field", "monitor-2d",
-                                                        "stereo-monitor"};
 constexpr std::array<std::string_view, 1> kRtNames = {"log-normal"};
 constexpr std::array<std::string_view, 2> kBoolNames = {"false", "true"};
 
@@ -70,13 +61,12 @@ std::vector<RawParameter> parseParameters(const XmlElement& parent) {
 // --- display ----------------------------------------------------------------------------------
 
 DisplayOverrides parseDisplayOverrides(const XmlElement& e) {
-  DisplayOverrides o;
-  o.viewingDistanceMm = e.optionalNumber("viewingDistanceMm", NumberRange::positive());
-  o.refreshHz = e.optionalNumber("refreshHz", NumberRange::positive());
-  o.eyeSeparationMm = e.optionalNumber("eyeSeparationMm", NumberRange::positive());
-  o.viewerYMm = e.optionalNumber("viewerYMm", NumberRange::any());
-  o.viewerZMm = e.optionalNumber("viewerZMm", NumberRange::positive());
-  return o;
+  // A braced list runs left to right: the first bad attribute in this order is the one reported.
+  return {.viewingDistanceMm = e.optionalNumber("viewingDistanceMm", NumberRange::positive()),
+          .refreshHz = e.optionalNumber("refreshHz", NumberRange::positive()),
+          .eyeSeparationMm = e.optionalNumber("eyeSeparationMm", NumberRange::positive()),
+          .viewerYMm = e.optionalNumber("viewerYMm", NumberRange::any()),
+          .viewerZMm = e.optionalNumber("viewerZMm", NumberRange::positive())};
 }
 
 void rejectOverride(const XmlElement& e, std::string_view attribute, std::string_view kinds,
@@ -215,7 +205,7 @@ Design parseDesign(const XmlElement& e, const std::vector<Factor>& factors) {
   e.expectChildren({});
   Design d;
   d.repetitions = static_cast<int>(e.requiredInteger("repetitions", kCount));
-  d.order = static_cast<TrialOrder>(e.requiredChoice("order", kOrderNames));
+  d.order = e.requiredChoice("order", trialOrderName);
   // Schema default: one block.
   d.blocks = static_cast<int>(e.optionalInteger("blocks", kCount).value_or(1));
   if (e.has("blockBy")) {
@@ -261,8 +251,7 @@ StaircaseDefinition parseStaircase(const XmlElement& e, const std::vector<Factor
   s.up = static_cast<int>(e.requiredInteger("up", IntegerRange::between(1, 100)));
   s.down = static_cast<int>(e.requiredInteger("down", IntegerRange::between(1, 100)));
   // Schema default: linear.
-  s.scale = e.has("scale") ? static_cast<StepScale>(e.requiredChoice("scale", kScaleNames))
-                           : StepScale::Linear;
+  s.scale = e.has("scale") ? e.requiredChoice("scale", stepScaleName) : StepScale::Linear;
   s.min = e.requiredNumber("min", s.scale == StepScale::Log10 ? NumberRange::positive()
                                                               : NumberRange::any());
   s.max = e.requiredNumber("max", NumberRange::any());
@@ -330,9 +319,8 @@ QuestDefinition parseQuest(const XmlElement& e, const std::vector<Factor>& facto
                                               "rangeLog10 {}",
                                               q.grainLog10, q.rangeLog10));
   }
-  q.placement = e.has("placement")
-                    ? static_cast<QuestPlacement>(e.requiredChoice("placement", kPlacementNames))
-                    : QuestPlacement::Mean;
+  q.placement =
+      e.has("placement") ? e.requiredChoice("placement", questPlacementName) : QuestPlacement::Mean;
   if (q.placement == QuestPlacement::Quantile) {
     q.quantile = e.requiredNumber("quantile", NumberRange::openInterval(0.0, 1.0));
   } else if (e.has("quantile")) {
@@ -347,7 +335,7 @@ AdaptiveDesign parseAdaptive(const XmlElement& e, const std::vector<Factor>& fac
   e.expectAttributes({"interleave"});
   e.expectChildren({"staircase", "quest"});
   AdaptiveDesign a;
-  a.interleave = static_cast<Interleave>(e.requiredChoice("interleave", kInterleaveNames));
+  a.interleave = e.requiredChoice("interleave", interleaveName);
   // Tracks keep document order over both element kinds: collect both and sort by their
   // position in the text (line, column).
   auto staircases = e.children("staircase");
@@ -481,7 +469,7 @@ ModelObserverDefinition parseModelObserver(const XmlElement& e) {
   e.expectChildren({"psychometric", "accuracy", "reaction-time", "parameter"});
   ModelObserverDefinition m;
   m.location = e.location().text();
-  m.display = static_cast<DisplayKind>(e.requiredChoice("display", kKindNames));
+  m.display = e.requiredChoice("display", displayKindName);
   m.seed = parseSeedValue(e, "seed");
   const auto psychometric = e.optionalChild("psychometric");
   const auto accuracy = e.optionalChild("accuracy");
@@ -493,7 +481,7 @@ ModelObserverDefinition parseModelObserver(const XmlElement& e) {
     p.expectAttributes({"shape", "mu", "sigma", "guess", "lapse"});
     p.expectChildren({});
     ModelPsychometric mp;
-    mp.shape = static_cast<ModelShape>(p.requiredChoice("shape", kShapeNames));
+    mp.shape = p.requiredChoice("shape", modelShapeName);
     mp.mu = p.requiredNumber("mu", mp.shape == ModelShape::Weibull ? NumberRange::positive()
                                                                    : NumberRange::any());
     mp.sigma = p.requiredNumber("sigma", NumberRange::positive());
@@ -534,15 +522,148 @@ void checkExposureOnDisplay(double durationMs, const DisplayDescription& display
   }
 }
 
-Protocol fromDocument(const XmlDocument& document, const std::filesystem::path& baseDirectory) {
-  const XmlElement root = document.root("depthcue-protocol");
-  // The version comes first: a newer file may use elements this build does not know.
-  const long long version = root.requiredInteger("version", IntegerRange{});
-  if (version != kProtocolFormatVersion) {
-    root.failAttribute("version",
-                       fmt::format("unsupported version {} (this build reads version {})", version,
-                                   kProtocolFormatVersion));
+} // namespace
+
+// --- RawParameter -----------------------------------------------------------------------------
+
+void RawParameter::fail(std::string_view message) const {
+  throw XmlError(fmt::format("{}: parameter '{}': {}", location, name, message));
+}
+
+double RawParameter::number(const NumberRange& range) const {
+  return checkedValue(value, range, parseDouble, "a number",
+                      [this](const std::string& message) { fail(message); });
+}
+
+long long RawParameter::integer(const IntegerRange& range) const {
+  return checkedValue(value, range, parseInteger, "a whole number",
+                      [this](const std::string& message) { fail(message); });
+}
+
+std::vector<double> RawParameter::numbers(const NumberRange& range,
+                                          std::optional<std::size_t> count) const {
+  std::vector<double> values;
+  for (const std::string_view part : splitWords(value)) {
+    values.push_back(checkedValue(part, range, parseDouble, "a number",
+                                  [this](const std::string& message) { fail(message); }));
   }
+  if (count && values.size() != *count) {
+    fail(fmt::format("needs {} numbers separated by spaces, got {}", *count, values.size()));
+  }
+  if (values.empty()) {
+    fail("needs at least one number");
+  }
+  return values;
+}
+
+bool RawParameter::flag() const {
+  if (value == "true") {
+    return true;
+  }
+  if (value == "false") {
+    return false;
+  }
+  fail(fmt::format("'{}' is not one of: true, false", value));
+}
+
+std::size_t RawParameter::choice(std::initializer_list<std::string_view> choices) const {
+  const auto found = std::find(choices.begin(), choices.end(), value);
+  if (found == choices.end()) {
+    fail(
+        fmt::format("'{}' is not one of: {}", value, joinNames({choices.begin(), choices.size()})));
+  }
+  return static_cast<std::size_t>(found - choices.begin());
+}
+
+double exposureFrameRateHz(const DisplayDescription& display) {
+  if (const LightFieldDisplay* lf = display.lightField()) {
+    // Outputs show their framelets side by side: a 3D frame takes as many refreshes as the
+    // longest output's list (all framelets when one output carries them).
+    std::size_t perOutput = static_cast<std::size_t>(lf->frameletCount());
+    if (!lf->outputs.empty()) {
+      perOutput = 0;
+      for (const LightFieldOutput& o : lf->outputs) {
+        perOutput = std::max(perOutput, o.framelets.size());
+      }
+    }
+    return lf->framelets.refreshHz / static_cast<double>(perOutput);
+  }
+  if (const MonitorDisplay* m = display.monitor2d()) {
+    return m->refreshHz;
+  }
+  return display.stereoMonitor()->monitor.refreshHz;
+}
+
+const KeyResponse* ResponseMapping::key(std::string_view name) const {
+  for (const KeyResponse& k : keys) {
+    if (k.name == name) {
+      return &k;
+    }
+  }
+  return nullptr;
+}
+
+const std::string& AdaptiveTrack::id() const {
+  return std::visit([](const auto& p) -> const std::string& { return p.id; }, procedure);
+}
+const std::string& AdaptiveTrack::parameter() const {
+  return std::visit([](const auto& p) -> const std::string& { return p.parameter; }, procedure);
+}
+int AdaptiveTrack::maxTrials() const {
+  return std::visit([](const auto& p) { return p.maxTrials; }, procedure);
+}
+
+// --- Protocol ---------------------------------------------------------------------------------
+
+const RawParameter* Protocol::parameter(std::string_view name) const {
+  for (const RawParameter& p : data_.parameters) {
+    if (p.name == name) {
+      return &p;
+    }
+  }
+  return nullptr;
+}
+
+std::vector<std::vector<std::string>> Protocol::conditions() const {
+  std::vector<std::vector<std::string>> all;
+  const std::size_t n = conditionCount(data_.factors);
+  all.reserve(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    std::vector<std::string> levels(data_.factors.size());
+    std::size_t rest = c;
+    for (std::size_t f = data_.factors.size(); f-- > 0;) {
+      const std::size_t count = data_.factors[f].levels.size();
+      levels[f] = data_.factors[f].levels[rest % count];
+      rest /= count;
+    }
+    all.push_back(std::move(levels));
+  }
+  return all;
+}
+
+const ModelObserverDefinition* Protocol::modelObserver(DisplayKind kind) const {
+  for (const ModelObserverDefinition& m : data_.modelObservers) {
+    if (m.display == kind) {
+      return &m;
+    }
+  }
+  return nullptr;
+}
+
+Protocol Protocol::withDisplay(DisplayDescription display, std::string displaySha256) const {
+  checkExposureOnDisplay(data_.exposure.durationMs, display, data_.exposureDurationLocation);
+  Data copy = data_;
+  copy.displayFile = display.sourceName();
+  copy.displaySha256 = std::move(displaySha256);
+  copy.displayOverrides = {};
+  copy.display = std::move(display);
+  return Protocol(std::move(copy));
+}
+
+Protocol parseProtocol(std::string xml, std::string sourceName,
+                       const std::filesystem::path& baseDirectory) {
+  const XmlDocument document = XmlDocument::parse(std::move(xml), std::move(sourceName));
+  const XmlElement root = document.versionedRoot("depthcue-protocol", kProtocolFormatVersion);
   root.expectAttributes({"version", "name"});
   root.expectChildren({"experiment", "display", "conditions", "design", "adaptive", "practice",
                        "screens", "exposure", "responses", "seed", "model-observer"});
@@ -643,7 +764,7 @@ Protocol fromDocument(const XmlDocument& document, const std::filesystem::path& 
   exposure.expectAttributes({"durationMs", "after"});
   exposure.expectChildren({});
   d.exposure.durationMs = exposure.requiredNumber("durationMs", NumberRange::positive());
-  d.exposure.after = static_cast<AfterExposure>(exposure.requiredChoice("after", kAfterNames));
+  d.exposure.after = exposure.requiredChoice("after", afterExposureName);
   // Kept for the check on another display.
   d.exposureDurationLocation = exposure.attributeLocation("durationMs");
   checkExposureOnDisplay(d.exposure.durationMs, *d.display, d.exposureDurationLocation);
@@ -670,172 +791,8 @@ Protocol fromDocument(const XmlDocument& document, const std::filesystem::path& 
   return Protocol(std::move(d));
 }
 
-} // namespace
-
-// --- RawParameter -----------------------------------------------------------------------------
-
-void RawParameter::fail(std::string_view message) const {
-  throw XmlError(fmt::format("{}: parameter '{}': {}", location, name, message));
-}
-
-double RawParameter::number(const NumberRange& range) const {
-  return checkedValue(value, range, parseDouble, "a number",
-                      [this](const std::string& message) { fail(message); });
-}
-
-long long RawParameter::integer(const IntegerRange& range) const {
-  return checkedValue(value, range, parseInteger, "a whole number",
-                      [this](const std::string& message) { fail(message); });
-}
-
-std::vector<double> RawParameter::numbers(const NumberRange& range,
-                                          std::optional<std::size_t> count) const {
-  std::vector<double> values;
-  for (const std::string_view part : splitWords(value)) {
-    values.push_back(checkedValue(part, range, parseDouble, "a number",
-                                  [this](const std::string& message) { fail(message); }));
-  }
-  if (count && values.size() != *count) {
-    fail(fmt::format("needs {} numbers separated by spaces, got {}", *count, values.size()));
-  }
-  if (values.empty()) {
-    fail("needs at least one number");
-  }
-  return values;
-}
-
-bool RawParameter::flag() const {
-  if (value == "true") {
-    return true;
-  }
-  if (value == "false") {
-    return false;
-  }
-  fail(fmt::format("'{}' is not one of: true, false", value));
-}
-
-std::size_t RawParameter::choice(std::initializer_list<std::string_view> choices) const {
-  const auto found = std::find(choices.begin(), choices.end(), value);
-  if (found == choices.end()) {
-    fail(
-        fmt::format("'{}' is not one of: {}", value, joinNames({choices.begin(), choices.size()})));
-  }
-  return static_cast<std::size_t>(found - choices.begin());
-}
-
-// --- names ------------------------------------------------------------------------------------
-
-std::string_view trialOrderName(TrialOrder order) {
-  return kOrderNames[static_cast<std::size_t>(order)];
-}
-std::string_view afterExposureName(AfterExposure after) {
-  return kAfterNames[static_cast<std::size_t>(after)];
-}
-std::string_view stepScaleName(StepScale scale) {
-  return kScaleNames[static_cast<std::size_t>(scale)];
-}
-std::string_view questPlacementName(QuestPlacement placement) {
-  return kPlacementNames[static_cast<std::size_t>(placement)];
-}
-std::string_view interleaveName(Interleave interleave) {
-  return kInterleaveNames[static_cast<std::size_t>(interleave)];
-}
-std::string_view modelShapeName(ModelShape shape) {
-  return kShapeNames[static_cast<std::size_t>(shape)];
-}
-
-double exposureFrameRateHz(const DisplayDescription& display) {
-  if (const LightFieldDisplay* lf = display.lightField()) {
-    // Outputs show their framelets side by side: a 3D frame takes as many refreshes as the
-    // longest output's list (all framelets when one output carries them).
-    std::size_t perOutput = static_cast<std::size_t>(lf->frameletCount());
-    if (!lf->outputs.empty()) {
-      perOutput = 0;
-      for (const LightFieldOutput& o : lf->outputs) {
-        perOutput = std::max(perOutput, o.framelets.size());
-      }
-    }
-    return lf->framelets.refreshHz / static_cast<double>(perOutput);
-  }
-  if (const MonitorDisplay* m = display.monitor2d()) {
-    return m->refreshHz;
-  }
-  return display.stereoMonitor()->monitor.refreshHz;
-}
-
-const KeyResponse* ResponseMapping::key(std::string_view name) const {
-  for (const KeyResponse& k : keys) {
-    if (k.name == name) {
-      return &k;
-    }
-  }
-  return nullptr;
-}
-
-const std::string& AdaptiveTrack::id() const {
-  return std::visit([](const auto& p) -> const std::string& { return p.id; }, procedure);
-}
-const std::string& AdaptiveTrack::parameter() const {
-  return std::visit([](const auto& p) -> const std::string& { return p.parameter; }, procedure);
-}
-int AdaptiveTrack::maxTrials() const {
-  return std::visit([](const auto& p) { return p.maxTrials; }, procedure);
-}
-
-// --- Protocol ---------------------------------------------------------------------------------
-
-const RawParameter* Protocol::parameter(std::string_view name) const {
-  for (const RawParameter& p : data_.parameters) {
-    if (p.name == name) {
-      return &p;
-    }
-  }
-  return nullptr;
-}
-
-std::vector<std::vector<std::string>> Protocol::conditions() const {
-  std::vector<std::vector<std::string>> all;
-  const std::size_t n = conditionCount(data_.factors);
-  all.reserve(n);
-  for (std::size_t c = 0; c < n; ++c) {
-    std::vector<std::string> levels(data_.factors.size());
-    std::size_t rest = c;
-    for (std::size_t f = data_.factors.size(); f-- > 0;) {
-      const std::size_t count = data_.factors[f].levels.size();
-      levels[f] = data_.factors[f].levels[rest % count];
-      rest /= count;
-    }
-    all.push_back(std::move(levels));
-  }
-  return all;
-}
-
-const ModelObserverDefinition* Protocol::modelObserver(DisplayKind kind) const {
-  for (const ModelObserverDefinition& m : data_.modelObservers) {
-    if (m.display == kind) {
-      return &m;
-    }
-  }
-  return nullptr;
-}
-
-Protocol Protocol::withDisplay(DisplayDescription display, std::string displaySha256) const {
-  checkExposureOnDisplay(data_.exposure.durationMs, display, data_.exposureDurationLocation);
-  Data copy = data_;
-  copy.displayFile = display.sourceName();
-  copy.displaySha256 = std::move(displaySha256);
-  copy.displayOverrides = {};
-  copy.display = std::move(display);
-  return Protocol(std::move(copy));
-}
-
-Protocol parseProtocol(std::string xml, std::string sourceName,
-                       const std::filesystem::path& baseDirectory) {
-  return fromDocument(XmlDocument::parse(std::move(xml), std::move(sourceName)), baseDirectory);
-}
-
 Protocol loadProtocol(const std::filesystem::path& path) {
-  return fromDocument(XmlDocument::load(path), path.parent_path());
+  return parseProtocol(readTextFile(path), path.string(), path.parent_path());
 }
 
 } // namespace depthcue::protocols

@@ -60,7 +60,7 @@ std::string escapeAttribute(std::string_view text) {
 } // namespace
 
 TransferFunctionFile loadTransferFunction(const std::filesystem::path& path) {
-  return parseDocument(XmlDocument::load(path));
+  return parseTransferFunction(readTextFile(path), path.string());
 }
 
 TransferFunctionFile parseTransferFunction(std::string xml, std::string sourceName) {

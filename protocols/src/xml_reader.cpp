@@ -81,6 +81,19 @@ TextPosition LineIndex::position(std::size_t offset) const {
   return {static_cast<int>(lineIndex) + 1, column};
 }
 
+std::string readTextFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw IoError(fmt::format("cannot open: {}", std::strerror(errno)), fileLocation(path));
+  }
+  std::ostringstream content;
+  content << in.rdbuf();
+  if (in.bad()) {
+    throw IoError(fmt::format("cannot read: {}", std::strerror(errno)), fileLocation(path));
+  }
+  return std::move(content).str();
+}
+
 // ---------------------------------------------------------------------------------------------
 
 XmlDocument::XmlDocument(std::string text, std::string sourceName)
@@ -99,19 +112,6 @@ XmlDocument::XmlDocument(std::string text, std::string sourceName)
 XmlDocument::XmlDocument(XmlDocument&&) noexcept = default;
 XmlDocument& XmlDocument::operator=(XmlDocument&&) noexcept = default;
 XmlDocument::~XmlDocument() = default;
-
-XmlDocument XmlDocument::load(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw IoError(fmt::format("cannot open: {}", std::strerror(errno)), fileLocation(path));
-  }
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) {
-    throw IoError(fmt::format("cannot read: {}", std::strerror(errno)), fileLocation(path));
-  }
-  return XmlDocument(std::move(content).str(), path.string());
-}
 
 XmlDocument XmlDocument::parse(std::string text, std::string sourceName) {
   return XmlDocument(std::move(text), std::move(sourceName));

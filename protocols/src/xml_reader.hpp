@@ -13,6 +13,7 @@
 // Columns count characters (UTF-8 code points) from 1; lines count from 1.
 
 #include "depthcue/core/error.hpp"
+#include "depthcue/protocols/enum_names.hpp"
 #include "depthcue/protocols/value_range.hpp"
 #include "depthcue/protocols/xml_error.hpp"
 
@@ -48,13 +49,15 @@ private:
 
 class XmlElement;
 
+// The whole content of a file, for parsing; IoError "path: cannot open: reason" (or "cannot
+// read") otherwise.
+std::string readTextFile(const std::filesystem::path& path);
+
 // One parsed XML file together with its text, so errors can name line and column.
 class XmlDocument {
 public:
-  // Reads and parses a file. Throws IoError when it cannot be read, XmlError when it is not
-  // well-formed XML. `sourceName` in messages is the path as given.
-  static XmlDocument load(const std::filesystem::path& path);
-  // Parses text already in memory; `sourceName` stands for the file in messages.
+  // Parses text (readTextFile for a file); `sourceName` stands for the file in messages.
+  // Throws XmlError when it is not well-formed XML.
   static XmlDocument parse(std::string text, std::string sourceName);
 
   XmlDocument(XmlDocument&&) noexcept;
@@ -120,6 +123,11 @@ public:
   // One of `choices`, exactly (case-sensitive); returns its index in `choices`.
   std::size_t requiredChoice(std::string_view attribute,
                              std::span<const std::string_view> choices) const;
+  // One of an enum's spellings, as that enum.
+  template <typename Enum, std::size_t N>
+  Enum requiredChoice(std::string_view attribute, const EnumNames<Enum, N>& spellings) const {
+    return static_cast<Enum>(requiredChoice(attribute, spellings.names));
+  }
 
   // Exactly one child element named `childName`.
   XmlElement requiredChild(std::string_view childName) const;

@@ -9,6 +9,7 @@
 // ((S_x − E_x)/E_z, (S_y − V_y)/V_z, −1) points from the screen away from the viewer both
 // horizontally (back towards the emitter row) and vertically (away from the viewer V).
 
+#include "depthcue/protocols/enum_names.hpp"
 #include "depthcue/protocols/xml_error.hpp"
 
 #include <filesystem>
@@ -25,8 +26,9 @@ namespace depthcue::protocols {
 inline constexpr int kDisplayFormatVersion = 1;
 
 enum class DisplayKind { LightField, Monitor2d, StereoMonitor };
-// "light-field", "monitor-2d", "stereo-monitor" (the file's `kind` attribute).
-std::string_view displayKindName(DisplayKind kind);
+// The file's `kind` attribute.
+inline constexpr EnumNames<DisplayKind, 3> displayKindName{
+    {"light-field", "monitor-2d", "stereo-monitor"}};
 
 // A rectangle in the screen plane z = 0, screen coordinates in mm.
 struct ScreenRectMm {
@@ -97,7 +99,8 @@ struct LightFieldDisplay {
 };
 
 enum class MonitorProjection { Perspective, Orthographic };
-std::string_view monitorProjectionName(MonitorProjection projection);
+inline constexpr EnumNames<MonitorProjection, 2> monitorProjectionName{
+    {"perspective", "orthographic"}};
 
 struct MonitorDisplay {
   double widthMm = 0.0; // visible image area
@@ -112,7 +115,8 @@ struct MonitorDisplay {
 // QuadBuffered: each eye to its own back buffer (GL_BACK_LEFT / GL_BACK_RIGHT) of a stereo
 // surface, for shutter glasses or a stereo projector; only the subject window can show it.
 enum class StereoOutput { AnaglyphRedCyan, SideBySide, TopBottom, RowInterleaved, QuadBuffered };
-std::string_view stereoOutputName(StereoOutput output);
+inline constexpr EnumNames<StereoOutput, 5> stereoOutputName{
+    {"anaglyph-red-cyan", "side-by-side", "top-bottom", "row-interleaved", "quad-buffered"}};
 
 // Eye separation used when a stereo file leaves `eyeSeparationMm` out (schema default).
 inline constexpr double kDefaultEyeSeparationMm = 63.0;

@@ -59,8 +59,8 @@ struct Factor {
 // How the main trials are ordered (see the trial plan, experiments/trial_plan.hpp, for the
 // exact algorithms).
 enum class TrialOrder { Sequential, Shuffled, ShuffledWithinBlocks, LatinSquare };
-// "sequential", "shuffled", "shuffled-within-blocks", "latin-square".
-std::string_view trialOrderName(TrialOrder order);
+inline constexpr EnumNames<TrialOrder, 4> trialOrderName{
+    {"sequential", "shuffled", "shuffled-within-blocks", "latin-square"}};
 
 // <design repetitions=".." order=".." blocks=".." blockBy=".." shuffleWithinBlocks=".."/>
 // Used when the protocol has no <adaptive> element.
@@ -103,7 +103,7 @@ struct BreakRule {
 
 enum class AfterExposure { Black, Hold };
 // "black" (blank screen until the answer), "hold" (last frame stays).
-std::string_view afterExposureName(AfterExposure after);
+inline constexpr EnumNames<AfterExposure, 2> afterExposureName{{"black", "hold"}};
 
 // <exposure durationMs=".." after="black|hold"/>. The number of frames shown is
 // round(durationMs · refreshHz / 1000) (ties away from zero) at the display's refresh rate,
@@ -140,7 +140,7 @@ struct ResponseMapping {
 // Adaptive procedures. Levels are in the units of the driven parameter.
 enum class StepScale { Linear, Log10 };
 // "linear" (level ± step), "log" (level · 10^(±step), levels must stay > 0).
-std::string_view stepScaleName(StepScale scale);
+inline constexpr EnumNames<StepScale, 2> stepScaleName{{"linear", "log"}};
 
 // <staircase id=".." parameter=".." start=".." up="n" down="m" stepSizes="s1 s2 .."
 //   scale="linear|log" min=".." max=".." stopReversals=".." maxTrials=".."
@@ -166,8 +166,7 @@ struct StaircaseDefinition {
 };
 
 enum class QuestPlacement { Mean, Mode, Quantile };
-// "mean", "mode", "quantile".
-std::string_view questPlacementName(QuestPlacement placement);
+inline constexpr EnumNames<QuestPlacement, 3> questPlacementName{{"mean", "mode", "quantile"}};
 
 // <quest id=".." parameter=".." startLevel=".." startSdLog10=".." beta=".." delta=".."
 //   gamma=".." pThreshold=".." grainLog10=".." rangeLog10=".." placement="mean|mode|quantile"
@@ -207,7 +206,7 @@ struct AdaptiveTrack {
 
 enum class Interleave { Alternate, Random };
 // "alternate" (round robin in document order), "random" (seeded shuffle of all track trials).
-std::string_view interleaveName(Interleave interleave);
+inline constexpr EnumNames<Interleave, 2> interleaveName{{"alternate", "random"}};
 
 // <adaptive interleave="..">: used instead of <design>.
 struct AdaptiveDesign {
@@ -216,8 +215,8 @@ struct AdaptiveDesign {
 };
 
 enum class ModelShape { Gauss, Logistic, Weibull };
-// "gauss", "logistic", "weibull" (the shapes of analysis::PsychometricShape).
-std::string_view modelShapeName(ModelShape shape);
+// The shapes of analysis::PsychometricShape.
+inline constexpr EnumNames<ModelShape, 3> modelShapeName{{"gauss", "logistic", "weibull"}};
 
 // P(correct) = guess + (1 − guess − lapse)·F((level − mu) / sigma) (Weibull: mu = α, sigma = β).
 struct ModelPsychometric {
