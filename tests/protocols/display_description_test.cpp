@@ -380,3 +380,22 @@ TEST_CASE("a light field's outputs name the framelets each carries, every framel
   CHECK(errorFor(withOutputs(R"(<outputs/>)")) ==
         "t.xml:10:3: element <outputs>: needs at least one <output>");
 }
+
+TEST_CASE("numbers are read by core's one number parser: one sign at most, finite only") {
+  // Deliberate since issue 16: the XML reader had its own parser, which read "+-500" as -500
+  // (and reported it out of range); it is no number now, as in every other format.
+  CHECK(errorFor(replaced(kLightField, R"(widthMm="500")", R"(widthMm="+-500")")) ==
+        "t.xml:2:11: element <screen> attribute 'widthMm': '+-500' is not a number");
+  CHECK(errorFor(replaced(kLightField, R"(columns="4")", R"(columns="+-4")")) ==
+        "t.xml:5:45: element <framelets> attribute 'columns': '+-4' is not a whole number");
+  CHECK(errorFor(replaced(kLightField, R"(widthMm="500")", R"(widthMm="inf")")) ==
+        "t.xml:2:11: element <screen> attribute 'widthMm': 'inf' is not a number");
+  CHECK(errorFor(replaced(kLightField, R"(widthMm="500")", R"(widthMm="nan")")) ==
+        "t.xml:2:11: element <screen> attribute 'widthMm': 'nan' is not a number");
+  CHECK(errorFor(replaced(kLightField, R"(widthMm="500")", R"(widthMm="+500")")).empty());
+  // Deliberate too: framelet indices had a parser of their own that refused "+1"; they are
+  // whole numbers like every other now.
+  const DisplayDescription plus =
+      parseDisplay(withOutputs(R"(<outputs><output framelets="+1 0"/></outputs>)"), "t.xml", ".");
+  CHECK(plus.lightField()->outputs.at(0).framelets == std::vector<int>{1, 0});
+}
