@@ -1,9 +1,10 @@
 #include "depthcue/protocols/display_description.hpp"
 
-#include "depthcue/protocols/xml_reader.hpp"
+#include "depthcue/core/parse_number.hpp"
+#include "depthcue/core/text.hpp"
+#include "xml_reader.hpp"
 
 #include <array>
-#include <charconv>
 #include <fmt/format.h>
 #include <numbers>
 #include <system_error>
@@ -11,12 +12,6 @@
 namespace depthcue::protocols {
 
 namespace {
-
-constexpr std::array<std::string_view, 3> kKindNames = {"light-field", "monitor-2d",
-                                                        "stereo-monitor"};
-constexpr std::array<std::string_view, 2> kProjectionNames = {"perspective", "orthographic"};
-constexpr std::array<std::string_view, 5> kStereoOutputNames = {
-    "anaglyph-red-cyan", "side-by-side", "top-bottom", "row-interleaved", "quad-buffered"};
 
 // Pixel counts: at least one, and small enough that products stay far from int overflow.
 const IntegerRange kPixels = IntegerRange::between(1, 65536);
@@ -127,21 +122,13 @@ std::vector<LightFieldOutput> parseOutputs(const XmlElement& e, int frameletCoun
     LightFieldOutput output;
     output.screen = o.optionalString("screen").value_or("");
     const std::string list = o.requiredString("framelets");
-    std::size_t at = 0;
-    while (at < list.size()) {
-      const std::size_t end = std::min(list.find(' ', at), list.size());
-      const std::string item = list.substr(at, end - at);
-      at = end + 1;
-      if (item.empty()) {
-        continue;
-      }
-      int index = -1;
-      const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), index);
-      if (ec != std::errc() || ptr != item.data() + item.size() || index < 0 ||
-          index >= frameletCount) {
+    for (const std::string_view item : splitWords(list)) {
+      const std::optional<long long> parsed = parseInteger(item);
+      if (!parsed || *parsed < 0 || *parsed >= frameletCount) {
         o.failAttribute("framelets", fmt::format("'{}' is not a framelet index (0 to {})", item,
                                                  frameletCount - 1));
       }
+      const int index = static_cast<int>(*parsed);
       if (seen[static_cast<std::size_t>(index)]) {
         o.failAttribute("framelets", fmt::format("framelet {} is on two outputs", index));
       }
@@ -224,24 +211,11 @@ MonitorDisplay parseMonitor(const XmlElement& root) {
   viewing.expectAttributes({"distanceMm", "projection"});
   viewing.expectChildren({});
   m.viewingDistanceMm = viewing.requiredNumber("distanceMm", NumberRange::positive());
-  m.projection =
-      static_cast<MonitorProjection>(viewing.requiredChoice("projection", kProjectionNames));
+  m.projection = viewing.requiredChoice("projection", monitorProjectionName);
   return m;
 }
 
 } // namespace
-
-std::string_view displayKindName(DisplayKind kind) {
-  return kKindNames[static_cast<std::size_t>(kind)];
-}
-
-std::string_view monitorProjectionName(MonitorProjection projection) {
-  return kProjectionNames[static_cast<std::size_t>(projection)];
-}
-
-std::string_view stereoOutputName(StereoOutput output) {
-  return kStereoOutputNames[static_cast<std::size_t>(output)];
-}
 
 int LightFieldDisplay::frameletCount() const {
   const int perFramelet = framelets.viewsPerFramelet();
@@ -253,21 +227,12 @@ DisplayKind DisplayDescription::kind() const {
   return static_cast<DisplayKind>(model_.index());
 }
 
-namespace {
-
-DisplayDescription fromDocument(const XmlDocument& document,
+DisplayDescription parseDisplay(std::string xml, std::string sourceName,
                                 const std::filesystem::path& baseDirectory) {
-  const XmlElement root = document.root("depthcue-display");
-
-  // The version comes first: a newer file may use attributes this build does not know.
-  const long long version = root.requiredInteger("version", IntegerRange{});
-  if (version != kDisplayFormatVersion) {
-    root.failAttribute("version",
-                       fmt::format("unsupported version {} (this build reads version {})", version,
-                                   kDisplayFormatVersion));
-  }
+  const XmlDocument document = XmlDocument::parse(std::move(xml), std::move(sourceName));
+  const XmlElement root = document.versionedRoot("depthcue-display", kDisplayFormatVersion);
   root.expectAttributes({"version", "kind", "name"});
-  const auto kind = static_cast<DisplayKind>(root.requiredChoice("kind", kKindNames));
+  const auto kind = root.requiredChoice("kind", displayKindName);
   std::string name = root.requiredString("name");
 
   switch (kind) {
@@ -291,22 +256,15 @@ DisplayDescription fromDocument(const XmlDocument& document,
     // Optional by schema (default 63 mm, a typical adult interpupillary distance).
     s.eyeSeparationMm = stereo.optionalNumber("eyeSeparationMm", NumberRange::positive())
                             .value_or(kDefaultEyeSeparationMm);
-    s.output = static_cast<StereoOutput>(stereo.requiredChoice("output", kStereoOutputNames));
+    s.output = stereo.requiredChoice("output", stereoOutputName);
     return {std::move(name), document.sourceName(), s};
   }
   }
   root.fail("unhandled display kind"); // unreachable: requiredChoice returned a known index
 }
 
-} // namespace
-
-DisplayDescription parseDisplay(std::string xml, std::string sourceName,
-                                const std::filesystem::path& baseDirectory) {
-  return fromDocument(XmlDocument::parse(std::move(xml), std::move(sourceName)), baseDirectory);
-}
-
 DisplayDescription loadDisplay(const std::filesystem::path& path) {
-  return fromDocument(XmlDocument::load(path), path.parent_path());
+  return parseDisplay(readTextFile(path), path.string(), path.parent_path());
 }
 
 } // namespace depthcue::protocols

@@ -9,8 +9,10 @@
 // protocols/ does not know the experiments: the controller's parameters are kept as raw,
 // located values (RawParameter) and checked by the controller the protocol names.
 
+#include "depthcue/core/error.hpp"
 #include "depthcue/protocols/display_description.hpp"
-#include "depthcue/protocols/xml_reader.hpp"
+#include "depthcue/protocols/value_range.hpp"
+#include "depthcue/protocols/xml_error.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -35,7 +37,7 @@ struct RawParameter {
 
   // Throws XmlError "location: parameter 'name': message".
   [[noreturn]] void fail(std::string_view message) const;
-  // The value as a number (whole text, from_chars) within `range`.
+  // The value as a number (whole text, core's parseDouble / parseInteger) within `range`.
   double number(const NumberRange& range) const;
   long long integer(const IntegerRange& range) const;
   // Space-separated numbers, each within `range`; `count` (when given) is checked exactly.
@@ -57,8 +59,8 @@ struct Factor {
 // How the main trials are ordered (see the trial plan, experiments/trial_plan.hpp, for the
 // exact algorithms).
 enum class TrialOrder { Sequential, Shuffled, ShuffledWithinBlocks, LatinSquare };
-// "sequential", "shuffled", "shuffled-within-blocks", "latin-square".
-std::string_view trialOrderName(TrialOrder order);
+inline constexpr EnumNames<TrialOrder, 4> trialOrderName{
+    {"sequential", "shuffled", "shuffled-within-blocks", "latin-square"}};
 
 // <design repetitions=".." order=".." blocks=".." blockBy=".." shuffleWithinBlocks=".."/>
 // Used when the protocol has no <adaptive> element.
@@ -101,7 +103,7 @@ struct BreakRule {
 
 enum class AfterExposure { Black, Hold };
 // "black" (blank screen until the answer), "hold" (last frame stays).
-std::string_view afterExposureName(AfterExposure after);
+inline constexpr EnumNames<AfterExposure, 2> afterExposureName{{"black", "hold"}};
 
 // <exposure durationMs=".." after="black|hold"/>. The number of frames shown is
 // round(durationMs · refreshHz / 1000) (ties away from zero) at the display's refresh rate,
@@ -138,7 +140,7 @@ struct ResponseMapping {
 // Adaptive procedures. Levels are in the units of the driven parameter.
 enum class StepScale { Linear, Log10 };
 // "linear" (level ± step), "log" (level · 10^(±step), levels must stay > 0).
-std::string_view stepScaleName(StepScale scale);
+inline constexpr EnumNames<StepScale, 2> stepScaleName{{"linear", "log"}};
 
 // <staircase id=".." parameter=".." start=".." up="n" down="m" stepSizes="s1 s2 .."
 //   scale="linear|log" min=".." max=".." stopReversals=".." maxTrials=".."
@@ -164,8 +166,7 @@ struct StaircaseDefinition {
 };
 
 enum class QuestPlacement { Mean, Mode, Quantile };
-// "mean", "mode", "quantile".
-std::string_view questPlacementName(QuestPlacement placement);
+inline constexpr EnumNames<QuestPlacement, 3> questPlacementName{{"mean", "mode", "quantile"}};
 
 // <quest id=".." parameter=".." startLevel=".." startSdLog10=".." beta=".." delta=".."
 //   gamma=".." pThreshold=".." grainLog10=".." rangeLog10=".." placement="mean|mode|quantile"
@@ -205,7 +206,7 @@ struct AdaptiveTrack {
 
 enum class Interleave { Alternate, Random };
 // "alternate" (round robin in document order), "random" (seeded shuffle of all track trials).
-std::string_view interleaveName(Interleave interleave);
+inline constexpr EnumNames<Interleave, 2> interleaveName{{"alternate", "random"}};
 
 // <adaptive interleave="..">: used instead of <design>.
 struct AdaptiveDesign {
@@ -214,8 +215,8 @@ struct AdaptiveDesign {
 };
 
 enum class ModelShape { Gauss, Logistic, Weibull };
-// "gauss", "logistic", "weibull" (the shapes of analysis::PsychometricShape).
-std::string_view modelShapeName(ModelShape shape);
+// The shapes of analysis::PsychometricShape.
+inline constexpr EnumNames<ModelShape, 3> modelShapeName{{"gauss", "logistic", "weibull"}};
 
 // P(correct) = guess + (1 − guess − lapse)·F((level − mu) / sigma) (Weibull: mu = α, sigma = β).
 struct ModelPsychometric {
@@ -263,14 +264,13 @@ struct DisplayOverrides {
 class Protocol {
 public:
   struct Data {
-    std::string name;       // <depthcue-protocol name="..">
-    std::string sourceName; // the file as given
-    std::string sha256;     // of the protocol file's bytes, lowercase hex
-    std::string controller; // <experiment controller="..">
-    std::string experimentLocation;
-    // "FILE:LINE:COL: element <exposure> attribute 'durationMs': ", for checks on another
-    // display.
-    std::string exposureDurationLocation;
+    std::string name;                  // <depthcue-protocol name="..">
+    std::string sourceName;            // the file as given
+    std::string sha256;                // of the protocol file's bytes, lowercase hex
+    std::string controller;            // <experiment controller="..">
+    SourceLocation experimentLocation; // of <experiment>
+    // Of <exposure durationMs>, for the check on another display (withDisplay).
+    SourceLocation exposureDurationLocation;
     std::vector<RawParameter> parameters;
     std::filesystem::path displayFile; // resolved against the protocol's folder
     std::string displaySha256;
@@ -294,8 +294,11 @@ public:
   const std::string& sourceName() const { return data_.sourceName; }
   const std::string& sha256() const { return data_.sha256; }
   const std::string& controller() const { return data_.controller; }
-  // "file:line:column" of <experiment>, for controller errors about missing parameters.
-  const std::string& experimentLocation() const { return data_.experimentLocation; }
+  // Where <experiment> is (file, line, column), for controller errors about missing
+  // parameters: `error.withLocation(protocol.experimentSourceLocation())`.
+  const SourceLocation& experimentSourceLocation() const { return data_.experimentLocation; }
+  // The same as "file:line:column", for messages still written as one string.
+  std::string experimentLocation() const { return data_.experimentLocation.text(); }
   const std::vector<RawParameter>& parameters() const { return data_.parameters; }
   // Null when not given.
   const RawParameter* parameter(std::string_view name) const;
