@@ -1,14 +1,22 @@
 find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
-# Catch2's main, compiled once and shared by every test executable.
-add_library(depthcue_catch_main STATIC support/catch_main.cpp support/run_command.cpp)
-target_link_libraries(depthcue_catch_main PUBLIC Catch2::Catch2)
-target_include_directories(depthcue_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_compile_definitions(depthcue_catch_main PUBLIC
+# What every test executable shares (tests/support): one TempDir, messageOf(), the protocol
+# builder for inline XML (ProtocolXml), running the `depthcue` binary. It links core only; the
+# headers for a module above it (model_session.hpp: runModelSession(); session_fixtures.hpp;
+# raycast_fixtures.hpp) are header-only, so a test executable links no module it does not test.
+add_library(depthcue_test_support STATIC support/protocol_xml.cpp support/run_command.cpp)
+target_link_libraries(depthcue_test_support PUBLIC Catch2::Catch2 depthcue::core)
+target_include_directories(depthcue_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(depthcue_test_support PUBLIC
   DEPTHCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DEPTHCUE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   DEPTHCUE_BINARY="$<TARGET_FILE:depthcue>")
+depthcue_set_warnings(depthcue_test_support)
+
+# Catch2's main, compiled once; it brings the support library with it.
+add_library(depthcue_catch_main STATIC support/catch_main.cpp)
+target_link_libraries(depthcue_catch_main PUBLIC depthcue_test_support)
 
 # One executable per module folder under tests/. Catch tags choose the ctest tier:
 # [gl] needs an EGL context, [gui] needs an X display (Xvfb); everything else is "cpu".

@@ -1,5 +1,6 @@
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/text.hpp"
+#include "message_of.hpp"
 
 #include <catch2/catch.hpp>
 #include <string>
@@ -38,25 +39,20 @@ TEST_CASE("a location is added where the thrower could not know it, and never re
 }
 
 TEST_CASE("context added to a caught error keeps its type when rethrown") {
-  try {
-    try {
-      throw depthcue::IoError("cannot open", SourceLocation{"v.nrrd", 0, 0, ""});
-    } catch (Error& e) {
-      e.withContext("loading volume");
-      throw;
-    }
-  } catch (const depthcue::IoError& e) {
-    CHECK(std::string(e.what()) == "loading volume: v.nrrd: cannot open");
-  }
+  CHECK(depthcue::test::messageOf<depthcue::IoError>([] {
+          try {
+            throw depthcue::IoError("cannot open", SourceLocation{"v.nrrd", 0, 0, ""});
+          } catch (Error& e) {
+            e.withContext("loading volume");
+            throw;
+          }
+        }) == "loading volume: v.nrrd: cannot open");
 }
 
 TEST_CASE("a call in the wrong state names the call and the reason") {
-  try {
-    depthcue::requireState(false, "Controller::stimulus", "called before configure()");
-    FAIL("no throw");
-  } catch (const depthcue::StateError& e) {
-    CHECK(std::string(e.what()) == "Controller::stimulus: called before configure()");
-  }
+  CHECK(depthcue::test::messageOf<depthcue::StateError>([] {
+          depthcue::requireState(false, "Controller::stimulus", "called before configure()");
+        }) == "Controller::stimulus: called before configure()");
   CHECK_NOTHROW(depthcue::requireState(true, "x", "y"));
 }
 
@@ -65,8 +61,7 @@ TEST_CASE("trim and split use ASCII white space only") {
   CHECK(depthcue::trimmed(" \t ").empty());
   CHECK(depthcue::splitWords(" 1  2\t3\n") == std::vector<std::string_view>{"1", "2", "3"});
   CHECK(depthcue::splitWords("   ").empty());
-  CHECK(depthcue::splitWords("caf\xc3\xa9 x") ==
-        std::vector<std::string_view>{"caf\xc3\xa9", "x"});
+  CHECK(depthcue::splitWords("caf\xc3\xa9 x") == std::vector<std::string_view>{"caf\xc3\xa9", "x"});
   CHECK(depthcue::splitAt("a,,b", ',') == std::vector<std::string_view>{"a", "", "b"});
   CHECK(depthcue::splitAt("", ',') == std::vector<std::string_view>{""});
   CHECK(depthcue::asciiLowercase("RaW Ab9") == "raw ab9");

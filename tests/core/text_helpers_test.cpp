@@ -4,13 +4,12 @@
 #include "depthcue/core/parse_number.hpp"
 #include "depthcue/core/quoted_text.hpp"
 
+#include "file_bytes.hpp"
 #include "temp_files.hpp"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
-#include <sstream>
 #include <string>
 
 using depthcue::parseDouble;
@@ -53,23 +52,14 @@ TEST_CASE("numbers parse strictly: one optional sign and nothing around them") {
   }
 }
 
-namespace {
-
-std::string slurp(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-} // namespace
+using depthcue::test::readBytes;
 
 TEST_CASE("an atomic write leaves only the final file, with exactly the new bytes") {
   depthcue::test::TempDir dir;
   const auto target = dir.path() / "out.txt";
   depthcue::writeFileAtomically(target, "a long first version");
   depthcue::writeFileAtomically(target, std::string("sh\0rt", 5));
-  CHECK(slurp(target) == std::string("sh\0rt", 5));
+  CHECK(readBytes(target) == std::string("sh\0rt", 5));
   CHECK(std::distance(std::filesystem::directory_iterator(dir.path()),
                       std::filesystem::directory_iterator{}) == 1);
 }

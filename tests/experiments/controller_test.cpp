@@ -4,51 +4,57 @@
 #include "depthcue/experiments/trial_plan.hpp"
 #include "depthcue/stimuli/cylinder_volume.hpp"
 #include "depthcue/stimuli/rectangle_pair.hpp"
-#include <functional>
+#include "message_of.hpp"
+#include "protocol_xml.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 using namespace depthcue;
 using namespace depthcue::experiments;
 
 namespace {
 
-const std::filesystem::path kDisplays =
-    std::filesystem::path(DEPTHCUE_SOURCE_DIR) / "protocols" / "displays";
+using test::messageOf;
+using test::ProtocolXml;
 
-// A protocol for `controller` with `experiment` inside <experiment>, `body` after <display>.
-protocols::Protocol protocolFor(const std::string& controller, const std::string& experiment,
-                                const std::string& body, const std::string& responses,
-                                const std::string& display = "holovizio-96.xml") {
-  const std::string xml = "<depthcue-protocol version=\"1\" name=\"t\">\n"
-                          "  <experiment controller=\"" +
-                          controller + "\">\n" + experiment +
-                          "  </experiment>\n"
-                          "  <display file=\"" +
-                          display + "\"/>\n" + body +
-                          "\n  <exposure durationMs=\"100\" after=\"black\"/>\n" + responses +
-                          "\n  <seed value=\"42\"/>\n</depthcue-protocol>\n";
-  return protocols::parseProtocol(xml, "t.xml", kDisplays);
+// A protocol for `controller` with `parameters` on the HoloVizio light field, 100 ms
+// exposures, left/right keys and no model observer; its design is each test's own.
+ProtocolXml xmlFor(const std::string& controller,
+                   const std::vector<std::pair<std::string, std::string>>& parameters = {}) {
+  return ProtocolXml{}
+      .experiment(controller, parameters)
+      .display("holovizio-96.xml")
+      .set("exposure", "durationMs", "100")
+      .modelObservers({});
 }
 
-const std::string kLeftRight = "  <responses>\n    <key response=\"left\" key=\"Left\"/>\n"
-                               "    <key response=\"right\" key=\"Right\"/>\n  </responses>";
+// Two depths (50 and 10 mm), two sequential repetitions.
+ProtocolXml depthXml(const std::vector<std::pair<std::string, std::string>>& parameters) {
+  return xmlFor("depth-discrimination", parameters)
+      .levels("depthMm", {"50", "10"})
+      .design("2", "sequential");
+}
 
-const std::string kDepthFactor = "  <conditions>\n    <factor name=\"depthMm\">\n"
-                                 "      <level value=\"50\"/>\n      <level value=\"10\"/>\n"
-                                 "    </factor>\n  </conditions>\n"
-                                 "  <design repetitions=\"2\" order=\"sequential\"/>";
+// The message of scoring `response` (without a reaction time).
+std::string scoreError(const Controller& controller, const PreparedTrial& trial,
+                       const std::string& response) {
+  return messageOf([&] { (void)controller.score(trial, {response, std::nullopt}); });
+}
 
-std::string messageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
+protocols::Protocol parsed(const ProtocolXml& xml) {
+  return protocols::parseProtocol(xml.text(), "t.xml", test::bundledDisplays());
+}
+
+// <responses> of one number from 0 to 60.
+test::XmlElement cornersFrom0To60() {
+  return test::XmlElement{
+      "responses",
+      {},
+      {test::XmlElement{"number", {{"name", "corners"}, {"min", "0"}, {"max", "60"}}}}};
 }
 
 } // namespace
@@ -75,9 +81,7 @@ TEST_CASE("an unknown controller id lists the known ones") {
 }
 
 TEST_CASE("depth discrimination enlarges the back rectangle by a d / N from the design viewer") {
-  const protocols::Protocol protocol =
-      protocolFor("depth-discrimination", "    <parameter name=\"baseSizeMm\" value=\"40\"/>\n",
-                  kDepthFactor, kLeftRight);
+  const protocols::Protocol protocol = parsed(depthXml({{"baseSizeMm", "40"}}));
   const auto controller = makeController("depth-discrimination");
   controller->configure(protocol);
   const TrialPlan plan = planTrials(protocol, 1);
@@ -104,89 +108,70 @@ TEST_CASE("depth discrimination enlarges the back rectangle by a d / N from the 
   CHECK(controller->score(trial, {trial.expected, 500.0}).correct == true);
   CHECK(controller->score(trial, {frontLeft ? "right" : "left", 500.0}).correct == false);
   CHECK_FALSE(controller->score(trial, {trial.expected, 500.0}).errorSize.has_value());
-  CHECK(messageOf([&] {
-          controller->score(trial, {"up", std::nullopt});
-        }) == "response 'up' is not one of: left, right");
+  CHECK(scoreError(*controller, trial, "up") == "response 'up' is not one of: left, right");
   // User text is escaped, so the message stays on one line.
-  CHECK(messageOf([&] {
-          controller->score(trial, {"up\nthen", std::nullopt});
-        }) == "response 'up\\nthen' is not one of: left, right");
+  CHECK(scoreError(*controller, trial, "up\nthen") ==
+        "response 'up\\nthen' is not one of: left, right");
 }
 
 TEST_CASE("a controller rejects unknown, missing and out-of-range parameters at their place") {
   const auto controller = makeController("depth-discrimination");
   SECTION("unknown parameter") {
-    const auto protocol = protocolFor("depth-discrimination",
-                                      "    <parameter name=\"baseSizeMm\" value=\"40\"/>\n"
-                                      "    <parameter name=\"sizeMm\" value=\"40\"/>\n",
-                                      kDepthFactor, kLeftRight);
+    const auto protocol = parsed(depthXml({{"baseSizeMm", "40"}, {"sizeMm", "40"}}));
     CHECK(messageOf([&] { controller->configure(protocol); }) ==
           "t.xml:4:5: parameter 'sizeMm': not a parameter of depth-discrimination (known: "
           "baseSizeMm, aspect, viewingDistanceMm, depthMm, frontZMm, marginMm, fieldOfViewDeg, "
           "compensateSize)");
   }
   SECTION("missing required parameter") {
-    const auto protocol = protocolFor("depth-discrimination", "", kDepthFactor, kLeftRight);
+    const auto protocol = parsed(depthXml({}));
     CHECK(messageOf([&] { controller->configure(protocol); }) ==
           "t.xml:2:3: parameter 'baseSizeMm' is required by depth-discrimination (width a of "
           "the front rectangle)");
     CHECK_FALSE(controller->configured());
   }
   SECTION("value out of range") {
-    const auto protocol =
-        protocolFor("depth-discrimination", "    <parameter name=\"baseSizeMm\" value=\"-4\"/>\n",
-                    kDepthFactor, kLeftRight);
+    const auto protocol = parsed(depthXml({{"baseSizeMm", "-4"}}));
     const std::string message = messageOf([&] { controller->configure(protocol); });
     CHECK(message.rfind("t.xml:3:5: parameter 'baseSizeMm': ", 0) == 0);
   }
   SECTION("a factor that is no parameter") {
-    const std::string body = "  <conditions>\n    <factor name=\"colour\">\n"
-                             "      <level value=\"red\"/>\n    </factor>\n  </conditions>\n"
-                             "  <design repetitions=\"1\" order=\"sequential\"/>";
-    const auto protocol = protocolFor("depth-discrimination",
-                                      "    <parameter name=\"baseSizeMm\" value=\"40\"/>\n"
-                                      "    <parameter name=\"depthMm\" value=\"10\"/>\n",
-                                      body, kLeftRight);
+    const auto protocol =
+        parsed(depthXml({{"baseSizeMm", "40"}, {"depthMm", "10"}}).levels("colour", {"red"}));
     const std::string message = messageOf([&] { controller->configure(protocol); });
     CHECK(message.find(": factor 'colour' is not a parameter of depth-discrimination (known: "
                        "baseSizeMm, ") != std::string::npos);
     CHECK(message.rfind("t.xml:8:", 0) == 0);
   }
   SECTION("a factor level out of range") {
-    const std::string body = "  <conditions>\n    <factor name=\"depthMm\">\n"
-                             "      <level value=\"-1\"/>\n    </factor>\n  </conditions>\n"
-                             "  <design repetitions=\"1\" order=\"sequential\"/>";
-    const auto protocol =
-        protocolFor("depth-discrimination", "    <parameter name=\"baseSizeMm\" value=\"40\"/>\n",
-                    body, kLeftRight);
+    const auto protocol = parsed(depthXml({{"baseSizeMm", "40"}}).levels("depthMm", {"-1"}));
     const std::string message = messageOf([&] { controller->configure(protocol); });
     CHECK(message.find("parameter 'depthMm': ") != std::string::npos);
   }
   SECTION("responses that are not left and right") {
-    const std::string responses = "  <responses>\n    <key response=\"near\" key=\"N\"/>\n"
-                                  "    <key response=\"far\" key=\"F\"/>\n  </responses>";
+    using test::XmlElement;
     const auto protocol =
-        protocolFor("depth-discrimination", "    <parameter name=\"baseSizeMm\" value=\"40\"/>\n",
-                    kDepthFactor, responses);
+        parsed(depthXml({{"baseSizeMm", "40"}})
+                   .put(XmlElement{"responses",
+                                   {},
+                                   {XmlElement{"key", {{"response", "near"}, {"key", "N"}}},
+                                    XmlElement{"key", {{"response", "far"}, {"key", "F"}}}}}));
     CHECK(messageOf([&] { controller->configure(protocol); }) ==
           "t.xml:2:3: depth-discrimination needs exactly the key responses 'left' and 'right'");
   }
   SECTION("a protocol naming another controller") {
-    const auto protocol = protocolFor("branch-counting", "", kDepthFactor, kLeftRight);
+    const auto protocol =
+        parsed(xmlFor("branch-counting").levels("depthMm", {"50", "10"}).design("2", "sequential"));
     CHECK(messageOf([&] { controller->configure(protocol); }) ==
           "t.xml:2:3: protocol names controller 'branch-counting', not 'depth-discrimination'");
   }
 }
 
 TEST_CASE("the rotating cylinder expects the direction drawn from the trial seed") {
-  const std::string body = "  <conditions>\n    <factor name=\"rendering\">\n"
-                           "      <level value=\"xray\"/>\n      <level value=\"mip\"/>\n"
-                           "    </factor>\n  </conditions>\n"
-                           "  <design repetitions=\"1\" order=\"sequential\"/>";
-  const auto protocol = protocolFor("rotating-cylinder",
-                                    "    <parameter name=\"speedDegPerS\" value=\"30\"/>\n"
-                                    "    <parameter name=\"volumeSize\" value=\"16\"/>\n",
-                                    body, kLeftRight);
+  const auto protocol =
+      parsed(xmlFor("rotating-cylinder", {{"speedDegPerS", "30"}, {"volumeSize", "16"}})
+                 .levels("rendering", {"xray", "mip"})
+                 .design("1", "sequential"));
   const auto controller = makeController("rotating-cylinder");
   controller->configure(protocol);
   const TrialPlan plan = planTrials(protocol, 3);
@@ -206,12 +191,11 @@ TEST_CASE("the rotating cylinder expects the direction drawn from the trial seed
 }
 
 TEST_CASE("branch counting scores the count and the size of the error") {
-  const std::string body = "  <design repetitions=\"1\" order=\"sequential\"/>";
-  const std::string responses =
-      "  <responses>\n    <number name=\"corners\" min=\"0\" max=\"60\"/>\n  </responses>";
-  const auto protocol =
-      protocolFor("branch-counting", "    <parameter name=\"branches\" value=\"5\"/>\n", body,
-                  responses, "monitor-2d.xml");
+  const auto protocol = parsed(xmlFor("branch-counting", {{"branches", "5"}})
+                                   .display("monitor-2d.xml")
+                                   .drop("conditions")
+                                   .design("1", "sequential")
+                                   .put(cornersFrom0To60()));
   const auto controller = makeController("branch-counting");
   controller->configure(protocol);
   const TrialPlan plan = planTrials(protocol, 1);
@@ -228,36 +212,28 @@ TEST_CASE("branch counting scores the count and the size of the error") {
   const Score off = controller->score(trial, {std::to_string(truth + 3), 1000.0});
   CHECK(off.correct == false);
   CHECK(off.errorSize == 3.0);
-  CHECK(messageOf([&] {
-          controller->score(trial, {"61", std::nullopt});
-        }) == "response '61' is not a whole number in [0, 60]");
-  CHECK(messageOf([&] {
-          controller->score(trial, {"two", std::nullopt});
-        }) == "response 'two' is not a whole number in [0, 60]");
+  CHECK(scoreError(*controller, trial, "61") == "response '61' is not a whole number in [0, 60]");
+  CHECK(scoreError(*controller, trial, "two") == "response 'two' is not a whole number in [0, 60]");
 }
 
 TEST_CASE("branch counting needs a number response and minLines <= maxLines") {
-  const std::string body = "  <design repetitions=\"1\" order=\"sequential\"/>";
   const auto controller = makeController("branch-counting");
-  const auto keys = protocolFor("branch-counting", "", body, kLeftRight);
+  const auto keys = parsed(xmlFor("branch-counting").drop("conditions").design("1", "sequential"));
   CHECK(messageOf([&] { controller->configure(keys); }) ==
         "t.xml:2:3: branch-counting needs a number response (the corner count)");
-  const std::string responses =
-      "  <responses>\n    <number name=\"corners\" min=\"0\" max=\"60\"/>\n  </responses>";
-  const auto lines = protocolFor("branch-counting",
-                                 "    <parameter name=\"minLines\" value=\"4\"/>\n"
-                                 "    <parameter name=\"maxLines\" value=\"2\"/>\n",
-                                 body, responses);
+  const auto lines = parsed(xmlFor("branch-counting", {{"minLines", "4"}, {"maxLines", "2"}})
+                                .drop("conditions")
+                                .design("1", "sequential")
+                                .put(cornersFrom0To60()));
   CHECK(messageOf([&] { controller->configure(lines); }) ==
         "t.xml:4:5: parameter 'maxLines': must be >= minLines (4)");
 }
 
 TEST_CASE("focus squares asks for no answer and scores nothing") {
-  const std::string body = "  <conditions>\n    <factor name=\"focusSetting\">\n"
-                           "      <level value=\"near\"/>\n      <level value=\"far\"/>\n"
-                           "    </factor>\n  </conditions>\n"
-                           "  <design repetitions=\"1\" order=\"sequential\"/>";
-  const auto protocol = protocolFor("focus-squares", "", body, "");
+  const auto protocol = parsed(xmlFor("focus-squares")
+                                   .levels("focusSetting", {"near", "far"})
+                                   .design("1", "sequential")
+                                   .drop("responses"));
   const auto controller = makeController("focus-squares");
   controller->configure(protocol);
   CHECK_FALSE(controller->asksForAnswer());
@@ -272,14 +248,11 @@ TEST_CASE("focus squares asks for no answer and scores nothing") {
 }
 
 TEST_CASE("an adaptive track may drive only a level parameter") {
-  const std::string body =
-      "  <adaptive interleave=\"alternate\">\n"
-      "    <staircase id=\"s\" parameter=\"aspect\" start=\"1\" up=\"1\" down=\"1\" "
-      "stepSizes=\"0.1\" min=\"0.5\" max=\"2\" maxTrials=\"5\" thresholdReversals=\"1\"/>\n"
-      "  </adaptive>";
-  const auto protocol =
-      protocolFor("depth-discrimination", "    <parameter name=\"baseSizeMm\" value=\"40\"/>\n",
-                  body, kLeftRight);
+  const auto protocol = parsed(
+      xmlFor("depth-discrimination", {{"baseSizeMm", "40"}})
+          .adaptive(
+              "alternate",
+              {R"(<staircase id="s" parameter="aspect" start="1" up="1" down="1" stepSizes="0.1" min="0.5" max="2" maxTrials="5" thresholdReversals="1"/>)"}));
   const auto controller = makeController("depth-discrimination");
   const std::string message = messageOf([&] { controller->configure(protocol); });
   CHECK(message.find(": adaptive track 's': parameter 'aspect' cannot be driven by "

@@ -37,7 +37,7 @@ struct Displays {
   protocols::DisplayDescription stereo;
   protocols::DisplayDescription lightField;
   explicit Displays(const std::string& name)
-      : dir("presenter", name, 96, 54), monitor(protocols::loadDisplay(dir.path / "small.xml")),
+      : dir("presenter-" + name, 96, 54), monitor(protocols::loadDisplay(dir.path() / "small.xml")),
         stereo(protocols::parseDisplay(kStereoXml, "stereo.xml", ".")),
         lightField(protocols::parseDisplay(kLightFieldXml, "lf.xml", ".")) {}
   std::vector<const protocols::DisplayDescription*> all() const {

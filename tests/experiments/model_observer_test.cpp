@@ -3,6 +3,8 @@
 #include "depthcue/experiments/controller.hpp"
 #include "depthcue/experiments/model_observer.hpp"
 #include "depthcue/experiments/trial_plan.hpp"
+#include "message_of.hpp"
+#include "protocol_xml.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -15,33 +17,21 @@ using namespace depthcue::experiments;
 
 namespace {
 
-const std::filesystem::path kDisplays =
-    std::filesystem::path(DEPTHCUE_SOURCE_DIR) / "protocols" / "displays";
-
-protocols::Protocol depthProtocol(const std::string& observers) {
-  const std::string xml = R"(<depthcue-protocol version="1" name="t">
-  <experiment controller="depth-discrimination">
-    <parameter name="baseSizeMm" value="40"/>
-  </experiment>
-  <display file="monitor-2d.xml"/>
-  <conditions>
-    <factor name="depthMm"><level value="20"/><level value="35"/></factor>
-  </conditions>
-  <design repetitions="1" order="sequential"/>
-  <exposure durationMs="100" after="black"/>
-  <responses>
-    <key response="left" key="Left"/>
-    <key response="right" key="Right"/>
-  </responses>
-  <seed value="42"/>
-)" + observers + "\n</depthcue-protocol>\n";
-  return protocols::parseProtocol(xml, "t.xml", kDisplays);
+protocols::Protocol parsed(const test::ProtocolXml& xml) {
+  return protocols::parseProtocol(xml.text(), "t.xml", test::bundledDisplays());
 }
 
-const std::string kGauss = R"(<model-observer display="monitor-2d" seed="9">
-    <psychometric shape="gauss" mu="25" sigma="10" guess="0.5" lapse="0.04"/>
-    <reaction-time distribution="log-normal" medianMs="800" spread="0.5"/>
-  </model-observer>)";
+// The observer of these tests: mu 25, sigma 10, 4 % lapses, median answer time 800 ms.
+const test::XmlElement kGauss = test::modelObserver(
+    "monitor-2d", "9", test::psychometric("25", "10", "0.04"), test::reactionTime("800", "0.5"));
+
+protocols::Protocol depthProtocol(const test::XmlElement& observer) {
+  return parsed(test::ProtocolXml{}
+                    .levels("depthMm", {"20", "35"})
+                    .design("1", "sequential")
+                    .set("exposure", "durationMs", "100")
+                    .modelObservers({observer}));
+}
 
 // Phi by the complementary error function (a different route than the analysis library's).
 double phi(double z) {
@@ -124,21 +114,23 @@ TEST_CASE("model answers depend on the subject and the trial only, not on the or
 }
 
 TEST_CASE("a count answer is off by at least one when wrong and stays in the response range") {
-  const std::string xml = R"(<depthcue-protocol version="1" name="t">
-  <experiment controller="branch-counting"/>
-  <display file="monitor-2d.xml"/>
-  <design repetitions="1" order="sequential"/>
-  <exposure durationMs="100" after="black"/>
-  <responses><number name="corners" min="2" max="6"/></responses>
-  <seed value="1"/>
-  <model-observer display="monitor-2d" seed="3">
-    <accuracy pCorrect="0.3"/>
-    <reaction-time distribution="log-normal" medianMs="100000" spread="0.2"/>
-    <parameter name="countErrorSd" value="3"/>
-  </model-observer>
-</depthcue-protocol>
-)";
-  const auto protocol = protocols::parseProtocol(xml, "t.xml", kDisplays);
+  using test::XmlElement;
+  XmlElement definition =
+      test::modelObserver("monitor-2d", "3", XmlElement{"accuracy", {{"pCorrect", "0.3"}}},
+                          test::reactionTime("100000", "0.2"));
+  definition.add(XmlElement{"parameter", {{"name", "countErrorSd"}, {"value", "3"}}});
+  const auto protocol = parsed(
+      test::ProtocolXml{}
+          .experiment("branch-counting", {})
+          .drop("conditions")
+          .design("1", "sequential")
+          .set("exposure", "durationMs", "100")
+          .put(XmlElement{"responses",
+                          {},
+                          {XmlElement{"number", {{"name", "corners"}, {"min", "2"}, {"max", "6"}}}},
+                          true})
+          .set("seed", "value", "1")
+          .modelObservers({definition}));
   ModelObserver observer(protocol, protocols::DisplayKind::Monitor2d, "S01");
   PreparedTrial trial;
   trial.expectedNumber = 2;
@@ -171,29 +163,14 @@ TEST_CASE("the model observer reports what it lacks") {
   const ModelObserver observer(protocol, protocols::DisplayKind::Monitor2d, "S01");
   PreparedTrial noLevel;
   noLevel.expected = "left";
-  const std::string message = [&] {
-    try {
-      (void)observer.pCorrect(noLevel);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  }();
+  const std::string message =
+      test::messageOf<InputError>([&] { (void)observer.pCorrect(noLevel); });
   CHECK(message.find("a psychometric model observer needs a stimulus level") != std::string::npos);
-  const std::string extra = R"(<model-observer display="monitor-2d" seed="9">
-    <psychometric shape="gauss" mu="25" sigma="10" guess="0.5" lapse="0.04"/>
-    <reaction-time distribution="log-normal" medianMs="800" spread="0.5"/>
-    <parameter name="bias" value="1"/>
-  </model-observer>)";
+  test::XmlElement extra = kGauss;
+  extra.add(test::XmlElement{"parameter", {{"name", "bias"}, {"value", "1"}}});
   const auto withExtra = depthProtocol(extra);
-  const std::string bad = [&] {
-    try {
-      ModelObserver o(withExtra, protocols::DisplayKind::Monitor2d, "S01");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  }();
+  const std::string bad = test::messageOf<InputError>(
+      [&] { ModelObserver o(withExtra, protocols::DisplayKind::Monitor2d, "S01"); });
   CHECK(bad.find("parameter 'bias': not a model observer parameter (known: countErrorSd)") !=
         std::string::npos);
 }

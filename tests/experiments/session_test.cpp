@@ -7,100 +7,67 @@
 #include "depthcue/experiments/trial_plan.hpp"
 #include "depthcue/results/csv_reader.hpp"
 #include "depthcue/results/session_writer.hpp"
+#include "file_bytes.hpp"
+#include "message_of.hpp"
+#include "model_session.hpp"
+#include "protocol_xml.hpp"
 #include "session_fixtures.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 using namespace depthcue;
 using namespace depthcue::experiments;
+using test::readBytes;
+using test::resumedSession;
+using test::runModelSession;
+using test::writeBytes;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir : depthcue::test::SmallMonitorDir {
-  explicit TempDir(const std::string& name) : SmallMonitorDir("session", name, 96, 54) {}
+// A scratch folder with a small 96 x 54 monitor for the session's protocol.
+struct SessionDir : test::SmallMonitorDir {
+  explicit SessionDir(const std::string& name) : SmallMonitorDir("session-" + name, 96, 54) {}
 };
 
-protocols::Protocol protocolIn(const TempDir& dir, const std::string& design,
+// The sessions' protocol: a 33 ms exposure on the small monitor and a model observer whose
+// threshold (mu 25, sigma 10, no lapses) the tests know; the design is each test's own.
+test::ProtocolXml sessionXml() {
+  test::ProtocolXml xml;
+  xml.display("small.xml").set("exposure", "durationMs", "33");
+  return xml.modelObservers({test::modelObserver(
+      "monitor-2d", "5", test::psychometric("25", "10", "0"), test::reactionTime("900", "0.3"))});
+}
+
+// Two interleaved 1-up-2-down staircases of 12 trials, from far above and far below.
+test::ProtocolXml staircaseXml() {
+  return sessionXml().adaptive(
+      "alternate",
+      {R"(<staircase id="a" parameter="depthMm" start="60" up="1" down="2" stepSizes="8 4 2" min="1" max="100" maxTrials="12" thresholdReversals="2"/>)",
+       R"(<staircase id="b" parameter="depthMm" start="5" up="1" down="2" stepSizes="8 4 2" min="1" max="100" maxTrials="12" thresholdReversals="2"/>)"});
+}
+
+protocols::Protocol protocolIn(const SessionDir& dir, const test::ProtocolXml& xml,
                                const std::string& name = "p.xml") {
-  const std::string xml = R"(<depthcue-protocol version="1" name="t">
-  <experiment controller="depth-discrimination">
-    <parameter name="baseSizeMm" value="40"/>
-  </experiment>
-  <display file="small.xml"/>
-)" + design + R"(
-  <exposure durationMs="33" after="black"/>
-  <responses>
-    <key response="left" key="Left"/>
-    <key response="right" key="Right"/>
-  </responses>
-  <seed value="42"/>
-  <model-observer display="monitor-2d" seed="5">
-    <psychometric shape="gauss" mu="25" sigma="10" guess="0.5" lapse="0"/>
-    <reaction-time distribution="log-normal" medianMs="900" spread="0.3"/>
-  </model-observer>
-</depthcue-protocol>
-)";
-  std::ofstream(dir.path / name) << xml;
-  return protocols::loadProtocol(dir.path / name);
+  return protocols::loadProtocol(xml.writeTo(dir.path() / name));
 }
-
-// Stops the session (answers nullopt) when trial `stopAt` comes.
-class StoppingObserver final : public Observer {
-public:
-  StoppingObserver(Observer& inner, std::size_t stopAt) : inner_(inner), stopAt_(stopAt) {}
-  std::string description() const override { return inner_.description(); }
-  void showScreen(ScreenKind kind, std::string_view text) override {
-    inner_.showScreen(kind, text);
-  }
-  std::optional<Answer> answer(const ObserverQuestion& q) override {
-    if (q.spec.trialIndex == stopAt_) {
-      return std::nullopt;
-    }
-    return inner_.answer(q);
-  }
-
-private:
-  Observer& inner_;
-  std::size_t stopAt_;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-const std::string kStaircase = R"(  <adaptive interleave="alternate">
-    <staircase id="a" parameter="depthMm" start="60" up="1" down="2" stepSizes="8 4 2" min="1" max="100" maxTrials="12" thresholdReversals="2"/>
-    <staircase id="b" parameter="depthMm" start="5" up="1" down="2" stepSizes="8 4 2" min="1" max="100" maxTrials="12" thresholdReversals="2"/>
-  </adaptive>)";
 
 } // namespace
 
 TEST_CASE("the analysis recovers the model observer's threshold from a session", "[gl]") {
-  TempDir dir("fit");
-  std::string levels;
+  SessionDir dir("fit");
+  std::vector<std::string> levels;
   for (int d = 5; d <= 60; d += 5) {
-    levels += "<level value=\"" + std::to_string(d) + "\"/>";
+    levels.push_back(std::to_string(d));
   }
-  const auto protocol = protocolIn(dir, "  <conditions><factor name=\"depthMm\">" + levels +
-                                            "</factor></conditions>\n"
-                                            "  <design repetitions=\"25\" order=\"shuffled\"/>");
-  const auto controller = makeController("depth-discrimination");
-  controller->configure(protocol);
-  ModelObserver observer(protocol, protocols::DisplayKind::Monitor2d, "S03");
-  SessionOptions options;
-  options.subjectId = "S03";
-  options.outDir = dir.path / "out";
-  const SessionResult result = runSession(protocol, *controller, observer, options);
+  const auto protocol =
+      protocolIn(dir, sessionXml().levels("depthMm", levels).design("25", "shuffled"));
+  const SessionResult result =
+      runModelSession(protocol, test::newSession("S03", dir.path() / "out"));
   REQUIRE(result.rowsWritten == 300);
 
   const results::Table table = results::readCsvFile(result.resultsFile);
@@ -146,23 +113,17 @@ TEST_CASE("the analysis recovers the model observer's threshold from a session",
 }
 
 TEST_CASE("a trial re-rendered alone has the digest and seed of its session row", "[gl]") {
-  TempDir dir("digest");
-  const auto protocol = protocolIn(
-      dir, "  <conditions><factor name=\"depthMm\"><level value=\"50\"/><level value=\"7.5\"/>"
-           "</factor></conditions>\n  <design repetitions=\"3\" order=\"shuffled\"/>");
-  const auto controller = makeController("depth-discrimination");
-  controller->configure(protocol);
-  ModelObserver observer(protocol, protocols::DisplayKind::Monitor2d, "S11");
-  SessionOptions options;
-  options.subjectId = "S11";
-  options.outDir = dir.path / "out";
-  const SessionResult result = runSession(protocol, *controller, observer, options);
+  SessionDir dir("digest");
+  const auto protocol =
+      protocolIn(dir, sessionXml().levels("depthMm", {"50", "7.5"}).design("3", "shuffled"));
+  const SessionResult result =
+      runModelSession(protocol, test::newSession("S11", dir.path() / "out"));
   const results::Table table = results::readCsvFile(result.resultsFile);
   REQUIRE(table.rowCount() == 6);
 
   // Another controller and plan, built from nothing but the protocol and the subject.
   const auto fresh = makeController("depth-discrimination");
-  fresh->configure(protocols::loadProtocol(dir.path / "p.xml"));
+  fresh->configure(protocols::loadProtocol(dir.path() / "p.xml"));
   const TrialPlan plan = planTrials(protocol, 11);
   const std::uint64_t sessionSeed = deriveStreamSeed(42, 11);
   for (std::size_t r = 0; r < table.rowCount(); ++r) {
@@ -174,7 +135,7 @@ TEST_CASE("a trial re-rendered alone has the digest and seed of its session row"
     CHECK(table.cell(r, table.columnIndex("stimulus_digest")) == alone.digest);
     CHECK(table.cell(r, table.columnIndex("expected")) == alone.prepared.expected);
   }
-  const std::string sidecar = slurp(result.sidecarFile);
+  const std::string sidecar = readBytes(result.sidecarFile);
   CHECK(sidecar.find("\"status\": \"complete\"") != std::string::npos);
   CHECK(sidecar.find("\"trials_completed\": 6") != std::string::npos);
   CHECK(sidecar.find("\"session_seed\": \"" + std::to_string(sessionSeed) + "\"") !=
@@ -182,75 +143,53 @@ TEST_CASE("a trial re-rendered alone has the digest and seed of its session row"
 }
 
 TEST_CASE("an aborted staircase session resumes to the rows of an uninterrupted one", "[gl]") {
-  TempDir dir("resume");
-  const auto protocol = protocolIn(dir, kStaircase);
-  const auto controller = makeController("depth-discrimination");
-  controller->configure(protocol);
+  SessionDir dir("resume");
+  const auto protocol = protocolIn(dir, staircaseXml());
 
-  ModelObserver whole(protocol, protocols::DisplayKind::Monitor2d, "S02");
-  SessionOptions options;
-  options.subjectId = "S02";
-  options.outDir = dir.path / "whole";
-  const SessionResult reference = runSession(protocol, *controller, whole, options);
+  const SessionResult reference =
+      runModelSession(protocol, test::newSession("S02", dir.path() / "whole"));
   REQUIRE(reference.rowsWritten == 24);
 
-  ModelObserver model(protocol, protocols::DisplayKind::Monitor2d, "S02");
-  StoppingObserver stopping(model, 9);
-  options.outDir = dir.path / "parts";
-  const SessionResult first = runSession(protocol, *controller, stopping, options);
+  const SessionResult first =
+      runModelSession(protocol, test::newSession("S02", dir.path() / "parts"), 9);
   CHECK(first.aborted);
   CHECK(first.rowsWritten == 9);
-  CHECK(slurp(first.sidecarFile).find("\"status\": \"aborted\"") != std::string::npos);
+  CHECK(readBytes(first.sidecarFile).find("\"status\": \"aborted\"") != std::string::npos);
 
-  SessionOptions resume = options;
-  resume.resumeFile = first.resultsFile;
-  ModelObserver again(protocol, protocols::DisplayKind::Monitor2d, "S02");
-  const SessionResult second = runSession(protocol, *controller, again, resume);
+  const SessionResult second = runModelSession(protocol, resumedSession("S02", first.resultsFile));
   CHECK(second.resultsFile == first.resultsFile);
   CHECK(second.rowsResumed == 9);
   CHECK(second.rowsWritten == 15);
   CHECK(depthcue::test::timelessRows(second.resultsFile) ==
         depthcue::test::timelessRows(reference.resultsFile));
-  const std::string sidecar = slurp(second.sidecarFile);
+  const std::string sidecar = readBytes(second.sidecarFile);
   CHECK(sidecar.find("\"status\": \"complete\"") != std::string::npos);
   CHECK(sidecar.find("\"resumed_utc\": [\"") != std::string::npos);
 
   SECTION("a resume by another subject is refused") {
-    ModelObserver other(protocol, protocols::DisplayKind::Monitor2d, "S05");
-    SessionOptions wrong = resume;
-    wrong.subjectId = "S05";
-    CHECK_THROWS_WITH(runSession(protocol, *controller, other, wrong),
+    CHECK_THROWS_WITH(runModelSession(protocol, resumedSession("S05", first.resultsFile)),
                       first.resultsFile.string() + ":2: the session is subject 'S02', not 'S05'");
   }
   SECTION("a resume with an edited protocol is refused") {
-    const auto edited = protocolIn(dir, kStaircase + "\n  <!-- edited -->", "p2.xml");
-    const auto c2 = makeController("depth-discrimination");
-    c2->configure(edited);
-    ModelObserver o2(edited, protocols::DisplayKind::Monitor2d, "S02");
-    try {
-      runSession(edited, *c2, o2, resume);
-      FAIL("resumed with another protocol");
-    } catch (const InputError& e) {
-      CHECK(std::string(e.what()).find(":2: written by a protocol with SHA-256 " +
-                                       protocol.sha256() + "; this protocol's is " +
-                                       edited.sha256()) != std::string::npos);
-    }
+    const auto edited =
+        protocolIn(dir, staircaseXml().put(test::verbatimElement("", "<!-- edited -->")), "p2.xml");
+    const std::string message = test::messageOf<InputError>(
+        [&] { runModelSession(edited, resumedSession("S02", first.resultsFile)); });
+    CHECK(message.find(":2: written by a protocol with SHA-256 " + protocol.sha256() +
+                       "; this protocol's is " + edited.sha256()) != std::string::npos);
   }
 }
 
 TEST_CASE("a staircase that has stopped gives no more trials, and its seeds stay reserved",
           "[gl]") {
-  TempDir dir("stop");
-  const auto protocol = protocolIn(dir, R"(  <adaptive interleave="alternate">
-    <staircase id="a" parameter="depthMm" start="60" up="1" down="1" stepSizes="10" min="1" max="100" stopReversals="2" maxTrials="20" thresholdReversals="2"/>
-  </adaptive>)");
-  const auto controller = makeController("depth-discrimination");
-  controller->configure(protocol);
-  ModelObserver observer(protocol, protocols::DisplayKind::Monitor2d, "S01");
-  SessionOptions options;
-  options.subjectId = "S01";
-  options.outDir = dir.path / "out";
-  const SessionResult result = runSession(protocol, *controller, observer, options);
+  SessionDir dir("stop");
+  const auto protocol = protocolIn(
+      dir,
+      sessionXml().adaptive(
+          "alternate",
+          {R"(<staircase id="a" parameter="depthMm" start="60" up="1" down="1" stepSizes="10" min="1" max="100" stopReversals="2" maxTrials="20" thresholdReversals="2"/>)"}));
+  const SessionResult result =
+      runModelSession(protocol, test::newSession("S01", dir.path() / "out"));
   CHECK(result.rowsWritten + result.skippedTrials == 20);
   REQUIRE(result.skippedTrials > 0);
   // Replay the levels: a 1-up-1-down staircase reverses where the step direction changes; it
@@ -274,23 +213,33 @@ TEST_CASE("a staircase that has stopped gives no more trials, and its seeds stay
 
 namespace {
 
-// A session of kStaircase for S02 stopped before trial `stopAt`: its file and its sidecar.
-SessionResult stoppedSession(const protocols::Protocol& protocol, const Controller& controller,
-                             const fs::path& outDir, std::size_t stopAt) {
-  ModelObserver model(protocol, protocols::DisplayKind::Monitor2d, "S02");
-  StoppingObserver stopping(model, stopAt);
-  SessionOptions options;
-  options.subjectId = "S02";
-  options.outDir = outDir;
-  return runSession(protocol, controller, stopping, options);
+// A session of staircaseXml() for S02 stopped before trial `stopAt`, in a folder of its own.
+struct StoppedStaircase {
+  StoppedStaircase(const std::string& name, std::size_t stopAt)
+      : dir(name), protocol(protocolIn(dir, staircaseXml())),
+        first(runModelSession(protocol, test::newSession("S02", dir.path() / "out"), stopAt)) {}
+  SessionDir dir;
+  protocols::Protocol protocol;
+  SessionResult first;
+};
+
+// With `bytes` in `resultsFile`, resuming it as `subject` fails with `message` and leaves the
+// bytes as they were.
+void checkResumeRefused(const protocols::Protocol& protocol, const fs::path& resultsFile,
+                        const std::string& bytes, const std::string& subject,
+                        const std::string& message) {
+  writeBytes(resultsFile, bytes);
+  CHECK_THROWS_WITH(runModelSession(protocol, resumedSession(subject, resultsFile)), message);
+  CHECK(readBytes(resultsFile) == bytes);
 }
 
-// Options that resume `first` as its subject, S02.
-SessionOptions resumeOf(const SessionResult& first) {
-  SessionOptions options;
-  options.subjectId = "S02";
-  options.resumeFile = first.resultsFile;
-  return options;
+// Replaces the first `from` in `file` (it must be there) by `to`; returns the new bytes.
+std::string replaceInFile(const fs::path& file, const std::string& from, const std::string& to) {
+  std::string bytes = readBytes(file);
+  const std::size_t at = bytes.find(from);
+  REQUIRE(at != std::string::npos);
+  writeBytes(file, bytes.replace(at, from.size(), to));
+  return bytes;
 }
 
 std::vector<std::string> lines(const std::string& text) {
@@ -313,75 +262,43 @@ std::size_t lineWith(const std::string& text, const std::string& needle) {
   return 0;
 }
 
-void spit(const fs::path& p, const std::string& bytes) {
-  std::ofstream(p, std::ios::binary | std::ios::trunc) << bytes;
-}
-
 } // namespace
 
 TEST_CASE("a refused resume leaves the file byte for byte as it was, torn tail included", "[gl]") {
-  TempDir dir("refused");
-  const auto protocol = protocolIn(dir, kStaircase);
-  const auto controller = makeController("depth-discrimination");
-  controller->configure(protocol);
-  const SessionResult first = stoppedSession(protocol, *controller, dir.path / "out", 4);
+  const auto& [dir, protocol, first] = StoppedStaircase("refused", 4);
   REQUIRE(first.rowsWritten == 4);
   // A torn record, as a kill in the middle of a write would leave it.
-  const std::string torn = slurp(first.resultsFile) + "S02,S02,p.xml,abc";
-  spit(first.resultsFile, torn);
-
-  ModelObserver other(protocol, protocols::DisplayKind::Monitor2d, "S05");
-  SessionOptions wrong;
-  wrong.subjectId = "S05";
-  wrong.resumeFile = first.resultsFile;
-  CHECK_THROWS_WITH(runSession(protocol, *controller, other, wrong),
-                    first.resultsFile.string() + ":2: the session is subject 'S02', not 'S05'");
-  CHECK(slurp(first.resultsFile) == torn);
+  checkResumeRefused(protocol, first.resultsFile,
+                     readBytes(first.resultsFile) + "S02,S02,p.xml,abc", "S05",
+                     first.resultsFile.string() + ":2: the session is subject 'S02', not 'S05'");
 }
 
 TEST_CASE("a resume on a display file edited under the same name is refused", "[gl]") {
-  TempDir dir("display-edit");
-  const auto protocol = protocolIn(dir, kStaircase);
-  const auto controller = makeController("depth-discrimination");
-  controller->configure(protocol);
-  const SessionResult first = stoppedSession(protocol, *controller, dir.path / "out", 3);
-  const std::string before = slurp(first.resultsFile);
+  const auto& [dir, protocol, first] = StoppedStaircase("display-edit", 3);
+  const std::string before = readBytes(first.resultsFile);
 
   // Same name, same refresh rate, other bytes (a viewing distance changed in place).
-  std::string displayXml = slurp(dir.path / "small.xml");
-  const std::string from = "distanceMm=\"600\"";
-  REQUIRE(displayXml.find(from) != std::string::npos);
-  displayXml.replace(displayXml.find(from), from.size(), "distanceMm=\"700\"");
-  spit(dir.path / "small.xml", displayXml);
-  const auto edited = protocols::loadProtocol(dir.path / "p.xml");
+  replaceInFile(dir.path() / "small.xml", "distanceMm=\"600\"", "distanceMm=\"700\"");
+  const auto edited = protocols::loadProtocol(dir.path() / "p.xml");
   REQUIRE(edited.display().name() == protocol.display().name());
   REQUIRE(edited.sha256() == protocol.sha256());
-  const auto c2 = makeController("depth-discrimination");
-  c2->configure(edited);
 
-  ModelObserver again(edited, protocols::DisplayKind::Monitor2d, "S02");
-  const SessionOptions resume = resumeOf(first);
-  const std::string sidecar = slurp(first.sidecarFile);
+  const std::string sidecar = readBytes(first.sidecarFile);
   const std::size_t line = lineWith(sidecar, "\"display_sha256\"");
   REQUIRE(line > 0);
-  CHECK_THROWS_WITH(runSession(edited, *c2, again, resume),
-                    first.sidecarFile.string() + ":" + std::to_string(line) +
-                        ": the session ran on a display file with SHA-256 " +
-                        protocol.displaySha256() + "; " + edited.displayFile().string() + " has " +
-                        edited.displaySha256() +
-                        " (resume with the display file the session started with)");
-  CHECK(slurp(first.resultsFile) == before);
+  checkResumeRefused(edited, first.resultsFile, before, "S02",
+                     first.sidecarFile.string() + ":" + std::to_string(line) +
+                         ": the session ran on a display file with SHA-256 " +
+                         protocol.displaySha256() + "; " + edited.displayFile().string() + " has " +
+                         edited.displaySha256() +
+                         " (resume with the display file the session started with)");
 }
 
 TEST_CASE("a resumed file whose adaptive state does not parse is refused at its row and column",
           "[gl]") {
-  TempDir dir("bad-state");
-  const auto protocol = protocolIn(dir, kStaircase);
-  const auto controller = makeController("depth-discrimination");
-  controller->configure(protocol);
-  const SessionResult first = stoppedSession(protocol, *controller, dir.path / "out", 4);
+  const auto& [dir, protocol, first] = StoppedStaircase("bad-state", 4);
   // Rename track "b" in the last row's state: the file has the header and rows 2..5.
-  std::vector<std::string> all = lines(slurp(first.resultsFile));
+  std::vector<std::string> all = lines(readBytes(first.resultsFile));
   REQUIRE(all.size() == 5);
   const std::size_t at = all[4].find("|b=");
   REQUIRE(at != std::string::npos);
@@ -390,46 +307,29 @@ TEST_CASE("a resumed file whose adaptive state does not parse is refused at its 
   for (const std::string& l : all) {
     text += l + "\n";
   }
-  spit(first.resultsFile, text);
-
-  ModelObserver again(protocol, protocols::DisplayKind::Monitor2d, "S02");
-  const SessionOptions resume = resumeOf(first);
-  CHECK_THROWS_WITH(runSession(protocol, *controller, again, resume),
-                    first.resultsFile.string() + ":5: column 'adaptive_state': unknown track 'z'");
-  CHECK(slurp(first.resultsFile) == text);
+  checkResumeRefused(protocol, first.resultsFile, text, "S02",
+                     first.resultsFile.string() + ":5: column 'adaptive_state': unknown track 'z'");
 }
 
 TEST_CASE("a resume without a sidecar takes the session's start from its first row", "[gl]") {
-  TempDir dir("no-sidecar");
-  const auto protocol = protocolIn(dir, kStaircase);
-  const auto controller = makeController("depth-discrimination");
-  controller->configure(protocol);
-  const SessionResult first = stoppedSession(protocol, *controller, dir.path / "out", 3);
+  const auto& [dir, protocol, first] = StoppedStaircase("no-sidecar", 3);
   const results::Table rows = results::readCsvFile(first.resultsFile);
   const std::string firstStart(rows.cell(0, rows.columnIndex("started_utc")));
   REQUIRE(!firstStart.empty());
   fs::remove(first.sidecarFile);
 
-  ModelObserver again(protocol, protocols::DisplayKind::Monitor2d, "S02");
-  const SessionOptions resume = resumeOf(first);
-  const SessionResult second = runSession(protocol, *controller, again, resume);
+  const SessionResult second = runModelSession(protocol, resumedSession("S02", first.resultsFile));
   CHECK(second.rowsResumed == 3);
-  const std::string sidecar = slurp(second.sidecarFile);
+  const std::string sidecar = readBytes(second.sidecarFile);
   CHECK(sidecar.find("\"started_utc\": \"" + firstStart + "\"") != std::string::npos);
 }
 
 TEST_CASE("a headless session leaves frames_dropped missing rather than 0", "[gl]") {
-  TempDir dir("dropped");
-  const auto protocol = protocolIn(
-      dir, "  <conditions><factor name=\"depthMm\"><level value=\"50\"/></factor></conditions>\n"
-           "  <design repetitions=\"2\" order=\"sequential\"/>");
-  const auto controller = makeController("depth-discrimination");
-  controller->configure(protocol);
-  ModelObserver observer(protocol, protocols::DisplayKind::Monitor2d, "S01");
-  SessionOptions options;
-  options.subjectId = "S01";
-  options.outDir = dir.path / "out";
-  const SessionResult result = runSession(protocol, *controller, observer, options);
+  SessionDir dir("dropped");
+  const auto protocol =
+      protocolIn(dir, sessionXml().levels("depthMm", {"50"}).design("2", "sequential"));
+  const SessionResult result =
+      runModelSession(protocol, test::newSession("S01", dir.path() / "out"));
   const results::Table table = results::readCsvFile(result.resultsFile);
   REQUIRE(table.rowCount() == 2);
   for (std::size_t r = 0; r < table.rowCount(); ++r) {
@@ -453,7 +353,8 @@ public:
     events.push_back(std::string(kNames[static_cast<int>(kind)]) + ":" + std::string(text));
   }
   std::optional<Answer> answer(const ObserverQuestion& q) override {
-    events.push_back("t" + std::to_string(q.spec.trialIndex));
+    // Appends: GCC 12 warns (-Wrestrict, falsely) on "literal" + std::string here.
+    events.push_back(std::string("t").append(std::to_string(q.spec.trialIndex)));
     if (stopAt_ && q.spec.trialIndex == *stopAt_) {
       return std::nullopt;
     }
@@ -466,69 +367,63 @@ private:
   std::optional<std::size_t> stopAt_;
 };
 
-const std::string kScreens =
-    R"(  <conditions><factor name="depthMm"><level value="50"/><level value="20"/></factor></conditions>
-  <design repetitions="2" order="sequential"/>
-  <practice trials="2"/>
-  <screens>
-    <instructions text="read me"/>
-    <after-practice text="now for real"/>
-    <break everyTrials="2" text="rest"/>
-    <end text="thanks"/>
-  </screens>)";
+// Two practice trials, four main trials in two conditions, a break every two trials and every
+// screen there is.
+test::ProtocolXml screensXml() {
+  using test::XmlElement;
+  return sessionXml()
+      .levels("depthMm", {"50", "20"})
+      .design("2", "sequential")
+      .put(XmlElement{"practice", {{"trials", "2"}}})
+      .put(XmlElement{"screens",
+                      {},
+                      {XmlElement{"instructions", {{"text", "read me"}}},
+                       XmlElement{"after-practice", {{"text", "now for real"}}},
+                       XmlElement{"break", {{"everyTrials", "2"}, {"text", "rest"}}},
+                       XmlElement{"end", {{"text", "thanks"}}}}});
+}
 
 } // namespace
 
 TEST_CASE("a session shows instructions, practice, breaks and the end screen in order", "[gl]") {
-  TempDir dir("screens");
-  const auto protocol = protocolIn(dir, kScreens);
-  const auto controller = makeController("depth-discrimination");
-  controller->configure(protocol);
-  ModelObserver model(protocol, protocols::DisplayKind::Monitor2d, "S01");
-  SessionOptions options;
-  options.subjectId = "S01";
-  options.outDir = dir.path / "out";
+  SessionDir dir("screens");
+  const auto protocol = protocolIn(dir, screensXml());
+  test::ModelSession session(protocol, "S01");
 
   // Practice 0-1, main trials 2-5; the break comes before main trial 2·1 + 1, i.e. index 4.
-  RecordingObserver whole(model);
-  runSession(protocol, *controller, whole, options);
+  RecordingObserver whole(session.model);
+  session.run(test::newSession("S01", dir.path() / "out"), whole);
   CHECK(whole.events == std::vector<std::string>{"I:read me", "t0", "t1", "P:now for real", "t2",
                                                  "t3", "B:rest", "t4", "t5", "E:thanks"});
 
   SECTION("a resume shows the instructions again but neither practice nor its end screen") {
-    ModelObserver m2(protocol, protocols::DisplayKind::Monitor2d, "S01");
-    RecordingObserver stopped(m2, 3);
-    options.outDir = dir.path / "parts";
-    const SessionResult first = runSession(protocol, *controller, stopped, options);
+    test::ModelSession parts(protocol, "S01");
+    RecordingObserver stopped(parts.model, 3);
+    const SessionResult first = parts.run(test::newSession("S01", dir.path() / "parts"), stopped);
     CHECK(stopped.events ==
           std::vector<std::string>{"I:read me", "t0", "t1", "P:now for real", "t2", "t3"});
-    ModelObserver m3(protocol, protocols::DisplayKind::Monitor2d, "S01");
-    RecordingObserver resumed(m3);
-    SessionOptions resume = options;
-    resume.resumeFile = first.resultsFile;
-    runSession(protocol, *controller, resumed, resume);
+    test::ModelSession again(protocol, "S01");
+    RecordingObserver resumed(again.model);
+    again.run(resumedSession("S01", first.resultsFile), resumed);
     CHECK(resumed.events ==
           std::vector<std::string>{"I:read me", "t3", "B:rest", "t4", "t5", "E:thanks"});
   }
 }
 
 TEST_CASE("an interleaved staircase and QUEST track converge on the model observer", "[gl]") {
-  TempDir dir("quest");
+  SessionDir dir("quest");
   constexpr int kTrials = 60; // per track
   const std::string n = std::to_string(kTrials);
-  const auto protocol = protocolIn(dir, R"(  <adaptive interleave="alternate">
-    <staircase id="s" parameter="depthMm" start="60" up="1" down="2" stepSizes="8 4 2" min="1" max="100" maxTrials=")" +
-                                            n + R"(" thresholdReversals="6"/>
-    <quest id="q" parameter="depthMm" startLevel="15" startSdLog10="0.5" gamma="0.5" min="1" max="100" maxTrials=")" +
-                                            n + R"("/>
-  </adaptive>)");
-  const auto controller = makeController("depth-discrimination");
-  controller->configure(protocol);
-  ModelObserver observer(protocol, protocols::DisplayKind::Monitor2d, "S04");
-  SessionOptions options;
-  options.subjectId = "S04";
-  options.outDir = dir.path / "out";
-  const SessionResult result = runSession(protocol, *controller, observer, options);
+  const auto protocol = protocolIn(
+      dir,
+      sessionXml().adaptive(
+          "alternate",
+          {R"(<staircase id="s" parameter="depthMm" start="60" up="1" down="2" stepSizes="8 4 2" min="1" max="100" maxTrials=")" +
+               n + R"(" thresholdReversals="6"/>)",
+           R"(<quest id="q" parameter="depthMm" startLevel="15" startSdLog10="0.5" gamma="0.5" min="1" max="100" maxTrials=")" +
+               n + R"("/>)"}));
+  const SessionResult result =
+      runModelSession(protocol, test::newSession("S04", dir.path() / "out"));
   REQUIRE(result.rowsWritten == 2 * kTrials);
 
   // Both tracks ran, alternating, each at levels of its own.
@@ -576,22 +471,15 @@ TEST_CASE("an interleaved staircase and QUEST track converge on the model observ
 }
 
 TEST_CASE("after the exposure the session presents a black frame, or holds the last one", "[gl]") {
-  TempDir dir("after");
-  const std::string design =
-      "  <conditions><factor name=\"depthMm\"><level value=\"50\"/></factor></conditions>\n"
-      "  <design repetitions=\"2\" order=\"sequential\"/>";
-  const auto black = protocolIn(dir, design);
-  std::string xml = slurp(dir.path / "p.xml");
-  xml.replace(xml.find("after=\"black\""), 13, "after=\"hold\"");
-  spit(dir.path / "hold.xml", xml);
-  const auto hold = protocols::loadProtocol(dir.path / "hold.xml");
+  SessionDir dir("after");
+  test::ProtocolXml xml = sessionXml().levels("depthMm", {"50"}).design("2", "sequential");
+  const auto black = protocolIn(dir, xml);
+  const auto hold = protocolIn(dir, xml.set("exposure", "after", "hold"), "hold.xml");
 
   for (const protocols::Protocol* protocol : {&black, &hold}) {
     const bool isBlack = protocol == &black;
     INFO(protocol->sourceName());
-    const auto controller = makeController("depth-discrimination");
-    controller->configure(*protocol);
-    ModelObserver model(*protocol, protocols::DisplayKind::Monitor2d, "S01");
+    test::ModelSession session(*protocol, "S01");
     // The question carries what the display shows while the observer answers.
     class AfterObserver final : public Observer {
     public:
@@ -606,13 +494,11 @@ TEST_CASE("after the exposure the session presents a black frame, or holds the l
 
     private:
       Observer& inner_;
-    } observer(model);
+    } observer(session.model);
     int blackFrames = 0;
     int litPixels = 0;
     int imagePixels = 0;
-    SessionOptions options;
-    options.subjectId = "S01";
-    options.outDir = dir.path / (isBlack ? "black" : "hold");
+    SessionOptions options = test::newSession("S01", dir.path() / (isBlack ? "black" : "hold"));
     options.onTrial = [&](const TrialProgress& progress) {
       if (progress.afterFrame != nullptr) {
         ++blackFrames;
@@ -628,7 +514,7 @@ TEST_CASE("after the exposure the session presents a black frame, or holds the l
         }
       }
     };
-    const SessionResult result = runSession(*protocol, *controller, observer, options);
+    const SessionResult result = session.run(options, observer);
     REQUIRE(result.rowsWritten == 2);
     const auto want = isBlack ? protocols::AfterExposure::Black : protocols::AfterExposure::Hold;
     CHECK(observer.seen == std::vector<protocols::AfterExposure>{want, want});
@@ -643,10 +529,8 @@ TEST_CASE("after the exposure the session presents a black frame, or holds the l
 
 TEST_CASE("an error that stops a session is the one reported, even when the sidecar then fails",
           "[gl]") {
-  TempDir dir("first-error");
-  const auto protocol = protocolIn(dir, kStaircase);
-  const auto controller = makeController("depth-discrimination");
-  controller->configure(protocol);
+  SessionDir dir("first-error");
+  const auto protocol = protocolIn(dir, staircaseXml());
   // On trial 2 the sidecar's name becomes a folder (so rewriting it fails), then the observer
   // fails with an error of its own.
   class FailingObserver final : public Observer {
@@ -665,31 +549,21 @@ TEST_CASE("an error that stops a session is the one reported, even when the side
 
   private:
     fs::path sidecar_;
-  } observer(dir.path / "out" / "p_S02.json");
-  SessionOptions options;
-  options.subjectId = "S02";
-  options.outDir = dir.path / "out";
-  CHECK_THROWS_WITH(runSession(protocol, *controller, observer, options), "the observer gave up");
+  } observer(dir.path() / "out" / "p_S02.json");
+  CHECK_THROWS_WITH(runSession(protocol, *configuredController(protocol), observer,
+                               test::newSession("S02", dir.path() / "out")),
+                    "the observer gave up");
   // The rows before the error are kept.
-  CHECK(results::readSessionFile(dir.path / "out" / "p_S02.csv").rows.size() == 2);
+  CHECK(results::readSessionFile(dir.path() / "out" / "p_S02.csv").rows.size() == 2);
 }
 
 TEST_CASE("a resume at another refresh rate than the sidecar's is refused", "[gl]") {
-  TempDir dir("refresh");
-  const auto protocol = protocolIn(dir, kStaircase);
-  const auto controller = makeController("depth-discrimination");
-  controller->configure(protocol);
-  const SessionResult first = stoppedSession(protocol, *controller, dir.path / "out", 3);
-  std::string sidecar = slurp(first.sidecarFile);
-  const std::string from = "\"refresh_hz\": 60,";
-  REQUIRE(sidecar.find(from) != std::string::npos);
-  sidecar.replace(sidecar.find(from), from.size(), "\"refresh_hz\": 75,");
-  spit(first.sidecarFile, sidecar);
+  const auto& [dir, protocol, first] = StoppedStaircase("refresh", 3);
+  const std::string sidecar =
+      replaceInFile(first.sidecarFile, "\"refresh_hz\": 60,", "\"refresh_hz\": 75,");
   const std::size_t line = lineWith(sidecar, "\"refresh_hz\"");
 
-  ModelObserver again(protocol, protocols::DisplayKind::Monitor2d, "S02");
-  const SessionOptions resume = resumeOf(first);
-  CHECK_THROWS_WITH(runSession(protocol, *controller, again, resume),
+  CHECK_THROWS_WITH(runModelSession(protocol, resumedSession("S02", first.resultsFile)),
                     first.sidecarFile.string() + ":" + std::to_string(line) +
                         ": the session ran at 75 Hz; this display runs at 60 Hz");
 }

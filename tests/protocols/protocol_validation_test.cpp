@@ -1,4 +1,6 @@
 #include "depthcue/protocols/protocol.hpp"
+#include "message_of.hpp"
+#include "protocol_xml.hpp"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -9,29 +11,29 @@ using namespace depthcue::protocols;
 
 namespace {
 
-const std::filesystem::path kDisplays =
-    std::filesystem::path(DEPTHCUE_SOURCE_DIR) / "protocols" / "displays";
+const std::filesystem::path kDisplays = test::bundledDisplays();
 
-// A valid protocol; each case below breaks it one way. Line numbers in the expected messages
-// count these lines (line 1 is the root element).
-const std::string kValid = R"(<depthcue-protocol version="1" name="t">
-  <experiment controller="depth-discrimination">
-    <parameter name="baseSizeMm" value="40"/>
-  </experiment>
-  <display file="monitor-2d.xml"/>
-  <conditions>
-    <factor name="depthMm"><level value="50"/><level value="20"/></factor>
-  </conditions>
-  <design repetitions="4" order="shuffled"/>
-  <exposure durationMs="1000" after="black"/>
-  <responses><key response="left" key="Left"/><key response="right" key="Right"/></responses>
-  <seed value="42"/>
-  <model-observer display="monitor-2d" seed="1">
-    <psychometric shape="gauss" mu="20" sigma="5" guess="0.5" lapse="0.01"/>
-    <reaction-time distribution="log-normal" medianMs="800" spread="0.3"/>
-  </model-observer>
-</depthcue-protocol>
-)";
+// A valid protocol (the builder's default); each case below breaks it one way. Line numbers in
+// the expected messages count its lines (line 1 is the root element):
+//
+//  1 <depthcue-protocol version="1" name="t">
+//  2   <experiment controller="depth-discrimination">
+//  3     <parameter name="baseSizeMm" value="40"/>
+//  4   </experiment>
+//  5   <display file="monitor-2d.xml"/>
+//  6   <conditions>
+//  7     <factor name="depthMm"><level value="50"/><level value="20"/></factor>
+//  8   </conditions>
+//  9   <design repetitions="4" order="shuffled"/>
+// 10   <exposure durationMs="1000" after="black"/>
+// 11   <responses><key response="left" key="Left"/><key response="right" key="Right"/></responses>
+// 12   <seed value="42"/>
+// 13   <model-observer display="monitor-2d" seed="1">
+// 14     <psychometric shape="gauss" mu="20" sigma="5" guess="0.5" lapse="0.01"/>
+// 15     <reaction-time distribution="log-normal" medianMs="800" spread="0.3"/>
+// 16   </model-observer>
+// 17 </depthcue-protocol>
+const std::string kValid = test::ProtocolXml{}.text();
 
 std::string replaced(const std::string& from, const std::string& to) {
   std::string text = kValid;
@@ -41,13 +43,13 @@ std::string replaced(const std::string& from, const std::string& to) {
   return text;
 }
 
+// kValid with `from` replaced by `to`, parsed.
+Protocol parsedWith(const std::string& from, const std::string& to) {
+  return parseProtocol(replaced(from, to), "p.xml", kDisplays);
+}
+
 std::string errorOf(const std::string& xml) {
-  try {
-    parseProtocol(xml, "p.xml", kDisplays);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::messageOf([&] { parseProtocol(xml, "p.xml", kDisplays); });
 }
 
 std::string errorWith(const std::string& from, const std::string& to) {
@@ -150,10 +152,10 @@ TEST_CASE("Protocol rule: parameters are unique and keep their location") {
       "(first at p.xml:3:5)");
   CHECK(errorWith(R"(name="baseSizeMm" value="40")", R"(name="baseSizeMm")") ==
         "p.xml:3:5: element <parameter> attribute 'value': required");
-  const Protocol p = parseProtocol(replaced(R"(value="40")", R"(value="4x")"), "p.xml", kDisplays);
+  const Protocol p = parsedWith(R"(value="40")", R"(value="4x")");
   CHECK_THROWS_WITH(p.parameters()[0].number(NumberRange::positive()),
                     "p.xml:3:5: parameter 'baseSizeMm': '4x' is not a number");
-  const Protocol q = parseProtocol(replaced(R"(value="40")", R"(value="1 2")"), "p.xml", kDisplays);
+  const Protocol q = parsedWith(R"(value="40")", R"(value="1 2")");
   CHECK_THROWS_WITH(
       q.parameters()[0].numbers(NumberRange::any(), 3),
       "p.xml:3:5: parameter 'baseSizeMm': needs 3 numbers separated by spaces, got 2");
@@ -177,10 +179,9 @@ TEST_CASE("Protocol rule: the display file exists, is valid and takes only fitti
         "p.xml:5:34: element <display> attribute 'eyeSeparationMm': applies to stereo-monitor "
         "displays only; '" +
             (kDisplays / "monitor-2d.xml").lexically_normal().string() + "' is monitor-2d");
-  const Protocol p = parseProtocol(
-      replaced(R"(<display file="monitor-2d.xml"/>)",
-               R"(<display file="monitor-2d.xml" viewingDistanceMm="700" refreshHz="120"/>)"),
-      "p.xml", kDisplays);
+  const Protocol p =
+      parsedWith(R"(<display file="monitor-2d.xml"/>)",
+                 R"(<display file="monitor-2d.xml" viewingDistanceMm="700" refreshHz="120"/>)");
   CHECK(p.display().monitor2d()->viewingDistanceMm == 700);
   CHECK(p.display().monitor2d()->refreshHz == 120);
 }
@@ -230,7 +231,7 @@ TEST_CASE("Protocol rule: design and adaptive exclude each other") {
 }
 
 TEST_CASE("Protocol rule: staircases are consistent") {
-  CHECK(errorWith(kDesign, adaptive(kStaircase)) == "(no error)");
+  CHECK_NOTHROW(parsedWith(kDesign, adaptive(kStaircase)));
   const auto bad = [](const std::string& from, const std::string& to) {
     return errorWith(kDesign, adaptive(sub(kStaircase, from, to)));
   };
@@ -273,7 +274,7 @@ TEST_CASE("Protocol rule: an adaptive track names one condition exactly") {
 }
 
 TEST_CASE("Protocol rule: QUEST settings are consistent") {
-  CHECK(errorWith(kDesign, adaptive(kQuest)) == "(no error)");
+  CHECK_NOTHROW(parsedWith(kDesign, adaptive(kQuest)));
   const auto bad = [](const std::string& from, const std::string& to) {
     return errorWith(kDesign, adaptive(sub(kQuest, from, to)));
   };
@@ -344,9 +345,7 @@ TEST_CASE("Protocol rule: the seed is a 64-bit unsigned whole number") {
       errorWith(R"(<seed value="42"/>)", R"(<seed value="18446744073709551616"/>)") ==
       "p.xml:12:9: element <seed> attribute 'value': '18446744073709551616' is not a whole number "
       "in [0, 18446744073709551615]");
-  const Protocol p =
-      parseProtocol(replaced(R"(<seed value="42"/>)", R"(<seed value="18446744073709551615"/>)"),
-                    "p.xml", kDisplays);
+  const Protocol p = parsedWith(R"(<seed value="42"/>)", R"(<seed value="18446744073709551615"/>)");
   CHECK(p.seed() == 18446744073709551615ULL);
 }
 
@@ -374,8 +373,7 @@ TEST_CASE("Protocol rule: model observers are complete, consistent and one per d
 TEST_CASE("Protocol rule: the exposure is checked again on a display given instead") {
   // 20 ms is one frame at 60 Hz, but a quarter of a frame on the light field, whose 3D frame
   // rate is its 75 Hz framelet rate over 6 framelets: 12.5 Hz.
-  const Protocol p =
-      parseProtocol(replaced(R"(durationMs="1000")", R"(durationMs="20")"), "p.xml", kDisplays);
+  const Protocol p = parsedWith(R"(durationMs="1000")", R"(durationMs="20")");
   const DisplayDescription lightField = loadDisplay(kDisplays / "holovizio-96.xml");
   CHECK_THROWS_WITH(p.withDisplay(lightField, "00"),
                     "p.xml:10:13: element <exposure> attribute 'durationMs': 20 ms is less than "
@@ -388,8 +386,8 @@ TEST_CASE("Protocol rule: a practice level needs all tracks to drive one paramet
   const std::string other =
       sub(kStaircase, R"(id="s" parameter="depthMm")", R"(id="t" parameter="baseSizeMm")");
   const std::string practice = R"(<practice trials="2" level="30"/>)";
-  CHECK(errorWith(kDesign, adaptive(kStaircase + sub(kStaircase, R"(id="s")", R"(id="u")")) +
-                               practice) == "(no error)");
+  CHECK_NOTHROW(parsedWith(
+      kDesign, adaptive(kStaircase + sub(kStaircase, R"(id="s")", R"(id="u")")) + practice));
   // Line 9 is "  " followed by the replacement; the column is that of level="30".
   const std::string line9 = "  " + adaptive(kStaircase + other) + practice;
   const std::size_t column = line9.find(R"(level="30")") + 1;
@@ -412,11 +410,9 @@ TEST_CASE("Protocol rule: response and continue keys are Qt key names, Escape ex
       Catch::StartsWith("p.xml:9:54: element <screens> attribute 'continueKey': 'Spacebar' is "
                         "not a key name"));
   // Names match without regard to case and are kept in Qt's spelling.
-  const Protocol p =
-      parseProtocol(replaced(R"(key="Right")", R"(key="right")"), "p.xml", kDisplays);
+  const Protocol p = parsedWith(R"(key="Right")", R"(key="right")");
   CHECK(p.responses().keys[1].key == "Right");
   CHECK(p.screens().continueKey == "Space");
-  const Protocol q = parseProtocol(
-      replaced(kDesign, kDesign + R"(<screens continueKey="return"/>)"), "p.xml", kDisplays);
+  const Protocol q = parsedWith(kDesign, kDesign + R"(<screens continueKey="return"/>)");
   CHECK(q.screens().continueKey == "Return");
 }

@@ -1,28 +1,31 @@
 #include "run_command.hpp"
 
+#include "file_bytes.hpp"
+
+#include <catch2/catch.hpp>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <fcntl.h>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <sys/wait.h>
 #include <unistd.h>
 
 namespace depthcue::test {
 
-namespace {
-
-std::string slurp(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+void execDepthcue(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  std::string binary = DEPTHCUE_BINARY;
+  argv.push_back(binary.data());
+  std::vector<std::string> copies = args;
+  for (std::string& a : copies) {
+    argv.push_back(a.data());
+  }
+  argv.push_back(nullptr);
+  execv(binary.c_str(), argv.data());
+  _exit(127);
 }
-
-} // namespace
 
 CommandResult runDepthcue(const std::vector<std::string>& args, const std::string& workingDir) {
   // Output goes to temporary files rather than pipes so large outputs cannot deadlock.
@@ -45,16 +48,7 @@ CommandResult runDepthcue(const std::vector<std::string>& args, const std::strin
     dup2(errFd, STDERR_FILENO);
     const int devNull = open("/dev/null", O_RDONLY);
     dup2(devNull, STDIN_FILENO);
-    std::vector<char*> argv;
-    std::string binary = DEPTHCUE_BINARY;
-    argv.push_back(binary.data());
-    std::vector<std::string> copies = args;
-    for (std::string& a : copies) {
-      argv.push_back(a.data());
-    }
-    argv.push_back(nullptr);
-    execv(binary.c_str(), argv.data());
-    _exit(127);
+    execDepthcue(args);
   }
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
@@ -63,11 +57,19 @@ CommandResult runDepthcue(const std::vector<std::string>& args, const std::strin
   close(errFd);
   CommandResult result;
   result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  result.out = slurp(outTemplate);
-  result.err = slurp(errTemplate);
+  result.out = readBytes(outTemplate);
+  result.err = readBytes(errTemplate);
   std::remove(outTemplate);
   std::remove(errTemplate);
   return result;
+}
+
+CommandResult checkOneLineError(const std::vector<std::string>& args, const std::string& message) {
+  CommandResult r = runDepthcue(args);
+  INFO("stderr: " << r.err);
+  CHECK(r.exitCode == 2);
+  CHECK(r.err == message + "\n");
+  return r;
 }
 
 int lineCount(const std::string& text) {

@@ -17,6 +17,14 @@ struct CommandResult {
 // streams completely.
 CommandResult runDepthcue(const std::vector<std::string>& args, const std::string& workingDir = {});
 
+// Runs `depthcue args` and checks that it fails as every usage and input error does: exit
+// code 2 and exactly `message` and a newline on stderr. Returns the result for more checks.
+CommandResult checkOneLineError(const std::vector<std::string>& args, const std::string& message);
+
+// In a child process: replaces it with DEPTHCUE_BINARY run with `args`; exits 127 where that
+// fails. For tests that handle the child's streams themselves.
+[[noreturn]] void execDepthcue(const std::vector<std::string>& args);
+
 // Number of '\n'-terminated lines in `text` (a trailing partial line counts as one).
 int lineCount(const std::string& text);
 

@@ -1,9 +1,11 @@
 #pragma once
 
-// A fresh temporary directory per test, removed afterwards, for tests that read real files.
+// THE scratch folder of the tests: a fresh temporary directory, removed afterwards, for tests
+// that read and write real files.
+
+#include "file_bytes.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <random>
 #include <string>
 
@@ -11,10 +13,11 @@ namespace depthcue::test {
 
 class TempDir {
 public:
-  TempDir() {
+  // <temp>/depthcue-<name>-<random>: the name says which test left it, should one be left.
+  explicit TempDir(const std::string& name = "test") {
     std::random_device seed;
     path_ = std::filesystem::temp_directory_path() /
-            ("depthcue-results-test-" + std::to_string(seed()) + std::to_string(seed()));
+            ("depthcue-" + name + "-" + std::to_string(seed()) + std::to_string(seed()));
     std::filesystem::create_directories(path_);
   }
   ~TempDir() {
@@ -29,8 +32,7 @@ public:
   // Writes `bytes` verbatim (binary, so CRLF and BOM stay as given) and returns the path.
   std::string write(const std::string& name, const std::string& bytes) const {
     const std::filesystem::path file = path_ / name;
-    std::ofstream out(file, std::ios::binary);
-    out << bytes;
+    writeBytes(file, bytes);
     return file.string();
   }
 
