@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
+#include <vector>
 
 using depthcue::test::runDepthcue;
 
@@ -17,32 +18,41 @@ double jsonNumber(const std::string& json, const std::string& key) {
   return std::stod(json.substr(at + key.size() + 4));
 }
 
+// Runs `depthcue display subcommand file`, which must succeed, and returns its standard output.
+std::string outputOf(const std::string& subcommand, const std::string& file) {
+  const auto r = runDepthcue({"display", subcommand, file});
+  CHECK(r.exitCode == 0);
+  return r.out;
+}
+
+// Each of `parts` is somewhere in `text`.
+void checkContainsEach(const std::string& text, const std::vector<std::string>& parts) {
+  for (const std::string& part : parts) {
+    CHECK_THAT(text, Catch::Contains(part));
+  }
+}
+
 } // namespace
 
 TEST_CASE("display info summarises the light field and its derived quantities") {
-  const auto r = runDepthcue({"display", "info", kDisplays + "holovizio-96.xml"});
-  CHECK(r.exitCode == 0);
-  CHECK_THAT(r.out, Catch::Contains("kind: light-field\n"));
-  CHECK_THAT(r.out, Catch::Contains("projectors: 96 of 320 x 240 px\n"));
-  CHECK_THAT(r.out, Catch::Contains("framelets: 6 of 1280 x 1024 px at 75 Hz, 16 views each "
-                                    "(4 x 4), header 64 px\n"));
-  // 250 * cot(25 deg) = 536.127 mm.
-  CHECK_THAT(r.out, Catch::Contains("closest viewing distance N: 536.127 mm\n"));
-  // Largest emitter pitch from the screen centre: the middle pair at x = +-17.3571 mm,
-  // z = -3000 mm, 2 atan(17.3571 / 3000) = 2 * 0.33149249 deg = 0.662985 deg < 0.8 deg.
-  CHECK_THAT(r.out, Catch::Contains("largest emitter pitch seen from the screen centre: 0.662985 "
-                                    "deg (below the angular spread: views blend)\n"));
+  checkContainsEach(
+      outputOf("info", kDisplays + "holovizio-96.xml"),
+      {"kind: light-field\n", "projectors: 96 of 320 x 240 px\n",
+       "framelets: 6 of 1280 x 1024 px at 75 Hz, 16 views each (4 x 4), header 64 px\n",
+       // 250 * cot(25 deg) = 536.127 mm.
+       "closest viewing distance N: 536.127 mm\n",
+       // Largest emitter pitch from the screen centre: the middle pair at x = +-17.3571 mm,
+       // z = -3000 mm, 2 atan(17.3571 / 3000) = 2 * 0.33149249 deg = 0.662985 deg < 0.8 deg.
+       "largest emitter pitch seen from the screen centre: 0.662985 deg (below the angular "
+       "spread: views blend)\n"});
 }
 
 TEST_CASE("display info summarises monitors with their angular sizes") {
-  const auto r = runDepthcue({"display", "info", kDisplays + "stereo-monitor.xml"});
-  CHECK(r.exitCode == 0);
-  CHECK_THAT(r.out, Catch::Contains("kind: stereo-monitor\n"));
-  // 531.36 / 1920 = 0.27675 mm; 2 atan(265.68/600) = 2 * 23.884 = 47.768 deg.
-  CHECK_THAT(r.out, Catch::Contains("pixel pitch: 0.27675 x 0.27675 mm\n"));
-  CHECK_THAT(r.out, Catch::Contains("screen angle at the eye: 47.767"));
-  CHECK_THAT(r.out, Catch::Contains("eye separation: 63 mm\n"));
-  CHECK_THAT(r.out, Catch::Contains("stereo output: anaglyph-red-cyan\n"));
+  checkContainsEach(outputOf("info", kDisplays + "stereo-monitor.xml"),
+                    {"kind: stereo-monitor\n",
+                     // 531.36 / 1920 = 0.27675 mm; 2 atan(265.68/600) = 2 * 23.884 = 47.768 deg.
+                     "pixel pitch: 0.27675 x 0.27675 mm\n", "screen angle at the eye: 47.767",
+                     "eye separation: 63 mm\n", "stereo output: anaglyph-red-cyan\n"});
 }
 
 TEST_CASE("display project prints the projection as JSON with 17 significant digits") {
@@ -105,13 +115,11 @@ TEST_CASE("display project reports bad arguments in one line") {
 }
 
 TEST_CASE("display analytics prints the point size table, budget and distortion") {
-  const auto r = runDepthcue({"display", "analytics", kDisplays + "holovizio-96.xml"});
-  CHECK(r.exitCode == 0);
   // s(100) = 1.25 + 200 tan(0.4 deg) = 2.64629; D = 1.25/0.0139626 = 89.5247;
   // H = (536.1267 - 89.5247) * 400/536.1267 = 178640.8/536.1267 = 333.206.
-  CHECK_THAT(r.out, Catch::Contains("       100  2.64629\n"));
-  CHECK_THAT(r.out, Catch::Contains("D = 89.5247 mm, usable height H = 333.206 mm\n"));
-  CHECK_THAT(r.out, Catch::Contains("largest distortion: "));
+  checkContainsEach(outputOf("analytics", kDisplays + "holovizio-96.xml"),
+                    {"       100  2.64629\n", "D = 89.5247 mm, usable height H = 333.206 mm\n",
+                     "largest distortion: "});
 
   const auto j = runDepthcue(
       {"display", "analytics", kDisplays + "holovizio-96.xml", "--point-size-mm", "3", "--json"});

@@ -1,11 +1,12 @@
 #include "depthcue/results/csv_reader.hpp"
+#include "file_bytes.hpp"
+#include "protocol_xml.hpp"
 #include "run_command.hpp"
 #include "session_fixtures.hpp"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -15,47 +16,35 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir : depthcue::test::SmallMonitorDir {
-  explicit TempDir(const std::string& name) : SmallMonitorDir("render", name) {}
+struct RenderDir : depthcue::test::SmallMonitorDir {
+  explicit RenderDir(const std::string& name) : SmallMonitorDir("render-" + name) {}
 };
 
-// `design` is a <conditions>/<design> or <adaptive> block.
-fs::path writeProtocol(const TempDir& dir, const std::string& name, const std::string& design,
-                       const std::string& display = "small.xml") {
-  const fs::path file = dir.path / name;
-  std::ofstream(file) << R"(<depthcue-protocol version="1" name="render test">
-  <experiment controller="depth-discrimination">
-    <parameter name="baseSizeMm" value="40"/>
-  </experiment>
-  <display file=")" + display +
-                             R"("/>
-)" + design + R"(
-  <exposure durationMs="50" after="black"/>
-  <responses>
-    <key response="left" key="Left"/>
-    <key response="right" key="Right"/>
-  </responses>
-  <seed value="3"/>
-  <model-observer display="monitor-2d" seed="5">
-    <psychometric shape="gauss" mu="20" sigma="8" guess="0.5" lapse="0.02"/>
-    <reaction-time distribution="log-normal" medianMs="900" spread="0.3"/>
-  </model-observer>
-  <model-observer display="light-field" seed="6">
-    <psychometric shape="gauss" mu="20" sigma="8" guess="0.5" lapse="0.02"/>
-    <reaction-time distribution="log-normal" medianMs="900" spread="0.3"/>
-  </model-observer>
-</depthcue-protocol>
-)";
-  return file;
+// The render tests' protocol without its design: its model observers answer on the 2D monitor
+// and on the light field alike.
+depthcue::test::ProtocolXml renderXml(const std::string& display) {
+  using namespace depthcue::test;
+  const auto observerOn = [](const std::string& kind, const std::string& seed) {
+    return modelObserver(kind, seed, psychometric("20", "8", "0.02"), reactionTime("900", "0.3"));
+  };
+  ProtocolXml xml;
+  xml.name("render test").display(display).set("exposure", "durationMs", "50");
+  return xml.set("seed", "value", "3")
+      .modelObservers({observerOn("monitor-2d", "5"), observerOn("light-field", "6")});
 }
 
-const std::string kFixed =
-    R"(  <conditions><factor name="depthMm"><level value="40"/><level value="6"/></factor></conditions>
-  <design repetitions="2" order="shuffled"/>)";
+// Two depths, two shuffled repetitions.
+depthcue::test::ProtocolXml fixedXml(const std::string& display = "small.xml") {
+  return renderXml(display).levels("depthMm", {"40", "6"}).design("2", "shuffled");
+}
 
-const std::string kAdaptive = R"(  <adaptive interleave="alternate">
-    <staircase id="s" parameter="depthMm" start="30" up="1" down="1" stepSizes="5" min="1" max="100" maxTrials="4" thresholdReversals="1"/>
-  </adaptive>)";
+// One staircase of four trials.
+depthcue::test::ProtocolXml adaptiveXml() {
+  return renderXml("small.xml")
+      .adaptive(
+          "alternate",
+          {R"(<staircase id="s" parameter="depthMm" start="30" up="1" down="1" stepSizes="5" min="1" max="100" maxTrials="4" thresholdReversals="1"/>)"});
+}
 
 std::string digestOfRow(const fs::path& csv, std::size_t trial) {
   const depthcue::results::Table t = depthcue::results::readCsvFile(csv);
@@ -70,26 +59,26 @@ std::string digestOfRow(const fs::path& csv, std::size_t trial) {
 } // namespace
 
 TEST_CASE("render reproduces the stimulus digest of a session's row", "[gl]") {
-  TempDir dir("digest");
-  const fs::path protocol = writeProtocol(dir, "fixed.xml", kFixed);
+  RenderDir dir("digest");
+  const fs::path protocol = fixedXml().writeTo(dir.path() / "fixed.xml");
   const auto run = runDepthcue(
-      {"run", protocol.string(), "--subject", "S02", "--out", (dir.path / "out").string()});
+      {"run", protocol.string(), "--subject", "S02", "--out", (dir.path() / "out").string()});
   REQUIRE(run.exitCode == 0);
-  const fs::path csv = dir.path / "out" / "fixed_S02.csv";
+  const fs::path csv = dir.path() / "out" / "fixed_S02.csv";
   for (std::size_t trial : {0u, 3u}) {
     const std::string digest = digestOfRow(csv, trial);
     REQUIRE(digest.size() == 16);
     const auto bySubject =
         runDepthcue({"render", protocol.string(), "--trial", std::to_string(trial), "--subject",
-                     "S02", "--out", (dir.path / "r").string()});
+                     "S02", "--out", (dir.path() / "r").string()});
     INFO(bySubject.err);
     REQUIRE(bySubject.exitCode == 0);
     CHECK(bySubject.out.find("digest " + digest + "\n") != std::string::npos);
-    CHECK(fs::exists(dir.path / "r" / "monitor.png"));
-    CHECK(fs::exists(dir.path / "r" / "manifest.json"));
+    CHECK(fs::exists(dir.path() / "r" / "monitor.png"));
+    CHECK(fs::exists(dir.path() / "r" / "manifest.json"));
     const auto byResults =
         runDepthcue({"render", protocol.string(), "--trial", std::to_string(trial), "--results",
-                     csv.string(), "--frame", "2", "--out", (dir.path / "r2").string()});
+                     csv.string(), "--frame", "2", "--out", (dir.path() / "r2").string()});
     REQUIRE(byResults.exitCode == 0);
     CHECK(byResults.out.find("digest matches " + csv.string() + "'s row for trial " +
                              std::to_string(trial)) != std::string::npos);
@@ -97,19 +86,19 @@ TEST_CASE("render reproduces the stimulus digest of a session's row", "[gl]") {
 }
 
 TEST_CASE("render re-renders an adaptive trial at the level its session recorded", "[gl]") {
-  TempDir dir("adaptive");
-  const fs::path protocol = writeProtocol(dir, "stair.xml", kAdaptive);
-  REQUIRE(runDepthcue(
-              {"run", protocol.string(), "--subject", "S01", "--out", (dir.path / "out").string()})
+  RenderDir dir("adaptive");
+  const fs::path protocol = adaptiveXml().writeTo(dir.path() / "stair.xml");
+  REQUIRE(runDepthcue({"run", protocol.string(), "--subject", "S01", "--out",
+                       (dir.path() / "out").string()})
               .exitCode == 0);
-  const fs::path csv = dir.path / "out" / "stair_S01.csv";
+  const fs::path csv = dir.path() / "out" / "stair_S01.csv";
   const auto r = runDepthcue({"render", protocol.string(), "--trial", "3", "--results",
-                              csv.string(), "--out", (dir.path / "r").string()});
+                              csv.string(), "--out", (dir.path() / "r").string()});
   INFO(r.err);
   REQUIRE(r.exitCode == 0);
   CHECK(r.out.find("digest " + digestOfRow(csv, 3) + "\n") != std::string::npos);
   const auto noLevel = runDepthcue({"render", protocol.string(), "--trial", "3", "--subject", "S01",
-                                    "--out", (dir.path / "r").string()});
+                                    "--out", (dir.path() / "r").string()});
   CHECK(noLevel.exitCode == 2);
   CHECK(noLevel.err == "depthcue render: --trial 3: its level comes from adaptive track 's' at "
                        "run time; pass --results FILE (the session's CSV) to re-render it\n");
@@ -118,31 +107,26 @@ TEST_CASE("render re-renders an adaptive trial at the level its session recorded
 TEST_CASE("render of a light field trial writes every view, the framelets and the simulator's "
           "image",
           "[gl]") {
-  TempDir dir("lightfield");
+  RenderDir dir("lightfield");
   const fs::path protocol =
-      writeProtocol(dir, "lf.xml", kFixed,
-                    std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/displays/holovizio-96.xml");
+      fixedXml(std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/displays/holovizio-96.xml")
+          .writeTo(dir.path() / "lf.xml");
   const auto r = runDepthcue({"render", protocol.string(), "--trial", "1", "--subject", "S01",
-                              "--out", (dir.path / "r").string()});
+                              "--out", (dir.path() / "r").string()});
   INFO(r.err);
   REQUIRE(r.exitCode == 0);
-  CHECK(fs::exists(dir.path / "r" / "views" / "view_000.png"));
-  CHECK(fs::exists(dir.path / "r" / "views" / "view_095.png"));
-  CHECK_FALSE(fs::exists(dir.path / "r" / "views" / "view_096.png"));
-  CHECK(fs::exists(dir.path / "r" / "framelets" / "framelet_0.png"));
-  CHECK(fs::exists(dir.path / "r" / "simulated_design_viewer.png"));
+  CHECK(fs::exists(dir.path() / "r" / "views" / "view_000.png"));
+  CHECK(fs::exists(dir.path() / "r" / "views" / "view_095.png"));
+  CHECK_FALSE(fs::exists(dir.path() / "r" / "views" / "view_096.png"));
+  CHECK(fs::exists(dir.path() / "r" / "framelets" / "framelet_0.png"));
+  CHECK(fs::exists(dir.path() / "r" / "simulated_design_viewer.png"));
 }
 
 TEST_CASE("render reports every usage and input error in one line") {
-  TempDir dir("errors");
-  const std::string p = writeProtocol(dir, "fixed.xml", kFixed).string();
-  const std::string out = (dir.path / "r").string();
-  const auto check = [](const std::vector<std::string>& args, const std::string& message) {
-    const auto r = runDepthcue(args);
-    INFO(r.err);
-    CHECK(r.exitCode == 2);
-    CHECK(r.err == message + "\n");
-  };
+  RenderDir dir("errors");
+  const std::string p = fixedXml().writeTo(dir.path() / "fixed.xml").string();
+  const std::string out = (dir.path() / "r").string();
+  const auto check = depthcue::test::checkOneLineError;
   check({"render"}, "depthcue render: missing PROTOCOL.xml");
   check({"render", p, "--subject", "S1", "--out", out},
         "depthcue render: --trial N is required (the trial index, 0-based, as in the results' "
@@ -164,59 +148,54 @@ TEST_CASE("render reports every usage and input error in one line") {
         "depthcue render: --trial: 'x' is not a whole number");
   check({"render", p, "--trial", "0", "--subject", "abc", "--out", out},
         "subject id 'abc' has no number (needed for counterbalancing and seeding)");
-  std::ofstream(dir.path / "rows.csv") << "trial,subject,display,adaptive,stimulus_level,"
-                                          "stimulus_digest\n1,S1,small monitor,,,0011\n";
-  check({"render", p, "--trial", "0", "--results", (dir.path / "rows.csv").string(), "--out", out},
-        (dir.path / "rows.csv").string() + ": has no row for trial 0");
-  std::ofstream(dir.path / "cols.csv") << "trial,subject\n0,S1\n";
-  check({"render", p, "--trial", "0", "--results", (dir.path / "cols.csv").string(), "--out", out},
-        (dir.path / "cols.csv").string() + ":1: no column 'display'; not a depthcue session file");
-  std::ofstream(dir.path / "disp.csv") << "trial,subject,display,adaptive,stimulus_level,"
-                                          "stimulus_digest\n0,S1,big monitor,,,0011\n";
-  check({"render", p, "--trial", "0", "--results", (dir.path / "disp.csv").string(), "--out", out},
-        (dir.path / "disp.csv").string() +
-            ": trial 0 ran on display 'big monitor', not 'small monitor' (pass that display's "
-            "file with --display)");
+  std::ofstream(dir.path() / "rows.csv") << "trial,subject,display,adaptive,stimulus_level,"
+                                            "stimulus_digest\n1,S1,small monitor,,,0011\n";
+  check(
+      {"render", p, "--trial", "0", "--results", (dir.path() / "rows.csv").string(), "--out", out},
+      (dir.path() / "rows.csv").string() + ": has no row for trial 0");
+  std::ofstream(dir.path() / "cols.csv") << "trial,subject\n0,S1\n";
+  check(
+      {"render", p, "--trial", "0", "--results", (dir.path() / "cols.csv").string(), "--out", out},
+      (dir.path() / "cols.csv").string() + ":1: no column 'display'; not a depthcue session file");
+  std::ofstream(dir.path() / "disp.csv") << "trial,subject,display,adaptive,stimulus_level,"
+                                            "stimulus_digest\n0,S1,big monitor,,,0011\n";
+  check(
+      {"render", p, "--trial", "0", "--results", (dir.path() / "disp.csv").string(), "--out", out},
+      (dir.path() / "disp.csv").string() +
+          ": trial 0 ran on display 'big monitor', not 'small monitor' (pass that display's "
+          "file with --display)");
 }
 
 TEST_CASE("the rotating cylinder's frames follow time while its digest stays", "[gl]") {
-  TempDir dir("cylinder");
-  const fs::path protocol = dir.path / "cyl.xml";
-  std::ofstream(protocol) << R"(<depthcue-protocol version="1" name="cylinder test">
-  <experiment controller="rotating-cylinder">
-    <parameter name="speedDegPerS" value="90"/>
-    <parameter name="volumeSize" value="16"/>
-  </experiment>
-  <display file="small.xml"/>
-  <conditions><factor name="rendering"><level value="xray"/><level value="mip"/></factor></conditions>
-  <design repetitions="1" order="sequential"/>
-  <exposure durationMs="50" after="black"/>
-  <responses>
-    <key response="left" key="Left"/>
-    <key response="right" key="Right"/>
-  </responses>
-  <seed value="8"/>
-  <model-observer display="monitor-2d" seed="1">
-    <accuracy pCorrect="0.56"/>
-    <reaction-time distribution="log-normal" medianMs="900" spread="0.3"/>
-  </model-observer>
-</depthcue-protocol>
-)";
+  RenderDir dir("cylinder");
+  const fs::path protocol = dir.path() / "cyl.xml";
+  using depthcue::test::XmlElement;
+  depthcue::test::ProtocolXml{}
+      .name("cylinder test")
+      .experiment("rotating-cylinder", {{"speedDegPerS", "90"}, {"volumeSize", "16"}})
+      .display("small.xml")
+      .levels("rendering", {"xray", "mip"})
+      .design("1", "sequential")
+      .set("exposure", "durationMs", "50")
+      .set("seed", "value", "8")
+      .modelObservers({depthcue::test::modelObserver("monitor-2d", "1",
+                                                     XmlElement{"accuracy", {{"pCorrect", "0.56"}}},
+                                                     depthcue::test::reactionTime("900", "0.3"))})
+      .writeTo(protocol);
   const auto run = runDepthcue(
-      {"run", protocol.string(), "--subject", "1", "--out", (dir.path / "out").string()});
+      {"run", protocol.string(), "--subject", "1", "--out", (dir.path() / "out").string()});
   INFO(run.err);
   REQUIRE(run.exitCode == 0);
-  const fs::path csv = dir.path / "out" / "cyl_1.csv";
+  const fs::path csv = dir.path() / "out" / "cyl_1.csv";
   std::vector<std::string> images;
   for (const char* frame : {"0", "2"}) {
-    const fs::path out = dir.path / (std::string("f") + frame);
+    const fs::path out = dir.path() / (std::string("f") + frame);
     const auto r = runDepthcue({"render", protocol.string(), "--trial", "1", "--results",
                                 csv.string(), "--frame", frame, "--out", out.string()});
     INFO(r.err);
     REQUIRE(r.exitCode == 0);
     CHECK(r.out.find("digest matches") != std::string::npos);
-    std::ifstream in(out / "monitor.png", std::ios::binary);
-    images.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    images.push_back(depthcue::test::readBytes(out / "monitor.png"));
   }
   REQUIRE(images[0].size() > 0);
   // 2 frames at 60 Hz = 1/30 s at 90 deg/s: the cylinder has turned 3 degrees.
@@ -225,12 +204,12 @@ TEST_CASE("the rotating cylinder's frames follow time while its digest stays", "
 
 TEST_CASE("render refuses a results row of another protocol or seed before writing anything",
           "[gl]") {
-  TempDir dir("mismatch");
-  const fs::path protocol = writeProtocol(dir, "fixed.xml", kFixed);
-  REQUIRE(runDepthcue(
-              {"run", protocol.string(), "--subject", "S02", "--out", (dir.path / "out").string()})
+  RenderDir dir("mismatch");
+  const fs::path protocol = fixedXml().writeTo(dir.path() / "fixed.xml");
+  REQUIRE(runDepthcue({"run", protocol.string(), "--subject", "S02", "--out",
+                       (dir.path() / "out").string()})
               .exitCode == 0);
-  const fs::path csv = dir.path / "out" / "fixed_S02.csv";
+  const fs::path csv = dir.path() / "out" / "fixed_S02.csv";
   const depthcue::results::Table t = depthcue::results::readCsvFile(csv);
   std::size_t row0 = t.rowCount();
   for (std::size_t r = 0; r < t.rowCount(); ++r) {
@@ -240,7 +219,7 @@ TEST_CASE("render refuses a results row of another protocol or seed before writi
   }
   REQUIRE(row0 < t.rowCount());
   const std::string line = std::to_string(row0 + 2); // the header is line 1
-  const fs::path out = dir.path / "r";
+  const fs::path out = dir.path() / "r";
 
   SECTION("a protocol edited since the session") {
     const std::string sha = std::string(t.cell(row0, t.columnIndex("protocol_sha256")));
@@ -256,13 +235,11 @@ TEST_CASE("render refuses a results row of another protocol or seed before writi
   }
   SECTION("a trial seed that is not the plan's") {
     const std::string seed = std::string(t.cell(row0, t.columnIndex("trial_seed")));
-    std::ifstream in(csv, std::ios::binary);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    in.close();
+    std::string text = depthcue::test::readBytes(csv);
     const std::size_t at = text.find("," + seed + ",");
     REQUIRE(at != std::string::npos);
     text.replace(at, seed.size() + 2, ",12345,");
-    std::ofstream(csv, std::ios::binary | std::ios::trunc) << text;
+    depthcue::test::writeBytes(csv, text);
     const auto r = runDepthcue({"render", protocol.string(), "--trial", "0", "--results",
                                 csv.string(), "--out", out.string()});
     CHECK(r.exitCode == 2);

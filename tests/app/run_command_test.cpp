@@ -1,5 +1,7 @@
 #include "depthcue/results/csv_reader.hpp"
 #include "depthcue/results/session_writer.hpp"
+#include "file_bytes.hpp"
+#include "protocol_xml.hpp"
 #include "run_command.hpp"
 #include "session_fixtures.hpp"
 
@@ -8,7 +10,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -21,36 +22,35 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir : depthcue::test::SmallMonitorDir {
-  explicit TempDir(const std::string& name) : SmallMonitorDir("run", name) {}
+struct RunDir : depthcue::test::SmallMonitorDir {
+  explicit RunDir(const std::string& name) : SmallMonitorDir("run-" + name) {}
 };
 
 // Two interleaved staircases of 30 trials each, 15 frames per exposure: long enough to be
 // killed in the middle, short enough for a test.
-void writeStaircaseProtocol(const fs::path& file, int maxTrials = 30) {
-  std::ofstream(file) << R"(<depthcue-protocol version="1" name="kill test">
-  <experiment controller="depth-discrimination">
-    <parameter name="baseSizeMm" value="40"/>
-  </experiment>
-  <display file="small.xml"/>
-  <adaptive interleave="random">
-    <staircase id="high" parameter="depthMm" start="60" up="1" down="2" stepSizes="8 4 2" min="1" max="100" maxTrials=")" +
-                             std::to_string(maxTrials) + R"(" thresholdReversals="2"/>
-    <staircase id="low" parameter="depthMm" start="5" up="1" down="2" stepSizes="8 4 2" min="1" max="100" maxTrials=")" +
-                             std::to_string(maxTrials) + R"(" thresholdReversals="2"/>
-  </adaptive>
-  <exposure durationMs="250" after="black"/>
-  <responses>
-    <key response="left" key="Left"/>
-    <key response="right" key="Right"/>
-  </responses>
-  <seed value="99"/>
-  <model-observer display="monitor-2d" seed="5">
-    <psychometric shape="gauss" mu="20" sigma="8" guess="0.5" lapse="0.02"/>
-    <reaction-time distribution="log-normal" medianMs="900" spread="0.3"/>
-  </model-observer>
-</depthcue-protocol>
-)";
+fs::path writeStaircaseProtocol(const fs::path& file, int maxTrials = 30) {
+  using namespace depthcue::test;
+  const std::string n = std::to_string(maxTrials);
+  return ProtocolXml{}
+      .name("kill test")
+      .display("small.xml")
+      .adaptive(
+          "random",
+          {R"(<staircase id="high" parameter="depthMm" start="60" up="1" down="2" stepSizes="8 4 2" min="1" max="100" maxTrials=")" +
+               n + R"(" thresholdReversals="2"/>)",
+           R"(<staircase id="low" parameter="depthMm" start="5" up="1" down="2" stepSizes="8 4 2" min="1" max="100" maxTrials=")" +
+               n + R"(" thresholdReversals="2"/>)"})
+      .set("exposure", "durationMs", "250")
+      .set("seed", "value", "99")
+      .modelObservers({modelObserver("monitor-2d", "5", psychometric("20", "8", "0.02"),
+                                     reactionTime("900", "0.3"))})
+      .writeTo(file);
+}
+
+// The arguments of `depthcue run PROTOCOL --subject SUBJECT --out DIR`.
+std::vector<std::string> runArgs(const fs::path& protocol, const std::string& subject,
+                                 const fs::path& out) {
+  return {"run", protocol.string(), "--subject", subject, "--out", out.string()};
 }
 
 // Starts `depthcue args...` with stdout on a pipe, reads it until `lines` lines starting with
@@ -66,16 +66,7 @@ bool killAfterTrialLines(const std::vector<std::string>& args, int lines, int de
     ::dup2(pipeFds[1], STDOUT_FILENO);
     ::close(pipeFds[0]);
     ::close(pipeFds[1]);
-    std::vector<char*> argv;
-    std::string binary = DEPTHCUE_BINARY;
-    argv.push_back(binary.data());
-    std::vector<std::string> copy = args;
-    for (std::string& a : copy) {
-      argv.push_back(a.data());
-    }
-    argv.push_back(nullptr);
-    ::execv(binary.c_str(), argv.data());
-    ::_exit(127);
+    depthcue::test::execDepthcue(args);
   }
   ::close(pipeFds[1]);
   std::string buffer;
@@ -107,21 +98,18 @@ bool killAfterTrialLines(const std::vector<std::string>& args, int lines, int de
 
 TEST_CASE("a session killed with SIGKILL stays readable and resumes to the uninterrupted rows",
           "[gl]") {
-  TempDir dir("kill");
-  const fs::path protocol = dir.path / "kill.xml";
-  writeStaircaseProtocol(protocol);
+  RunDir dir("kill");
+  const fs::path protocol = writeStaircaseProtocol(dir.path() / "kill.xml");
 
-  const auto whole = runDepthcue(
-      {"run", protocol.string(), "--subject", "S04", "--out", (dir.path / "whole").string()});
+  const auto whole = runDepthcue(runArgs(protocol, "S04", dir.path() / "whole"));
   REQUIRE(whole.exitCode == 0);
-  const fs::path reference = dir.path / "whole" / "kill_S04.csv";
+  const fs::path reference = dir.path() / "whole" / "kill_S04.csv";
   CHECK(whole.out.rfind("results: " + reference.string() + "\n", 0) == 0);
   // "results: ...", the note that S04 is subject number 4, 60 trial lines, "done: ...".
   CHECK(depthcue::test::lineCount(whole.out) == 1 + 1 + 60 + 1);
 
-  const fs::path killed = dir.path / "killed" / "kill_S04.csv";
-  REQUIRE(killAfterTrialLines(
-      {"run", protocol.string(), "--subject", "S04", "--out", (dir.path / "killed").string()}, 5));
+  const fs::path killed = dir.path() / "killed" / "kill_S04.csv";
+  REQUIRE(killAfterTrialLines(runArgs(protocol, "S04", dir.path() / "killed"), 5));
   // Every row reported before the kill is on disk, and the file parses as it is.
   const depthcue::results::Table partial = depthcue::results::readCsvFile(killed);
   CHECK(partial.rowCount() >= 5);
@@ -143,17 +131,16 @@ TEST_CASE("a session killed with SIGKILL stays readable and resumes to the unint
                               std::to_string(partial.rowCount()) + " complete trial(s)\n",
                           0) == 0);
   CHECK(timelessRows(killed) == referenceRows);
-  CHECK_FALSE(fs::exists(dir.path / "killed" / "kill_S04-2.csv"));
+  CHECK_FALSE(fs::exists(dir.path() / "killed" / "kill_S04-2.csv"));
 }
 
 TEST_CASE("run names the result file and never overwrites an earlier session", "[gl]") {
-  TempDir dir("names");
-  const fs::path protocol = dir.path / "p.xml";
-  writeStaircaseProtocol(protocol, 2);
-  const std::string out = (dir.path / "out").string();
-  const auto first = runDepthcue({"run", protocol.string(), "--subject", "7", "--out", out});
+  RunDir dir("names");
+  const fs::path protocol = writeStaircaseProtocol(dir.path() / "p.xml", 2);
+  const std::string out = (dir.path() / "out").string();
+  const auto first = runDepthcue(runArgs(protocol, "7", out));
   REQUIRE(first.exitCode == 0);
-  const auto second = runDepthcue({"run", protocol.string(), "--subject", "7", "--out", out});
+  const auto second = runDepthcue(runArgs(protocol, "7", out));
   REQUIRE(second.exitCode == 0);
   CHECK(first.out.rfind("results: " + out + "/p_7.csv\n", 0) == 0);
   CHECK(second.out.rfind("results: " + out + "/p_7-2.csv\n", 0) == 0);
@@ -162,16 +149,11 @@ TEST_CASE("run names the result file and never overwrites an earlier session", "
 }
 
 TEST_CASE("run reports every usage and input error in one line") {
-  TempDir dir("errors");
-  const fs::path protocol = dir.path / "p.xml";
-  writeStaircaseProtocol(protocol);
+  RunDir dir("errors");
+  const fs::path protocol = writeStaircaseProtocol(dir.path() / "p.xml");
   const std::string p = protocol.string();
   const auto check = [](const std::vector<std::string>& args, const std::string& message) {
-    const auto r = runDepthcue(args);
-    INFO(r.err);
-    CHECK(r.exitCode == 2);
-    CHECK(r.err == message + "\n");
-    CHECK(r.out.empty());
+    CHECK(depthcue::test::checkOneLineError(args, message).out.empty());
   };
   check({"run"}, "depthcue run: missing PROTOCOL.xml");
   check({"run", p}, "depthcue run: --subject ID is required");
@@ -187,41 +169,42 @@ TEST_CASE("run reports every usage and input error in one line") {
         "depthcue run: --focus-settings 'a,,b': an empty setting");
   check({"run", p, "--subject", "S1", "--speed", "2"},
         "depthcue run: unknown option '--speed' (see 'depthcue run --help')");
-  check({"run", (dir.path / "none.xml").string(), "--subject", "S1"},
-        (dir.path / "none.xml").string() + ": cannot open: No such file or directory");
+  check({"run", (dir.path() / "none.xml").string(), "--subject", "S1"},
+        (dir.path() / "none.xml").string() + ": cannot open: No such file or directory");
   check({"run", p, "--subject", "S1", "--display",
          std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/displays/stereo-monitor.xml"},
         p + ": has no <model-observer display=\"stereo-monitor\"> (needed by --observer model)");
-  check({"run", p, "--subject", "S1", "--resume", (dir.path / "none.csv").string()},
-        (dir.path / "none.csv").string() + ": cannot open: No such file or directory");
+  check({"run", p, "--subject", "S1", "--resume", (dir.path() / "none.csv").string()},
+        (dir.path() / "none.csv").string() + ": cannot open: No such file or directory");
   // A file of another protocol's columns.
-  std::ofstream(dir.path / "other.csv") << "trial,response\n0,left\n";
-  check({"run", p, "--subject", "S1", "--resume", (dir.path / "other.csv").string()},
-        (dir.path / "other.csv").string() +
+  std::ofstream(dir.path() / "other.csv") << "trial,response\n0,left\n";
+  check({"run", p, "--subject", "S1", "--resume", (dir.path() / "other.csv").string()},
+        (dir.path() / "other.csv").string() +
             ": header differs from this protocol's result columns: column 1 is 'trial', expected "
             "'session'");
 }
 
 TEST_CASE("focus squares saves each trial's images and records the settings entered", "[gl]") {
-  TempDir dir("focus");
-  const fs::path protocol = dir.path / "focus.xml";
-  std::ofstream(protocol) << R"(<depthcue-protocol version="1" name="focus test">
-  <experiment controller="focus-squares"/>
-  <display file="small.xml"/>
-  <conditions>
-    <factor name="focusSetting"><level value="near"/><level value="far"/></factor>
-  </conditions>
-  <design repetitions="1" order="sequential"/>
-  <exposure durationMs="17" after="hold"/>
-  <seed value="1"/>
-</depthcue-protocol>
-)";
-  const std::string out = (dir.path / "out").string();
-  const auto fromFactor = runDepthcue({"run", protocol.string(), "--subject", "1", "--out", out});
+  RunDir dir("focus");
+  const fs::path protocol = dir.path() / "focus.xml";
+  depthcue::test::ProtocolXml{}
+      .name("focus test")
+      .experiment("focus-squares", {})
+      .display("small.xml")
+      .levels("focusSetting", {"near", "far"})
+      .design("1", "sequential")
+      .set("exposure", "durationMs", "17")
+      .set("exposure", "after", "hold")
+      .drop("responses")
+      .set("seed", "value", "1")
+      .modelObservers({})
+      .writeTo(protocol);
+  const std::string out = (dir.path() / "out").string();
+  const auto fromFactor = runDepthcue(runArgs(protocol, "1", out));
   INFO(fromFactor.err);
   REQUIRE(fromFactor.exitCode == 0);
-  CHECK(fs::exists(dir.path / "out" / "focus_1_images" / "trial_000_near" / "monitor.png"));
-  CHECK(fs::exists(dir.path / "out" / "focus_1_images" / "trial_001_far" / "monitor.png"));
+  CHECK(fs::exists(dir.path() / "out" / "focus_1_images" / "trial_000_near" / "monitor.png"));
+  CHECK(fs::exists(dir.path() / "out" / "focus_1_images" / "trial_001_far" / "monitor.png"));
   const auto entered = runDepthcue({"run", protocol.string(), "--subject", "1", "--out", out,
                                     "--focus-settings", "0.6 m,1.2 m"});
   REQUIRE(entered.exitCode == 0);
@@ -247,11 +230,9 @@ TEST_CASE("focus squares saves each trial's images and records the settings ente
   // A session stopped after trial 0 and resumed with the same list: trial 1 still gets the
   // second entry (the list is indexed by trial, not by the answers asked since the start).
   const fs::path cut = out + "/focus_1-2.csv";
-  std::ifstream in(cut, std::ios::binary);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
+  const std::string text = depthcue::test::readBytes(cut);
   const std::size_t secondRow = text.find('\n', text.find('\n') + 1) + 1;
-  std::ofstream(cut, std::ios::binary | std::ios::trunc) << text.substr(0, secondRow);
+  depthcue::test::writeBytes(cut, text.substr(0, secondRow));
   REQUIRE(depthcue::results::readCsvFile(cut).rowCount() == 1);
   const auto resumed = runDepthcue({"run", protocol.string(), "--subject", "1", "--resume",
                                     cut.string(), "--focus-settings", "0.6 m,1.2 m"});
@@ -264,10 +245,9 @@ TEST_CASE("focus squares saves each trial's images and records the settings ente
 }
 
 TEST_CASE("run without GL fails before it creates a session file") {
-  TempDir dir("no-gl");
-  const fs::path protocol = dir.path / "p.xml";
-  writeStaircaseProtocol(protocol, 2);
-  const fs::path out = dir.path / "out";
+  RunDir dir("no-gl");
+  const fs::path protocol = writeStaircaseProtocol(dir.path() / "p.xml", 2);
+  const fs::path out = dir.path() / "out";
   // No machine has a hundredth EGL device: context creation fails on every host.
   ::setenv("DEPTHCUE_EGL_PLATFORM", "device", 1);
   ::setenv("DEPTHCUE_EGL_DEVICE", "99", 1);
@@ -291,15 +271,14 @@ TEST_CASE("run without GL fails before it creates a session file") {
 }
 
 TEST_CASE("run says which subject number an id maps to when the id is not that number", "[gl]") {
-  TempDir dir("subject-number");
-  const fs::path protocol = dir.path / "p.xml";
-  writeStaircaseProtocol(protocol, 1);
-  const std::string out = (dir.path / "out").string();
-  const auto named = runDepthcue({"run", protocol.string(), "--subject", "S007", "--out", out});
+  RunDir dir("subject-number");
+  const fs::path protocol = writeStaircaseProtocol(dir.path() / "p.xml", 1);
+  const std::string out = (dir.path() / "out").string();
+  const auto named = runDepthcue(runArgs(protocol, "S007", out));
   REQUIRE(named.exitCode == 0);
   CHECK(named.out.find("\nnote: subject 'S007' is number 7 (trial order and stimuli follow the "
                        "number: any id with number 7 gets the same ones)\n") != std::string::npos);
-  const auto plain = runDepthcue({"run", protocol.string(), "--subject", "7", "--out", out});
+  const auto plain = runDepthcue(runArgs(protocol, "7", out));
   REQUIRE(plain.exitCode == 0);
   CHECK(plain.out.find("note: subject") == std::string::npos);
   // The same number, the same stimuli: the digests of the two sessions agree row by row.
@@ -312,22 +291,18 @@ TEST_CASE("run says which subject number an id maps to when the id is not that n
 }
 
 TEST_CASE("a session killed in the middle of an exposure loses at most that trial", "[gl]") {
-  TempDir dir("kill-mid");
-  const fs::path protocol = dir.path / "kill.xml";
-  writeStaircaseProtocol(protocol);
-  const auto whole = runDepthcue(
-      {"run", protocol.string(), "--subject", "S04", "--out", (dir.path / "whole").string()});
+  RunDir dir("kill-mid");
+  const fs::path protocol = writeStaircaseProtocol(dir.path() / "kill.xml");
+  const auto whole = runDepthcue(runArgs(protocol, "S04", dir.path() / "whole"));
   REQUIRE(whole.exitCode == 0);
-  const auto referenceRows = timelessRows(dir.path / "whole" / "kill_S04.csv");
+  const auto referenceRows = timelessRows(dir.path() / "whole" / "kill_S04.csv");
   REQUIRE(referenceRows.size() == 60);
 
   // 40 ms after the 5th "trial" line the child is normally inside the 15-frame exposure of
   // the next trial; on a loaded machine it may be anywhere later, or (rarely) already
   // finished. Only what holds in every case is asserted.
-  const fs::path killed = dir.path / "killed" / "kill_S04.csv";
-  killAfterTrialLines(
-      {"run", protocol.string(), "--subject", "S04", "--out", (dir.path / "killed").string()}, 5,
-      40);
+  const fs::path killed = dir.path() / "killed" / "kill_S04.csv";
+  killAfterTrialLines(runArgs(protocol, "S04", dir.path() / "killed"), 5, 40);
   // The file parses; every reported row is in it, and every row in it is the uninterrupted
   // run's row (a row is on disk before its line is printed, so there may be more than 5).
   const auto partialRows = timelessRows(killed);

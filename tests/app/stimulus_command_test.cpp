@@ -1,25 +1,14 @@
 #include "run_command.hpp"
 
+#include "file_bytes.hpp"
 #include "temp_files.hpp"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
+using depthcue::test::readBytes;
 using depthcue::test::runDepthcue;
 namespace fs = std::filesystem;
-
-namespace {
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-} // namespace
 
 TEST_CASE("stimulus perlin prints the reference value with 17 significant digits") {
   const auto r = runDepthcue({"stimulus", "perlin", "3.14", "42", "7"});
@@ -49,9 +38,9 @@ TEST_CASE("stimulus cylinder writes the same NRRD bytes and digest twice") {
   REQUIRE(ra.exitCode == 0);
   REQUIRE(rb.exitCode == 0);
   CHECK_THAT(ra.out, Catch::StartsWith("digest: 165ee5afb15c8157\nrotation: "));
-  CHECK(slurp(dir / "a.nrrd") == slurp(dir / "b.nrrd"));
-  CHECK(slurp(dir / "a.nrrd").size() > 32u * 32u * 32u);
-  CHECK_THAT(slurp(dir / "a.nrrd"), Catch::StartsWith("NRRD0004\n"));
+  CHECK(readBytes(dir / "a.nrrd") == readBytes(dir / "b.nrrd"));
+  CHECK(readBytes(dir / "a.nrrd").size() > 32u * 32u * 32u);
+  CHECK_THAT(readBytes(dir / "a.nrrd"), Catch::StartsWith("NRRD0004\n"));
 }
 
 TEST_CASE("stimulus cylinder writes RAW + .inf in the study's format") {
@@ -60,7 +49,7 @@ TEST_CASE("stimulus cylinder writes RAW + .inf in the study's format") {
   const auto r = runDepthcue(
       {"stimulus", "cylinder", "--size", "16", "--seed", "1", "--out", (dir / "c.raw").string()});
   REQUIRE(r.exitCode == 0);
-  CHECK(slurp(dir / "c.inf") == "16 16 16\n");
+  CHECK(readBytes(dir / "c.inf") == "16 16 16\n");
   CHECK(fs::file_size(dir / "c.raw") == 16u * 16u * 16u);
 }
 
@@ -116,8 +105,8 @@ TEST_CASE("stimulus branches writes the same JSON twice and reports truth and un
   REQUIRE(a.exitCode == 0);
   CHECK(a.out.substr(0, a.out.rfind("wrote")) == b.out.substr(0, b.out.rfind("wrote")));
   CHECK_THAT(a.out, Catch::StartsWith("digest: fad98200ef7ddb8b\ntruth: "));
-  CHECK(slurp(dir / "a.json") == slurp(dir / "b.json"));
-  const std::string json = slurp(dir / "a.json");
+  CHECK(readBytes(dir / "a.json") == readBytes(dir / "b.json"));
+  const std::string json = readBytes(dir / "a.json");
   CHECK_THAT(json, Catch::Contains("\"truthCorners\": "));
   CHECK_THAT(json, Catch::Contains("\"unplacedVertices\": 0"));
   CHECK_THAT(json, Catch::Contains("\"digest\": \"fad98200ef7ddb8b\""));

@@ -1,12 +1,15 @@
 #include "run_command.hpp"
 
 #include "depthcue/core/random.hpp"
+#include "protocol_xml.hpp"
+#include "temp_files.hpp"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 using depthcue::test::runDepthcue;
 
@@ -15,24 +18,19 @@ namespace {
 const std::string kExperiments = std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/experiments/";
 const std::string kDisplays = std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/displays/";
 
-// Writes a protocol file into the temp folder; its display is the bundled 2D monitor.
-std::string writeProtocol(const std::string& name, const std::string& experiment,
-                          const std::string& extra = "") {
-  const auto path = std::filesystem::temp_directory_path() / name;
-  std::ofstream out(path, std::ios::binary);
-  out << R"(<depthcue-protocol version="1" name="t">
-  )" << experiment
-      << R"(
-  <display file=")"
-      << kDisplays << R"(monitor-2d.xml"/>
-  <design repetitions="2" order="sequential"/>
-  <exposure durationMs="100" after="black"/>
-  <responses><key response="left" key="Left"/><key response="right" key="Right"/></responses>
-  <seed value="9"/>)"
-      << extra << R"(
-</depthcue-protocol>
-)";
-  return path.string();
+// Two sequential trials of `controller` with `parameters` on the bundled 2D monitor; no model
+// observer.
+depthcue::test::ProtocolXml
+validateXml(const std::string& controller,
+            const std::vector<std::pair<std::string, std::string>>& parameters = {}) {
+  return depthcue::test::ProtocolXml{}
+      .experiment(controller, parameters)
+      .display(kDisplays + "monitor-2d.xml")
+      .drop("conditions")
+      .design("2", "sequential")
+      .set("exposure", "durationMs", "100")
+      .set("seed", "value", "9")
+      .modelObservers({});
 }
 
 } // namespace
@@ -80,9 +78,12 @@ TEST_CASE("validate estimates the session's length from exposures and answer tim
 }
 
 TEST_CASE("validate reports a protocol error with its location and exit code 2") {
+  const depthcue::test::TempDir dir("validate-bad");
   const std::string path =
-      writeProtocol("depthcue_validate_bad.xml",
-                    R"(<experiment controller="depth-discrimination"/>)", R"(<seed value="1"/>)");
+      validateXml("depth-discrimination")
+          .put(depthcue::test::verbatimElement("seed", R"(<seed value="9"/><seed value="1"/>)"))
+          .writeTo(dir.path() / "depthcue_validate_bad.xml")
+          .string();
   const auto r = runDepthcue({"validate", path});
   CHECK(r.exitCode == 2);
   CHECK(r.err ==
@@ -90,17 +91,17 @@ TEST_CASE("validate reports a protocol error with its location and exit code 2")
 }
 
 TEST_CASE("validate checks the experiment parameters through the named controller") {
+  const depthcue::test::TempDir dir("validate-controller");
   const std::string unknown =
-      writeProtocol("depthcue_validate_controller.xml", R"(<experiment controller="lines"/>)");
+      validateXml("lines").writeTo(dir.path() / "depthcue_validate_controller.xml").string();
   const auto r = runDepthcue({"validate", unknown});
   CHECK(r.exitCode == 2);
-  // Located at <experiment> (line 2, column 3 of the file writeProtocol writes).
+  // Located at <experiment> (line 2, column 3 of the file validateXml writes).
   CHECK(r.err == unknown + ":2:3: unknown experiment controller 'lines' (known: rotating-cylinder, "
                            "focus-squares, depth-discrimination, branch-counting)\n");
-  const std::string missing = writeProtocol("depthcue_validate_parameter.xml",
-                                            R"(<experiment controller="depth-discrimination">
-    <parameter name="baseSizeMm" value="-4"/>
-  </experiment>)");
+  const std::string missing = validateXml("depth-discrimination", {{"baseSizeMm", "-4"}})
+                                  .writeTo(dir.path() / "depthcue_validate_parameter.xml")
+                                  .string();
   const auto m = runDepthcue({"validate", missing});
   CHECK(m.exitCode == 2);
   CHECK_THAT(m.err, Catch::StartsWith(missing + ":3:5: parameter 'baseSizeMm': "));

@@ -1,8 +1,8 @@
 #include "depthcue/core/sha256.hpp"
+#include "temp_files.hpp"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 using namespace depthcue;
@@ -30,11 +30,8 @@ TEST_CASE("SHA-256 of one million 'a' matches FIPS 180-2 B.3, fed whole or in pi
 
 TEST_CASE("SHA-256 of the empty input and of a file") {
   CHECK(sha256Hex("") == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
-  const auto path = std::filesystem::temp_directory_path() / "depthcue_sha256_test.txt";
-  {
-    std::ofstream out(path, std::ios::binary);
-    out << "abc";
-  }
+  const depthcue::test::TempDir dir("sha256");
+  const std::filesystem::path path = dir.write("depthcue_sha256_test.txt", "abc");
   CHECK(sha256FileHex(path) == "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
   std::filesystem::remove(path);
   CHECK_THROWS_WITH(sha256FileHex(path),

@@ -1,10 +1,11 @@
 // The experimenter console as an experimenter uses it: a real Qt Widgets window and a real
 // subject window under Xvfb, answers typed through the X server.
 
+#include "file_bytes.hpp"
 #include "gui_fixtures.hpp"
+#include "model_session.hpp"
 #include "session_fixtures.hpp"
 
-#include "depthcue/core/sha256.hpp"
 #include "depthcue/experiments/session.hpp"
 #include "depthcue/experiments/session_setup.hpp"
 #include "depthcue/gui/console_window.hpp"
@@ -15,7 +16,6 @@
 #include <QScreen>
 #include <catch2/catch.hpp>
 #include <fstream>
-#include <sstream>
 
 using namespace depthcue;
 namespace fs = std::filesystem;
@@ -24,7 +24,7 @@ namespace {
 
 const fs::path kSource(DEPTHCUE_SOURCE_DIR);
 const fs::path kDemo = kSource / "protocols" / "experiments" / "demo.xml";
-const fs::path kSmall = kSource / "tests" / "gui" / "data" / "monitor-small.xml";
+const fs::path kSmall = test::guiDisplay("monitor-small.xml");
 
 // The console's Analyze through the real command line binary (the console in `depthcue
 // console` calls the same command in-process).
@@ -56,10 +56,7 @@ gui::ConsoleServices services() {
 
 // The text of a bundled protocol.
 std::string bundled(const std::string& name) {
-  std::ifstream in(kSource / "protocols" / "experiments" / name);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return test::readBytes(kSource / "protocols" / "experiments" / name);
 }
 
 // `xml` as <dir>/experiments/<name> in the bundled layout (the display files it names in
@@ -82,10 +79,10 @@ void saveScreenshot(QWidget& widget, const std::string& name) {
 
 TEST_CASE("the console shows a broken protocol's error at its file, line and column", "[gui]") {
   test::guiApplication();
-  test::Dir dir("console-broken");
+  test::TempDir dir("gui-console-broken");
   std::string xml = bundled("demo.xml");
   xml.replace(xml.find(R"(repetitions="6")"), 15, R"(repetitions="six")");
-  const fs::path broken = writeProtocol(dir.path, "broken.xml", xml);
+  const fs::path broken = writeProtocol(dir.path(), "broken.xml", xml);
 
   gui::ConsoleWindow console(services());
   console.show();
@@ -118,21 +115,15 @@ TEST_CASE("the console runs a session end to end, refuses an existing subject un
           "and resumes a session aborted in the subject window",
           "[gui]") {
   test::guiApplication();
-  test::Dir dir("console-session");
-  const protocols::Protocol protocol = protocols::loadProtocol(kDemo).withDisplay(
-      protocols::loadDisplay(kSmall), sha256FileHex(kSmall));
-  const auto controller = experiments::configuredController(protocol);
-  test::Dir reference("console-reference");
-  test::ScriptedObserver scripted;
-  experiments::SessionOptions referenceOptions;
-  referenceOptions.subjectId = "S01";
-  referenceOptions.outDir = reference.path;
+  test::TempDir dir("gui-console-session");
+  const protocols::Protocol protocol = experiments::loadProtocolOn(kDemo.string(), kSmall.string());
+  test::TempDir reference("gui-console-reference");
   const experiments::SessionResult expected =
-      experiments::runSession(protocol, *controller, scripted, referenceOptions);
+      test::runScriptedHeadless(protocol, test::newSession("S01", reference.path()));
 
   gui::ConsoleWindow console(services());
   console.show();
-  console.setOutputFolder(QString::fromStdString(dir.path.string()));
+  console.setOutputFolder(QString::fromStdString(dir.path().string()));
   console.setDisplayFile(QString::fromStdString(kSmall.string()));
   console.loadProtocol(QString::fromStdString(kDemo.string()));
   REQUIRE(console.protocolValid());
@@ -153,7 +144,7 @@ TEST_CASE("the console runs a session end to end, refuses an existing subject un
   }
   CHECK(aborted);
   CHECK_THAT(console.summaryText().toStdString(), Catch::StartsWith("aborted after 4 trial(s)"));
-  const fs::path file = dir.path / "demo_S01.csv";
+  const fs::path file = dir.path() / "demo_S01.csv";
   REQUIRE(fs::exists(file));
 
   // The same subject again: refused unless resumed; the next free ID is suggested.
@@ -199,7 +190,7 @@ TEST_CASE("the console runs a session end to end, refuses an existing subject un
 TEST_CASE("the console follows a model observer's staircase session live in the subject window",
           "[gui]") {
   test::guiApplication();
-  test::Dir dir("console-staircase");
+  test::TempDir dir("gui-console-staircase");
   std::string xml = bundled("depth_discrimination_staircase.xml");
   // Short: 50 ms exposures, at most 15 trials a track.
   xml.replace(xml.find(R"(durationMs="4000")"), 17, R"(durationMs="50")");
@@ -207,11 +198,11 @@ TEST_CASE("the console follows a model observer's staircase session live in the 
        at = xml.find(R"(maxTrials="60")")) {
     xml.replace(at, 14, R"(maxTrials="15")");
   }
-  const fs::path protocol = writeProtocol(dir.path, "staircase.xml", xml);
+  const fs::path protocol = writeProtocol(dir.path(), "staircase.xml", xml);
 
   gui::ConsoleWindow console(services());
   console.show();
-  console.setOutputFolder(QString::fromStdString((dir.path / "results").string()));
+  console.setOutputFolder(QString::fromStdString((dir.path() / "results").string()));
   console.setDisplayFile(QString::fromStdString(kSmall.string()));
   console.loadProtocol(QString::fromStdString(protocol.string()));
   REQUIRE(console.protocolValid());

@@ -6,6 +6,8 @@
 // with a deadline.
 
 #include "depthcue/experiments/observer.hpp"
+#include "depthcue/experiments/session.hpp"
+#include "depthcue/experiments/session_setup.hpp"
 #include "depthcue/gui/human_session.hpp"
 
 #include <QApplication>
@@ -18,7 +20,6 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
 
 namespace depthcue::test {
 
@@ -112,17 +113,18 @@ public:
   }
 };
 
-// A scratch folder, removed afterwards.
-struct Dir {
-  std::filesystem::path path;
-  explicit Dir(const std::string& name)
-      : path(std::filesystem::temp_directory_path() /
-             ("depthcue-gui-" + name + "-" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path);
-    std::filesystem::create_directories(path);
-  }
-  ~Dir() { std::filesystem::remove_all(path); }
-};
+// The scripted answers' session run headless: what a person's session given them must record.
+inline experiments::SessionResult runScriptedHeadless(const protocols::Protocol& protocol,
+                                                      const experiments::SessionOptions& options) {
+  ScriptedObserver scripted;
+  return experiments::runSession(protocol, *experiments::configuredController(protocol), scripted,
+                                 options);
+}
+
+// The small test displays of the [gui] tests (tests/gui/data).
+inline std::filesystem::path guiDisplay(const std::string& file) {
+  return std::filesystem::path(DEPTHCUE_SOURCE_DIR) / "tests" / "gui" / "data" / file;
+}
 
 // Answers every screen with the continue key and every trial as scriptedResponse does, through
 // the X server, until the session ends or `stopAfter` trials are recorded (then Escape, A).

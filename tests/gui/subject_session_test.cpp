@@ -3,9 +3,9 @@
 // session that got the same answers from a scripted observer through the same SessionRunner.
 
 #include "gui_fixtures.hpp"
+#include "model_session.hpp"
 #include "session_fixtures.hpp"
 
-#include "depthcue/core/sha256.hpp"
 #include "depthcue/experiments/controller.hpp"
 #include "depthcue/experiments/session.hpp"
 #include "depthcue/experiments/session_setup.hpp"
@@ -25,20 +25,25 @@
 using namespace depthcue;
 namespace fs = std::filesystem;
 
-using test::Dir;
-using test::ScriptedObserver;
-using test::scriptedResponse;
+using test::newSession;
+using test::readBytes;
+using test::runScriptedHeadless;
 using test::ScriptedSubject;
+using test::TempDir;
 
 namespace {
 
 const fs::path kSource(DEPTHCUE_SOURCE_DIR);
 const fs::path kDemo = kSource / "protocols" / "experiments" / "demo.xml";
 
+// The bundled protocol `name` on the test display `displayFile` (tests/gui/data).
+protocols::Protocol bundledOn(const std::string& name, const std::string& displayFile) {
+  return experiments::loadProtocolOn((kSource / "protocols" / "experiments" / name).string(),
+                                     test::guiDisplay(displayFile).string());
+}
+
 protocols::Protocol demoOn(const std::string& displayFile) {
-  const fs::path display = kSource / "tests" / "gui" / "data" / displayFile;
-  return protocols::loadProtocol(kDemo).withDisplay(protocols::loadDisplay(display),
-                                                    sha256FileHex(display));
+  return bundledOn("demo.xml", displayFile);
 }
 
 gui::SubjectWindowOptions fullScreen(gui::LightFieldView view = gui::LightFieldView::Framelets) {
@@ -46,13 +51,6 @@ gui::SubjectWindowOptions fullScreen(gui::LightFieldView view = gui::LightFieldV
   options.fullScreen = true; // covers the screen: the pointer, and so the keyboard, is in it
   options.lightField = view;
   options.captureFrames = true;
-  return options;
-}
-
-experiments::SessionOptions sessionIn(const fs::path& dir, const std::string& subject) {
-  experiments::SessionOptions options;
-  options.subjectId = subject;
-  options.outDir = dir;
   return options;
 }
 
@@ -86,12 +84,36 @@ int maxDifference(const renderer::Image8& a, const renderer::Image8& b) {
   return worst;
 }
 
-// The scripted answers' session run headless: what the person's session must record.
-experiments::SessionResult scriptedHeadless(const protocols::Protocol& protocol,
-                                            const experiments::Controller& controller,
-                                            const experiments::SessionOptions& options) {
-  ScriptedObserver scripted;
-  return experiments::runSession(protocol, controller, scripted, options);
+// The scripted answers' session run headless, in a folder of its own: what a person's session
+// given the same answers must record.
+struct HeadlessReference {
+  HeadlessReference(const protocols::Protocol& protocol, const std::string& subject)
+      : dir("gui-headless-" + subject),
+        result(runScriptedHeadless(protocol, newSession(subject, dir.path()))) {}
+  TempDir dir;
+  experiments::SessionResult result;
+};
+
+// How a person's session in a subject window ended.
+struct WindowRun {
+  bool aborted = false;
+  std::exception_ptr failure;
+  experiments::SessionResult result;
+};
+
+// A person's session of `options` in a full-screen subject window, answered by a
+// ScriptedSubject to its end (within `timeoutS`).
+WindowRun runScriptedWindow(const protocols::Protocol& protocol,
+                            const experiments::SessionOptions& options, gui::LightFieldView view,
+                            double timeoutS) {
+  const auto controller = experiments::configuredController(protocol);
+  gui::SubjectWindow window(protocol.display(), fullScreen(view));
+  window.open();
+  gui::HumanSession session(protocol, *controller, options, window);
+  ScriptedSubject subject(session, protocol);
+  session.start();
+  REQUIRE(test::pumpUntil([&] { return subject.ended; }, timeoutS));
+  return {subject.aborted, session.failure(), session.result()};
 }
 
 } // namespace
@@ -101,26 +123,19 @@ TEST_CASE("a person's session of demo.xml in the subject window records what the
           "[gui]") {
   test::guiApplication();
   const protocols::Protocol protocol = demoOn("monitor-small.xml");
-  const auto controller = experiments::configuredController(protocol);
+  const HeadlessReference reference(protocol, "S1");
 
-  Dir headless("headless");
-  const experiments::SessionResult reference =
-      scriptedHeadless(protocol, *controller, sessionIn(headless.path, "S1"));
+  TempDir human("gui-human");
+  const WindowRun run = runScriptedWindow(protocol, newSession("S1", human.path()),
+                                          gui::LightFieldView::Framelets, 300.0);
+  CHECK_FALSE(run.aborted);
+  CHECK_FALSE(run.failure);
 
-  Dir human("human");
-  gui::SubjectWindow window(protocol.display(), fullScreen());
-  window.open();
-  gui::HumanSession session(protocol, *controller, sessionIn(human.path, "S1"), window);
-  ScriptedSubject subject(session, protocol);
-  session.start();
-  REQUIRE(test::pumpUntil([&] { return subject.ended; }, 300.0));
-  CHECK_FALSE(subject.aborted);
-  CHECK_FALSE(session.failure());
-
-  const fs::path file = session.result().resultsFile;
-  CHECK(file.filename() == reference.resultsFile.filename());
+  const fs::path file = run.result.resultsFile;
+  CHECK(file.filename() == reference.result.resultsFile.filename());
   const auto guiRows = test::rowsWithout(file, test::measuredColumns());
-  const auto headlessRows = test::rowsWithout(reference.resultsFile, test::measuredColumns());
+  const auto headlessRows =
+      test::rowsWithout(reference.result.resultsFile, test::measuredColumns());
   REQUIRE(guiRows.size() == 24);
   CHECK(guiRows == headlessRows);
 
@@ -142,12 +157,12 @@ TEST_CASE("a person's session of demo.xml in the subject window records what the
     CHECK(row[col("early_responses")] == "0");
   }
   // The headless session measured none of it.
-  const results::SessionFileContents virtualRows = results::readSessionFile(reference.resultsFile);
+  const results::SessionFileContents virtualRows =
+      results::readSessionFile(reference.result.resultsFile);
   CHECK(virtualRows.rows.front()[col("onset_s")].empty());
   CHECK(virtualRows.rows.front()[col("frames_dropped")].empty());
 
-  std::ifstream sidecar(results::sidecarPath(file));
-  const std::string json((std::istreambuf_iterator<char>(sidecar)), {});
+  const std::string json = readBytes(results::sidecarPath(file));
   CHECK_THAT(json, Catch::Contains("\"clock\": \"std::chrono::steady_clock (CLOCK_MONOTONIC)"));
   CHECK_THAT(json,
              Catch::Contains(
@@ -171,8 +186,7 @@ TEST_CASE("the subject window shows the pixels the headless renderer draws, per 
     INFO(c.shot);
     const protocols::Protocol protocol =
         c.display.empty() ? protocols::loadProtocol(kDemo) : demoOn(c.display);
-    const auto controller = experiments::makeController(protocol.controller());
-    controller->configure(protocol);
+    const auto controller = experiments::configuredController(protocol);
     const experiments::TrialPlan plan = experiments::planTrials(protocol, 1);
     const experiments::RegeneratedTrial trial =
         experiments::regenerateTrial(*controller, plan, plan.trials.front(), std::nullopt);
@@ -225,15 +239,13 @@ TEST_CASE("Escape pauses with a menu, abort keeps every answer, and the session 
   const protocols::Protocol protocol = demoOn("stereo-small.xml");
   const auto controller = experiments::configuredController(protocol);
   // The uninterrupted reference first: EGL cannot be made current while a window's context is.
-  Dir headless("abort-headless");
-  const experiments::SessionResult reference =
-      scriptedHeadless(protocol, *controller, sessionIn(headless.path, "S2"));
-  Dir dir("abort");
+  const HeadlessReference reference(protocol, "S2");
+  TempDir dir("gui-abort");
   fs::path file;
   {
     gui::SubjectWindow window(protocol.display(), fullScreen());
     window.open();
-    gui::HumanSession session(protocol, *controller, sessionIn(dir.path, "S2"), window);
+    gui::HumanSession session(protocol, *controller, newSession("S2", dir.path()), window);
     ScriptedSubject subject(session, protocol, 5);
     bool sawPause = false;
     QObject::connect(&session, &gui::HumanSession::pausedChanged, [&](bool paused) {
@@ -259,39 +271,30 @@ TEST_CASE("Escape pauses with a menu, abort keeps every answer, and the session 
     CHECK(session.result().rowsWritten == 5);
     file = session.result().resultsFile;
   }
-  std::ifstream sidecar(results::sidecarPath(file));
-  const std::string json((std::istreambuf_iterator<char>(sidecar)), {});
+  const std::string json = readBytes(results::sidecarPath(file));
   CHECK_THAT(json, Catch::Contains("\"status\": \"aborted\""));
 
   // Resume from the file: the remaining trials, then the whole equals one uninterrupted run.
-  gui::SubjectWindow window(protocol.display(), fullScreen());
-  window.open();
-  experiments::SessionOptions resume = sessionIn(dir.path, "S2");
+  experiments::SessionOptions resume = newSession("S2", dir.path());
   resume.resumeFile = file;
-  gui::HumanSession session(protocol, *controller, resume, window);
-  ScriptedSubject subject(session, protocol);
-  session.start();
-  REQUIRE(test::pumpUntil([&] { return subject.ended; }, 300.0));
-  CHECK_FALSE(subject.aborted);
-  CHECK(session.result().rowsResumed == 5);
-  CHECK(session.result().rowsWritten == 19);
+  const WindowRun run = runScriptedWindow(protocol, resume, gui::LightFieldView::Framelets, 300.0);
+  CHECK_FALSE(run.aborted);
+  CHECK(run.result.rowsResumed == 5);
+  CHECK(run.result.rowsWritten == 19);
   CHECK(test::rowsWithout(file, test::measuredColumns()) ==
-        test::rowsWithout(reference.resultsFile, test::measuredColumns()));
+        test::rowsWithout(reference.result.resultsFile, test::measuredColumns()));
 }
 
 TEST_CASE("branch counting on the 2D monitor: a typed count with Backspace and Enter, and the "
           "mouse rotation logged in the row",
           "[gui]") {
   test::guiApplication();
-  const fs::path display = kSource / "tests" / "gui" / "data" / "monitor-small.xml";
-  const protocols::Protocol protocol =
-      protocols::loadProtocol(kSource / "protocols" / "experiments" / "branch_counting.xml")
-          .withDisplay(protocols::loadDisplay(display), sha256FileHex(display));
+  const protocols::Protocol protocol = bundledOn("branch_counting.xml", "monitor-small.xml");
   const auto controller = experiments::configuredController(protocol);
-  Dir dir("branches");
+  TempDir dir("gui-branches");
   gui::SubjectWindow window(protocol.display(), fullScreen());
   window.open();
-  gui::HumanSession session(protocol, *controller, sessionIn(dir.path, "S3"), window);
+  gui::HumanSession session(protocol, *controller, newSession("S3", dir.path()), window);
   test::XKeyboard input;
   std::vector<gui::TrialReport> reports;
   bool ended = false;
@@ -386,23 +389,15 @@ TEST_CASE("a person's session of demo.xml on the light field's pilot view record
           "[gui]") {
   test::guiApplication();
   const protocols::Protocol protocol = protocols::loadProtocol(kDemo); // the 96-projector display
-  const auto controller = experiments::configuredController(protocol);
-  Dir headless("pilot-headless");
-  const experiments::SessionResult reference =
-      scriptedHeadless(protocol, *controller, sessionIn(headless.path, "S4"));
+  const HeadlessReference reference(protocol, "S4");
 
-  Dir human("pilot");
-  gui::SubjectWindow window(protocol.display(), fullScreen(gui::LightFieldView::Pilot));
-  window.open();
-  gui::HumanSession session(protocol, *controller, sessionIn(human.path, "S4"), window);
-  ScriptedSubject subject(session, protocol);
-  session.start();
-  REQUIRE(test::pumpUntil([&] { return subject.ended; }, 600.0));
-  CHECK_FALSE(subject.aborted);
-  CHECK(test::rowsWithout(session.result().resultsFile, test::measuredColumns()) ==
-        test::rowsWithout(reference.resultsFile, test::measuredColumns()));
-  const results::SessionFileContents contents =
-      results::readSessionFile(session.result().resultsFile);
+  TempDir human("gui-pilot");
+  const WindowRun run = runScriptedWindow(protocol, newSession("S4", human.path()),
+                                          gui::LightFieldView::Pilot, 600.0);
+  CHECK_FALSE(run.aborted);
+  CHECK(test::rowsWithout(run.result.resultsFile, test::measuredColumns()) ==
+        test::rowsWithout(reference.result.resultsFile, test::measuredColumns()));
+  const results::SessionFileContents contents = results::readSessionFile(run.result.resultsFile);
   const std::size_t onset = results::columnPosition(contents.header, "onset_s");
   const std::size_t rt = results::columnPosition(contents.header, "reaction_time_ms");
   for (const auto& row : contents.rows) {
@@ -413,15 +408,12 @@ TEST_CASE("a person's session of demo.xml on the light field's pilot view record
 
 TEST_CASE("focus squares: the experimenter types each photograph's camera focus setting", "[gui]") {
   test::guiApplication();
-  const fs::path display = kSource / "tests" / "gui" / "data" / "monitor-small.xml";
-  const protocols::Protocol protocol =
-      protocols::loadProtocol(kSource / "protocols" / "experiments" / "focus_squares.xml")
-          .withDisplay(protocols::loadDisplay(display), sha256FileHex(display));
+  const protocols::Protocol protocol = bundledOn("focus_squares.xml", "monitor-small.xml");
   const auto controller = experiments::configuredController(protocol);
-  Dir dir("focus");
+  TempDir dir("gui-focus");
   gui::SubjectWindow window(protocol.display(), fullScreen());
   window.open();
-  gui::HumanSession session(protocol, *controller, sessionIn(dir.path, "S5"), window);
+  gui::HumanSession session(protocol, *controller, newSession("S5", dir.path()), window);
   test::XKeyboard input;
   const std::vector<std::vector<std::string>> typed = {
       {"5", "4", "0"}, {"6", "0", "0", "period", "5"}, {"6", "minus", "BackSpace", "6", "0"}};
@@ -470,13 +462,12 @@ TEST_CASE("focus squares: the experimenter types each photograph's camera focus 
 TEST_CASE("a light field with two outputs opens a window per output, each showing its framelets",
           "[gui]") {
   test::guiApplication();
-  std::ifstream in(kSource / "protocols" / "displays" / "holovizio-96.xml");
-  std::string xml((std::istreambuf_iterator<char>(in)), {});
+  std::string xml = readBytes(kSource / "protocols" / "displays" / "holovizio-96.xml");
   xml.replace(xml.find("</depthcue-display>"), 19,
               "  <outputs><output framelets=\"0 1 2\"/><output framelets=\"3 4 5\"/></outputs>\n"
               "</depthcue-display>");
-  Dir dir("outputs");
-  const fs::path display = dir.path / "two-outputs.xml";
+  TempDir dir("gui-outputs");
+  const fs::path display = dir.path() / "two-outputs.xml";
   std::ofstream(display) << xml;
   const protocols::Protocol protocol =
       experiments::loadProtocolOn(kDemo.string(), display.string());
@@ -515,11 +506,11 @@ TEST_CASE("closing the subject window mid-session aborts it with every answer ke
   test::guiApplication();
   const protocols::Protocol protocol = demoOn("monitor-small.xml");
   const auto controller = experiments::configuredController(protocol);
-  Dir dir("close");
+  TempDir dir("gui-close");
   {
     gui::SubjectWindow window(protocol.display(), fullScreen());
     window.open();
-    gui::HumanSession session(protocol, *controller, sessionIn(dir.path, "S6"), window);
+    gui::HumanSession session(protocol, *controller, newSession("S6", dir.path()), window);
     ScriptedSubject subject(session, protocol);
     bool closed = false;
     QObject::connect(&session, &gui::HumanSession::trialRecorded, [&](const gui::TrialReport& r) {
@@ -537,10 +528,10 @@ TEST_CASE("closing the subject window mid-session aborts it with every answer ke
     CHECK(session.result().rowsWritten <= 4); // the trial on screen at the close may finish
   }
   // A session stopped on its end screen (Escape, A) has every trial: it is complete.
-  Dir whole("end-screen");
+  TempDir whole("gui-end-screen");
   gui::SubjectWindow window(protocol.display(), fullScreen());
   window.open();
-  gui::HumanSession session(protocol, *controller, sessionIn(whole.path, "S7"), window);
+  gui::HumanSession session(protocol, *controller, newSession("S7", whole.path()), window);
   test::XKeyboard keyboard;
   bool ended = false;
   bool aborted = true;
@@ -569,8 +560,7 @@ TEST_CASE("closing the subject window mid-session aborts it with every answer ke
   REQUIRE(test::pumpUntil([&] { return ended; }, 60.0));
   CHECK_FALSE(aborted);
   CHECK(session.result().rowsWritten == 24);
-  std::ifstream sidecar(results::sidecarPath(session.result().resultsFile));
-  const std::string json((std::istreambuf_iterator<char>(sidecar)), {});
+  const std::string json = readBytes(results::sidecarPath(session.result().resultsFile));
   CHECK_THAT(json, Catch::Contains("\"status\": \"complete\""));
   CHECK_THAT(json, Catch::Contains("; 2D monitor\""));
 }

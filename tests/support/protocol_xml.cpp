@@ -204,19 +204,14 @@ ProtocolXml& ProtocolXml::levels(const std::string& factor,
 }
 
 ProtocolXml& ProtocolXml::design(const std::string& repetitions, const std::string& order) {
-  if (findChild(root_, "adaptive") != root_.children.end()) {
-    drop("adaptive");
-  }
+  removeAll("adaptive");
   return put(XmlElement("design", {{"repetitions", repetitions}, {"order", order}}));
 }
 
 ProtocolXml& ProtocolXml::adaptive(const std::string& interleave,
                                    const std::vector<std::string>& tracks) {
-  for (const char* replaced : {"design", "conditions"}) {
-    if (findChild(root_, replaced) != root_.children.end()) {
-      drop(replaced);
-    }
-  }
+  removeAll("design");
+  removeAll("conditions");
   XmlElement a = XmlElement("adaptive", {{"interleave", interleave}});
   for (const std::string& track : tracks) {
     a.add(verbatimElement("track", track));
@@ -225,9 +220,13 @@ ProtocolXml& ProtocolXml::adaptive(const std::string& interleave,
 }
 
 ProtocolXml& ProtocolXml::modelObservers(const std::vector<XmlElement>& observers) {
-  std::erase_if(root_.children, [](const XmlElement& c) { return c.name == "model-observer"; });
+  removeAll("model-observer");
   root_.children.insert(root_.children.end(), observers.begin(), observers.end());
   return *this;
+}
+
+void ProtocolXml::removeAll(const std::string& name) {
+  std::erase_if(root_.children, [&](const XmlElement& c) { return c.name == name; });
 }
 
 std::string ProtocolXml::text() const {

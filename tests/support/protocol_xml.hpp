@@ -39,8 +39,7 @@ struct XmlElement {
   XmlElement& add(XmlElement child);
   // The first child named `childName`; throws std::invalid_argument where there is none.
   XmlElement& child(const std::string& childName);
-  // The element's lines, indented by two spaces a level, each ending in '\n' (none for an
-  // element written inline).
+  // The element's lines at `depth` (two spaces of indent a level), each ending in '\n'.
   std::string text(int depth) const;
 };
 
@@ -92,6 +91,9 @@ public:
   std::filesystem::path writeTo(const std::filesystem::path& file) const;
 
 private:
+  // Removes the root's children named `name`, if any.
+  void removeAll(const std::string& name);
+
   XmlElement root_;
 };
 
