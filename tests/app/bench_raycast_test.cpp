@@ -53,8 +53,7 @@ TEST_CASE("bench raycast names a volume file that does not exist") {
       {{"bench", "raycast", "--mode", "mip"},
        "depthcue bench: --volume FILE (or generated:N) is required"},
       {{"bench", "raycast", "--volume", "generated:4"},
-       "depthcue bench: --volume 'generated:4': expected generated:N with N in [8, "
-       "1024]"},
+       "depthcue bench: --volume 'generated:4': expected generated:N with N in [8, 1024]"},
   });
 }
 
@@ -79,13 +78,11 @@ TEST_CASE("bench table rejects a bad frame count and a missing volume file") {
 }
 
 TEST_CASE("bench display rejects a frame count out of range, even one that overflows an int") {
+  const std::string outOfRange = "depthcue bench: --frames must be between 1 and 1000";
   checkOneLineErrors({
-      {{"bench", "display", "--frames", "0"},
-       "depthcue bench: --frames must be between 1 and 1000"},
-      {{"bench", "display", "--frames", "1001"},
-       "depthcue bench: --frames must be between 1 and 1000"},
+      {{"bench", "display", "--frames", "0"}, outOfRange},
+      {{"bench", "display", "--frames", "1001"}, outOfRange},
       // 2^32 + 5 would be 5 after a cast to int: checked before any narrowing.
-      {{"bench", "display", "--frames", "4294967301"},
-       "depthcue bench: --frames must be between 1 and 1000"},
+      {{"bench", "display", "--frames", "4294967301"}, outOfRange},
   });
 }

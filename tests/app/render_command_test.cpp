@@ -12,13 +12,11 @@
 #include <vector>
 
 using depthcue::test::runDepthcue;
+using depthcue::test::runDepthcueOk;
+using depthcue::test::SmallMonitorDir;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct RenderDir : depthcue::test::SmallMonitorDir {
-  explicit RenderDir(const std::string& name) : SmallMonitorDir("render-" + name) {}
-};
 
 // The render tests' protocol without its design: its model observers answer on the 2D monitor
 // and on the light field alike.
@@ -46,6 +44,15 @@ depthcue::test::ProtocolXml adaptiveXml() {
           {R"(<staircase id="s" parameter="depthMm" start="30" up="1" down="1" stepSizes="5" min="1" max="100" maxTrials="4" thresholdReversals="1"/>)"});
 }
 
+// Runs `depthcue run PROTOCOL --subject SUBJECT --out <dir>/out`, which must succeed; returns
+// <dir>/out/<csvName>, the session file it writes.
+fs::path sessionFile(const SmallMonitorDir& dir, const fs::path& protocol,
+                     const std::string& subject, const std::string& csvName) {
+  runDepthcueOk(
+      {"run", protocol.string(), "--subject", subject, "--out", (dir.path() / "out").string()});
+  return dir.path() / "out" / csvName;
+}
+
 std::string digestOfRow(const fs::path& csv, std::size_t trial) {
   const depthcue::results::Table t = depthcue::results::readCsvFile(csv);
   for (std::size_t r = 0; r < t.rowCount(); ++r) {
@@ -59,12 +66,9 @@ std::string digestOfRow(const fs::path& csv, std::size_t trial) {
 } // namespace
 
 TEST_CASE("render reproduces the stimulus digest of a session's row", "[gl]") {
-  RenderDir dir("digest");
+  const SmallMonitorDir dir("render-digest");
   const fs::path protocol = fixedXml().writeTo(dir.path() / "fixed.xml");
-  const auto run = runDepthcue(
-      {"run", protocol.string(), "--subject", "S02", "--out", (dir.path() / "out").string()});
-  REQUIRE(run.exitCode == 0);
-  const fs::path csv = dir.path() / "out" / "fixed_S02.csv";
+  const fs::path csv = sessionFile(dir, protocol, "S02", "fixed_S02.csv");
   for (std::size_t trial : {0u, 3u}) {
     const std::string digest = digestOfRow(csv, trial);
     REQUIRE(digest.size() == 16);
@@ -86,16 +90,11 @@ TEST_CASE("render reproduces the stimulus digest of a session's row", "[gl]") {
 }
 
 TEST_CASE("render re-renders an adaptive trial at the level its session recorded", "[gl]") {
-  RenderDir dir("adaptive");
+  const SmallMonitorDir dir("render-adaptive");
   const fs::path protocol = adaptiveXml().writeTo(dir.path() / "stair.xml");
-  REQUIRE(runDepthcue({"run", protocol.string(), "--subject", "S01", "--out",
-                       (dir.path() / "out").string()})
-              .exitCode == 0);
-  const fs::path csv = dir.path() / "out" / "stair_S01.csv";
-  const auto r = runDepthcue({"render", protocol.string(), "--trial", "3", "--results",
-                              csv.string(), "--out", (dir.path() / "r").string()});
-  INFO(r.err);
-  REQUIRE(r.exitCode == 0);
+  const fs::path csv = sessionFile(dir, protocol, "S01", "stair_S01.csv");
+  const auto r = runDepthcueOk({"render", protocol.string(), "--trial", "3", "--results",
+                                csv.string(), "--out", (dir.path() / "r").string()});
   CHECK(r.out.find("digest " + digestOfRow(csv, 3) + "\n") != std::string::npos);
   const auto noLevel = runDepthcue({"render", protocol.string(), "--trial", "3", "--subject", "S01",
                                     "--out", (dir.path() / "r").string()});
@@ -107,14 +106,12 @@ TEST_CASE("render re-renders an adaptive trial at the level its session recorded
 TEST_CASE("render of a light field trial writes every view, the framelets and the simulator's "
           "image",
           "[gl]") {
-  RenderDir dir("lightfield");
+  const SmallMonitorDir dir("render-lightfield");
   const fs::path protocol =
       fixedXml(std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/displays/holovizio-96.xml")
           .writeTo(dir.path() / "lf.xml");
-  const auto r = runDepthcue({"render", protocol.string(), "--trial", "1", "--subject", "S01",
-                              "--out", (dir.path() / "r").string()});
-  INFO(r.err);
-  REQUIRE(r.exitCode == 0);
+  const auto r = runDepthcueOk({"render", protocol.string(), "--trial", "1", "--subject", "S01",
+                                "--out", (dir.path() / "r").string()});
   CHECK(fs::exists(dir.path() / "r" / "views" / "view_000.png"));
   CHECK(fs::exists(dir.path() / "r" / "views" / "view_095.png"));
   CHECK_FALSE(fs::exists(dir.path() / "r" / "views" / "view_096.png"));
@@ -123,7 +120,7 @@ TEST_CASE("render of a light field trial writes every view, the framelets and th
 }
 
 TEST_CASE("render reports every usage and input error in one line") {
-  RenderDir dir("errors");
+  const SmallMonitorDir dir("render-errors");
   const std::string p = fixedXml().writeTo(dir.path() / "fixed.xml").string();
   const std::string out = (dir.path() / "r").string();
   const auto check = depthcue::test::checkOneLineError;
@@ -167,26 +164,22 @@ TEST_CASE("render reports every usage and input error in one line") {
 }
 
 TEST_CASE("the rotating cylinder's frames follow time while its digest stays", "[gl]") {
-  RenderDir dir("cylinder");
-  const fs::path protocol = dir.path() / "cyl.xml";
+  const SmallMonitorDir dir("render-cylinder");
   using depthcue::test::XmlElement;
-  depthcue::test::ProtocolXml{}
-      .name("cylinder test")
-      .experiment("rotating-cylinder", {{"speedDegPerS", "90"}, {"volumeSize", "16"}})
-      .display("small.xml")
-      .levels("rendering", {"xray", "mip"})
-      .design("1", "sequential")
-      .set("exposure", "durationMs", "50")
-      .set("seed", "value", "8")
-      .modelObservers({depthcue::test::modelObserver("monitor-2d", "1",
-                                                     XmlElement{"accuracy", {{"pCorrect", "0.56"}}},
-                                                     depthcue::test::reactionTime("900", "0.3"))})
-      .writeTo(protocol);
-  const auto run = runDepthcue(
-      {"run", protocol.string(), "--subject", "1", "--out", (dir.path() / "out").string()});
-  INFO(run.err);
-  REQUIRE(run.exitCode == 0);
-  const fs::path csv = dir.path() / "out" / "cyl_1.csv";
+  const fs::path protocol =
+      depthcue::test::ProtocolXml{}
+          .name("cylinder test")
+          .experiment("rotating-cylinder", {{"speedDegPerS", "90"}, {"volumeSize", "16"}})
+          .display("small.xml")
+          .levels("rendering", {"xray", "mip"})
+          .design("1", "sequential")
+          .set("exposure", "durationMs", "50")
+          .set("seed", "value", "8")
+          .modelObservers({depthcue::test::modelObserver(
+              "monitor-2d", "1", XmlElement{"accuracy", {{"pCorrect", "0.56"}}},
+              depthcue::test::reactionTime("900", "0.3"))})
+          .writeTo(dir.path() / "cyl.xml");
+  const fs::path csv = sessionFile(dir, protocol, "1", "cyl_1.csv");
   std::vector<std::string> images;
   for (const char* frame : {"0", "2"}) {
     const fs::path out = dir.path() / (std::string("f") + frame);
@@ -204,12 +197,9 @@ TEST_CASE("the rotating cylinder's frames follow time while its digest stays", "
 
 TEST_CASE("render refuses a results row of another protocol or seed before writing anything",
           "[gl]") {
-  RenderDir dir("mismatch");
+  const SmallMonitorDir dir("render-mismatch");
   const fs::path protocol = fixedXml().writeTo(dir.path() / "fixed.xml");
-  REQUIRE(runDepthcue({"run", protocol.string(), "--subject", "S02", "--out",
-                       (dir.path() / "out").string()})
-              .exitCode == 0);
-  const fs::path csv = dir.path() / "out" / "fixed_S02.csv";
+  const fs::path csv = sessionFile(dir, protocol, "S02", "fixed_S02.csv");
   const depthcue::results::Table t = depthcue::results::readCsvFile(csv);
   std::size_t row0 = t.rowCount();
   for (std::size_t r = 0; r < t.rowCount(); ++r) {

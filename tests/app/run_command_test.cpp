@@ -17,14 +17,12 @@
 #include <vector>
 
 using depthcue::test::runDepthcue;
+using depthcue::test::runDepthcueOk;
+using depthcue::test::SmallMonitorDir;
 using depthcue::test::timelessRows;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct RunDir : depthcue::test::SmallMonitorDir {
-  explicit RunDir(const std::string& name) : SmallMonitorDir("run-" + name) {}
-};
 
 // Two interleaved staircases of 30 trials each, 15 frames per exposure: long enough to be
 // killed in the middle, short enough for a test.
@@ -98,11 +96,10 @@ bool killAfterTrialLines(const std::vector<std::string>& args, int lines, int de
 
 TEST_CASE("a session killed with SIGKILL stays readable and resumes to the uninterrupted rows",
           "[gl]") {
-  RunDir dir("kill");
+  const SmallMonitorDir dir("run-kill");
   const fs::path protocol = writeStaircaseProtocol(dir.path() / "kill.xml");
 
-  const auto whole = runDepthcue(runArgs(protocol, "S04", dir.path() / "whole"));
-  REQUIRE(whole.exitCode == 0);
+  const auto whole = runDepthcueOk(runArgs(protocol, "S04", dir.path() / "whole"));
   const fs::path reference = dir.path() / "whole" / "kill_S04.csv";
   CHECK(whole.out.rfind("results: " + reference.string() + "\n", 0) == 0);
   // "results: ...", the note that S04 is subject number 4, 60 trial lines, "done: ...".
@@ -123,9 +120,7 @@ TEST_CASE("a session killed with SIGKILL stays readable and resumes to the unint
   // As a power cut could leave it: half a record after the last complete one.
   std::ofstream(killed, std::ios::app) << "kill_S04,S04,kill.xml,0123";
   const auto resumed =
-      runDepthcue({"run", protocol.string(), "--subject", "S04", "--resume", killed.string()});
-  INFO(resumed.err);
-  REQUIRE(resumed.exitCode == 0);
+      runDepthcueOk({"run", protocol.string(), "--subject", "S04", "--resume", killed.string()});
   CHECK(resumed.err == "note: dropped a torn last line (26 bytes) of " + killed.string() + "\n");
   CHECK(resumed.out.rfind("resuming " + killed.string() + " after " +
                               std::to_string(partial.rowCount()) + " complete trial(s)\n",
@@ -135,13 +130,11 @@ TEST_CASE("a session killed with SIGKILL stays readable and resumes to the unint
 }
 
 TEST_CASE("run names the result file and never overwrites an earlier session", "[gl]") {
-  RunDir dir("names");
+  const SmallMonitorDir dir("run-names");
   const fs::path protocol = writeStaircaseProtocol(dir.path() / "p.xml", 2);
   const std::string out = (dir.path() / "out").string();
-  const auto first = runDepthcue(runArgs(protocol, "7", out));
-  REQUIRE(first.exitCode == 0);
-  const auto second = runDepthcue(runArgs(protocol, "7", out));
-  REQUIRE(second.exitCode == 0);
+  const auto first = runDepthcueOk(runArgs(protocol, "7", out));
+  const auto second = runDepthcueOk(runArgs(protocol, "7", out));
   CHECK(first.out.rfind("results: " + out + "/p_7.csv\n", 0) == 0);
   CHECK(second.out.rfind("results: " + out + "/p_7-2.csv\n", 0) == 0);
   CHECK(fs::exists(out + "/p_7.json"));
@@ -149,7 +142,7 @@ TEST_CASE("run names the result file and never overwrites an earlier session", "
 }
 
 TEST_CASE("run reports every usage and input error in one line") {
-  RunDir dir("errors");
+  const SmallMonitorDir dir("run-errors");
   const fs::path protocol = writeStaircaseProtocol(dir.path() / "p.xml");
   const std::string p = protocol.string();
   const auto check = [](const std::vector<std::string>& args, const std::string& message) {
@@ -185,29 +178,25 @@ TEST_CASE("run reports every usage and input error in one line") {
 }
 
 TEST_CASE("focus squares saves each trial's images and records the settings entered", "[gl]") {
-  RunDir dir("focus");
-  const fs::path protocol = dir.path() / "focus.xml";
-  depthcue::test::ProtocolXml{}
-      .name("focus test")
-      .experiment("focus-squares", {})
-      .display("small.xml")
-      .levels("focusSetting", {"near", "far"})
-      .design("1", "sequential")
-      .set("exposure", "durationMs", "17")
-      .set("exposure", "after", "hold")
-      .drop("responses")
-      .set("seed", "value", "1")
-      .modelObservers({})
-      .writeTo(protocol);
+  const SmallMonitorDir dir("run-focus");
+  const fs::path protocol = depthcue::test::ProtocolXml{}
+                                .name("focus test")
+                                .experiment("focus-squares", {})
+                                .display("small.xml")
+                                .levels("focusSetting", {"near", "far"})
+                                .design("1", "sequential")
+                                .set("exposure", "durationMs", "17")
+                                .set("exposure", "after", "hold")
+                                .drop("responses")
+                                .set("seed", "value", "1")
+                                .modelObservers({})
+                                .writeTo(dir.path() / "focus.xml");
   const std::string out = (dir.path() / "out").string();
-  const auto fromFactor = runDepthcue(runArgs(protocol, "1", out));
-  INFO(fromFactor.err);
-  REQUIRE(fromFactor.exitCode == 0);
+  const auto fromFactor = runDepthcueOk(runArgs(protocol, "1", out));
   CHECK(fs::exists(dir.path() / "out" / "focus_1_images" / "trial_000_near" / "monitor.png"));
   CHECK(fs::exists(dir.path() / "out" / "focus_1_images" / "trial_001_far" / "monitor.png"));
-  const auto entered = runDepthcue({"run", protocol.string(), "--subject", "1", "--out", out,
-                                    "--focus-settings", "0.6 m,1.2 m"});
-  REQUIRE(entered.exitCode == 0);
+  const auto entered = runDepthcueOk({"run", protocol.string(), "--subject", "1", "--out", out,
+                                      "--focus-settings", "0.6 m,1.2 m"});
   const depthcue::results::Table a = depthcue::results::readCsvFile(out + "/focus_1.csv");
   const depthcue::results::Table b = depthcue::results::readCsvFile(out + "/focus_1-2.csv");
   REQUIRE(a.rowCount() == 2);
@@ -234,10 +223,8 @@ TEST_CASE("focus squares saves each trial's images and records the settings ente
   const std::size_t secondRow = text.find('\n', text.find('\n') + 1) + 1;
   depthcue::test::writeBytes(cut, text.substr(0, secondRow));
   REQUIRE(depthcue::results::readCsvFile(cut).rowCount() == 1);
-  const auto resumed = runDepthcue({"run", protocol.string(), "--subject", "1", "--resume",
-                                    cut.string(), "--focus-settings", "0.6 m,1.2 m"});
-  INFO(resumed.err);
-  REQUIRE(resumed.exitCode == 0);
+  const auto resumed = runDepthcueOk({"run", protocol.string(), "--subject", "1", "--resume",
+                                      cut.string(), "--focus-settings", "0.6 m,1.2 m"});
   const depthcue::results::Table c = depthcue::results::readCsvFile(cut);
   REQUIRE(c.rowCount() == 2);
   CHECK(c.cell(0, c.columnIndex("response")) == "0.6 m");
@@ -245,7 +232,7 @@ TEST_CASE("focus squares saves each trial's images and records the settings ente
 }
 
 TEST_CASE("run without GL fails before it creates a session file") {
-  RunDir dir("no-gl");
+  const SmallMonitorDir dir("run-no-gl");
   const fs::path protocol = writeStaircaseProtocol(dir.path() / "p.xml", 2);
   const fs::path out = dir.path() / "out";
   // No machine has a hundredth EGL device: context creation fails on every host.
@@ -271,15 +258,13 @@ TEST_CASE("run without GL fails before it creates a session file") {
 }
 
 TEST_CASE("run says which subject number an id maps to when the id is not that number", "[gl]") {
-  RunDir dir("subject-number");
+  const SmallMonitorDir dir("run-subject-number");
   const fs::path protocol = writeStaircaseProtocol(dir.path() / "p.xml", 1);
   const std::string out = (dir.path() / "out").string();
-  const auto named = runDepthcue(runArgs(protocol, "S007", out));
-  REQUIRE(named.exitCode == 0);
+  const auto named = runDepthcueOk(runArgs(protocol, "S007", out));
   CHECK(named.out.find("\nnote: subject 'S007' is number 7 (trial order and stimuli follow the "
                        "number: any id with number 7 gets the same ones)\n") != std::string::npos);
-  const auto plain = runDepthcue(runArgs(protocol, "7", out));
-  REQUIRE(plain.exitCode == 0);
+  const auto plain = runDepthcueOk(runArgs(protocol, "7", out));
   CHECK(plain.out.find("note: subject") == std::string::npos);
   // The same number, the same stimuli: the digests of the two sessions agree row by row.
   const auto a = depthcue::results::readCsvFile(out + "/p_S007.csv");
@@ -291,10 +276,9 @@ TEST_CASE("run says which subject number an id maps to when the id is not that n
 }
 
 TEST_CASE("a session killed in the middle of an exposure loses at most that trial", "[gl]") {
-  RunDir dir("kill-mid");
+  const SmallMonitorDir dir("run-kill-mid");
   const fs::path protocol = writeStaircaseProtocol(dir.path() / "kill.xml");
-  const auto whole = runDepthcue(runArgs(protocol, "S04", dir.path() / "whole"));
-  REQUIRE(whole.exitCode == 0);
+  const auto whole = runDepthcueOk(runArgs(protocol, "S04", dir.path() / "whole"));
   const auto referenceRows = timelessRows(dir.path() / "whole" / "kill_S04.csv");
   REQUIRE(referenceRows.size() == 60);
 
@@ -312,9 +296,7 @@ TEST_CASE("a session killed in the middle of an exposure loses at most that tria
     CHECK(partialRows[r] == referenceRows[r]);
   }
   const auto resumed =
-      runDepthcue({"run", protocol.string(), "--subject", "S04", "--resume", killed.string()});
-  INFO(resumed.err);
-  REQUIRE(resumed.exitCode == 0);
+      runDepthcueOk({"run", protocol.string(), "--subject", "S04", "--resume", killed.string()});
   CHECK((resumed.err.empty() || resumed.err.rfind("note: dropped a torn last line (", 0) == 0));
   CHECK(timelessRows(killed) == referenceRows);
 }

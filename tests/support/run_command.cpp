@@ -64,6 +64,13 @@ CommandResult runDepthcue(const std::vector<std::string>& args, const std::strin
   return result;
 }
 
+CommandResult runDepthcueOk(const std::vector<std::string>& args, const std::string& workingDir) {
+  CommandResult r = runDepthcue(args, workingDir);
+  INFO("stderr: " << r.err);
+  REQUIRE(r.exitCode == 0);
+  return r;
+}
+
 CommandResult checkOneLineError(const std::vector<std::string>& args, const std::string& message) {
   CommandResult r = runDepthcue(args);
   INFO("stderr: " << r.err);

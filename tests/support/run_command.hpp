@@ -17,6 +17,10 @@ struct CommandResult {
 // streams completely.
 CommandResult runDepthcue(const std::vector<std::string>& args, const std::string& workingDir = {});
 
+// Runs `depthcue args`, which must succeed: REQUIREs exit code 0 (showing stderr where not).
+CommandResult runDepthcueOk(const std::vector<std::string>& args,
+                            const std::string& workingDir = {});
+
 // Runs `depthcue args` and checks that it fails as every usage and input error does: exit
 // code 2 and exactly `message` and a newline on stderr. Returns the result for more checks.
 CommandResult checkOneLineError(const std::vector<std::string>& args, const std::string& message);
