@@ -20,7 +20,7 @@ enable_testing()
 
 # Modules in dependency order; each folder defines depthcue::<folder>.
 add_subdirectory(core)
-foreach(module analysis results stimuli protocols renderer)
+foreach(module analysis results reports stimuli protocols renderer)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
@@ -29,4 +29,4 @@ add_subdirectory(experiments)
 add_subdirectory(tests)
 
 # The display-free modules must stay display-free (DESIGN.md: they build without a GPU).
-depthcue_check_no_display_deps(analysis results stimuli protocols)
+depthcue_check_no_display_deps(analysis results reports stimuli protocols)

@@ -51,7 +51,7 @@ function(depthcue_add_module_tests module target)
   endforeach()
 endfunction()
 
-foreach(module analysis results stimuli protocols renderer experiments)
+foreach(module analysis results reports stimuli protocols renderer experiments)
   if(TARGET depthcue_${module})
     depthcue_add_module_tests(${module} depthcue::${module})
   endif()

@@ -2,7 +2,7 @@
 # driver that steps a SessionRunner from Qt's event loop, keyboard and mouse answers, and the
 # experimenter console.
 find_package(Qt6 REQUIRED COMPONENTS Gui OpenGL Widgets)
-depthcue_add_module(gui DEPS depthcue::experiments depthcue::analysis depthcue::results
+depthcue_add_module(gui DEPS depthcue::experiments depthcue::reports depthcue::results
   Qt6::Gui Qt6::OpenGL Qt6::Widgets fmt::fmt)
 set_target_properties(depthcue_gui PROPERTIES AUTOMOC ON)
 # moc reads the Q_OBJECT headers only when they are among the target's sources.

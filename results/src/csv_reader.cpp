@@ -31,6 +31,10 @@ public:
     return std::all_of(data_ + pos_, data_ + size_, [](char c) { return c == '\n' || c == '\r'; });
   }
   std::size_t recordLine() const { return recordLine_; }
+  // The record's place, for an Error about it.
+  SourceLocation recordPlace(std::string field = {}) const {
+    return SourceLocation{file_, static_cast<int>(recordLine_), 0, std::move(field)};
+  }
   const std::string& file() const { return file_; }
 
   // Appends the next record's fields to `cells` and returns how many there were; call only
@@ -65,11 +69,11 @@ public:
 
   [[noreturn]] void fail(std::size_t field, const std::vector<std::string>* header,
                          std::string_view what) const {
+    std::string name = fmt::format("field {}", field);
     if (header != nullptr && field <= header->size()) {
-      throw InputError(fmt::format("{}:{}: field {} ({}): {}", file_, recordLine_, field,
-                                   quotedText((*header)[field - 1]), what));
+      name += fmt::format(" ({})", quotedText((*header)[field - 1]));
     }
-    throw InputError(fmt::format("{}:{}: field {}: {}", file_, recordLine_, field, what));
+    throw InputError(std::string(what), recordPlace(std::move(name)));
   }
 
 private:
@@ -133,7 +137,7 @@ Table parseCsv(std::string text, std::string fileName) {
   const std::size_t fileIndex = build.addFile(fileName);
   RecordParser parser(*buffer, fileName);
   if (parser.atEnd()) {
-    throw InputError(fmt::format("{}:1: empty file: expected a header row", fileName));
+    throw InputError("empty file: expected a header row", SourceLocation{fileName, 1, 0, {}});
   }
 
   std::vector<std::string_view> headerCells;
@@ -142,15 +146,14 @@ Table parseCsv(std::string text, std::string fileName) {
   for (std::size_t i = 0; i < headerCells.size(); ++i) {
     const std::string_view name = headerCells[i];
     if (name.empty()) {
-      throw InputError(fmt::format("{}:{}: header field {} is empty: every column needs a name",
-                                   fileName, parser.recordLine(), i + 1));
+      throw InputError(fmt::format("header field {} is empty: every column needs a name", i + 1),
+                       parser.recordPlace());
     }
     for (std::size_t j = 0; j < columns.size(); ++j) {
       if (columns[j] == name) {
-        throw InputError(fmt::format("{}:{}: header field {}: duplicate column name {} (also "
-                                     "field {})",
-                                     fileName, parser.recordLine(), i + 1, quotedText(name),
-                                     j + 1));
+        throw InputError(
+            fmt::format("duplicate column name {} (also field {})", quotedText(name), j + 1),
+            parser.recordPlace(fmt::format("header field {}", i + 1)));
       }
     }
     columns.emplace_back(name);
@@ -175,11 +178,12 @@ Table parseCsv(std::string text, std::string fileName) {
           cells.pop_back();
           break;
         }
-        throw InputError(fmt::format("{}:{}: empty line: the header has {} fields", fileName,
-                                     parser.recordLine(), width));
+        throw InputError(fmt::format("empty line: the header has {} fields", width),
+                         parser.recordPlace());
       }
-      throw InputError(fmt::format("{}:{}: row has {} field{}, the header has {}", fileName,
-                                   parser.recordLine(), count, count == 1 ? "" : "s", width));
+      throw InputError(
+          fmt::format("row has {} field{}, the header has {}", count, count == 1 ? "" : "s", width),
+          parser.recordPlace());
     }
     build.origins().push_back(RowOrigin{fileIndex, parser.recordLine()});
   }
@@ -192,7 +196,8 @@ Table readCsvFile(const std::filesystem::path& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(name.c_str(), "rb"),
                                                        &std::fclose);
   if (!file) {
-    throw IoError(fmt::format("{}: cannot open: {}", name, std::strerror(errno)));
+    throw IoError(fmt::format("cannot open: {}", std::strerror(errno)),
+                  SourceLocation{name, 0, 0, {}});
   }
   std::error_code ec;
   const auto expected = std::filesystem::file_size(path, ec);
@@ -209,7 +214,8 @@ Table readCsvFile(const std::filesystem::path& path) {
     text.resize(text.size() * 2);
   }
   if (std::ferror(file.get())) {
-    throw IoError(fmt::format("{}: cannot read: {}", name, std::strerror(errno)));
+    throw IoError(fmt::format("cannot read: {}", std::strerror(errno)),
+                  SourceLocation{name, 0, 0, {}});
   }
   text.resize(have);
   return parseCsv(std::move(text), name);

@@ -36,6 +36,13 @@ std::string headerDifference(const std::vector<std::string>& first,
   return text;
 }
 
+// About the header (line 1) of `file`.
+InputError headerError(const std::string& file, const std::string& first,
+                       const std::string& difference) {
+  return InputError(fmt::format("header differs from {}: {}", first, difference),
+                    SourceLocation{file, 1, 0, {}});
+}
+
 } // namespace
 
 Table poolTables(std::span<const Table> tables) {
@@ -51,8 +58,7 @@ Table poolTables(std::span<const Table> tables) {
   for (const Table& t : tables) {
     const std::string difference = headerDifference(columns, t.columns());
     if (!difference.empty()) {
-      throw InputError(fmt::format("{}:1: header differs from {}: {}", t.files().front(),
-                                   first.files().front(), difference));
+      throw headerError(t.files().front(), first.files().front(), difference);
     }
     totalRows += t.rowCount();
   }
@@ -96,8 +102,7 @@ Table poolCsvFiles(std::span<const std::string> paths) {
       const std::string difference =
           headerDifference(tables.front().columns(), tables.back().columns());
       if (!difference.empty()) {
-        throw InputError(
-            fmt::format("{}:1: header differs from {}: {}", path, paths.front(), difference));
+        throw headerError(path, paths.front(), difference);
       }
     }
   }

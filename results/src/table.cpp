@@ -43,13 +43,18 @@ std::size_t Table::columnIndex(std::string_view name) const {
     }
     known += escapedText(c);
   }
+  // Not located: the column is missing from every file, at no one place.
   throw InputError(fmt::format("unknown column {} in {} (columns: {})", quotedText(name),
                                joinedFiles(files_), known));
 }
 
 std::string Table::location(std::size_t row) const {
+  return sourceLocation(row).text();
+}
+
+SourceLocation Table::sourceLocation(std::size_t row, std::string field) const {
   const RowOrigin& o = origins_[row];
-  return fmt::format("{}:{}", files_[o.file], o.line);
+  return SourceLocation{files_[o.file], static_cast<int>(o.line), 0, std::move(field)};
 }
 
 std::optional<double> Table::number(std::size_t row, std::size_t column) const {
@@ -60,8 +65,8 @@ std::optional<double> Table::number(std::size_t row, std::size_t column) const {
   if (auto value = parseNumber(text)) {
     return value;
   }
-  throw InputError(fmt::format("{}: column {}: {} is not a number", location(row),
-                               quotedText(columns_[column]), quotedText(text)));
+  throw InputError(fmt::format("{} is not a number", quotedText(text)),
+                   sourceLocation(row, fmt::format("column {}", quotedText(columns_[column]))));
 }
 
 bool isMissing(std::string_view cell) {

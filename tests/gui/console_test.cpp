@@ -26,30 +26,8 @@ const fs::path kSource(DEPTHCUE_SOURCE_DIR);
 const fs::path kDemo = kSource / "protocols" / "experiments" / "demo.xml";
 const fs::path kSmall = kSource / "tests" / "gui" / "data" / "monitor-small.xml";
 
-// The console's Analyze through the real command line binary (the console in `depthcue
-// console` calls the same command in-process).
-std::string analyzeWithBinary(const std::vector<std::string>& args) {
-  std::string command = std::string(DEPTHCUE_BINARY) + " analyze";
-  for (const std::string& a : args) {
-    command += " '" + a + "'";
-  }
-  command += " 2>&1";
-  std::string out;
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  char buffer[4096];
-  while (const std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) {
-    out.append(buffer, n);
-  }
-  if (pclose(pipe) != 0) {
-    throw InputError(out);
-  }
-  return out;
-}
-
 gui::ConsoleServices services() {
   gui::ConsoleServices s;
-  s.analyze = analyzeWithBinary;
   s.depthcueVersion = "test";
   return s;
 }

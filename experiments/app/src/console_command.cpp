@@ -7,28 +7,10 @@
 
 #include <QApplication>
 #include <ostream>
-#include <sstream>
 
 namespace depthcue::app {
 
 namespace {
-
-// The console's Analyze: the analyze command itself, its output captured.
-std::string analyzeThroughCommand(const std::vector<std::string>& args) {
-  std::vector<std::string> argv = {"depthcue", "analyze"};
-  argv.insert(argv.end(), args.begin(), args.end());
-  std::ostringstream out;
-  std::ostringstream err;
-  Streams io{out, err};
-  if (runMain(argv, io) != 0) {
-    std::string message = err.str();
-    while (!message.empty() && message.back() == '\n') {
-      message.pop_back();
-    }
-    throw InputError(message);
-  }
-  return out.str();
-}
 
 int runConsole(Args& args, Streams& io) {
   const auto out = args.option("out");
@@ -40,7 +22,6 @@ int runConsole(Args& args, Streams& io) {
   }
   ensureGuiApplication(args);
   gui::ConsoleServices services;
-  services.analyze = analyzeThroughCommand;
   services.depthcueVersion = std::string(versionString());
   services.gitSha = std::string(gitSha());
   gui::ConsoleWindow console(services);

@@ -4,15 +4,16 @@
 #include "depthcue/app/build_info.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/sha256.hpp"
-#include "depthcue/results/csv_field.hpp"
+#include "depthcue/reports/one_way.hpp"
+#include "depthcue/reports/psychometric_fits.hpp"
+#include "depthcue/reports/session_summary.hpp"
+#include "depthcue/results/csv_reader.hpp"
 #include "depthcue/results/pooling.hpp"
 #include "depthcue/results/session_writer.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fmt/format.h>
-#include <map>
 #include <ostream>
 
 namespace depthcue::app {
@@ -23,109 +24,6 @@ namespace fs = std::filesystem;
 
 // The bundled files, found in the source tree this binary was built from.
 const fs::path kSource(DEPTHCUE_SOURCE_DIR_FOR_BENCH);
-
-struct SessionFile {
-  std::string subject;
-  std::string displayKind;
-  fs::path file;
-};
-
-// Per-session scores (one row per session, as the study analysed them): proportion correct
-// and median reaction time of the main trials.
-std::string sessionSummaryCsv(const results::Table& pooled) {
-  const std::size_t cSession = pooled.columnIndex("session");
-  const std::size_t cSubject = pooled.columnIndex("subject");
-  const std::size_t cKind = pooled.columnIndex("display_kind");
-  const std::size_t cPractice = pooled.columnIndex("practice");
-  const std::size_t cCorrect = pooled.columnIndex("correct");
-  const std::size_t cRt = pooled.columnIndex("reaction_time_ms");
-  struct Acc {
-    std::string subject, kind;
-    double correct = 0.0;
-    std::size_t n = 0;
-    std::vector<double> rts;
-  };
-  // Keyed by display and session: the same subject's sessions on two displays share a name.
-  std::map<std::pair<std::string, std::string>, Acc> bySession;
-  for (std::size_t r = 0; r < pooled.rowCount(); ++r) {
-    if (pooled.cell(r, cPractice) == "1") {
-      continue;
-    }
-    Acc& acc =
-        bySession[{std::string(pooled.cell(r, cKind)), std::string(pooled.cell(r, cSession))}];
-    acc.subject = pooled.cell(r, cSubject);
-    acc.kind = pooled.cell(r, cKind);
-    if (const auto c = pooled.number(r, cCorrect)) {
-      acc.correct += *c;
-      ++acc.n;
-    }
-    if (const auto rt = pooled.number(r, cRt)) {
-      acc.rts.push_back(*rt);
-    }
-  }
-  const std::vector<std::string> header = {"session", "subject", "display_kind",
-                                           "proportion_correct", "median_rt_ms"};
-  std::string csv = results::csvRecord(header);
-  for (auto& [key, acc] : bySession) {
-    std::string median;
-    if (!acc.rts.empty()) {
-      std::sort(acc.rts.begin(), acc.rts.end());
-      const std::size_t m = acc.rts.size() / 2;
-      median = fmt::format(
-          "{:.17g}", acc.rts.size() % 2 == 1 ? acc.rts[m] : 0.5 * (acc.rts[m - 1] + acc.rts[m]));
-    }
-    const std::vector<std::string> row = {
-        key.second, acc.subject, acc.kind,
-        acc.n > 0 ? fmt::format("{:.17g}", acc.correct / static_cast<double>(acc.n)) : "", median};
-    csv += results::csvRecord(row);
-  }
-  return csv;
-}
-
-// Per display and condition: main trials, proportion correct, median reaction time.
-void printConditionSummary(const results::Table& pooled, std::ostream& out) {
-  const std::size_t cKind = pooled.columnIndex("display_kind");
-  const std::size_t cPractice = pooled.columnIndex("practice");
-  const std::size_t cLevel = pooled.columnIndex("stimulus_level");
-  const std::size_t cCorrect = pooled.columnIndex("correct");
-  const std::size_t cRt = pooled.columnIndex("reaction_time_ms");
-  struct Acc {
-    double correct = 0.0;
-    std::size_t n = 0;
-    std::vector<double> rts;
-  };
-  std::map<std::pair<std::string, double>, Acc> cells;
-  for (std::size_t r = 0; r < pooled.rowCount(); ++r) {
-    if (pooled.cell(r, cPractice) == "1") {
-      continue;
-    }
-    const double level = pooled.number(r, cLevel).value_or(-1.0);
-    Acc& acc = cells[{std::string(pooled.cell(r, cKind)), level}];
-    if (const auto c = pooled.number(r, cCorrect)) {
-      acc.correct += *c;
-      ++acc.n;
-    }
-    if (const auto rt = pooled.number(r, cRt)) {
-      acc.rts.push_back(*rt);
-    }
-  }
-  out << "per condition (main trials, all subjects):\n";
-  out << fmt::format("  {:<14} {:>10} {:>7} {:>10} {:>14}\n", "display", "level", "trials",
-                     "correct", "median rt ms");
-  for (auto& [key, acc] : cells) {
-    std::sort(acc.rts.begin(), acc.rts.end());
-    const std::string level = key.second < 0 ? std::string("-") : fmt::format("{:.6g}", key.second);
-    const std::string median =
-        acc.rts.empty() ? std::string("NA") : fmt::format("{:.1f}", acc.rts[acc.rts.size() / 2]);
-    out << fmt::format("  {:<14} {:>10} {:>7} {:>9.1f}% {:>14}\n", key.first, level, acc.n,
-                       acc.n > 0 ? 100.0 * acc.correct / static_cast<double>(acc.n) : 0.0, median);
-  }
-}
-
-int runAnalyzeInProcess(std::vector<std::string> tokens, Streams& io) {
-  Args args("analyze", std::move(tokens));
-  return analyzeCommand().run(args, io);
-}
 
 int runDemo(Args& args, Streams& io) {
   const std::string protocolFile =
@@ -143,7 +41,7 @@ int runDemo(Args& args, Streams& io) {
   }
   const auto start = std::chrono::steady_clock::now();
   const protocols::Protocol base = protocols::loadProtocol(protocolFile);
-  std::vector<SessionFile> sessions;
+  std::vector<std::string> files;
   for (const std::string& displayFile : {lightFieldFile, monitorFile}) {
     const protocols::Protocol protocol =
         base.withDisplay(protocols::loadDisplay(displayFile), sha256FileHex(displayFile));
@@ -162,43 +60,39 @@ int runDemo(Args& args, Streams& io) {
       io.out << fmt::format("{} on {}: {} trials -> {}\n", subject, protocol.display().name(),
                             result.rowsWritten, result.resultsFile.string());
       io.out.flush();
-      sessions.push_back({subject, kind, result.resultsFile});
+      files.push_back(result.resultsFile.string());
     }
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  io.out << fmt::format("{} sessions in {:.1f} s\n\n", sessions.size(), seconds);
+  io.out << fmt::format("{} sessions in {:.1f} s\n\n", files.size(), seconds);
 
-  std::vector<std::string> files;
-  for (const SessionFile& s : sessions) {
-    files.push_back(s.file.string());
-  }
   const results::Table pooled = results::poolCsvFiles(files);
-  printConditionSummary(pooled, io.out);
+  io.out << reports::conditionText(reports::conditionSummaries(pooled));
 
-  // The study's analysis: one score per session, one-way ANOVA over the display.
+  // The study's analysis: one score per session, one-way ANOVA over the display, of the
+  // summary file as written.
   const fs::path summary = out / "sessions_summary.csv";
-  results::writeFileDurably(summary, sessionSummaryCsv(pooled));
+  const std::string summaryCsv = reports::sessionScoresCsv(reports::sessionScores(pooled));
+  results::writeFileDurably(summary, summaryCsv);
   io.out << fmt::format("\nproportion correct per session ({}), by display:\n", summary.string());
-  int rc = runAnalyzeInProcess(
-      {summary.string(), "--dv", "proportion_correct", "--factor", "display_kind"}, io);
-  if (rc != 0) {
-    return rc;
-  }
+  const reports::OneWayReport anova =
+      reports::oneWayReport(results::parseCsv(summaryCsv, summary.string()), "proportion_correct",
+                            "display_kind", {}, reports::TestChoice{});
+  io.out << reports::render(anova, reports::Format::Text);
   // Only the light field carries the depth cue; the 2D monitor's answers sit at chance, where
   // a psychometric function has nothing to fit.
   io.out << "\npsychometric fit on the light field (main trials pooled over subjects):\n";
-  std::vector<std::string> fit = files;
-  for (const char* t :
-       {"--fit", "psychometric", "--level", "stimulus_level", "--correct", "correct", "--where",
-        "practice=0", "--where", "display_kind=light-field"}) {
-    fit.emplace_back(t);
-  }
-  rc = runAnalyzeInProcess(fit, io);
+  reports::FitRequest fit;
+  fit.level = "stimulus_level";
+  fit.correct = "correct";
+  const reports::FitReport fits =
+      reports::fitReport(pooled, fit, {{"practice", "0"}, {"display_kind", "light-field"}});
+  io.out << reports::render(fits, reports::Format::Text);
   io.out << fmt::format("\nresult files: {}/<display kind>/*.csv; pool them with "
                         "'depthcue analyze'\n",
                         out.string());
-  return rc;
+  return 0;
 }
 
 } // namespace

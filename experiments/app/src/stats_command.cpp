@@ -1,12 +1,12 @@
 #include "command_list.hpp"
 
 #include "depthcue/analysis/distributions.hpp"
-#include "depthcue/analysis/power.hpp"
-#include "depthcue/analysis/tests.hpp"
 #include "depthcue/core/error.hpp"
+#include "depthcue/reports/power.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -18,8 +18,10 @@ namespace {
 namespace an = depthcue::analysis;
 
 // A statistics error gets the command's prefix, like every other line the CLI prints.
-[[noreturn]] void rethrow(const std::string& what, const DomainError& e) {
-  throw DomainError(fmt::format("depthcue stats {}: {}", what, e.what()));
+// Call from the handler: rethrows `e` itself, so its type and location survive.
+[[noreturn]] void rethrow(const std::string& what, DomainError& e) {
+  e.withContext(fmt::format("depthcue stats {}", what));
+  throw;
 }
 
 std::size_t toCount(Args& args, const std::string& text, std::string_view what) {
@@ -40,7 +42,7 @@ int fPValue(Args& args, Streams& io) {
   const double df2 = args.toReal(df2Text, "DF2");
   try {
     io.out << fmt::format("{:.17g}\n", an::fUpperTailP(f, df1, df2));
-  } catch (const DomainError& e) {
+  } catch (DomainError& e) {
     rethrow("f-pvalue", e);
   }
   return 0;
@@ -69,9 +71,9 @@ int power(Args& args, Streams& io) {
   }
   // Everything is checked and computed first and printed last, so a failure prints nothing
   // on stdout.
-  std::string report;
   try {
     double f = 0.0;
+    std::optional<reports::AnovaEffect> effect;
     if (fromAnova) {
       const std::vector<double> v =
           args.toNumberList(*fromAnova, 3, "--from-anova", "F,DF1,DF2 (e.g. 2.485,1,17)");
@@ -86,11 +88,8 @@ int power(Args& args, Streams& io) {
                               "most {} groups has DF1 <= {}",
                               v[1], kMaxGroups, kMaxGroups - 1));
       }
-      const double eta2 = an::eta2FromF(v[0], v[1], v[2]);
-      f = an::cohenFFromEta2(eta2);
-      report = fmt::format(
-          "effect: Cohen's f = {:.6g} (from F({:g}, {:g}) = {:g}: partial eta^2 = {:.6g})\n", f,
-          v[1], v[2], v[0], eta2);
+      effect = reports::effectFromAnova(v[0], v[1], v[2]);
+      f = effect->cohenF;
       const auto k = static_cast<long long>(v[1]) + 1; // v[1] in [1, kMaxGroups - 1] here
       if (groups && *groups != k) {
         args.fail(fmt::format("--groups {} does not match --from-anova DF1 = {:g} (a one-way "
@@ -103,7 +102,6 @@ int power(Args& args, Streams& io) {
       }
     } else {
       f = *cohenF;
-      report = fmt::format("effect: Cohen's f = {:.6g}\n", f);
       if (!groups) {
         args.fail("--groups K is required");
       }
@@ -118,27 +116,16 @@ int power(Args& args, Streams& io) {
       args.fail(fmt::format("--groups {} is too many: at most {}", *groups, kMaxGroups));
     }
     const auto k = static_cast<std::size_t>(*groups);
-    if (n) {
-      if (*n < 0) {
-        args.fail(fmt::format("--n must be >= 0, got {}", *n));
-      }
-      const auto perGroup = static_cast<std::size_t>(*n);
-      const double p = an::anovaPower(f, alpha, k, perGroup);
-      report +=
-          fmt::format("design: one-way ANOVA, {} groups of {}, alpha = {:g}\n", k, perGroup, alpha);
-      report += fmt::format("power: {:.4f}\n", p);
-    } else {
-      // anovaSampleSize answers at most 10^7 per group, so perGroup * k < 10^13 fits.
-      const std::size_t perGroup = an::anovaSampleSize(f, alpha, k, *wanted);
-      const double reached = an::anovaPower(f, alpha, k, perGroup);
-      report += fmt::format("design: one-way ANOVA, {} groups, alpha = {:g}\n", k, alpha);
-      report += fmt::format("n per group for {:g}% power: {} ({} in total; power {:.4f})\n",
-                            *wanted * 100.0, perGroup, perGroup * k, reached);
+    if (n && *n < 0) {
+      args.fail(fmt::format("--n must be >= 0, got {}", *n));
     }
-  } catch (const DomainError& e) {
+    reports::PowerReport report = n ? reports::powerAtN(f, alpha, k, static_cast<std::size_t>(*n))
+                                    : reports::nForPower(f, alpha, k, *wanted);
+    report.from = effect;
+    io.out << reports::powerText(report);
+  } catch (DomainError& e) {
     rethrow("power", e);
   }
-  io.out << report;
   return 0;
 }
 
@@ -164,13 +151,9 @@ int binomial(Args& args, Streams& io) {
         fmt::format("--alternative: '{}' is not one of two-sided, greater, less", alternative));
   }
   try {
-    const an::BinomialTest b = an::binomialTest(k, n, *p0, alt, confidence);
-    io.out << fmt::format("binomial test: {} of {} (estimate {:.6g}) against p0 = {:g}, {}\n", k, n,
-                          b.estimate, *p0, alternative);
-    io.out << fmt::format("p = {:.17g}\n", b.p);
-    io.out << fmt::format("{:g}% Clopper-Pearson interval: [{:.6g}, {:.6g}]\n", confidence * 100.0,
-                          b.ciLow, b.ciHigh);
-  } catch (const DomainError& e) {
+    io.out << reports::binomialText(
+        {alternative, confidence, an::binomialTest(k, n, *p0, alt, confidence)});
+  } catch (DomainError& e) {
     rethrow("binomial", e);
   }
   return 0;

@@ -2,12 +2,16 @@
 
 #include "depthcue/analysis/psychometric.hpp"
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/parse_number.hpp"
 #include "depthcue/core/sha256.hpp"
 #include "depthcue/experiments/model_observer.hpp"
 #include "depthcue/experiments/session.hpp"
 #include "depthcue/experiments/session_setup.hpp"
 #include "depthcue/experiments/trial_plan.hpp"
+#include "depthcue/reports/one_way.hpp"
+#include "depthcue/reports/psychometric_fits.hpp"
 #include "depthcue/results/csv_reader.hpp"
+#include "depthcue/results/pooling.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -31,7 +35,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <regex>
 
 namespace depthcue::gui {
@@ -193,6 +196,16 @@ QPushButton* button(const QString& text, QWidget* parent) {
   return b;
 }
 
+// A form row of `edit` with a Browse… button beside it; returns the button.
+QPushButton* addBrowseRow(QFormLayout* form, const QString& label, QLineEdit* edit) {
+  auto* browse = button("Browse…", edit->parentWidget());
+  auto* row = new QHBoxLayout;
+  row->addWidget(edit);
+  row->addWidget(browse);
+  form->addRow(label, row);
+  return browse;
+}
+
 QString q(const std::string& text) {
   return QString::fromStdString(text);
 }
@@ -216,11 +229,7 @@ ConsoleWindow::ConsoleWindow(ConsoleServices services, QWidget* parent)
   auto* setup = new QGroupBox("Session", this);
   auto* form = new QFormLayout(setup);
   protocolEdit_ = new QLineEdit(setup);
-  auto* browse = button("Browse…", setup);
-  auto* protocolRow = new QHBoxLayout;
-  protocolRow->addWidget(protocolEdit_);
-  protocolRow->addWidget(browse);
-  form->addRow("Protocol", protocolRow);
+  auto* browse = addBrowseRow(form, "Protocol", protocolEdit_);
   recent_ = new QComboBox(setup);
   recent_->addItem("(recent protocols)");
   for (const QString& path : QSettings("depthcue", "console").value("recent").toStringList()) {
@@ -241,11 +250,7 @@ ConsoleWindow::ConsoleWindow(ConsoleServices services, QWidget* parent)
   form->addRow("", resume_);
   displayEdit_ = new QLineEdit(setup);
   displayEdit_->setPlaceholderText("the protocol's display");
-  auto* browseDisplayButton = button("Browse…", setup);
-  auto* displayRow = new QHBoxLayout;
-  displayRow->addWidget(displayEdit_);
-  displayRow->addWidget(browseDisplayButton);
-  form->addRow("Display file", displayRow);
+  auto* browseDisplayButton = addBrowseRow(form, "Display file", displayEdit_);
   screen_ = new QComboBox(setup);
   const QList<QScreen*> screens = QGuiApplication::screens();
   for (int i = 0; i < screens.size(); ++i) {
@@ -703,48 +708,42 @@ void ConsoleWindow::analyze() {
     analysis_->setPlainText(q(fmt::format("no session files in {}", folder.string())));
     return;
   }
-  const auto with = [&](std::vector<std::string> tail) {
-    std::vector<std::string> args = files;
-    args.insert(args.end(), tail.begin(), tail.end());
-    return args;
-  };
   std::string text;
   std::vector<std::pair<double, double>> points;
   std::optional<PsychometricPlot::Fit> fit;
+  const std::vector<results::RowFilter> mainTrials = {{"practice", "0"}};
+  std::optional<results::Table> pooled;
+  try {
+    pooled = results::poolCsvFiles(files);
+  } catch (const Error& e) {
+    analysis_->setPlainText(q(e.what()));
+    return;
+  }
   // The ANOVA: correct by the protocol's first factor (or the stimulus level).
   const std::string factor = protocol_ && !protocol_->factors().empty()
                                  ? protocol_->factors().front().name
                                  : std::string("stimulus_level");
   try {
-    text +=
-        services_.analyze(with({"--dv", "correct", "--factor", factor, "--where", "practice=0"}));
-  } catch (const std::exception& e) {
+    text += reports::render(reports::oneWayReport(*pooled, "correct", factor, mainTrials, {}),
+                            reports::Format::Text);
+  } catch (const Error& e) {
     text += fmt::format("ANOVA: {}\n", e.what());
   }
   try {
-    const std::string fitArgs =
-        services_.analyze(with({"--fit", "psychometric", "--level", "stimulus_level", "--correct",
-                                "correct", "--where", "practice=0"}));
-    text += "\n" + fitArgs;
-    const nlohmann::json json = nlohmann::json::parse(
-        services_.analyze(with({"--fit", "psychometric", "--level", "stimulus_level", "--correct",
-                                "correct", "--where", "practice=0", "--format", "json"})));
-    const auto& f = json.at("fits").at(0);
-    PsychometricPlot::Fit parsed;
-    const std::string shape = json.at("function").get<std::string>();
-    parsed.shape = shape == "logistic"  ? analysis::PsychometricShape::Logistic
-                   : shape == "weibull" ? analysis::PsychometricShape::Weibull
-                                        : analysis::PsychometricShape::Gauss;
-    parsed.mu = f.at("mu").get<double>();
-    parsed.sigma = f.at("sigma").get<double>();
-    parsed.guess = f.at("guess").get<double>();
-    parsed.lapse = f.at("lapse").get<double>();
-    fit = parsed;
-    const nlohmann::json levels = nlohmann::json::parse(
-        services_.analyze(with({"--dv", "correct", "--factor", "stimulus_level", "--where",
-                                "practice=0", "--format", "json"})));
-    for (const auto& g : levels.at("groups")) {
-      points.emplace_back(std::stod(g.at("name").get<std::string>()), g.at("mean").get<double>());
+    reports::FitRequest request;
+    request.level = "stimulus_level";
+    request.correct = "correct";
+    const reports::FitReport report = reports::fitReport(*pooled, request, mainTrials);
+    text += "\n" + reports::render(report, reports::Format::Text);
+    const analysis::PsychometricFit& f = report.fits.at(0).fit;
+    fit = PsychometricPlot::Fit{request.options.shape, f.mu, f.sigma, f.guess, f.lapse};
+    // The plotted points: proportion correct per stimulus level.
+    const reports::OneWayReport levels =
+        reports::oneWayReport(*pooled, "correct", "stimulus_level", mainTrials, {});
+    for (const analysis::GroupDescriptives& g : levels.groups) {
+      if (const auto level = parseDouble(g.name)) {
+        points.emplace_back(*level, g.mean);
+      }
     }
   } catch (const std::exception& e) {
     text += fmt::format("\npsychometric fit: {}\n", e.what());

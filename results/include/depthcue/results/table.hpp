@@ -1,5 +1,7 @@
 #pragma once
 
+#include "depthcue/core/error.hpp"
+
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -38,6 +40,8 @@ public:
   const RowOrigin& origin(std::size_t row) const { return origins_[row]; }
   // "file:line" of a row, the prefix of every message about it.
   std::string location(std::size_t row) const;
+  // The same place for an Error, with the field (e.g. "column 'rt'") the message is about.
+  SourceLocation sourceLocation(std::size_t row, std::string field = {}) const;
 
   // The cell as a number; nullopt when missing (empty or NA). Throws InputError
   // "a.csv:12: column 'rt': 'abc' is not a number" for anything else.

@@ -8,8 +8,8 @@
 // Start opens the subject window and steps the session; the console follows it live: trial i
 // of N, block, condition, the last answer, percent correct per condition, the adaptive tracks
 // as a plot, elapsed and remaining time, dropped frames; Pause, Resume, Abort. At the end:
-// the session summary and Analyze, which pools the output folder through `depthcue analyze`
-// (ConsoleServices::analyze runs that command's code), so the console computes nothing the
+// the session summary and Analyze, which pools the output folder into the reports `depthcue
+// analyze` prints (the same depthcue::reports calls), so the console computes nothing the
 // command line does not.
 
 #include "depthcue/experiments/controller.hpp"
@@ -20,7 +20,6 @@
 
 #include <QElapsedTimer>
 #include <QWidget>
-#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -38,8 +37,6 @@ class QTableWidget;
 namespace depthcue::gui {
 
 struct ConsoleServices {
-  // Runs `depthcue analyze ARGS...` and returns what it printed; throws its error.
-  std::function<std::string(const std::vector<std::string>& args)> analyze;
   std::string depthcueVersion;
   std::string gitSha;
 };

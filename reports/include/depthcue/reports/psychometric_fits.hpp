@@ -1,0 +1,51 @@
+#pragma once
+
+// The psychometric fits of `depthcue analyze --fit psychometric`: one maximum-likelihood fit
+// per --by group, to trial rows (level, 0/1 correct) or count rows (level, correct, total).
+
+#include "depthcue/analysis/psychometric.hpp"
+#include "depthcue/reports/format.hpp"
+#include "depthcue/reports/json_layout.hpp"
+#include "depthcue/reports/row_source.hpp"
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace depthcue::reports {
+
+// "gauss", "logistic", "weibull".
+std::string_view shapeName(analysis::PsychometricShape shape);
+std::optional<analysis::PsychometricShape> shapeNamed(std::string_view name);
+
+struct FitRequest {
+  std::string level, correct;
+  std::optional<std::string> total; // with it, `correct` counts the correct trials of a row
+  std::optional<std::string> by;
+  analysis::PsychometricOptions options;
+};
+
+struct GroupFit {
+  std::string group; // the --by level, or "all"
+  analysis::PsychometricFit fit;
+};
+
+struct FitReport {
+  FitRequest request;
+  RowSource source;
+  std::size_t excludedMissing = 0; // rows with an empty or NA level, correct, total or group
+  std::vector<GroupFit> fits;      // in order of first appearance
+};
+
+// Fits every group of the selected rows. Throws InputError for unknown columns, no rows, a
+// cell that is not a 0/1 answer or a whole count (located in its file and line) or a group
+// left without trials; DomainError "group 'a': ..." when a group's data admit no fit.
+FitReport fitReport(const results::Table& table, const FitRequest& request,
+                    const std::vector<results::RowFilter>& filters);
+
+// The keys of docs/analyze-json.md, in its order.
+Json toJson(const FitReport& report);
+std::string render(const FitReport& report, Format format);
+
+} // namespace depthcue::reports

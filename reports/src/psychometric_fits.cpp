@@ -1,0 +1,139 @@
+#include "depthcue/reports/psychometric_fits.hpp"
+
+#include "depthcue/core/error.hpp"
+#include "depthcue/core/quoted_text.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <map>
+
+namespace depthcue::reports {
+
+namespace {
+
+using results::Table;
+
+// Where a cell is, for messages about it: "a.csv:4: column 'k': ...".
+SourceLocation cellLocation(const Table& table, std::size_t row, const std::string& column) {
+  return table.sourceLocation(row, fmt::format("column {}", quotedText(column)));
+}
+
+// Per-level counts of one group's rows: trial rows (level, 0/1 correct) or, with a total
+// column, count rows (level, correct trials, trials); rows with a missing cell are counted in
+// `excludedMissing`.
+std::vector<analysis::LevelCount> groupCounts(const Table& table, const FitRequest& request,
+                                              const std::vector<std::size_t>& rows,
+                                              std::size_t& excludedMissing) {
+  const std::size_t levelColumn = table.columnIndex(request.level);
+  const std::size_t correctColumn = table.columnIndex(request.correct);
+  // A plain index and a flag (an optional index trips GCC's maybe-uninitialized warning).
+  const bool counted = request.total.has_value();
+  const std::size_t totalColumn = counted ? table.columnIndex(*request.total) : 0;
+  std::map<double, analysis::LevelCount> counts;
+  for (std::size_t row : rows) {
+    const auto level = table.number(row, levelColumn);
+    const auto answer = table.number(row, correctColumn);
+    const auto total = counted ? table.number(row, totalColumn) : std::optional(1.0);
+    if (!level || !answer || !total) {
+      ++excludedMissing;
+      continue;
+    }
+    const std::string_view answerText = table.cell(row, correctColumn);
+    if (!counted && *answer != 0.0 && *answer != 1.0) {
+      throw InputError(fmt::format("{} is not 0 or 1", quotedText(answerText)),
+                       cellLocation(table, row, request.correct));
+    }
+    // Counts are whole numbers below 2^53, where a double holds every integer exactly.
+    constexpr double kMaxCount = 9007199254740992.0;
+    if (counted && !(*total >= 1.0 && *total <= kMaxCount && *total == std::floor(*total))) {
+      throw InputError(fmt::format("{} is not a whole number of trials >= 1",
+                                   quotedText(table.cell(row, totalColumn))),
+                       cellLocation(table, row, *request.total));
+    }
+    if (counted && !(*answer >= 0.0 && *answer == std::floor(*answer))) {
+      throw InputError(
+          fmt::format("{} is not a whole number of correct trials", quotedText(answerText)),
+          cellLocation(table, row, request.correct));
+    }
+    if (counted && *answer > *total) {
+      throw InputError(fmt::format("{} correct trials exceed the {} trials in column {}",
+                                   answerText, table.cell(row, totalColumn),
+                                   quotedText(*request.total)),
+                       cellLocation(table, row, request.correct));
+    }
+    analysis::LevelCount& c = counts[*level];
+    c.level = *level;
+    c.correct += static_cast<std::size_t>(*answer);
+    c.total += static_cast<std::size_t>(*total);
+  }
+  std::vector<analysis::LevelCount> out;
+  out.reserve(counts.size());
+  for (const auto& [level, count] : counts) {
+    out.push_back(count);
+  }
+  return out;
+}
+
+} // namespace
+
+std::string_view shapeName(analysis::PsychometricShape shape) {
+  switch (shape) {
+  case analysis::PsychometricShape::Logistic:
+    return "logistic";
+  case analysis::PsychometricShape::Weibull:
+    return "weibull";
+  case analysis::PsychometricShape::Gauss:
+    break;
+  }
+  return "gauss";
+}
+
+std::optional<analysis::PsychometricShape> shapeNamed(std::string_view name) {
+  for (const auto shape :
+       {analysis::PsychometricShape::Gauss, analysis::PsychometricShape::Logistic,
+        analysis::PsychometricShape::Weibull}) {
+    if (shapeName(shape) == name) {
+      return shape;
+    }
+  }
+  return std::nullopt;
+}
+
+FitReport fitReport(const Table& table, const FitRequest& request,
+                    const std::vector<results::RowFilter>& filters) {
+  FitReport report;
+  report.request = request;
+  // Unknown columns are reported before anything else.
+  table.columnIndex(request.level);
+  table.columnIndex(request.correct);
+  if (request.total) {
+    table.columnIndex(*request.total);
+  }
+  const std::vector<std::size_t> rows = selectRows(table, filters, report.source);
+
+  std::vector<results::RowGroup> groups;
+  if (request.by) {
+    results::Grouping grouping = results::groupRows(table, rows, table.columnIndex(*request.by));
+    report.excludedMissing += grouping.missing.size();
+    groups = std::move(grouping.groups);
+  } else {
+    groups.push_back(results::RowGroup{"all", rows});
+  }
+  for (const results::RowGroup& g : groups) {
+    const std::vector<analysis::LevelCount> counts =
+        groupCounts(table, request, g.rows, report.excludedMissing);
+    if (counts.empty()) {
+      throw InputError(fmt::format("group {} has no {} left after excluding missing values",
+                                   quotedText(g.level), request.total ? "row" : "trial"));
+    }
+    try {
+      report.fits.push_back(GroupFit{g.level, analysis::fitPsychometric(counts, request.options)});
+    } catch (DomainError& e) {
+      e.withContext(fmt::format("group {}", quotedText(g.level)));
+      throw;
+    }
+  }
+  return report;
+}
+
+} // namespace depthcue::reports

@@ -1,0 +1,196 @@
+#include "depthcue/reports/psychometric_fits.hpp"
+
+#include "depthcue/results/csv_field.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+namespace depthcue::reports {
+
+namespace {
+
+using analysis::Interval;
+using analysis::PsychometricFit;
+
+Rows fitRows(const FitReport& r) {
+  Rows rows = {{"group", "n", "mu", "sigma", "guess", "lapse", "threshold", "slope", "loglik",
+                "deviance", "converged"}};
+  for (const GroupFit& g : r.fits) {
+    const PsychometricFit& f = g.fit;
+    rows.push_back({g.group, std::to_string(f.trials), human(f.mu), human(f.sigma), human(f.guess),
+                    human(f.lapse), human(f.threshold), human(f.slopeAtThreshold),
+                    human(f.logLikelihood), human(f.deviance), f.converged ? "yes" : "no"});
+  }
+  return rows;
+}
+
+Rows intervalRows(const FitReport& r) {
+  const int percent = static_cast<int>(std::lround(r.request.options.ciLevel * 100));
+  Rows rows = {{"group", fmt::format("mu {}% CI", percent), fmt::format("sigma {}% CI", percent),
+                fmt::format("threshold {}% CI", percent)}};
+  auto interval = [](const std::optional<Interval>& i) {
+    return i ? fmt::format("[{}, {}]", human(i->low), human(i->high)) : std::string("NA");
+  };
+  for (const GroupFit& g : r.fits) {
+    rows.push_back(
+        {g.group, interval(g.fit.muCi), interval(g.fit.sigmaCi), interval(g.fit.thresholdCi)});
+  }
+  return rows;
+}
+
+std::string heading(const FitReport& r) {
+  const analysis::PsychometricOptions& o = r.request.options;
+  std::string line =
+      fmt::format("psychometric fit ({}): {} ~ {}, {}; guess {}, lapse {}, threshold at {} correct",
+                  shapeName(o.shape), r.request.correct, r.request.level, rowsFromFiles(r.source),
+                  o.guessFree ? "free" : human(o.guess),
+                  o.lapseFree ? fmt::format("free in [0, {}]", human(o.lapseMax)) : human(o.lapse),
+                  human(o.thresholdProportion));
+  if (r.request.total) {
+    line += fmt::format("; counts of {} trials per row", *r.request.total);
+  }
+  if (r.request.by) {
+    line += fmt::format("; groups by {}", *r.request.by);
+  }
+  if (!r.source.filters.empty()) {
+    line += fmt::format("; where {}", filterText(r.source.filters));
+  }
+  return line;
+}
+
+std::string notes(const FitReport& r) {
+  std::string out;
+  for (const GroupFit& g : r.fits) {
+    if (!g.fit.note.empty()) {
+      out += fmt::format("{}: {}\n", g.group, g.fit.note);
+    }
+  }
+  return out;
+}
+
+// Text and markdown differ only in how a table is drawn.
+std::string tables(const FitReport& r, std::string (*table)(const Rows&)) {
+  std::string out = fmt::format("{}\n\n{}", heading(r), table(fitRows(r)));
+  if (r.request.options.bootstrapSamples > 0) {
+    out += fmt::format("\nParametric bootstrap, {} samples, seed {}:\n",
+                       r.request.options.bootstrapSamples, r.request.options.bootstrapSeed);
+    out += table(intervalRows(r));
+  }
+  if (const std::string text = notes(r); !text.empty()) {
+    out += fmt::format("\n{}", text);
+  }
+  out += fmt::format("\n{}\n", excludedLine(r.excludedMissing));
+  return out;
+}
+
+std::string csv(const FitReport& r) {
+  const std::vector<std::string> header = {"group",
+                                           "n",
+                                           "mu",
+                                           "sigma",
+                                           "guess",
+                                           "lapse",
+                                           "threshold",
+                                           "slope",
+                                           "loglik",
+                                           "deviance",
+                                           "converged",
+                                           "mu_ci_low",
+                                           "mu_ci_high",
+                                           "sigma_ci_low",
+                                           "sigma_ci_high",
+                                           "threshold_ci_low",
+                                           "threshold_ci_high"};
+  std::string out = results::csvRecord(header);
+  auto low = [](const std::optional<Interval>& i) { return i ? exactCsv(i->low) : std::string(); };
+  auto high = [](const std::optional<Interval>& i) {
+    return i ? exactCsv(i->high) : std::string();
+  };
+  for (const GroupFit& g : r.fits) {
+    const PsychometricFit& p = g.fit;
+    const std::vector<std::string> fields = {g.group,
+                                             std::to_string(p.trials),
+                                             exactCsv(p.mu),
+                                             exactCsv(p.sigma),
+                                             exactCsv(p.guess),
+                                             exactCsv(p.lapse),
+                                             exactCsv(p.threshold),
+                                             exactCsv(p.slopeAtThreshold),
+                                             exactCsv(p.logLikelihood),
+                                             exactCsv(p.deviance),
+                                             p.converged ? "true" : "false",
+                                             low(p.muCi),
+                                             high(p.muCi),
+                                             low(p.sigmaCi),
+                                             high(p.sigmaCi),
+                                             low(p.thresholdCi),
+                                             high(p.thresholdCi)};
+    out += results::csvRecord(fields);
+  }
+  return out;
+}
+
+Json intervalJson(const std::optional<Interval>& i) {
+  return i ? Json::array({i->low, i->high}) : Json(nullptr);
+}
+
+Json orNull(const std::optional<std::string>& text) {
+  return text ? Json(*text) : Json(nullptr);
+}
+
+} // namespace
+
+Json toJson(const FitReport& r) {
+  const analysis::PsychometricOptions& o = r.request.options;
+  Json fits = Json::array();
+  for (const GroupFit& g : r.fits) {
+    const PsychometricFit& p = g.fit;
+    fits.push_back(Json{{"group", g.group},
+                        {"n", p.trials},
+                        {"mu", p.mu},
+                        {"sigma", p.sigma},
+                        {"guess", p.guess},
+                        {"lapse", p.lapse},
+                        {"threshold", reports::orNull(p.threshold)},
+                        {"slope", reports::orNull(p.slopeAtThreshold)},
+                        {"loglik", p.logLikelihood},
+                        {"deviance", p.deviance},
+                        {"converged", p.converged},
+                        {"note", p.note},
+                        {"ci", Json{{"mu", intervalJson(p.muCi)},
+                                    {"sigma", intervalJson(p.sigmaCi)},
+                                    {"threshold", intervalJson(p.thresholdCi)}}}});
+  }
+  return Json{{"level", r.request.level},
+              {"correct", r.request.correct},
+              {"total", orNull(r.request.total)},
+              {"by", orNull(r.request.by)},
+              {"function", std::string(shapeName(o.shape))},
+              {"files", r.source.files},
+              {"guess_free", o.guessFree},
+              {"lapse_free", o.lapseFree},
+              {"lapse_max", o.lapseFree ? Json(o.lapseMax) : Json(nullptr)},
+              {"threshold_proportion", o.thresholdProportion},
+              {"bootstrap", o.bootstrapSamples},
+              {"seed", o.bootstrapSeed},
+              {"ci_level", o.ciLevel},
+              {"rows", r.source.rows},
+              {"excluded_missing", r.excludedMissing},
+              {"fits", fits}};
+}
+
+std::string render(const FitReport& report, Format format) {
+  switch (format) {
+  case Format::Text:
+    return tables(report, textTable);
+  case Format::Markdown:
+    return tables(report, markdownTable);
+  case Format::Csv:
+    return csv(report);
+  case Format::Json:
+    break;
+  }
+  return jsonText(toJson(report), {"fits"});
+}
+
+} // namespace depthcue::reports
