@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fmt/format.h>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,10 +18,14 @@ using reports::Format;
 
 namespace {
 
-FitRequest request(const std::string& level, const std::string& correct) {
+FitRequest request(std::string level, std::string correct,
+                   std::optional<std::string> total = std::nullopt,
+                   std::optional<std::string> by = std::nullopt) {
   FitRequest r;
-  r.level = level;
-  r.correct = correct;
+  r.level = std::move(level);
+  r.correct = std::move(correct);
+  r.total = std::move(total);
+  r.by = std::move(by);
   return r;
 }
 
@@ -36,10 +41,10 @@ TEST_CASE("a psychometric fit recovers parameters that the data determine exactl
   // (2 - 1) / sigma = ln 4. The deviance is 0 and the threshold at 75 % is mu.
   std::string text = "subject,level,correct\n";
   for (int i = 0; i < 4; ++i) {
-    text += "s1,1," + std::to_string(i < 3 ? 1 : 0) + "\n";
+    text += fmt::format("s1,1,{}\n", i < 3 ? 1 : 0);
   }
   for (int i = 0; i < 10; ++i) {
-    text += "s1,2," + std::to_string(i < 9 ? 1 : 0) + "\n";
+    text += fmt::format("s1,2,{}\n", i < 9 ? 1 : 0);
   }
   text += "s1,,1\ns1,2,NA\n";
   FitRequest logistic = request("level", "correct");
@@ -71,8 +76,7 @@ TEST_CASE("psychometric fits per --by group with a seeded bootstrap are reproduc
       }
     }
   }
-  FitRequest bySubject = request("level", "correct");
-  bySubject.by = "subject";
+  FitRequest bySubject = request("level", "correct", std::nullopt, "subject");
   bySubject.options.bootstrapSamples = 50;
   bySubject.options.bootstrapSeed = 7;
   const FitReport first = fitOf(text, bySubject);
@@ -102,9 +106,7 @@ TEST_CASE("analyze --fit psychometric --total fits counts like the trials they s
       trials += fmt::format("{},{}\n", r[0], t < r[1] ? 1 : 0);
     }
   }
-  FitRequest counted = request("level", "k");
-  counted.total = "n";
-  const FitReport a = fitOf(counts, counted);
+  const FitReport a = fitOf(counts, request("level", "k", "n"));
   const FitReport b = fitOf(trials, request("level", "correct"));
   CHECK_THAT(reports::render(a, Format::Json), Catch::Contains("\"total\": \"n\","));
   CHECK_THAT(reports::render(b, Format::Json), Catch::Contains("\"total\": null,"));
@@ -117,9 +119,7 @@ TEST_CASE("analyze --fit psychometric --total fits counts like the trials they s
 TEST_CASE("a group whose free asymptotes exclude the threshold reports NA and the others fit") {
   // Group a rises from chance; group b is flat at 90 % correct, so a free guess settles at
   // 0.8 or above and psi never equals 0.75.
-  FitRequest r = request("level", "k");
-  r.total = "n";
-  r.by = "s";
+  FitRequest r = request("level", "k", "n", "s");
   r.options.guessFree = true;
   const FitReport report = fitOf("s,level,k,n\n"
                                  "a,1,52,100\na,2,60,100\na,3,78,100\na,4,93,100\n"
