@@ -180,17 +180,13 @@ Json toJson(const FitReport& r) {
 }
 
 std::string render(const FitReport& report, Format format) {
-  switch (format) {
-  case Format::Text:
-    return tables(report, textTable);
-  case Format::Markdown:
-    return tables(report, markdownTable);
-  case Format::Csv:
-    return csv(report);
-  case Format::Json:
-    break;
+  if (format == Format::Json) {
+    return jsonText(toJson(report), {"fits"});
   }
-  return jsonText(toJson(report), {"fits"});
+  if (format == Format::Csv) {
+    return csv(report);
+  }
+  return tables(report, format == Format::Markdown ? markdownTable : textTable);
 }
 
 } // namespace depthcue::reports
