@@ -19,6 +19,16 @@ void checkError(const std::vector<std::string>& args, const std::string& message
   CHECK(result.out.empty()); // nothing half-printed before the failure
 }
 
+// Checks a successful run whose output holds every one of `parts`.
+void checkOutput(const std::vector<std::string>& args, const std::vector<std::string>& parts) {
+  const auto result = runDepthcue(args);
+  INFO(result.err);
+  CHECK(result.exitCode == 0);
+  for (const std::string& part : parts) {
+    CHECK_THAT(result.out, Catch::Contains(part));
+  }
+}
+
 } // namespace
 
 TEST_CASE("stats f-pvalue prints the seed study's p-values with 17 significant digits") {
@@ -52,31 +62,25 @@ TEST_CASE("stats f-pvalue reports bad arguments in one line") {
 }
 
 TEST_CASE("stats power gives the n per group for a wanted power (pwr.anova.test example)") {
-  const auto r = runDepthcue({"stats", "power", "--f", "0.25", "--groups", "4", "--power", "0.8"});
-  CHECK(r.exitCode == 0);
-  CHECK_THAT(r.out, Catch::Contains("effect: Cohen's f = 0.25\n"));
-  CHECK_THAT(r.out, Catch::Contains("design: one-way ANOVA, 4 groups, alpha = 0.05\n"));
-  CHECK_THAT(r.out, Catch::Contains("n per group for 80% power: 45 (180 in total; power 0.80"));
+  checkOutput({"stats", "power", "--f", "0.25", "--groups", "4", "--power", "0.8"},
+              {"effect: Cohen's f = 0.25\n", "design: one-way ANOVA, 4 groups, alpha = 0.05\n",
+               "n per group for 80% power: 45 (180 in total; power 0.80"});
 }
 
 TEST_CASE("stats power gives the power for an n per group") {
   // R: pwr.anova.test(f = 0.28, k = 4, n = 20, sig.level = 0.05) gives power = 0.5149793.
-  const auto r = runDepthcue({"stats", "power", "--f=0.28", "--groups=4", "--n=20"});
-  CHECK(r.exitCode == 0);
-  CHECK_THAT(r.out, Catch::Contains("design: one-way ANOVA, 4 groups of 20, alpha = 0.05\n"));
-  CHECK_THAT(r.out, Catch::Contains("power: 0.5150\n"));
+  checkOutput({"stats", "power", "--f=0.28", "--groups=4", "--n=20"},
+              {"design: one-way ANOVA, 4 groups of 20, alpha = 0.05\n", "power: 0.5150\n"});
 }
 
 TEST_CASE("stats power --from-anova answers how many subjects the seed time effect needed") {
-  const auto r = runDepthcue({"stats", "power", "--from-anova", "2.485,1,17"});
-  CHECK(r.exitCode == 0);
-  // f = sqrt(2.485 / 17) = 0.382330; partial eta^2 = 2.485 / 19.485 = 0.127534.
-  CHECK_THAT(r.out, Catch::Contains("Cohen's f = 0.38233 (from F(1, 17) = 2.485: partial eta^2 "
-                                    "= 0.127534)"));
-  CHECK_THAT(r.out, Catch::Contains("design: one-way ANOVA, 2 groups, alpha = 0.05\n"));
-  // 28 per group: the smallest n whose power reaches 0.8 (checked against the non-central F
-  // series in tests/analysis/power_test.cpp).
-  CHECK_THAT(r.out, Catch::Contains("n per group for 80% power: 28 (56 in total; power 0.80"));
+  // f = sqrt(2.485 / 17) = 0.382330; partial eta^2 = 2.485 / 19.485 = 0.127534. 28 per group:
+  // the smallest n whose power reaches 0.8 (checked against the non-central F series in
+  // tests/analysis/power_test.cpp).
+  checkOutput({"stats", "power", "--from-anova", "2.485,1,17"},
+              {"Cohen's f = 0.38233 (from F(1, 17) = 2.485: partial eta^2 = 0.127534)",
+               "design: one-way ANOVA, 2 groups, alpha = 0.05\n",
+               "n per group for 80% power: 28 (56 in total; power 0.80"});
 }
 
 TEST_CASE("stats power reports bad arguments in one line") {
@@ -136,21 +140,16 @@ TEST_CASE("stats power bounds DF1 and --groups and prints nothing before an erro
 
 TEST_CASE("stats binomial prints p and the Clopper-Pearson interval") {
   // R: binom.test(682, 925, p = 3/4): p-value = 0.3825, 95 % CI 0.7076683 0.7654066.
-  const auto r = runDepthcue({"stats", "binomial", "682", "925", "--p0", "0.75"});
-  CHECK(r.exitCode == 0);
-  CHECK_THAT(r.out, Catch::Contains("binomial test: 682 of 925 (estimate 0.737297) against p0 = "
-                                    "0.75, two-sided\n"));
-  CHECK_THAT(r.out, Catch::Contains("p = 0.3824"));
-  CHECK_THAT(r.out, Catch::Contains("95% Clopper-Pearson interval: [0.707668, 0.765407]\n"));
+  checkOutput({"stats", "binomial", "682", "925", "--p0", "0.75"},
+              {"binomial test: 682 of 925 (estimate 0.737297) against p0 = "
+               "0.75, two-sided\n",
+               "p = 0.3824", "95% Clopper-Pearson interval: [0.707668, 0.765407]\n"});
 }
 
 TEST_CASE("stats binomial one-sided against chance") {
   // 9 of 10 at 1/2: P(X >= 9) = 11/1024 = 0.0107421875 exactly.
-  const auto r =
-      runDepthcue({"stats", "binomial", "9", "10", "--p0", "0.5", "--alternative", "greater"});
-  CHECK(r.exitCode == 0);
-  CHECK_THAT(r.out, Catch::Contains("p = 0.0107421875\n"));
-  CHECK_THAT(r.out, Catch::Contains(", 1]\n"));
+  checkOutput({"stats", "binomial", "9", "10", "--p0", "0.5", "--alternative", "greater"},
+              {"p = 0.0107421875\n", ", 1]\n"});
 }
 
 TEST_CASE("stats binomial reports bad arguments in one line") {
