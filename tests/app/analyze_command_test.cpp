@@ -111,6 +111,22 @@ std::string errorOf(const std::vector<std::string>& args) {
   return result.err;
 }
 
+// The error of `analyze FILE --dv v --factor g EXTRA...`, the one-way analysis most error
+// cases below run.
+std::string oneWayErrorOf(const std::string& file, const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args = {"analyze", file, "--dv", "v", "--factor", "g"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return errorOf(args);
+}
+
+// The error of `analyze EXAMPLE --dv percent_correct --factor display EXTRA...`.
+std::string exampleErrorOf(const std::vector<std::string>& extra) {
+  std::vector<std::string> args = {"analyze",         exampleFile, "--dv",
+                                   "percent_correct", "--factor",  "display"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return errorOf(args);
+}
+
 } // namespace
 
 TEST_CASE("analyze without --dv, --factor or a file names what is missing") {
@@ -126,8 +142,7 @@ TEST_CASE("an unknown column is reported with the file and the known columns") {
   CHECK(errorOf({"analyze", exampleFile, "--dv", "rt", "--factor", "display"}) ==
         "depthcue analyze: unknown column 'rt' in " + exampleFile +
             " (columns: subject, display, method, percent_correct)\n");
-  CHECK(errorOf({"analyze", exampleFile, "--dv", "percent_correct", "--factor", "display",
-                 "--where", "screen=lf"}) ==
+  CHECK(exampleErrorOf({"--where", "screen=lf"}) ==
         "depthcue analyze: unknown column 'screen' in " + exampleFile +
             " (columns: subject, display, method, percent_correct)\n");
 }
@@ -135,23 +150,18 @@ TEST_CASE("an unknown column is reported with the file and the known columns") {
 TEST_CASE("a non-numeric value is reported with file, line and column") {
   TempDir dir;
   const std::string file = dir.write("bad.csv", "g,v\na,1\na,2\nb,three\nb,4\n");
-  CHECK(errorOf({"analyze", file, "--dv", "v", "--factor", "g"}) ==
-        file + ":4: column 'v': 'three' is not a number\n");
+  CHECK(oneWayErrorOf(file) == file + ":4: column 'v': 'three' is not a number\n");
 }
 
 TEST_CASE("bad option values are usage errors naming the option") {
-  CHECK(errorOf({"analyze", exampleFile, "--dv", "percent_correct", "--factor", "display", "--test",
-                 "tukey"}) ==
+  CHECK(exampleErrorOf({"--test", "tukey"}) ==
         "depthcue analyze: --test 'tukey': expected anova, welch, levene, brown-forsythe or "
         "all\n");
-  CHECK(errorOf({"analyze", exampleFile, "--dv", "percent_correct", "--factor", "display",
-                 "--format", "xml"}) ==
+  CHECK(exampleErrorOf({"--format", "xml"}) ==
         "depthcue analyze: --format 'xml': expected text, json, csv or markdown\n");
-  CHECK(errorOf({"analyze", exampleFile, "--dv", "percent_correct", "--factor", "display",
-                 "--where", "display"}) ==
+  CHECK(exampleErrorOf({"--where", "display"}) ==
         "depthcue analyze: --where 'display': expected COLUMN=VALUE\n");
-  CHECK(errorOf({"analyze", exampleFile, "--dv", "percent_correct", "--factor", "display",
-                 "--frobnicate"}) ==
+  CHECK(exampleErrorOf({"--frobnicate"}) ==
         "depthcue analyze: unknown option '--frobnicate' (see 'depthcue analyze --help')\n");
 }
 
@@ -166,29 +176,26 @@ TEST_CASE("headers that disagree name the file that differs and how") {
 TEST_CASE("malformed and unreadable files are reported with file and line") {
   TempDir dir;
   const std::string bad = dir.write("bad.csv", "g,v\na,1\nb,\"2\n");
-  CHECK(errorOf({"analyze", bad, "--dv", "v", "--factor", "g"}) ==
+  CHECK(oneWayErrorOf(bad) ==
         bad + ":3: field 2 ('v'): quoted field is not closed before the end of the file\n");
   const std::string missing = (std::filesystem::temp_directory_path() / "no-such-dc.csv").string();
-  CHECK(errorOf({"analyze", missing, "--dv", "v", "--factor", "g"}) ==
-        missing + ": cannot open: No such file or directory\n");
+  CHECK(oneWayErrorOf(missing) == missing + ": cannot open: No such file or directory\n");
   const std::string empty = dir.write("empty.csv", "");
-  CHECK(errorOf({"analyze", empty, "--dv", "v", "--factor", "g"}) ==
-        empty + ":1: empty file: expected a header row\n");
+  CHECK(oneWayErrorOf(empty) == empty + ":1: empty file: expected a header row\n");
 }
 
 TEST_CASE("data that admit no ANOVA are reported plainly") {
   TempDir dir;
   const std::string one = dir.write("one.csv", "g,v\na,1\na,2\n");
-  CHECK(errorOf({"analyze", one, "--dv", "v", "--factor", "g"}) ==
+  CHECK(oneWayErrorOf(one) ==
         "depthcue analyze: factor 'g' has 1 level ('a') in the selected rows; a one-way ANOVA "
         "needs at least two\n");
   const std::string gone = dir.write("gone.csv", "g,v\na,1\na,2\nb,\nb,NA\n");
-  CHECK(errorOf({"analyze", gone, "--dv", "v", "--factor", "g"}) ==
+  CHECK(oneWayErrorOf(gone) ==
         "depthcue analyze: g 'b' has no value of 'v' left after excluding 2 missing\n");
-  CHECK(errorOf({"analyze", one, "--dv", "v", "--factor", "g", "--where", "g=z"}) ==
-        "depthcue analyze: no rows match --where g=z\n");
+  CHECK(oneWayErrorOf(one, {"--where", "g=z"}) == "depthcue analyze: no rows match --where g=z\n");
   const std::string header = dir.write("header.csv", "g,v\n");
-  CHECK(errorOf({"analyze", header, "--dv", "v", "--factor", "g"}) == header + ": no data rows\n");
+  CHECK(oneWayErrorOf(header) == header + ": no data rows\n");
 }
 
 TEST_CASE("psychometric fit errors name the option or the row") {
@@ -224,31 +231,27 @@ TEST_CASE("analyze messages about a file place start with it, all others with th
   TempDir dir;
   // A cell with a line break is escaped, so the message stays one line.
   const std::string file = dir.write("q.csv", "g,v\na,1\na,\"1\n2\"\nb,3\nb,4\n");
-  CHECK(errorOf({"analyze", file, "--dv", "v", "--factor", "g"}) ==
-        file + ":3: column 'v': '1\\n2' is not a number\n");
+  CHECK(oneWayErrorOf(file) == file + ":3: column 'v': '1\\n2' is not a number\n");
   const std::string trials = dir.write("t.csv", "level,correct\n1,1\n2,\"0\n1\"\n");
   CHECK(errorOf({"analyze", trials, "--fit", "psychometric", "--level", "level", "--correct",
                  "correct"}) == trials + ":3: column 'correct': '0\\n1' is not a number\n");
   // An analysis that admits no answer is not about a place in a file.
   const std::string flat = dir.write("flat.csv", "g,v\na,1\na,1\nb,1\nb,1\n");
-  CHECK(errorOf({"analyze", flat, "--dv", "v", "--factor", "g"}) ==
+  CHECK(oneWayErrorOf(flat) ==
         "depthcue analyze: one-way ANOVA: all 4 values are identical, so F = 0/0 is undefined\n");
   const std::string huge =
       dir.write("huge.csv", "g,v\na,1e308\na,-1e308\nb,1e308\nb,-1e308\nb,1e308\n");
-  CHECK(errorOf({"analyze", huge, "--dv", "v", "--factor", "g"}) ==
+  CHECK(oneWayErrorOf(huge) ==
         "depthcue analyze: one-way ANOVA: the sums of squares overflow the range of double "
         "(values too large or too far apart, e.g. near +-1e308); rescale the data\n");
 }
 
 TEST_CASE("command-line text with a line break is escaped, so the message stays one line") {
-  CHECK(errorOf({"analyze", exampleFile, "--dv", "percent_correct", "--factor", "display", "--test",
-                 "a\nb"}) ==
+  CHECK(exampleErrorOf({"--test", "a\nb"}) ==
         "depthcue analyze: --test 'a\\nb': expected anova, welch, levene, brown-forsythe or all\n");
-  CHECK(errorOf({"analyze", exampleFile, "--dv", "percent_correct", "--factor", "display",
-                 "--where", "x\r\n"}) ==
+  CHECK(exampleErrorOf({"--where", "x\r\n"}) ==
         "depthcue analyze: --where 'x\\r\\n': expected COLUMN=VALUE\n");
-  CHECK(errorOf({"analyze", exampleFile, "--dv", "percent_correct", "--factor", "display",
-                 "--bad\nopt"}) ==
+  CHECK(exampleErrorOf({"--bad\nopt"}) ==
         "depthcue analyze: unknown option '--bad\\nopt' (see 'depthcue analyze --help')\n");
 }
 
