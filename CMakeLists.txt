@@ -35,7 +35,7 @@ enable_testing()
 
 # Modules in dependency order; each folder defines depthcue::<folder>.
 add_subdirectory(core)
-foreach(module analysis results stimuli protocols renderer)
+foreach(module analysis results reports stimuli protocols renderer)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
@@ -46,4 +46,4 @@ if(DEPTHCUE_BUILD_TESTS)
 endif()
 
 # The display-free modules must stay display-free (DESIGN.md: they build without a GPU).
-depthcue_check_no_display_deps(analysis results stimuli protocols)
+depthcue_check_no_display_deps(analysis results reports stimuli protocols)
