@@ -31,8 +31,12 @@ inline QApplication& guiApplication() {
     throw std::runtime_error("the [gui] tests need an X display: run them under xvfb-run "
                              "(scripts/run-tests.sh does)");
   }
-  static QApplication application(argc, argv);
-  return application;
+  // Made with new and deleted when the test run ends (gui_teardown.cpp): a static one would
+  // be destroyed after Qt's thread-local storage and crash on the way out.
+  if (QCoreApplication::instance() == nullptr) {
+    new QApplication(argc, argv);
+  }
+  return *qApp;
 }
 
 // Presses and releases keys, moves the pointer and presses its buttons through the X server

@@ -30,7 +30,8 @@ void ensureApplication() {
   static char arg1[] = "-platform";
   static char arg2[] = "offscreen";
   static char* argv[] = {arg0, arg1, arg2, nullptr};
-  static QApplication application(argc, argv);
+  // Deleted before main returns (FrontEnds::closeWindowSystem), as the GUI's is.
+  new QApplication(argc, argv);
 }
 
 // The chart laid out at the output size in a scene of its own (a QChartView that is never

@@ -2,6 +2,7 @@
 
 #if DEPTHCUE_WITH_GUI
 #include "front_ends_gui.hpp"
+#include "gui_support.hpp"
 
 #include "depthcue/plots/line_chart_writer.hpp"
 #endif
@@ -10,7 +11,7 @@ namespace depthcue::app {
 
 const FrontEnds& frontEnds() {
 #if DEPTHCUE_WITH_GUI
-  static const FrontEnds ends{makeSubjectWindowFrontEnd, plots::writeLineChart};
+  static const FrontEnds ends{makeSubjectWindowFrontEnd, plots::writeLineChart, closeQtApplication};
 #else
   static const FrontEnds ends{};
 #endif

@@ -25,7 +25,14 @@ void ensureGuiApplication(const Args& args) {
   static int argc = 1;
   static char arg0[] = "depthcue";
   static char* argv[] = {arg0, nullptr};
-  static QApplication application(argc, argv);
+  // Made with new and deleted by closeQtApplication() before main returns: a static
+  // QApplication is destroyed after Qt's own thread-local storage (created later, so
+  // destroyed earlier) and crashes on the way out when a window has been shown.
+  new QApplication(argc, argv);
+}
+
+void closeQtApplication() {
+  delete QCoreApplication::instance();
 }
 
 gui::SubjectWindowOptions subjectWindowOptions(Args& args) {

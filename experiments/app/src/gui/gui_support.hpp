@@ -12,6 +12,10 @@ namespace depthcue::app {
 // usage error when there is no display to open windows on.
 void ensureGuiApplication(const Args& args);
 
+// Deletes the Qt application, if one was made (plots make an offscreen one), while the rest
+// of the process is still alive; main() calls it through FrontEnds::closeWindowSystem.
+void closeQtApplication();
+
 // --screen NAME|INDEX, --light-field-view framelets|pilot, --eye X,Y,Z, --windowed.
 gui::SubjectWindowOptions subjectWindowOptions(Args& args);
 

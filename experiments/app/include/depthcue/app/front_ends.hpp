@@ -41,6 +41,9 @@ struct FrontEnds {
   // Null when this depthcue was built without its GUI.
   std::unique_ptr<HumanSessionFrontEnd> (*humanSession)() = nullptr;
   ChartWriter writeChart = nullptr;
+  // Tears down what the window system parts set up (Qt's application object) while the
+  // process is still whole; main() calls it last.
+  void (*closeWindowSystem)() = nullptr;
 };
 
 // This build's front ends (registry/front_ends.cpp).
