@@ -690,6 +690,41 @@ TEST_CASE("MetaImage header errors name the file, the line and the key") {
                     Contains(n + ":5: data file 'short.raw': compressed data corrupt: "));
 }
 
+// A deliberate change: header numbers are read by core's parseDouble, which refuses inf and
+// nan (the loaders' own parser took them). nan stays the word NRRD writes for an unknown
+// spacing (see "NRRD spacings take their units...").
+TEST_CASE("inf and nan header values are refused with a one-line message naming the field") {
+  TempDir t;
+  const auto refused = [&](const std::string& file, const std::string& header, int line,
+                           const std::string& field, const std::string& message) {
+    write(t / file, header);
+    INFO(header);
+    try {
+      loadVolume(t / file);
+      FAIL("accepted");
+    } catch (const InputError& e) {
+      CHECK(std::string(e.what()) ==
+            t.str(file) + ":" + std::to_string(line) + ": " + field + ": " + message);
+      CHECK(std::string(e.what()).find('\n') == std::string::npos);
+      REQUIRE(e.location().has_value());
+      CHECK(e.location()->line == line);
+      CHECK(e.location()->field == field);
+    }
+  };
+  refused("i.nrrd", kNrrd12 + "spacings: 1 inf 1\n", 6, "field 'spacings'",
+          "'inf' is not a number");
+  refused("i.nrrd", kNrrd12 + "spacings: -inf 1 1\n", 6, "field 'spacings'",
+          "'-inf' is not a number");
+  refused("i.nrrd", kNrrd12 + "space directions: (1,0,0) (0,nan,0) (0,0,1)\n", 6,
+          "field 'space directions'",
+          "expected three vectors like (1,0,0), found '(1,0,0) (0,nan,0) (0,0,1)'");
+  const std::string meta = "NDims = 3\nDimSize = 2 3 2\nElementType = MET_UCHAR\n";
+  refused("i.mhd", meta + "ElementSpacing = 1 inf 1\nElementDataFile = x.raw\n", 4,
+          "'ElementSpacing'", "'inf' is not a positive number");
+  refused("i.mhd", meta + "ElementSpacing = nan 1 1\nElementDataFile = x.raw\n", 4,
+          "'ElementSpacing'", "'nan' is not a positive number");
+}
+
 TEST_CASE("a truncated .mha LOCAL volume is refused by name") {
   TempDir t;
   write(t / "m.mha", "NDims = 3\nDimSize = 2 3 2\nElementType = MET_USHORT\n"

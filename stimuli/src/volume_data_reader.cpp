@@ -1,0 +1,342 @@
+#include "volume_data_reader.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fmt/format.h>
+#include <fstream>
+#include <limits>
+#include <zlib.h>
+
+namespace depthcue::stimuli::volume_io {
+
+std::size_t bytesPerValue(FileType type) {
+  switch (type) {
+  case FileType::Int8:
+  case FileType::UInt8:
+    return 1;
+  case FileType::Int16:
+  case FileType::UInt16:
+    return 2;
+  case FileType::Float32:
+    return 4;
+  }
+  return 1;
+}
+
+const char* typeName(FileType type) {
+  switch (type) {
+  case FileType::Int8:
+    return "int8";
+  case FileType::UInt8:
+    return "uint8";
+  case FileType::Int16:
+    return "int16";
+  case FileType::UInt16:
+    return "uint16";
+  case FileType::Float32:
+    return "float";
+  }
+  return "uint8";
+}
+
+namespace {
+
+// deflate cannot compress better than about 1032:1; a stream claiming more is truncated.
+constexpr std::uint64_t kMaxDeflateRatio = 1032;
+
+std::string valuesNeed(const DataLayout& layout, const DataPiece& piece) {
+  return fmt::format("{} {} values need {} bytes", piece.values, typeName(layout.type),
+                     piece.values * bytesPerValue(layout.type));
+}
+
+std::ifstream openPiece(const DataPiece& piece, std::uint64_t& fileSize) {
+  std::error_code error;
+  const bool isFile = std::filesystem::is_regular_file(piece.file, error);
+  std::ifstream in;
+  if (isFile) {
+    in.open(piece.file, std::ios::binary);
+  }
+  if (!isFile || !in) {
+    const int code = errno;
+    throw InputError(fmt::format("cannot open: {}", isFile ? std::strerror(code) : "no such file"),
+                     piece.place);
+  }
+  fileSize = std::filesystem::file_size(piece.file);
+  return in;
+}
+
+// Skips `piece.lineSkip` lines from startOffset; returns where the data region then begins.
+std::uint64_t skipLines(std::ifstream& in, const DataPiece& piece, std::uint64_t fileSize) {
+  if (piece.startOffset > fileSize) {
+    throw InputError("data truncated: the file ends inside the header", piece.place);
+  }
+  in.seekg(static_cast<std::streamoff>(piece.startOffset));
+  for (std::uint64_t i = 0; i < piece.lineSkip; ++i) {
+    in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+    if (!in || in.eof()) { // eof: no newline ends the line, so no data can follow it
+      throw InputError(
+          fmt::format("data truncated: the file ends before the {} lines to skip", piece.lineSkip),
+          piece.place);
+    }
+  }
+  return static_cast<std::uint64_t>(in.tellg());
+}
+
+// Where a raw piece's values start, checked to lie wholly inside the file.
+std::uint64_t rawDataOffset(std::ifstream& in, const DataLayout& layout, const DataPiece& piece,
+                            std::uint64_t fileSize) {
+  const std::uint64_t region = skipLines(in, piece, fileSize);
+  const std::uint64_t need = piece.values * bytesPerValue(layout.type);
+  const std::uint64_t available = fileSize - region;
+  if (piece.byteSkip == -1) {
+    if (available < need) {
+      throw InputError(fmt::format("data truncated: {} bytes of data where {}", available,
+                                   valuesNeed(layout, piece)),
+                       piece.place);
+    }
+    return fileSize - need;
+  }
+  const auto skip = static_cast<std::uint64_t>(piece.byteSkip);
+  if (available < skip || available - skip < need) {
+    throw InputError(fmt::format("data truncated: {} bytes of data{} where {}",
+                                 available < skip ? 0 : available - skip,
+                                 skip > 0 ? fmt::format(" after skipping {}", skip) : std::string(),
+                                 valuesNeed(layout, piece)),
+                     piece.place);
+  }
+  return region + skip;
+}
+
+void readRaw(std::ifstream& in, std::uint64_t offset, std::uint8_t* out, std::uint64_t count,
+             const DataPiece& piece) {
+  in.clear();
+  in.seekg(static_cast<std::streamoff>(offset));
+  in.read(reinterpret_cast<char*>(out), static_cast<std::streamsize>(count));
+  if (static_cast<std::uint64_t>(in.gcount()) != count) {
+    throw InputError(fmt::format("read error after {} of {} bytes", in.gcount(), count),
+                     piece.place);
+  }
+}
+
+// Inflates one piece, discarding byteSkip bytes and appending its values' bytes to `out`.
+void inflatePiece(std::ifstream& in, const DataLayout& layout, const DataPiece& piece,
+                  std::uint64_t fileSize, std::vector<std::uint8_t>& out) {
+  const std::uint64_t region = skipLines(in, piece, fileSize);
+  const std::uint64_t compressedSize = fileSize - region;
+  const std::uint64_t skip = static_cast<std::uint64_t>(piece.byteSkip);
+  const std::uint64_t need = piece.values * bytesPerValue(layout.type);
+  const std::uint64_t wanted = skip + need;
+  if (compressedSize == 0 || wanted / kMaxDeflateRatio > compressedSize) {
+    throw InputError(fmt::format("compressed data truncated: {} bytes cannot hold what {}",
+                                 compressedSize, valuesNeed(layout, piece)),
+                     piece.place);
+  }
+  std::vector<std::uint8_t> compressed(compressedSize);
+  readRaw(in, region, compressed.data(), compressedSize, piece);
+
+  z_stream z{};
+  if (inflateInit2(&z, 15 + 32) != Z_OK) { // 15 + 32: accept gzip or zlib headers
+    throw InputError("cannot start decompression", piece.place);
+  }
+  struct End {
+    z_stream& z;
+    ~End() { inflateEnd(&z); }
+  } end{z};
+  z.next_in = compressed.data();
+  z.avail_in = 0;
+  std::uint64_t fed = 0;
+  std::uint64_t produced = 0; // bytes decompressed so far, skipped ones included
+  const std::size_t base = out.size();
+  std::vector<std::uint8_t> scratch(std::min<std::uint64_t>(skip, 1 << 20) + 1);
+  constexpr std::uint64_t kChunk = std::uint64_t{4} << 20;
+  const auto feed = [&]() {
+    if (z.avail_in == 0 && fed < compressedSize) {
+      const std::uint64_t n = std::min<std::uint64_t>(compressedSize - fed, 1u << 30);
+      z.next_in = compressed.data() + fed;
+      z.avail_in = static_cast<uInt>(n);
+      fed += n;
+    }
+  };
+  const auto inputUsedUp = [&]() { return z.avail_in == 0 && fed == compressedSize; };
+  const auto corrupt = [&](int status) {
+    return InputError(
+        fmt::format("compressed data corrupt: {}", z.msg != nullptr ? z.msg : zError(status)),
+        piece.place);
+  };
+  int status = Z_OK;
+  while (produced < wanted) {
+    feed();
+    std::uint64_t room = 0;
+    if (produced < skip) {
+      room = std::min<std::uint64_t>(skip - produced, scratch.size());
+      z.next_out = scratch.data();
+    } else {
+      // Grow only as data actually arrive, so a lying header cannot make us allocate it all.
+      const std::uint64_t done = produced - skip;
+      room = std::min(kChunk, need - done);
+      out.resize(base + done + room);
+      z.next_out = out.data() + base + done;
+    }
+    z.avail_out = static_cast<uInt>(room);
+    status = inflate(&z, Z_NO_FLUSH);
+    produced += room - z.avail_out;
+    if (produced >= skip) {
+      out.resize(base + (produced - skip));
+    }
+    if (status == Z_STREAM_END) {
+      if (produced < wanted && (inputUsedUp() || inflateReset(&z) != Z_OK)) {
+        break; // else: concatenated gzip members
+      }
+    } else if (status == Z_BUF_ERROR && inputUsedUp()) {
+      break; // input used up mid-stream
+    } else if (status != Z_OK && status != Z_BUF_ERROR) {
+      throw corrupt(status);
+    }
+  }
+  if (produced < wanted) {
+    throw InputError(
+        fmt::format("compressed data truncated: they decompress to {} bytes{} where {}",
+                    produced < skip ? 0 : produced - skip,
+                    skip > 0 ? fmt::format(" after skipping {}", skip) : std::string(),
+                    valuesNeed(layout, piece)),
+        piece.place);
+  }
+  // Read on to the stream's end, where zlib checks the trailer's checksum and length: a cut
+  // or damaged stream is refused even when the values themselves came out whole. Up to 64 KiB
+  // of surplus data are inflated for this; a longer surplus is accepted unchecked.
+  std::uint8_t tail[4096];
+  for (std::uint64_t surplus = 0; status != Z_STREAM_END && surplus < (1u << 16);) {
+    feed();
+    z.next_out = tail;
+    z.avail_out = sizeof tail;
+    status = inflate(&z, Z_NO_FLUSH);
+    surplus += sizeof tail - z.avail_out;
+    if (status == Z_BUF_ERROR && inputUsedUp()) {
+      throw InputError("compressed data truncated: the stream ends before its end marker",
+                       piece.place);
+    }
+    if (status != Z_OK && status != Z_BUF_ERROR && status != Z_STREAM_END) {
+      throw corrupt(status);
+    }
+  }
+}
+
+template <typename T>
+std::vector<T> assemble(const std::vector<std::uint8_t>& bytes, bool bigEndian, T flip) {
+  std::vector<T> values(bytes.size() / sizeof(T));
+  const std::uint8_t* p = bytes.data();
+  for (T& v : values) {
+    T bits = 0;
+    for (std::size_t b = 0; b < sizeof(T); ++b) {
+      const std::size_t shift = 8 * (bigEndian ? sizeof(T) - 1 - b : b);
+      bits = static_cast<T>(bits | static_cast<T>(T{p[b]} << shift));
+    }
+    v = static_cast<T>(bits ^ flip);
+    p += sizeof(T);
+  }
+  return values;
+}
+
+template <typename T>
+void valueRange(const std::vector<T>& values, double offset, VolumeFileInfo& info) {
+  bool any = false;
+  T lo{};
+  T hi{};
+  for (const T v : values) {
+    if constexpr (std::is_floating_point_v<T>) {
+      if (std::isnan(v)) {
+        continue;
+      }
+    }
+    if (!any) {
+      lo = hi = v;
+      any = true;
+    } else {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  info.minValue = any ? static_cast<double>(lo) + offset : std::nan("");
+  info.maxValue = any ? static_cast<double>(hi) + offset : std::nan("");
+}
+
+} // namespace
+
+LoadedVolume readVolume(const DataLayout& layout, std::string format) {
+  const std::uint64_t bpv = bytesPerValue(layout.type);
+  const std::uint64_t total = std::uint64_t{layout.dims.x} * layout.dims.y * layout.dims.z;
+  std::vector<std::uint8_t> bytes;
+  if (layout.compression == Compression::None) {
+    // Every file's size first, so the volume is allocated only once all of them can fill it.
+    std::vector<std::uint64_t> offsets;
+    for (const DataPiece& piece : layout.pieces) {
+      std::uint64_t fileSize = 0;
+      std::ifstream in = openPiece(piece, fileSize);
+      offsets.push_back(rawDataOffset(in, layout, piece, fileSize));
+    }
+    bytes.resize(total * bpv);
+    std::uint64_t at = 0;
+    for (std::size_t i = 0; i < layout.pieces.size(); ++i) {
+      const DataPiece& piece = layout.pieces[i];
+      std::uint64_t fileSize = 0;
+      std::ifstream in = openPiece(piece, fileSize);
+      readRaw(in, offsets[i], bytes.data() + at, piece.values * bpv, piece);
+      at += piece.values * bpv;
+    }
+  } else {
+    for (const DataPiece& piece : layout.pieces) {
+      std::uint64_t fileSize = 0;
+      std::ifstream in = openPiece(piece, fileSize);
+      inflatePiece(in, layout, piece, fileSize, bytes);
+    }
+  }
+  if (bytes.size() != total * bpv) {
+    throw std::logic_error("volume pieces do not add up to the volume");
+  }
+
+  LoadedVolume loaded;
+  loaded.volume.dims = layout.dims;
+  loaded.volume.spacingMm = layout.spacingMm;
+  loaded.info.format = std::move(format);
+  loaded.info.fileValueType = typeName(layout.type);
+  switch (layout.type) {
+  case FileType::UInt8:
+  case FileType::Int8: {
+    const bool signedValues = layout.type == FileType::Int8;
+    if (signedValues) {
+      for (std::uint8_t& b : bytes) {
+        b ^= 0x80u; // two's complement v → v + 128
+      }
+    }
+    loaded.info.valueOffset = signedValues ? -128.0 : 0.0;
+    valueRange(bytes, loaded.info.valueOffset, loaded.info);
+    loaded.volume.voxels = std::move(bytes);
+    break;
+  }
+  case FileType::UInt16:
+  case FileType::Int16: {
+    const bool signedValues = layout.type == FileType::Int16;
+    // Flipping the sign bit of a two's complement int16 adds 32768 exactly.
+    auto values = assemble<std::uint16_t>(bytes, layout.bigEndian, signedValues ? 0x8000u : 0u);
+    loaded.info.valueOffset = signedValues ? -32768.0 : 0.0;
+    valueRange(values, loaded.info.valueOffset, loaded.info);
+    loaded.volume.voxels = std::move(values);
+    break;
+  }
+  case FileType::Float32: {
+    const auto bits = assemble<std::uint32_t>(bytes, layout.bigEndian, 0u);
+    std::vector<float> values(bits.size());
+    std::transform(bits.begin(), bits.end(), values.begin(),
+                   [](std::uint32_t b) { return std::bit_cast<float>(b); });
+    valueRange(values, 0.0, loaded.info);
+    loaded.volume.voxels = std::move(values);
+    break;
+  }
+  }
+  return loaded;
+}
+
+} // namespace depthcue::stimuli::volume_io

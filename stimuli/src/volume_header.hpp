@@ -1,0 +1,81 @@
+#pragma once
+
+// Private to the volume loaders: reading a text header (NRRD's "field: value" lines,
+// MetaImage's "Key = Value" lines) into one map of entries that remember their line, so that
+// every error names the file, line and key it is about.
+
+#include "depthcue/core/error.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <glm/vec3.hpp>
+#include <map>
+#include <string>
+#include <string_view>
+
+namespace depthcue::stimuli::volume_io {
+
+// Reads a header line by line, counting lines and the bytes consumed (attached data follow).
+class HeaderLines {
+public:
+  explicit HeaderLines(std::istream& in) : in_(in) {}
+  bool next(std::string& line); // strips a trailing '\r'
+  int lineNumber() const { return line_; }
+  std::uint64_t offset() const { return offset_; }
+
+private:
+  std::istream& in_;
+  int line_ = 0;
+  std::uint64_t offset_ = 0;
+};
+
+// Opens a header file or throws IoError naming it.
+std::ifstream openHeader(const std::filesystem::path& path);
+
+// Shortens a value quoted in an error message so binary junk never floods the terminal: at
+// most 60 characters, unprintable ones as '?', between single quotes.
+std::string shown(std::string_view s);
+
+struct HeaderEntry {
+  std::string key; // as written, for messages
+  std::string value;
+  int line = 0;
+};
+
+// A header's entries by normalised key; each key may be given once.
+class HeaderMap {
+public:
+  // How a format compares keys ("byte skip" and "byteskip" are one NRRD field).
+  using Normalise = std::string (*)(std::string_view key);
+
+  // `noun` comes before a key's name in messages: "field " gives "field 'sizes'", "" gives
+  // "'DimSize'".
+  HeaderMap(std::string file, std::string noun, Normalise normalise)
+      : file_(std::move(file)), noun_(std::move(noun)), normalise_(normalise) {}
+
+  const std::string& file() const { return file_; }
+
+  // Throws InputError "file:line: <noun>'key' given twice (first on line N)".
+  void add(std::string key, std::string value, int line);
+  const HeaderEntry* find(std::string_view key) const;
+  // Throws InputError "file: required <noun>'key' is missing" (`key` as the format writes it).
+  const HeaderEntry& require(std::string_view key) const;
+
+  // The entry's place: "file:line: <noun>'key'".
+  SourceLocation where(const HeaderEntry& entry) const;
+  // An InputError at the entry's place.
+  InputError error(const HeaderEntry& entry, const std::string& message) const;
+
+private:
+  std::string file_;
+  std::string noun_;
+  Normalise normalise_;
+  std::map<std::string, HeaderEntry> entries_;
+};
+
+// Three sizes from the words of `value`; throws InputError at `where` when a size is not a
+// positive integer, not three are given, or the product exceeds kMaxVolumeVoxels.
+glm::u32vec3 parseDims(std::string_view value, const SourceLocation& where);
+
+} // namespace depthcue::stimuli::volume_io
