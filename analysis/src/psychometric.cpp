@@ -1,6 +1,7 @@
 #include "depthcue/analysis/psychometric.hpp"
 
 #include "boost_call.hpp"
+#include "depthcue/analysis/numerics.hpp"
 #include "depthcue/analysis/optimize.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/random.hpp"
@@ -149,42 +150,6 @@ Evaluation evaluate(std::span<const Row> rows, PsychometricShape shape, const Ve
   return e;
 }
 
-// Solves A x = b (A symmetric, dimension n <= 4) by Cholesky; false if A is not positive
-// definite.
-bool choleskySolve(std::vector<std::vector<double>> a, std::vector<double>& b) {
-  const std::size_t n = b.size();
-  for (std::size_t j = 0; j < n; ++j) {
-    double d = a[j][j];
-    for (std::size_t k = 0; k < j; ++k) {
-      d -= a[j][k] * a[j][k];
-    }
-    if (!(d > 0.0)) {
-      return false;
-    }
-    a[j][j] = std::sqrt(d);
-    for (std::size_t i = j + 1; i < n; ++i) {
-      double v = a[i][j];
-      for (std::size_t k = 0; k < j; ++k) {
-        v -= a[i][k] * a[j][k];
-      }
-      a[i][j] = v / a[j][j];
-    }
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t k = 0; k < i; ++k) {
-      b[i] -= a[i][k] * b[k];
-    }
-    b[i] /= a[i][i];
-  }
-  for (std::size_t i = n; i-- > 0;) {
-    for (std::size_t k = i + 1; k < n; ++k) {
-      b[i] -= a[k][i] * b[k];
-    }
-    b[i] /= a[i][i];
-  }
-  return true;
-}
-
 struct Problem {
   std::vector<Row> rows;
   PsychometricShape shape = PsychometricShape::Gauss;
@@ -201,13 +166,6 @@ struct CoreResult {
   int iterations = 0;
   std::string note;
 };
-
-double logit(double t) {
-  return std::log(t) - std::log1p(-t);
-}
-double logistic(double w) {
-  return 1.0 / (1.0 + std::exp(-w));
-}
 
 // Nelder-Mead coordinates: m and ls directly (clamped, with a penalty outside the box so
 // the simplex returns), guess and lapse as logits of their share of the allowed range.
@@ -274,158 +232,41 @@ CoreResult optimise(const Problem& problem, Vec start) {
   double outside = 0.0;
   Vec p = transform.fromSearch(w, outside);
 
-  // Projected Newton on (m, ls, g, l) with the analytic Hessian. A parameter at a bound
-  // whose gradient points out of the box is held there (active); the rest take a Newton
-  // step (Levenberg-damped where the Hessian is not positive definite), projected into the
-  // box and backtracked until the objective decreases.
-  Evaluation e = evaluate(problem.rows, problem.shape, p, true);
-  bool positiveDefinite = false;
-  bool smallStep = false;
-  double lastNewton = std::numeric_limits<double>::infinity(); // relative size of the last step
-  std::vector<std::size_t> freeSet;
-  for (int iteration = 0; iteration < 200; ++iteration) {
-    ++result.iterations;
-    // Bertsekas' epsilon-active set: a parameter within eps of a bound that its gradient
-    // pushes against is put onto the bound and held; eps shrinks with the projected-gradient
-    // step, so an optimum just inside the box is not mistaken for one on its edge.
-    double projectedStep = 0.0;
+  // Projected Newton on (m, ls, g, l) with the analytic Hessian, from the simplex's best point.
+  const auto point = [&](std::span<const double> x) {
+    Vec q{};
+    std::copy(x.begin(), x.end(), q.begin());
+    const Evaluation at = evaluate(problem.rows, problem.shape, q, true);
+    NewtonPoint out{at.negLogLik, std::vector<double>(at.gradient.begin(), at.gradient.end()),
+                    Matrix(4)};
     for (std::size_t i = 0; i < 4; ++i) {
-      if (problem.free[i]) {
-        const double moved =
-            p[i] - std::clamp(p[i] - e.gradient[i], problem.low[i], problem.high[i]);
-        projectedStep += moved * moved;
-      }
+      out.hessian[i].assign(at.hessian[i].begin(), at.hessian[i].end());
     }
-    projectedStep = std::sqrt(projectedStep);
-    bool snapped = false;
-    freeSet.clear();
-    for (std::size_t i = 0; i < 4; ++i) {
-      if (!problem.free[i]) {
-        continue;
-      }
-      const double eps = std::min(1e-4 * (problem.high[i] - problem.low[i]), projectedStep);
-      if (p[i] - problem.low[i] <= eps && e.gradient[i] > 0.0) {
-        snapped = snapped || p[i] != problem.low[i];
-        p[i] = problem.low[i];
-      } else if (problem.high[i] - p[i] <= eps && e.gradient[i] < 0.0) {
-        snapped = snapped || p[i] != problem.high[i];
-        p[i] = problem.high[i];
-      } else {
-        freeSet.push_back(i);
-      }
-    }
-    if (snapped) {
-      e = evaluate(problem.rows, problem.shape, p, true);
-    }
-    if (freeSet.empty()) {
-      positiveDefinite = true;
-      smallStep = true;
-      break;
-    }
-    const std::size_t n = freeSet.size();
-    std::vector<std::vector<double>> h(n, std::vector<double>(n));
-    double maxDiagonal = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = 0; j < n; ++j) {
-        h[i][j] = e.hessian[freeSet[i]][freeSet[j]];
-      }
-      maxDiagonal = std::max(maxDiagonal, std::abs(h[i][i]));
-    }
-    std::vector<double> d;
-    double damping = 0.0;
-    for (int attempt = 0; attempt < 60; ++attempt) {
-      auto damped = h;
-      for (std::size_t i = 0; i < n; ++i) {
-        damped[i][i] += damping;
-      }
-      d.assign(n, 0.0);
-      for (std::size_t i = 0; i < n; ++i) {
-        d[i] = -e.gradient[freeSet[i]];
-      }
-      if (choleskySolve(damped, d)) {
-        break;
-      }
-      damping = damping == 0.0 ? std::max(1e-10 * maxDiagonal, 1e-12) : damping * 10.0;
-      d.clear();
-    }
-    positiveDefinite = damping == 0.0 && !d.empty();
-    if (d.empty()) {
-      break;
-    }
-    // A (damped) Newton direction descends; truncate it where it would leave the box, so
-    // the parameter that limits it lands exactly on its bound.
-    Vec newton{};
-    double reach = 1.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t k = freeSet[i];
-      newton[k] = d[i];
-      if (p[k] + d[i] < problem.low[k]) {
-        reach = std::min(reach, (problem.low[k] - p[k]) / d[i]);
-      } else if (p[k] + d[i] > problem.high[k]) {
-        reach = std::min(reach, (problem.high[k] - p[k]) / d[i]);
-      }
-    }
-    lastNewton = 0.0;
-    for (std::size_t k = 0; k < 4; ++k) {
-      newton[k] *= reach;
-      lastNewton = std::max(lastNewton, std::abs(newton[k]) / (1.0 + std::abs(p[k])));
-    }
-    const double gradientNorm = [&] {
-      double sum = 0.0;
-      for (std::size_t i : freeSet) {
-        sum += e.gradient[i] * e.gradient[i];
-      }
-      return std::sqrt(sum);
-    }();
-    bool accepted = false;
-    double t = 1.0;
-    Vec candidate = p;
-    Evaluation ce;
-    for (int halving = 0; halving < 60; ++halving, t *= 0.5) {
-      for (std::size_t k = 0; k < 4; ++k) {
-        candidate[k] = std::clamp(p[k] + t * newton[k], problem.low[k], problem.high[k]);
-      }
-      ce = evaluate(problem.rows, problem.shape, candidate, true);
-      if (ce.negLogLik < e.negLogLik) {
-        accepted = true;
-        break;
-      }
-      // Near the optimum the objective changes below its rounding; an undamped full step
-      // is then judged by the gradient it leaves instead.
-      if (halving == 0 && positiveDefinite && reach == 1.0) {
-        double sum = 0.0;
-        for (std::size_t i : freeSet) {
-          sum += ce.gradient[i] * ce.gradient[i];
-        }
-        if (std::sqrt(sum) < gradientNorm &&
-            ce.negLogLik <= e.negLogLik + 1e-13 * (1.0 + std::abs(e.negLogLik))) {
-          accepted = true;
-          break;
-        }
-      }
-    }
-    if (!accepted) {
-      smallStep = true; // no decrease left in floating point
-      break;
-    }
-    double largest = 0.0;
-    for (std::size_t i = 0; i < 4; ++i) {
-      largest = std::max(largest, std::abs(candidate[i] - p[i]) / (1.0 + std::abs(p[i])));
-    }
-    p = candidate;
-    e = ce;
-    if (largest < 1e-14) {
-      smallStep = true;
-      break;
-    }
+    return out;
+  };
+  const Box box{std::vector<double>(problem.low.begin(), problem.low.end()),
+                std::vector<double>(problem.high.begin(), problem.high.end()),
+                std::vector<bool>(problem.free.begin(), problem.free.end())};
+  const BoundedNewtonResult newton =
+      boundedNewton(point, std::vector<double>(p.begin(), p.end()), box);
+  result.iterations += newton.iterations;
+  std::copy(newton.x.begin(), newton.x.end(), p.begin());
+  Evaluation e{newton.at.value, {}, {}};
+  std::copy(newton.at.gradient.begin(), newton.at.gradient.end(), e.gradient.begin());
+  for (std::size_t i = 0; i < 4; ++i) {
+    std::copy(newton.at.hessian[i].begin(), newton.at.hessian[i].end(), e.hessian[i].begin());
   }
+  const std::vector<std::size_t>& freeSet = newton.active;
+  const bool positiveDefinite = newton.positiveDefinite;
+  const bool smallStep = newton.smallStep;
+  const double lastNewton = newton.lastStep;
   // A minimum must also be well determined: the Hessian on the free set, scaled to level
   // ranges, must have every eigenvalue above 1e-6 per trial. Flat optima (a step function,
   // or a function pushed beyond the data) fail this.
   bool wellDetermined = positiveDefinite;
   if (wellDetermined && !freeSet.empty()) {
     const std::size_t n = freeSet.size();
-    std::vector<std::vector<double>> scaled(n, std::vector<double>(n));
+    Matrix scaled(n, std::vector<double>(n));
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t j = 0; j < n; ++j) {
         const double di = freeSet[i] == M ? spread : 1.0;
@@ -555,16 +396,6 @@ std::pair<double, double> internalLocationScale(PsychometricShape shape, double 
         sigma));
   }
   return {mu, sigma};
-}
-
-double quantile7(std::vector<double> values, double probability) {
-  std::sort(values.begin(), values.end());
-  const double h = static_cast<double>(values.size() - 1) * probability;
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  if (lo + 1 >= values.size()) {
-    return values.back();
-  }
-  return values[lo] + (h - static_cast<double>(lo)) * (values[lo + 1] - values[lo]);
 }
 
 void checkProportion(double p) {
@@ -881,10 +712,11 @@ PsychometricFit fitPsychometric(std::span<const LevelCount> data,
       }
     }
     const double tail = 0.5 * (1.0 - options.ciLevel);
-    fit.muCi = Interval{quantile7(mus, tail), quantile7(mus, 1.0 - tail)};
-    fit.sigmaCi = Interval{quantile7(sigmas, tail), quantile7(sigmas, 1.0 - tail)};
+    fit.muCi = Interval{quantileType7(mus, tail), quantileType7(mus, 1.0 - tail)};
+    fit.sigmaCi = Interval{quantileType7(sigmas, tail), quantileType7(sigmas, 1.0 - tail)};
     if (thresholds.size() >= 2) {
-      fit.thresholdCi = Interval{quantile7(thresholds, tail), quantile7(thresholds, 1.0 - tail)};
+      fit.thresholdCi =
+          Interval{quantileType7(thresholds, tail), quantileType7(thresholds, 1.0 - tail)};
     }
   }
   return fit;
