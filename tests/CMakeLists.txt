@@ -8,6 +8,7 @@ target_include_directories(depthcue_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_compile_definitions(depthcue_catch_main PUBLIC
   DEPTHCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DEPTHCUE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  DEPTHCUE_TEST_IMAGE_FAILURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/image-failures"
   DEPTHCUE_BINARY="$<TARGET_FILE:depthcue>")
 
 # One executable per module folder under tests/. Catch tags choose the ctest tier:

@@ -135,43 +135,4 @@ PresentedFrame DisplayPresenter::render(double timeS) {
   return frame;
 }
 
-std::vector<std::string> writeFrameImages(const protocols::DisplayDescription& display,
-                                          const PresentedFrame& frame, const fs::path& directory) {
-  std::error_code ec;
-  fs::create_directories(directory, ec);
-  if (ec) {
-    throw IoError(fmt::format("{}: cannot create folder: {}", directory.string(), ec.message()));
-  }
-  std::vector<std::string> files;
-  if (frame.lightField) {
-    fs::create_directories(directory / "views");
-    fs::create_directories(directory / "framelets");
-    const auto& lf = *frame.lightField;
-    for (std::size_t p = 0; p < lf.views.size(); ++p) {
-      const std::string name = fmt::format("views/view_{:03d}.png", p);
-      renderer::writePng(directory / name, lf.views[p]);
-      files.push_back(name);
-    }
-    for (std::size_t f = 0; f < lf.framelets.size(); ++f) {
-      const std::string name = fmt::format("framelets/framelet_{}.png", f);
-      renderer::writePng(directory / name, lf.framelets[f]);
-      files.push_back(name);
-    }
-    const protocols::LightFieldDisplay& d = *display.lightField();
-    const glm::dvec3 eye(0.0, d.viewer.yMm, d.viewer.zMm);
-    renderer::writePng(directory / "simulated_design_viewer.png",
-                       renderer::toImage8(renderer::simulateLightFieldView(d, lf.views, eye)));
-    files.emplace_back("simulated_design_viewer.png");
-  } else if (frame.monitor) {
-    renderer::writePng(directory / "monitor.png", *frame.monitor);
-    files.emplace_back("monitor.png");
-  } else if (frame.stereo) {
-    renderer::writePng(directory / "left.png", frame.stereo->left);
-    renderer::writePng(directory / "right.png", frame.stereo->right);
-    renderer::writePng(directory / "composed.png", frame.stereo->composed);
-    files.insert(files.end(), {"left.png", "right.png", "composed.png"});
-  }
-  return files;
-}
-
 } // namespace depthcue::experiments

@@ -1,5 +1,6 @@
 #include "depthcue/experiments/session.hpp"
 
+#include "depthcue/renderer/frame_images.hpp"
 #include "depthcue/renderer/gl_context.hpp"
 
 namespace depthcue::experiments {
@@ -65,7 +66,7 @@ SessionResult runSession(const protocols::Protocol& protocol, const Controller& 
         Flip present(double t) override {
           const Flip flip = inner.present(t);
           if (folder) {
-            writeFrameImages(display, inner.lastFrame(), *folder);
+            renderer::writeFrameImages(display, inner.lastFrame(), *folder);
             folder.reset();
           }
           return flip;

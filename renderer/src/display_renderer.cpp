@@ -19,6 +19,15 @@ void prepareDepth() {
   glDepthFunc(GL_LESS);
 }
 
+// Pixel (x, y) of `out` as the rounded mean of two pixels of `eye`: a half-width or
+// half-height packing of the eye's image into its half of the frame.
+void averageInto(Image8& out, int x, int y, const Image8& eye, glm::ivec2 a, glm::ivec2 b) {
+  for (int c = 0; c < 4; ++c) {
+    out.at(x, y, c) =
+        static_cast<std::uint8_t>((eye.at(a.x, a.y, c) + eye.at(b.x, b.y, c) + 1) / 2);
+  }
+}
+
 } // namespace
 
 FrameletLayout frameletLayoutOf(const protocols::LightFieldDisplay& display) {
@@ -210,10 +219,7 @@ Image8 composeStereo(const Image8& left, const Image8& right, protocols::StereoO
         const Image8& eye = x < w / 2 ? left : right;
         const int sx = 2 * (x < w / 2 ? x : x - w / 2);
         const int sx1 = std::min(sx + 1, w - 1);
-        for (int c = 0; c < 4; ++c) {
-          out.at(x, y, c) =
-              static_cast<std::uint8_t>((eye.at(sx, y, c) + eye.at(sx1, y, c) + 1) / 2);
-        }
+        averageInto(out, x, y, eye, {sx, y}, {sx1, y});
       }
     }
     break;
@@ -223,10 +229,7 @@ Image8 composeStereo(const Image8& left, const Image8& right, protocols::StereoO
       const int sy = 2 * (y < h / 2 ? y : y - h / 2);
       const int sy1 = std::min(sy + 1, h - 1);
       for (int x = 0; x < w; ++x) {
-        for (int c = 0; c < 4; ++c) {
-          out.at(x, y, c) =
-              static_cast<std::uint8_t>((eye.at(x, sy, c) + eye.at(x, sy1, c) + 1) / 2);
-        }
+        averageInto(out, x, y, eye, {x, sy}, {x, sy1});
       }
     }
     break;

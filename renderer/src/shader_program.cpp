@@ -76,20 +76,28 @@ GLenum stageOf(std::string_view fileName) {
       fmt::format("shader '{}': unknown stage (use .vert .frag .geom .comp)", fileName));
 }
 
-std::string shaderLog(GLuint shader) {
+// The compiler's or linker's log of a shader or program.
+std::string infoLog(GLuint object, bool program) {
   GLint length = 0;
-  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+  program ? glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length)
+          : glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
   std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-  glGetShaderInfoLog(shader, length, nullptr, log.data());
+  program ? glGetProgramInfoLog(object, length, nullptr, log.data())
+          : glGetShaderInfoLog(object, length, nullptr, log.data());
   return log.c_str();
 }
 
-std::string programLog(GLuint program) {
-  GLint length = 0;
-  glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-  std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-  glGetProgramInfoLog(program, length, nullptr, log.data());
-  return log.c_str();
+// Throws ShaderError "`what`: LOG", deleting the shader or program, unless it compiled or
+// linked.
+void requireBuilt(GLuint object, bool program, const std::string& what) {
+  GLint ok = GL_FALSE;
+  program ? glGetProgramiv(object, GL_LINK_STATUS, &ok)
+          : glGetShaderiv(object, GL_COMPILE_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    const std::string log = infoLog(object, program);
+    program ? glDeleteProgram(object) : glDeleteShader(object);
+    throw ShaderError(fmt::format("{}: {}", what, log));
+  }
 }
 
 } // namespace
@@ -110,6 +118,29 @@ std::vector<std::string> embeddedShaderNames() {
   return names;
 }
 
+GLuint compileShader(GLenum stage, const std::string& source, std::string_view name) {
+  const GLuint shader = glCreateShader(stage);
+  const char* text = source.c_str();
+  glShaderSource(shader, 1, &text, nullptr);
+  glCompileShader(shader);
+  requireBuilt(shader, false, fmt::format("shader {} failed to compile", name));
+  return shader;
+}
+
+GLuint linkProgram(const std::vector<GLuint>& shaders, std::string_view label) {
+  const GLuint program = glCreateProgram();
+  for (GLuint s : shaders) {
+    glAttachShader(program, s);
+  }
+  glLinkProgram(program);
+  for (GLuint s : shaders) {
+    glDetachShader(program, s);
+    glDeleteShader(s);
+  }
+  requireBuilt(program, true, fmt::format("program {} failed to link", label));
+  return program;
+}
+
 ShaderProgram::ShaderProgram(std::initializer_list<std::string_view> files,
                              std::initializer_list<std::string_view> uniforms) {
   for (std::string_view f : files) {
@@ -118,42 +149,18 @@ ShaderProgram::ShaderProgram(std::initializer_list<std::string_view> files,
     }
     label_ += f;
   }
-  program_ = glCreateProgram();
   std::vector<GLuint> shaders;
-  for (std::string_view file : files) {
-    const std::string source = shaderSource(file);
-    const GLuint shader = glCreateShader(stageOf(file));
-    const char* text = source.c_str();
-    glShaderSource(shader, 1, &text, nullptr);
-    glCompileShader(shader);
-    GLint ok = GL_FALSE;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (ok != GL_TRUE) {
-      const std::string log = shaderLog(shader);
-      glDeleteShader(shader);
-      for (GLuint s : shaders) {
-        glDeleteShader(s);
-      }
-      glDeleteProgram(program_);
-      program_ = 0;
-      throw ShaderError(fmt::format("shader {} failed to compile: {}", file, log));
+  try {
+    for (std::string_view file : files) {
+      shaders.push_back(compileShader(stageOf(file), shaderSource(file), file));
     }
-    glAttachShader(program_, shader);
-    shaders.push_back(shader);
+  } catch (...) {
+    for (GLuint s : shaders) {
+      glDeleteShader(s);
+    }
+    throw;
   }
-  glLinkProgram(program_);
-  for (GLuint s : shaders) {
-    glDetachShader(program_, s);
-    glDeleteShader(s);
-  }
-  GLint linked = GL_FALSE;
-  glGetProgramiv(program_, GL_LINK_STATUS, &linked);
-  if (linked != GL_TRUE) {
-    const std::string log = programLog(program_);
-    glDeleteProgram(program_);
-    program_ = 0;
-    throw ShaderError(fmt::format("program {} failed to link: {}", label_, log));
-  }
+  program_ = linkProgram(shaders, label_);
   for (std::string_view name : uniforms) {
     const std::string key(name);
     const GLint location = glGetUniformLocation(program_, key.c_str());

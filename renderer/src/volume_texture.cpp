@@ -47,23 +47,20 @@ void VolumeTexture::uploadValues(const stimuli::VolumeData& volume) {
   levels_ = 1 + static_cast<int>(std::floor(std::log2(std::max({w, h, d}))));
   glCreateTextures(GL_TEXTURE_3D, 1, &values_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const auto upload = [&](GLenum format, GLenum type, const void* texels) {
+    glTextureStorage3D(values_, levels_, format, w, h, d);
+    glTextureSubImage3D(values_, 0, 0, 0, 0, w, h, d, GL_RED, type, texels);
+  };
+  texelMapping_ = {1.0, 0.0}; // normalised integers: the stored value is the texel
   switch (volume.type()) {
   case stimuli::VoxelType::UInt8:
-    glTextureStorage3D(values_, levels_, GL_R8, w, h, d);
-    glTextureSubImage3D(values_, 0, 0, 0, 0, w, h, d, GL_RED, GL_UNSIGNED_BYTE,
-                        std::get<std::vector<std::uint8_t>>(volume.voxels).data());
-    texelMapping_ = {1.0, 0.0};
+    upload(GL_R8, GL_UNSIGNED_BYTE, std::get<std::vector<std::uint8_t>>(volume.voxels).data());
     break;
   case stimuli::VoxelType::UInt16:
-    glTextureStorage3D(values_, levels_, GL_R16, w, h, d);
-    glTextureSubImage3D(values_, 0, 0, 0, 0, w, h, d, GL_RED, GL_UNSIGNED_SHORT,
-                        std::get<std::vector<std::uint16_t>>(volume.voxels).data());
-    texelMapping_ = {1.0, 0.0};
+    upload(GL_R16, GL_UNSIGNED_SHORT, std::get<std::vector<std::uint16_t>>(volume.voxels).data());
     break;
   case stimuli::VoxelType::Float32:
-    glTextureStorage3D(values_, levels_, GL_R32F, w, h, d);
-    glTextureSubImage3D(values_, 0, 0, 0, 0, w, h, d, GL_RED, GL_FLOAT,
-                        std::get<std::vector<float>>(volume.voxels).data());
+    upload(GL_R32F, GL_FLOAT, std::get<std::vector<float>>(volume.voxels).data());
     texelMapping_ = valueMappingOf(volume);
     break;
   }

@@ -27,6 +27,27 @@ glm::dvec3 randomPoint(Random& rng) {
   return {x, y, z};
 }
 
+// The first of up to `attempts` random points that is clear (more than the minimum distance
+// from) every obstacle `blocks` does not exempt; nullopt when every attempt was blocked.
+template <typename Blocks>
+std::optional<glm::dvec3> placeVertex(Random& rng, int attempts,
+                                      const std::vector<Obstacle>& obstacles, Blocks&& blocks) {
+  for (int attempt = 0; attempt < attempts; ++attempt) {
+    const glm::dvec3 v = randomPoint(rng);
+    bool clear = true;
+    for (const Obstacle& o : obstacles) {
+      if (blocks(v, o)) {
+        clear = false;
+        break;
+      }
+    }
+    if (clear) {
+      return v;
+    }
+  }
+  return std::nullopt;
+}
+
 } // namespace
 
 BranchStructure generateBranches(const BranchParams& params) {
@@ -71,20 +92,10 @@ BranchStructure generateBranches(const BranchParams& params) {
     const int wanted = branch.requestedLines + 1;
 
     // First vertex: clear of every line and first vertex placed so far.
-    std::optional<glm::dvec3> first;
-    for (int attempt = 0; attempt < params.maxAttemptsPerVertex && !first; ++attempt) {
-      const glm::dvec3 v = randomPoint(rng);
-      bool clear = true;
-      for (const Obstacle& o : obstacles) {
-        if (segmentDistance(v, v, o.a, o.b) < r) {
-          clear = false;
-          break;
-        }
-      }
-      if (clear) {
-        first = v;
-      }
-    }
+    const std::optional<glm::dvec3> first = placeVertex(
+        rng, params.maxAttemptsPerVertex, obstacles, [&](const glm::dvec3& v, const Obstacle& o) {
+          return segmentDistance(v, v, o.a, o.b) < r;
+        });
     if (!first) {
       result.unplacedVertices += wanted;
       result.branches.push_back(std::move(branch));
@@ -96,29 +107,15 @@ BranchStructure generateBranches(const BranchParams& params) {
 
     for (int line = 0; line < branch.requestedLines; ++line) {
       const glm::dvec3 u = result.vertices[branch.vertices.back()];
-      std::optional<glm::dvec3> next;
-      for (int attempt = 0; attempt < params.maxAttemptsPerVertex && !next; ++attempt) {
-        const glm::dvec3 v = randomPoint(rng);
-        bool clear = true;
-        for (const Obstacle& o : obstacles) {
-          const bool own = o.branch == branchIndex;
-          // The line shares u with its predecessor (or with the branch's first vertex).
-          if (own && (o.line == line - 1)) {
-            if (o.line >= 0 && pointSegmentDistance(v, o.a, o.b) < r) {
-              clear = false; // would fold back onto the previous line
-              break;
+      const std::optional<glm::dvec3> next = placeVertex(
+          rng, params.maxAttemptsPerVertex, obstacles, [&](const glm::dvec3& v, const Obstacle& o) {
+            // The line shares u with its predecessor (or with the branch's first vertex): that
+            // line only blocks v where the new line would fold back onto it.
+            if (o.branch == branchIndex && o.line == line - 1) {
+              return o.line >= 0 && pointSegmentDistance(v, o.a, o.b) < r;
             }
-            continue;
-          }
-          if (segmentDistance(u, v, o.a, o.b) < r) {
-            clear = false;
-            break;
-          }
-        }
-        if (clear) {
-          next = v;
-        }
-      }
+            return segmentDistance(u, v, o.a, o.b) < r;
+          });
       if (!next) {
         result.unplacedVertices += wanted - static_cast<int>(branch.vertices.size());
         break;

@@ -26,20 +26,16 @@ public:
     hash_ ^= b;
     hash_ *= 0x100000001b3ULL;
   }
-  void u16(std::uint16_t v) {
-    byte(static_cast<std::uint8_t>(v));
-    byte(static_cast<std::uint8_t>(v >> 8));
-  }
-  void u32(std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) {
+  // Unsigned integers little-endian, whatever the host.
+  template <typename U>
+  void unsignedBytes(U v) {
+    for (std::size_t i = 0; i < sizeof(U); ++i) {
       byte(static_cast<std::uint8_t>(v >> (8 * i)));
     }
   }
-  void u64(std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) {
-      byte(static_cast<std::uint8_t>(v >> (8 * i)));
-    }
-  }
+  void u16(std::uint16_t v) { unsignedBytes(v); }
+  void u32(std::uint32_t v) { unsignedBytes(v); }
+  void u64(std::uint64_t v) { unsignedBytes(v); }
   // -0 and +0 are the same value (they compare equal and draw the same), so they hash alike:
   // adding +0.0 turns -0.0 into +0.0 and leaves every other value, NaN included, unchanged.
   void f64(double v) { u64(std::bit_cast<std::uint64_t>(v + 0.0)); }
@@ -61,6 +57,24 @@ public:
     f32(c.g);
     f32(c.b);
     f32(c.a);
+  }
+  // A scene item's fields in order, each by its type's rule above.
+  void field(double v) { f64(v); }
+  void field(bool v) { boolean(v); }
+  void field(const std::string& s) { text(s); }
+  void field(const glm::dvec3& v) { vec3(v); }
+  void field(const glm::vec4& c) { colour(c); }
+  template <typename... Fields>
+  void fields(const Fields&... values) {
+    (field(values), ...);
+  }
+  // A list: its length, then each item as `each` hashes it.
+  template <typename T, typename Each>
+  void list(const std::vector<T>& items, Each&& each) {
+    u64(items.size());
+    for (const T& item : items) {
+      each(item);
+    }
   }
   std::uint64_t value() const { return hash_; }
 
@@ -104,44 +118,20 @@ std::uint64_t sceneDigest(const Scene& scene) {
   Hasher h;
   h.text("depthcue-scene-v1");
   h.text(scene.kind);
-  h.u64(scene.volumes.size());
-  for (const VolumeInstance& v : scene.volumes) {
+  h.list(scene.volumes, [&h](const VolumeInstance& v) {
     hashVolume(h, v.volume);
-    h.vec3(v.centreMm);
-    h.vec3(v.spinAxis);
-    h.f64(v.spinDegPerS);
-  }
-  h.u64(scene.polylines.size());
-  for (const Polyline& line : scene.polylines) {
-    h.u64(line.pointsMm.size());
-    for (const glm::dvec3& p : line.pointsMm) {
-      h.vec3(p);
-    }
-    h.colour(line.colour);
-    h.f64(line.widthMm);
-    h.boolean(line.closed);
-  }
-  h.u64(scene.boxes.size());
-  for (const Box& box : scene.boxes) {
-    h.vec3(box.centreMm);
-    h.vec3(box.sizeMm);
-    h.colour(box.colour);
-  }
-  h.u64(scene.rectangles.size());
-  for (const Rectangle& r : scene.rectangles) {
-    h.vec3(r.centreMm);
-    h.f64(r.widthMm);
-    h.f64(r.heightMm);
-    h.colour(r.colour);
-    h.boolean(r.filled);
-  }
-  h.u64(scene.markers.size());
-  for (const Marker& m : scene.markers) {
-    h.vec3(m.positionMm);
-    h.f64(m.sizeMm);
-    h.colour(m.colour);
-    h.text(m.label);
-  }
+    h.fields(v.centreMm, v.spinAxis, v.spinDegPerS);
+  });
+  h.list(scene.polylines, [&h](const Polyline& line) {
+    h.list(line.pointsMm, [&h](const glm::dvec3& p) { h.vec3(p); });
+    h.fields(line.colour, line.widthMm, line.closed);
+  });
+  h.list(scene.boxes, [&h](const Box& b) { h.fields(b.centreMm, b.sizeMm, b.colour); });
+  h.list(scene.rectangles, [&h](const Rectangle& r) {
+    h.fields(r.centreMm, r.widthMm, r.heightMm, r.colour, r.filled);
+  });
+  h.list(scene.markers,
+         [&h](const Marker& m) { h.fields(m.positionMm, m.sizeMm, m.colour, m.label); });
   return h.value();
 }
 

@@ -4,12 +4,15 @@
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/json_text.hpp"
 #include "depthcue/stimuli/digest.hpp"
+#include "export_format.hpp"
 
 #include <bit>
 #include <cstdio>
 #include <fmt/format.h>
 
 namespace depthcue::stimuli {
+
+using namespace format;
 
 namespace {
 
@@ -37,36 +40,7 @@ std::string voxelBytes(const VolumeData& volume) {
   return bytes;
 }
 
-const char* nrrdType(VoxelType type) {
-  switch (type) {
-  case VoxelType::UInt8:
-    return "uint8";
-  case VoxelType::UInt16:
-    return "uint16";
-  case VoxelType::Float32:
-    return "float";
-  }
-  return "uint8";
-}
-
-// Shortest round-trip decimal (fmt's default), identical on every platform.
-std::string number(double v) {
-  return fmt::format("{}", v);
-}
-
-std::string vec3Json(const glm::dvec3& v) {
-  return fmt::format("[{}, {}, {}]", number(v.x), number(v.y), number(v.z));
-}
-
-std::string colourJson(const glm::vec4& c) {
-  return fmt::format("[{}, {}, {}, {}]", c.r, c.g, c.b, c.a);
-}
-
 } // namespace
-
-void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes) {
-  depthcue::writeFileAtomically(path, bytes);
-}
 
 std::string nrrdBytes(const VolumeData& volume) {
   std::string header = fmt::format("NRRD0004\n"
@@ -131,11 +105,8 @@ std::string branchesJson(const BranchStructure& structure, const BranchParams& p
   out += fmt::format("  \"target\": {},\n", structure.targetBranch);
   out += fmt::format("  \"truthCorners\": {},\n", structure.truthCorners);
   out += fmt::format("  \"unplacedVertices\": {},\n", structure.unplacedVertices);
-  out += "  \"vertices\": [";
-  for (std::size_t i = 0; i < structure.vertices.size(); ++i) {
-    out += fmt::format("{}\n    {}", i == 0 ? "" : ",", vec3Json(structure.vertices[i]));
-  }
-  out += structure.vertices.empty() ? "],\n" : "\n  ],\n";
+  out += jsonArray(
+      "vertices", structure.vertices, [](const glm::dvec3& v) { return vec3Json(v); }, false);
   out += "  \"lines\": [";
   bool firstLine = true;
   for (std::size_t b = 0; b < structure.branches.size(); ++b) {
@@ -147,71 +118,13 @@ std::string branchesJson(const BranchStructure& structure, const BranchParams& p
     }
   }
   out += firstLine ? "],\n" : "\n  ],\n";
-  out += "  \"branches\": [";
-  for (std::size_t b = 0; b < structure.branches.size(); ++b) {
-    const Branch& branch = structure.branches[b];
-    out += fmt::format("{}\n    {{\"requestedLines\": {}, \"lines\": {}, \"vertices\": [{}]}}",
-                       b == 0 ? "" : ",", branch.requestedLines, branch.lines(),
-                       fmt::join(branch.vertices, ", "));
-  }
-  out += structure.branches.empty() ? "]\n" : "\n  ]\n";
-  out += "}\n";
-  return out;
-}
-
-std::string sceneJson(const Scene& scene) {
-  std::string out = "{\n";
-  out += fmt::format("  \"kind\": {},\n", jsonString(scene.kind));
-  out += fmt::format("  \"digest\": \"{}\",\n", digestHex(sceneDigest(scene)));
-  out += "  \"volumes\": [";
-  for (std::size_t i = 0; i < scene.volumes.size(); ++i) {
-    const VolumeInstance& v = scene.volumes[i];
-    out += fmt::format("{}\n    {{\"dims\": [{}, {}, {}], \"spacingMm\": {}, \"type\": \"{}\", "
-                       "\"centreMm\": {}, \"spinAxis\": {}, \"spinDegPerS\": {}}}",
-                       i == 0 ? "" : ",", v.volume.dims.x, v.volume.dims.y, v.volume.dims.z,
-                       vec3Json(v.volume.spacingMm), nrrdType(v.volume.type()),
-                       vec3Json(v.centreMm), vec3Json(v.spinAxis), number(v.spinDegPerS));
-  }
-  out += scene.volumes.empty() ? "],\n" : "\n  ],\n";
-  out += "  \"polylines\": [";
-  for (std::size_t i = 0; i < scene.polylines.size(); ++i) {
-    const Polyline& p = scene.polylines[i];
-    std::string points;
-    for (std::size_t k = 0; k < p.pointsMm.size(); ++k) {
-      points += (k == 0 ? "" : ", ") + vec3Json(p.pointsMm[k]);
-    }
-    out +=
-        fmt::format("{}\n    {{\"pointsMm\": [{}], \"colour\": {}, \"widthMm\": {}, "
-                    "\"closed\": {}}}",
-                    i == 0 ? "" : ",", points, colourJson(p.colour), number(p.widthMm), p.closed);
-  }
-  out += scene.polylines.empty() ? "],\n" : "\n  ],\n";
-  out += "  \"boxes\": [";
-  for (std::size_t i = 0; i < scene.boxes.size(); ++i) {
-    const Box& b = scene.boxes[i];
-    out += fmt::format("{}\n    {{\"centreMm\": {}, \"sizeMm\": {}, \"colour\": {}}}",
-                       i == 0 ? "" : ",", vec3Json(b.centreMm), vec3Json(b.sizeMm),
-                       colourJson(b.colour));
-  }
-  out += scene.boxes.empty() ? "],\n" : "\n  ],\n";
-  out += "  \"rectangles\": [";
-  for (std::size_t i = 0; i < scene.rectangles.size(); ++i) {
-    const Rectangle& r = scene.rectangles[i];
-    out += fmt::format("{}\n    {{\"centreMm\": {}, \"widthMm\": {}, \"heightMm\": {}, "
-                       "\"colour\": {}, \"filled\": {}}}",
-                       i == 0 ? "" : ",", vec3Json(r.centreMm), number(r.widthMm),
-                       number(r.heightMm), colourJson(r.colour), r.filled);
-  }
-  out += scene.rectangles.empty() ? "],\n" : "\n  ],\n";
-  out += "  \"markers\": [";
-  for (std::size_t i = 0; i < scene.markers.size(); ++i) {
-    const Marker& m = scene.markers[i];
-    out += fmt::format("{}\n    {{\"positionMm\": {}, \"sizeMm\": {}, \"colour\": {}, "
-                       "\"label\": {}}}",
-                       i == 0 ? "" : ",", vec3Json(m.positionMm), number(m.sizeMm),
-                       colourJson(m.colour), jsonString(m.label));
-  }
-  out += scene.markers.empty() ? "]\n" : "\n  ]\n";
+  out += jsonArray(
+      "branches", structure.branches,
+      [](const Branch& branch) {
+        return fmt::format("{{\"requestedLines\": {}, \"lines\": {}, \"vertices\": [{}]}}",
+                           branch.requestedLines, branch.lines(), fmt::join(branch.vertices, ", "));
+      },
+      true);
   out += "}\n";
   return out;
 }

@@ -1,6 +1,7 @@
 #include "volume_data_reader.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cerrno>
 #include <cmath>
@@ -12,34 +13,29 @@
 
 namespace depthcue::stimuli::volume_io {
 
+namespace {
+
+struct FileTypeTraits {
+  const char* name; // as messages and VolumeFileInfo::fileValueType show it
+  std::size_t bytes;
+};
+
+// In FileType's order.
+constexpr std::array<FileTypeTraits, 5> kFileTypes = {
+    {{"int8", 1}, {"uint8", 1}, {"int16", 2}, {"uint16", 2}, {"float", 4}}};
+
+const FileTypeTraits& traits(FileType type) {
+  return kFileTypes.at(static_cast<std::size_t>(type));
+}
+
+} // namespace
+
 std::size_t bytesPerValue(FileType type) {
-  switch (type) {
-  case FileType::Int8:
-  case FileType::UInt8:
-    return 1;
-  case FileType::Int16:
-  case FileType::UInt16:
-    return 2;
-  case FileType::Float32:
-    return 4;
-  }
-  return 1;
+  return traits(type).bytes;
 }
 
 const char* typeName(FileType type) {
-  switch (type) {
-  case FileType::Int8:
-    return "int8";
-  case FileType::UInt8:
-    return "uint8";
-  case FileType::Int16:
-    return "int16";
-  case FileType::UInt16:
-    return "uint16";
-  case FileType::Float32:
-    return "float";
-  }
-  return "uint8";
+  return traits(type).name;
 }
 
 namespace {

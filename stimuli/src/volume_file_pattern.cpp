@@ -140,6 +140,16 @@ DataPiece pieceBeside(const std::filesystem::path& headerPath, std::filesystem::
   return piece;
 }
 
+DataPiece attachedPiece(const std::filesystem::path& headerPath, std::uint64_t headerEnd,
+                        std::uint64_t values, const DataPiece& like) {
+  DataPiece piece = like;
+  piece.file = headerPath; // the header's own file, not resolved beside itself
+  piece.place = SourceLocation{headerPath.string(), 0, 0, ""};
+  piece.startOffset = headerEnd;
+  piece.values = values;
+  return piece;
+}
+
 namespace {
 
 std::int64_t parseIndex(const HeaderMap& header, const HeaderEntry& entry, std::string_view word) {
@@ -148,6 +158,18 @@ std::int64_t parseIndex(const HeaderMap& header, const HeaderEntry& entry, std::
     throw header.error(entry, fmt::format("{} is not an integer", shown(word)));
   }
   return *v;
+}
+
+int parseSubdim(const HeaderMap& header, const HeaderEntry& entry, const DataFileForms& forms,
+                std::string_view word) {
+  if (forms.subdimSuffixD && (word.ends_with("D") || word.ends_with("d"))) {
+    word.remove_suffix(1);
+  }
+  const auto v = parseInteger(word);
+  if (!v || *v < 1 || *v > 3) {
+    throw header.error(entry, fmt::format(fmt::runtime(forms.subdimError), shown(word)));
+  }
+  return static_cast<int>(*v);
 }
 
 } // namespace
@@ -163,14 +185,14 @@ std::vector<DataPiece> namedPieces(const HeaderMap& header, const HeaderEntry& e
     if (words.size() > 2) {
       throw header.error(entry, fmt::format("expected '{}'", forms.listForm));
     }
-    subdim = words.size() == 2 ? forms.subdim(header, entry, words[1]) : 2;
+    subdim = words.size() == 2 ? parseSubdim(header, entry, forms, words[1]) : 2;
     names = listed;
   } else if ((words.size() == 4 || words.size() == 5) &&
              words[0].find('%') != std::string_view::npos) {
     const std::int64_t min = parseIndex(header, entry, words[1]);
     const std::int64_t max = parseIndex(header, entry, words[2]);
     const std::int64_t step = parseIndex(header, entry, words[3]);
-    subdim = words.size() == 5 ? forms.subdim(header, entry, words[4]) : 2;
+    subdim = words.size() == 5 ? parseSubdim(header, entry, forms, words[4]) : 2;
     for (std::string& name : expandFilePattern(words[0], min, max, step, header.where(entry))) {
       names.emplace_back(std::move(name), entry.line);
     }

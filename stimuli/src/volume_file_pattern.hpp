@@ -37,8 +37,10 @@ struct DataFileForms {
   std::string_view listForm;  // the LIST form, as an error shows it: "LIST [subdim]"
   std::string_view sizesKey;  // the sizes' key, for the file count's error: "sizes", "DimSize"
   std::string_view sizesNeed; // its verb: "need" (sizes) or "needs" (DimSize)
-  // Reads the word that says how many of the fastest axes each file holds.
-  int (*subdim)(const HeaderMap& header, const HeaderEntry& entry, std::string_view word);
+  // The error for a word that does not say how many of the fastest axes each file holds (1
+  // to 3), with {} for the word: "subdimension {} is not between 1 and 3".
+  std::string_view subdimError;
+  bool subdimSuffixD = false; // MetaImage writes "2D" as well as "2"
 };
 
 // The pieces a data-file entry names, in order: "LIST [subdim]" (the `listed` names on the
@@ -50,6 +52,10 @@ std::vector<DataPiece> namedPieces(const HeaderMap& header, const HeaderEntry& e
                                    const std::vector<NamedFile>& listed, const DataFileForms& forms,
                                    const glm::u32vec3& dims, const DataPiece& like,
                                    const std::filesystem::path& headerPath);
+
+// The piece attached to the header's own file, its data starting at `headerEnd`.
+DataPiece attachedPiece(const std::filesystem::path& headerPath, std::uint64_t headerEnd,
+                        std::uint64_t values, const DataPiece& like);
 
 // A copy of `like` for `file` (a relative name lies beside `headerPath`) at `place`.
 DataPiece pieceBeside(const std::filesystem::path& headerPath, std::filesystem::path file,

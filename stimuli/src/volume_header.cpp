@@ -11,6 +11,13 @@
 
 namespace depthcue::stimuli::volume_io {
 
+HeaderLines::HeaderLines(const std::filesystem::path& path)
+    : file_(path.string()), in_(path, std::ios::binary) {
+  if (!in_) {
+    throw IoError(fmt::format("{}: cannot open: {}", file_, std::strerror(errno)));
+  }
+}
+
 bool HeaderLines::next(std::string& line) {
   if (!std::getline(in_, line)) {
     return false;
@@ -21,14 +28,6 @@ bool HeaderLines::next(std::string& line) {
     line.pop_back();
   }
   return true;
-}
-
-std::ifstream openHeader(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw IoError(fmt::format("{}: cannot open: {}", path.string(), std::strerror(errno)));
-  }
-  return in;
 }
 
 std::string shown(std::string_view s) {
@@ -60,8 +59,7 @@ const HeaderEntry* HeaderMap::find(std::string_view key) const {
 const HeaderEntry& HeaderMap::require(std::string_view key) const {
   const HeaderEntry* entry = find(key);
   if (entry == nullptr) {
-    throw InputError(fmt::format("required {}'{}' is missing", noun_, key),
-                     SourceLocation{file_, 0, 0, ""});
+    throw InputError(fmt::format("required {}'{}' is missing", noun_, key), place());
   }
   return *entry;
 }

@@ -16,22 +16,24 @@
 
 namespace depthcue::stimuli::volume_io {
 
-// Reads a header line by line, counting lines and the bytes consumed (attached data follow).
+// Reads a header file line by line, counting lines and the bytes consumed (attached data
+// follow the header in the same file).
 class HeaderLines {
 public:
-  explicit HeaderLines(std::istream& in) : in_(in) {}
+  // Opens the file or throws IoError naming it.
+  explicit HeaderLines(const std::filesystem::path& path);
   bool next(std::string& line); // strips a trailing '\r'
   int lineNumber() const { return line_; }
   std::uint64_t offset() const { return offset_; }
+  // The line last read: "file:line".
+  SourceLocation here() const { return SourceLocation{file_, line_, 0, ""}; }
 
 private:
-  std::istream& in_;
+  std::string file_;
+  std::ifstream in_;
   int line_ = 0;
   std::uint64_t offset_ = 0;
 };
-
-// Opens a header file or throws IoError naming it.
-std::ifstream openHeader(const std::filesystem::path& path);
 
 // Shortens a value quoted in an error message so binary junk never floods the terminal: at
 // most 60 characters, unprintable ones as '?', between single quotes.
@@ -55,6 +57,8 @@ public:
       : file_(std::move(file)), noun_(std::move(noun)), normalise_(normalise) {}
 
   const std::string& file() const { return file_; }
+  // The whole file, for what no one line is to blame for.
+  SourceLocation place() const { return SourceLocation{file_, 0, 0, ""}; }
 
   // Throws InputError "file:line: <noun>'key' given twice (first on line N)".
   void add(std::string key, std::string value, int line);

@@ -74,28 +74,14 @@ glm::dvec3 parseSpacing(const HeaderMap& header, const HeaderEntry& e) {
   return spacing;
 }
 
-// "LIST 2D" or "LIST 2": dimensions per file.
-int parseSubdim(const HeaderMap& header, const HeaderEntry& e, std::string_view word) {
-  if (word.ends_with("D") || word.ends_with("d")) {
-    word.remove_suffix(1);
-  }
-  const auto v = parseInteger(word);
-  if (!v || *v < 1 || *v > 3) {
-    throw header.error(e,
-                       fmt::format("dimensions per file {} are not between 1 and 3", shown(word)));
-  }
-  return static_cast<int>(*v);
-}
-
-const DataFileForms kMetaDataFile{"LIST [2D]", "DimSize", "needs", parseSubdim};
+const DataFileForms kMetaDataFile{"LIST [2D]", "DimSize", "needs",
+                                  "dimensions per file {} are not between 1 and 3", true};
 
 } // namespace
 
 LoadedVolume loadMetaImage(const std::filesystem::path& path) {
-  std::ifstream in = openHeader(path);
+  HeaderLines lines(path);
   HeaderMap header(path.string(), "", metaKey);
-  const SourceLocation file{header.file(), 0, 0, ""};
-  HeaderLines lines(in);
   std::string line;
   std::vector<NamedFile> listed;
   bool sawDataFile = false;
@@ -107,7 +93,7 @@ LoadedVolume loadMetaImage(const std::filesystem::path& path) {
     if (equals == std::string::npos || trimmed(line.substr(0, equals)).empty()) {
       throw InputError(
           fmt::format("malformed header line {} (expected 'Key = Value')", shown(line)),
-          SourceLocation{header.file(), lines.lineNumber(), 0, ""});
+          lines.here());
     }
     const std::string key(trimmed(std::string_view(line).substr(0, equals)));
     header.add(key, std::string(trimmed(std::string_view(line).substr(equals + 1))),
@@ -119,7 +105,7 @@ LoadedVolume loadMetaImage(const std::filesystem::path& path) {
   }
   const std::uint64_t headerEnd = lines.offset();
   if (!sawDataFile) {
-    throw InputError("required 'ElementDataFile' is missing (it ends the header)", file);
+    throw InputError("required 'ElementDataFile' is missing (it ends the header)", header.place());
   }
   const HeaderEntry& dataFile = *header.find("ElementDataFile");
   const auto dataWords = splitWords(dataFile.value);
@@ -146,7 +132,7 @@ LoadedVolume loadMetaImage(const std::filesystem::path& path) {
                                               shown(channels->value)));
   }
   if (!flag(header, "BinaryData", true)) {
-    throw InputError("'BinaryData = False' (text data) is not supported", file);
+    throw InputError("'BinaryData = False' (text data) is not supported", header.place());
   }
   DataLayout layout;
   layout.type = parseElementType(header, header.require("ElementType"));
@@ -177,10 +163,7 @@ LoadedVolume loadMetaImage(const std::filesystem::path& path) {
   }
 
   if (dataFile.value == "LOCAL") {
-    DataPiece p = pieceBeside(path, path, file, valuesPerFile(layout.dims, 3), like);
-    p.file = path; // the header's own file, not resolved beside itself
-    p.startOffset = headerEnd;
-    layout.pieces.push_back(std::move(p));
+    layout.pieces.push_back(attachedPiece(path, headerEnd, valuesPerFile(layout.dims, 3), like));
   } else {
     layout.pieces = namedPieces(header, dataFile, listed, kMetaDataFile, layout.dims, like, path);
   }

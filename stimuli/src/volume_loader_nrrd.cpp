@@ -206,30 +206,21 @@ glm::dvec3 parseSpaceDirections(const HeaderMap& header, const HeaderEntry& fiel
           checkedSpacing(header, field, lengths[2])};
 }
 
-int parseSubdim(const HeaderMap& header, const HeaderEntry& field, std::string_view word) {
-  const auto v = parseInteger(word);
-  if (!v || *v < 1 || *v > 3) {
-    throw header.error(field, fmt::format("subdimension {} is not between 1 and 3", shown(word)));
-  }
-  return static_cast<int>(*v);
-}
-
-const DataFileForms kNrrdDataFile{"LIST [subdim]", "sizes", "need", parseSubdim};
+const DataFileForms kNrrdDataFile{"LIST [subdim]", "sizes", "need",
+                                  "subdimension {} is not between 1 and 3", false};
 
 } // namespace
 
 LoadedVolume loadNrrd(const std::filesystem::path& path) {
-  std::ifstream in = openHeader(path);
+  HeaderLines lines(path);
   HeaderMap header(path.string(), "field ", nrrdKey);
-  const SourceLocation file{header.file(), 0, 0, ""};
-  HeaderLines lines(in);
   std::string line;
   if (!lines.next(line) || line.size() != 8 || !line.starts_with("NRRD000") || line[7] < '1' ||
       line[7] > '9') {
     throw InputError(fmt::format("not a NRRD file: the first line must be NRRD0001 to NRRD0005, "
                                  "found {}",
                                  shown(line)),
-                     SourceLocation{header.file(), 1, 0, ""});
+                     SourceLocation{header.file(), 1, 0, ""}); // line 1 even in an empty file
   }
   std::vector<NamedFile> listed; // "data file: LIST" names and their lines
   bool inList = false;
@@ -252,7 +243,7 @@ LoadedVolume loadNrrd(const std::filesystem::path& path) {
     if (colon == std::string::npos || colon == 0) {
       throw InputError(
           fmt::format("malformed header line {} (expected 'field: value')", shown(line)),
-          SourceLocation{header.file(), lines.lineNumber(), 0, ""});
+          lines.here());
     }
     const std::string value(trimmed(std::string_view(line).substr(colon + 2)));
     header.add(line.substr(0, colon), value, lines.lineNumber());
@@ -305,7 +296,7 @@ LoadedVolume loadNrrd(const std::filesystem::path& path) {
     if (endian == nullptr) {
       throw InputError(fmt::format("required field 'endian' is missing (the data are {})",
                                    typeName(layout.type)),
-                       file);
+                       header.place());
     }
     if (endian->value != "little" && endian->value != "big") {
       throw header.error(*endian,
@@ -340,12 +331,9 @@ LoadedVolume loadNrrd(const std::filesystem::path& path) {
     if (asciiLowercase(path.extension().string()) == ".nhdr") {
       throw InputError("required field 'data file' is missing: a detached header (.nhdr) names "
                        "its data file",
-                       file);
+                       header.place());
     }
-    DataPiece p = pieceBeside(path, path, file, valuesPerFile(layout.dims, 3), like);
-    p.file = path; // the header's own file, not resolved beside itself
-    p.startOffset = headerEnd;
-    layout.pieces.push_back(std::move(p));
+    layout.pieces.push_back(attachedPiece(path, headerEnd, valuesPerFile(layout.dims, 3), like));
   } else {
     layout.pieces = namedPieces(header, *dataFile, listed, kNrrdDataFile, layout.dims, like, path);
   }

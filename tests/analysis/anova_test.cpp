@@ -1,4 +1,5 @@
 #include "depthcue/analysis/anova.hpp"
+#include "depthcue/analysis/variance_tests.hpp"
 #include "depthcue/core/error.hpp"
 #include "exact_anova.hpp"
 
@@ -6,11 +7,14 @@
 #include <cmath>
 #include <cstdint>
 #include <fmt/format.h>
+#include <functional>
 #include <limits>
 #include <vector>
 
 using depthcue::DomainError;
+using depthcue::analysis::brownForsytheTest;
 using depthcue::analysis::Group;
+using depthcue::analysis::leveneTest;
 using depthcue::analysis::oneWayAnova;
 using depthcue::analysis::welchAnova;
 
@@ -99,18 +103,23 @@ TEST_CASE("one-way ANOVA keeps ten digits when every value shares an offset of 1
   CHECK(relativeError(a.p, exactP) < 1e-9);
 }
 
-TEST_CASE("one-way ANOVA of values near the double range refuses with a clear message") {
-  // Finite values whose squared deviations overflow: the message says so instead of
-  // "F must be >= 0, got -nan".
+// Every sums-of-squares statistic (the two ANOVAs here, the two variance tests of
+// variance_tests.hpp) says so when finite values overflow, instead of "F must be >= 0, got
+// -nan".
+TEST_CASE("ANOVAs and variance tests of values near the double range refuse with a clear "
+          "message") {
   const std::vector<Group> huge{{"a", {1e308, -1e308}}, {"b", {1e308, 1e308, -1e308}}};
-  CHECK_THROWS_MATCHES(oneWayAnova(huge), DomainError,
-                       Catch::Message("one-way ANOVA: the sums of squares overflow the range of "
-                                      "double (values too large or too far apart, e.g. near "
-                                      "+-1e308); rescale the data"));
-  CHECK_THROWS_MATCHES(welchAnova(huge), DomainError,
-                       Catch::Message("Welch's ANOVA: the sums of squares overflow the range of "
-                                      "double (values too large or too far apart, e.g. near "
-                                      "+-1e308); rescale the data"));
+  const std::vector<std::pair<std::string, std::function<void(const std::vector<Group>&)>>>
+      statistics{{"one-way ANOVA", [](const auto& g) { oneWayAnova(g); }},
+                 {"Welch's ANOVA", [](const auto& g) { welchAnova(g); }},
+                 {"Levene's test", [](const auto& g) { leveneTest(g); }},
+                 {"Brown-Forsythe test", [](const auto& g) { brownForsytheTest(g); }}};
+  for (const auto& [name, run] : statistics) {
+    CHECK_THROWS_MATCHES(run(huge), DomainError,
+                         Catch::Message(name + ": the sums of squares overflow the range of "
+                                               "double (values too large or too far apart, e.g. "
+                                               "near +-1e308); rescale the data"));
+  }
 }
 
 TEST_CASE("the exact-arithmetic helper agrees with a hand-computed ANOVA") {

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -80,6 +81,16 @@ void requireDomainError(F&& f, const std::string& message) {
 const std::vector<LevelCount> smallData = {
     {1.0, 6, 10}, {2.0, 7, 12}, {3.0, 8, 10}, {4.0, 11, 12}, {5.0, 9, 10}};
 
+constexpr PsychometricShape kShapes[] = {PsychometricShape::Gauss, PsychometricShape::Logistic,
+                                         PsychometricShape::Weibull};
+
+// The default options with `shape`.
+PsychometricOptions optionsOf(PsychometricShape shape) {
+  PsychometricOptions options;
+  options.shape = shape;
+  return options;
+}
+
 } // namespace
 
 TEST_CASE("Nelder-Mead finds the minimum of Rosenbrock's function") {
@@ -143,8 +154,7 @@ TEST_CASE("A free guess rate and a free lapse rate are recovered from expected c
 }
 
 TEST_CASE("The MLE of a small data set matches a brute-force grid search") {
-  for (PsychometricShape shape :
-       {PsychometricShape::Gauss, PsychometricShape::Logistic, PsychometricShape::Weibull}) {
+  for (const PsychometricShape shape : kShapes) {
     // Zooming grid: 201 x 201 points over a box, then a box ten times smaller around the
     // best point, six times; it needs no derivatives and no starting point.
     double muLow = 0.2, muHigh = 8.0, sigmaLow = 0.05, sigmaHigh = 8.0;
@@ -192,10 +202,8 @@ TEST_CASE("The MLE of a small data set matches a brute-force grid search") {
 }
 
 TEST_CASE("The log-likelihood gradient vanishes at the optimum by finite differences") {
-  for (PsychometricShape shape :
-       {PsychometricShape::Gauss, PsychometricShape::Logistic, PsychometricShape::Weibull}) {
-    PsychometricOptions options;
-    options.shape = shape;
+  for (const PsychometricShape shape : kShapes) {
+    PsychometricOptions options = optionsOf(shape);
     const PsychometricFit fit = fitPsychometric(smallData, options);
     const auto ll = [&](double mu, double sigma) {
       return testLogLik(smallData, shape, mu, sigma, 0.5, 0.0);
@@ -216,10 +224,8 @@ TEST_CASE("The log-likelihood gradient vanishes at the optimum by finite differe
 }
 
 TEST_CASE("Perturbed starting points and shuffled data give the same optimum to 1e-8") {
-  for (PsychometricShape shape :
-       {PsychometricShape::Gauss, PsychometricShape::Logistic, PsychometricShape::Weibull}) {
-    PsychometricOptions options;
-    options.shape = shape;
+  for (const PsychometricShape shape : kShapes) {
+    PsychometricOptions options = optionsOf(shape);
     const PsychometricFit reference = fitPsychometric(smallData, options);
     REQUIRE(reference.converged);
     const std::vector<PsychometricStart> starts = {
@@ -495,61 +501,56 @@ TEST_CASE("Every degenerate input gets a clear error") {
                      "psychometric fit: fewer than two distinct positive levels, so the "
                      "Weibull's alpha and beta are not identifiable");
 
-  PsychometricOptions bad;
-  bad.guess = 1.0;
-  requireDomainError([&] { fitPsychometric(smallData, bad); },
-                     "psychometric fit: guess rate must lie in [0, 1), got 1");
-  bad = {};
-  bad.guess = -0.1;
-  requireDomainError([&] { fitPsychometric(smallData, bad); },
-                     "psychometric fit: guess rate must lie in [0, 1), got -0.1");
-  bad = {};
-  bad.lapse = 1.5;
-  requireDomainError([&] { fitPsychometric(smallData, bad); },
-                     "psychometric fit: lapse rate must lie in [0, 1), got 1.5");
-  bad = {};
-  bad.lapseFree = true;
-  bad.lapseMax = 0.0;
-  requireDomainError([&] { fitPsychometric(smallData, bad); },
-                     "psychometric fit: lapseMax must lie in (0, 1) for a free lapse, got 0");
-  bad = {};
-  bad.guess = 0.6;
-  bad.lapse = 0.4;
-  requireDomainError([&] { fitPsychometric(smallData, bad); },
-                     "psychometric fit: guess 0.6 + lapse 0.4 must be below 1");
-  bad = {};
-  bad.guessFree = true;
-  bad.lapse = 0.9999999;
-  requireDomainError([&] { fitPsychometric(smallData, bad); },
-                     "psychometric fit: lapse 0.9999999 leaves no room for a free guess rate");
-  bad = {};
-  bad.thresholdProportion = 1.2;
-  requireDomainError([&] { fitPsychometric(smallData, bad); },
-                     "psychometric fit: threshold proportion must lie in (0, 1), got 1.2");
-  bad = {};
-  bad.thresholdProportion = 0.45;
-  requireDomainError([&] { fitPsychometric(smallData, bad); },
-                     "threshold proportion 0.45 is unreachable: psi spans (0.5, 1) with guess "
-                     "0.5 and lapse 0");
-  bad = {};
-  bad.lapse = 0.05;
-  bad.thresholdProportion = 0.96;
-  requireDomainError([&] { fitPsychometric(smallData, bad); },
-                     "threshold proportion 0.96 is unreachable: psi spans (0.5, 0.95) with "
-                     "guess 0.5 and lapse 0.05");
-  bad = {};
-  bad.ciLevel = 1.0;
-  requireDomainError([&] { fitPsychometric(smallData, bad); },
-                     "psychometric fit: ciLevel must lie in (0, 1), got 1");
-  bad = {};
-  bad.bootstrapSamples = 1;
-  requireDomainError([&] { fitPsychometric(smallData, bad); },
-                     "psychometric fit: bootstrapSamples must be 0 or at least 2, got 1");
-  bad = {};
-  bad.start = PsychometricStart{1.0, -2.0};
-  requireDomainError([&] { fitPsychometric(smallData, bad); },
-                     "psychometric fit: start sigma must be positive and finite and mu finite, "
-                     "got mu 1 and sigma -2");
+  // Each bad option alone, with its message.
+  const std::vector<std::pair<std::function<void(PsychometricOptions&)>, std::string>> badOptions =
+      {
+          {[](PsychometricOptions& o) { o.guess = 1.0; },
+           "psychometric fit: guess rate must lie in [0, 1), got 1"},
+          {[](PsychometricOptions& o) { o.guess = -0.1; },
+           "psychometric fit: guess rate must lie in [0, 1), got -0.1"},
+          {[](PsychometricOptions& o) { o.lapse = 1.5; },
+           "psychometric fit: lapse rate must lie in [0, 1), got 1.5"},
+          {[](PsychometricOptions& o) {
+             o.lapseFree = true;
+             o.lapseMax = 0.0;
+           },
+           "psychometric fit: lapseMax must lie in (0, 1) for a free lapse, got 0"},
+          {[](PsychometricOptions& o) {
+             o.guess = 0.6;
+             o.lapse = 0.4;
+           },
+           "psychometric fit: guess 0.6 + lapse 0.4 must be below 1"},
+          {[](PsychometricOptions& o) {
+             o.guessFree = true;
+             o.lapse = 0.9999999;
+           },
+           "psychometric fit: lapse 0.9999999 leaves no room for a free guess rate"},
+          {[](PsychometricOptions& o) { o.thresholdProportion = 1.2; },
+           "psychometric fit: threshold proportion must lie in (0, 1), got 1.2"},
+          {[](PsychometricOptions& o) { o.thresholdProportion = 0.45; },
+           "threshold proportion 0.45 is unreachable: psi spans (0.5, 1) with guess "
+           "0.5 and lapse 0"},
+          {[](PsychometricOptions& o) {
+             o.lapse = 0.05;
+             o.thresholdProportion = 0.96;
+           },
+           "threshold proportion 0.96 is unreachable: psi spans (0.5, 0.95) with "
+           "guess 0.5 and lapse 0.05"},
+          {[](PsychometricOptions& o) { o.ciLevel = 1.0; },
+           "psychometric fit: ciLevel must lie in (0, 1), got 1"},
+          {[](PsychometricOptions& o) { o.bootstrapSamples = 1; },
+           "psychometric fit: bootstrapSamples must be 0 or at least 2, got 1"},
+          {[](PsychometricOptions& o) {
+             o.start = PsychometricStart{1.0, -2.0};
+           },
+           "psychometric fit: start sigma must be positive and finite and mu finite, "
+           "got mu 1 and sigma -2"},
+      };
+  for (const auto& [set, message] : badOptions) {
+    PsychometricOptions bad;
+    set(bad);
+    requireDomainError([&] { fitPsychometric(smallData, bad); }, message);
+  }
   weibull.start = PsychometricStart{0.0, 2.0};
   requireDomainError([&] { fitPsychometric(smallData, weibull); },
                      "psychometric fit: start alpha must be positive and finite, got 0");

@@ -74,18 +74,7 @@ TEST_CASE("equal spreads give F = 0 and constant but different spreads give F = 
   CHECK(l.p == 0.0);
 }
 
-TEST_CASE("variance tests of values near the double range refuse with a clear message") {
-  // Deviations of 2e308 overflow to infinity: the message says so instead of F = NaN.
-  const std::vector<Group> huge{{"a", {1e308, -1e308}}, {"b", {1e308, 1e308, -1e308}}};
-  CHECK_THROWS_MATCHES(leveneTest(huge), DomainError,
-                       Catch::Message("Levene's test: the sums of squares overflow the range of "
-                                      "double (values too large or too far apart, e.g. near "
-                                      "+-1e308); rescale the data"));
-  CHECK_THROWS_MATCHES(brownForsytheTest(huge), DomainError,
-                       Catch::Message("Brown-Forsythe test: the sums of squares overflow the range "
-                                      "of double (values too large or too far apart, e.g. near "
-                                      "+-1e308); rescale the data"));
-}
+// Their refusal of values near the double range: anova_test.cpp, with the ANOVAs.
 
 TEST_CASE("variance tests refuse degenerate input with a clear message") {
   const std::vector<Group> one{{"a", {1, 2}}};

@@ -3,12 +3,14 @@
 #include "depthcue/renderer/gl_context.hpp"
 #include "depthcue/renderer/light_field_projection.hpp"
 #include "depthcue/renderer/light_field_simulator.hpp"
+#include "image_compare.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
 #include <string>
 
+using depthcue::test::imagesMatch;
 using namespace depthcue;
 using namespace depthcue::renderer;
 
@@ -97,7 +99,7 @@ TEST_CASE("framelets rendered on the GPU decode to the views they carry", "[gl]"
   const auto views = unpackFramelets(frame.framelets, frameletLayoutOf(display));
   REQUIRE(views.size() == 96);
   for (std::size_t p = 0; p < views.size(); ++p) {
-    CHECK(views[p].pixels == frame.views[p].pixels);
+    CHECK(imagesMatch(views[p], frame.views[p], "gpu-framelets-view-" + std::to_string(p)));
   }
 }
 

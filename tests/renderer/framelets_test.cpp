@@ -1,7 +1,9 @@
 #include "depthcue/renderer/framelets.hpp"
+#include "image_compare.hpp"
 
 #include <catch2/catch.hpp>
 
+using depthcue::test::imagesMatch;
 using namespace depthcue::renderer;
 
 namespace {
@@ -19,6 +21,15 @@ Image8 viewFilled(const FrameletLayout& layout, int projector) {
   return view;
 }
 
+// The views of projectors 0 to count − 1, each filled by viewFilled.
+std::vector<Image8> filledViews(const FrameletLayout& layout, int count) {
+  std::vector<Image8> views;
+  for (int p = 0; p < count; ++p) {
+    views.push_back(viewFilled(layout, p));
+  }
+  return views;
+}
+
 } // namespace
 
 TEST_CASE("CRC-16/CCITT-FALSE gives the catalogued check value") {
@@ -29,10 +40,7 @@ TEST_CASE("CRC-16/CCITT-FALSE gives the catalogued check value") {
 
 TEST_CASE("96 views pack into 6 framelets whose headers name their projectors") {
   const FrameletLayout layout;
-  std::vector<Image8> views;
-  for (int p = 0; p < 96; ++p) {
-    views.push_back(viewFilled(layout, p));
-  }
+  const std::vector<Image8> views = filledViews(layout, 96);
   const auto framelets = packFramelets(views, layout);
   REQUIRE(framelets.size() == 6);
   for (int f = 0; f < 6; ++f) {
@@ -51,16 +59,14 @@ TEST_CASE("96 views pack into 6 framelets whose headers name their projectors") 
   const auto back = unpackFramelets(framelets, layout);
   REQUIRE(back.size() == 96);
   for (int p = 0; p < 96; ++p) {
-    CHECK(back[static_cast<std::size_t>(p)].pixels == views[static_cast<std::size_t>(p)].pixels);
+    CHECK(imagesMatch(back[static_cast<std::size_t>(p)], views[static_cast<std::size_t>(p)],
+                      "framelets-round-trip-view-" + std::to_string(p)));
   }
 }
 
 TEST_CASE("a partly filled last framelet lists only its used slots") {
   const FrameletLayout layout;
-  std::vector<Image8> views;
-  for (int p = 0; p < 20; ++p) {
-    views.push_back(viewFilled(layout, p));
-  }
+  const std::vector<Image8> views = filledViews(layout, 20);
   const auto framelets = packFramelets(views, layout);
   REQUIRE(framelets.size() == 2);
   const FrameletHeader last = decodeFrameletHeader(framelets[1], layout);

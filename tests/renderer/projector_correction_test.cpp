@@ -1,8 +1,10 @@
 #include "depthcue/renderer/projector_correction.hpp"
+#include "image_compare.hpp"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
 
+using depthcue::test::imagesMatch;
 using namespace depthcue::renderer;
 
 namespace {
@@ -24,7 +26,7 @@ Image8 gradient(int w, int h) {
 
 TEST_CASE("the identity correction leaves a view unchanged") {
   const Image8 view = gradient(12, 8);
-  CHECK(applyCorrection(view, identityCorrection(12, 8)).pixels == view.pixels);
+  CHECK(imagesMatch(applyCorrection(view, identityCorrection(12, 8)), view, "identity-correction"));
 }
 
 TEST_CASE("a correction table shifts content and scales colour as it says") {

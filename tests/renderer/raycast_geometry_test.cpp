@@ -9,6 +9,7 @@
 #include "depthcue/renderer/volume_display.hpp"
 #include "raycast_fixtures.hpp"
 
+#include "image_compare.hpp"
 #include "small_displays.hpp"
 
 #include <catch2/catch.hpp>
@@ -64,8 +65,9 @@ stimuli::Scene boxInFront() {
   return boxScene(70.0, 20.0, 60.0, 40.0, {0.1f, 0.3f, 0.9f, 1.0f});
 }
 
-// Semi-transparent DVR: 40 mm of the slab leave about 45 % of what lies behind.
-void useTranslucentDvr(VolumeRaycaster& raycaster) {
+// The uniform slab in semi-transparent DVR: 40 mm of it leave about 45 % of what lies behind.
+void useTranslucentSlab(VolumeRaycaster& raycaster) {
+  raycaster.setVolume(uniformSlab());
   RaycastOptions options;
   options.mode = CompositingMode::Dvr;
   options.lighting.enabled = false;
@@ -194,8 +196,7 @@ TEST_CASE("on the 2D monitor a box behind a volume shows through it, one in fron
   const protocols::DisplayDescription description = parsed(kMonitorXml);
   const protocols::MonitorDisplay& monitor = *description.monitor2d();
   VolumeRaycaster raycaster;
-  raycaster.setVolume(uniformSlab());
-  useTranslucentDvr(raycaster);
+  useTranslucentSlab(raycaster);
   VolumeViewOptions transparent;
   transparent.frame = kTransparent;
   const Image8 volumeAlone = renderVolumeMonitor(raycaster, monitor, transparent);
@@ -260,8 +261,7 @@ TEST_CASE("in every light-field view a box behind a volume shows through it, one
   const protocols::DisplayDescription description = parsed(kLightFieldXml);
   const protocols::LightFieldDisplay& display = *description.lightField();
   VolumeRaycaster raycaster;
-  raycaster.setVolume(uniformSlab());
-  useTranslucentDvr(raycaster);
+  useTranslucentSlab(raycaster);
   VolumeLightFieldRenderer renderer(display);
   const LightFieldFrame volumeAlone = renderer.render(raycaster, kTransparent);
   const LightFieldFrame volumeOnBlack = renderer.render(raycaster, {});
@@ -321,7 +321,8 @@ TEST_CASE("in every light-field view a box behind a volume shows through it, one
     renderer.setGeometry(stimuli::Scene{});
     const LightFieldFrame frame = renderer.render(raycaster, {});
     for (std::size_t p = 0; p < frame.views.size(); ++p) {
-      CHECK(frame.views[p].pixels == volumeOnBlack.views[p].pixels);
+      CHECK(imagesMatch(frame.views[p], volumeOnBlack.views[p],
+                        "raycast-geometry-none-view-" + std::to_string(p)));
     }
     CHECK(frame.framelets.size() == volumeOnBlack.framelets.size());
   }

@@ -4,6 +4,7 @@
 #include "depthcue/renderer/gl_context.hpp"
 #include "depthcue/renderer/volume_display.hpp"
 #include "raycast_fixtures.hpp"
+#include "raycast_scenes.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -136,17 +137,10 @@ TEST_CASE("the interactive level of detail fills the requested viewport and appr
           "[gl]") {
   GlContext context;
   const double radius = 18.0;
-  // Value 1 inside, 0 outside, a one-voxel ramp across the surface (its 0.5 level on the
-  // sphere); 48³ voxels so mip level 1 is 24³ of exact 2 × 2 × 2 averages.
-  const auto instance = volumeOf({48, 48, 48}, {1, 1, 1}, [&](const glm::dvec3& p) {
-    return static_cast<float>(std::clamp(radius - glm::length(p) + 0.5, 0.0, 1.0));
-  });
   VolumeRaycaster raycaster;
-  raycaster.setVolume(instance);
-  RaycastOptions full;
-  full.mode = CompositingMode::XRay;
-  full.classification = Classification::WhiteTimesValue;
-  full.xrayScalePerMm = 1.0; // pixel = ∫ value dt in mm: chords far above 1
+  raycaster.setVolume(rampSphere(radius));
+  // Pixel = ∫ value dt in mm: chords far above 1.
+  RaycastOptions full = whiteOptions(CompositingMode::XRay);
   // A step that does not divide the voxel: along an axis-aligned ray the trilinear field is
   // piecewise linear between voxel-centre planes, and a step that divides the voxel integrates
   // it exactly whatever its size (the per-piece errors telescope to the field's end values,
@@ -274,11 +268,7 @@ TEST_CASE("empty-space skipping at a coarser mip level keeps a thin feature's bl
   });
   VolumeRaycaster raycaster;
   raycaster.setVolume(instance);
-  RaycastOptions options;
-  options.mode = CompositingMode::XRay;
-  options.classification = Classification::WhiteTimesValue;
-  options.xrayScalePerMm = 1.0;
-  options.stepVoxels = 0.25;
+  RaycastOptions options = whiteOptions(CompositingMode::XRay);
   for (const int level : {0, 1}) {
     options.mipLevel = level;
     ImageF images[2];

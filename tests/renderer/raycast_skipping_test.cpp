@@ -5,6 +5,7 @@
 #include "depthcue/renderer/macro_cells.hpp"
 #include "depthcue/renderer/volume_display.hpp"
 #include "raycast_fixtures.hpp"
+#include "raycast_scenes.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -135,33 +136,14 @@ TEST_CASE("a bright voxel behind a stereo monitor shows the off-axis parallax of
   stereo.eyeSeparationMm = 63.0;
   // A Gaussian blob 100 mm behind the screen, off centre.
   const glm::dvec3 point(12.0, 9.0, -100.0);
-  auto instance = volumeOf({13, 13, 13}, {1.5, 1.5, 1.5}, [](const glm::dvec3& p) {
-    return static_cast<float>(std::exp(-0.5 * glm::dot(p, p) / (2.0 * 2.0)));
-  });
-  instance.centreMm = point;
   VolumeRaycaster raycaster;
-  raycaster.setVolume(instance);
-  RaycastOptions options;
-  options.mode = CompositingMode::Mip;
-  options.classification = Classification::WhiteTimesValue;
-  options.stepVoxels = 0.25;
-  raycaster.setOptions(options);
+  raycaster.setVolume(gaussianBlob(13, 2.0, point));
+  raycaster.setOptions(whiteOptions(CompositingMode::Mip));
   const StereoFrame frame = renderVolumeStereo(raycaster, stereo);
-  // Intensity-weighted centroid, in screen mm (row 0 at the top of the screen).
+  // Intensity-weighted centroid of the pixels above 25, in screen mm (row 0 at the top of the
+  // screen).
   auto centroidMm = [&](const Image8& image) {
-    double sum = 0.0;
-    glm::dvec2 s(0.0);
-    for (int y = 0; y < image.height; ++y) {
-      for (int x = 0; x < image.width; ++x) {
-        const double w = image.at(x, y, 0);
-        if (w > 25.0) {
-          sum += w;
-          s += w * glm::dvec2(x + 0.5, y + 0.5);
-        }
-      }
-    }
-    REQUIRE(sum > 0.0);
-    s /= sum;
+    const glm::dvec2 s = brightCentroid(image, 26.0) + 0.5;
     return glm::dvec2(s.x * 1.25 - 100.0, 75.0 - s.y * 1.25);
   };
   // The line from eye E = (∓31.5, 0, 600) to the point crosses the screen at

@@ -3,7 +3,9 @@
 #include "depthcue/renderer/gl_context.hpp"
 #include "depthcue/renderer/light_field_simulator.hpp"
 #include "depthcue/renderer/volume_display.hpp"
+#include "image_compare.hpp"
 #include "raycast_fixtures.hpp"
+#include "raycast_scenes.hpp"
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -29,18 +31,9 @@ TransferFunction constantFunction(glm::dvec4 rgba) {
 TEST_CASE("X-ray of a uniform sphere is its chord length", "[gl]") {
   GlContext context;
   const double radius = 18.0;
-  // Value 1 inside, 0 outside, with a one-voxel linear ramp across the surface so the
-  // trilinear reconstruction has its 0.5 level on the sphere.
-  const auto instance = volumeOf({48, 48, 48}, {1, 1, 1}, [&](const glm::dvec3& p) {
-    return static_cast<float>(std::clamp(radius - glm::length(p) + 0.5, 0.0, 1.0));
-  });
   VolumeRaycaster raycaster;
-  raycaster.setVolume(instance);
-  RaycastOptions options;
-  options.mode = CompositingMode::XRay;
-  options.classification = Classification::WhiteTimesValue;
-  options.xrayScalePerMm = 1.0; // pixel = ∫ value dt in mm
-  options.stepVoxels = 0.25;
+  raycaster.setVolume(rampSphere(radius));
+  RaycastOptions options = whiteOptions(CompositingMode::XRay); // pixel = ∫ value dt in mm
   for (const bool skipping : {true, false}) {
     options.emptySpaceSkipping = skipping;
     raycaster.setOptions(options);
@@ -303,17 +296,9 @@ TEST_CASE("a bright voxel behind the light field screen shows the parallax of it
       protocols::loadDisplay(DEPTHCUE_SOURCE_DIR "/protocols/displays/holovizio-96.xml");
   const auto& display = *description.lightField();
   const glm::dvec3 point(10.0, -8.0, -60.0);
-  auto instance = volumeOf({9, 9, 9}, {1.5, 1.5, 1.5}, [](const glm::dvec3& p) {
-    return static_cast<float>(std::exp(-0.5 * glm::dot(p, p) / (1.5 * 1.5)));
-  });
-  instance.centreMm = point;
   VolumeRaycaster raycaster;
-  raycaster.setVolume(instance);
-  RaycastOptions options;
-  options.mode = CompositingMode::Mip;
-  options.classification = Classification::WhiteTimesValue;
-  options.stepVoxels = 0.25;
-  raycaster.setOptions(options);
+  raycaster.setVolume(gaussianBlob(9, 1.5, point));
+  raycaster.setOptions(whiteOptions(CompositingMode::Mip));
   VolumeLightFieldRenderer renderer(display);
   const LightFieldFrame frame = renderer.render(raycaster, {});
   REQUIRE(frame.views.size() == 96);
@@ -322,22 +307,9 @@ TEST_CASE("a bright voxel behind the light field screen shows the parallax of it
   sim.heightPx = 400;
   const double pixelMm = display.screenWidthMm / sim.widthPx;
   auto seen = [&](const glm::dvec3& eye) {
-    const ImageF image = simulateLightFieldView(display, frame.views, eye, sim);
-    double sum = 0.0;
-    double sx = 0.0;
-    double sy = 0.0;
-    for (int y = 0; y < image.height; ++y) {
-      for (int x = 0; x < image.width; ++x) {
-        const double w = image.at(x, y, 0);
-        if (w > 0.1) {
-          sum += w;
-          sx += w * x;
-          sy += w * y;
-        }
-      }
-    }
-    REQUIRE(sum > 0.0);
-    return simulatedPixelCentreMm(display, sim, sx / sum, sy / sum);
+    const glm::dvec2 c =
+        brightCentroid(simulateLightFieldView(display, frame.views, eye, sim), 0.1);
+    return simulatedPixelCentreMm(display, sim, c.x, c.y);
   };
   // Where the line from the eye to the point crosses the screen; vertically the display
   // follows its design viewer, whatever the eye's height.
@@ -384,7 +356,7 @@ TEST_CASE("jittered renders are reproducible per seed and differ between seeds",
   const ImageF a = render(11);
   const ImageF b = render(12);
   const ImageF again = render(11);
-  CHECK(a.pixels == again.pixels);
+  CHECK(imagesMatch(again, a, "raycast-jitter-same-seed"));
   CHECK(a.pixels != b.pixels);
 }
 

@@ -26,6 +26,16 @@ std::vector<Line> linesOf(const BranchStructure& s) {
   return lines;
 }
 
+// `branches` branches of minLines to maxLines lines each, at least minDistance apart.
+BranchParams crowding(std::uint64_t seed, int branches, int minLines, int maxLines,
+                      double minDistance) {
+  return BranchParams{.branches = branches,
+                      .minLines = minLines,
+                      .maxLines = maxLines,
+                      .minDistance = minDistance,
+                      .seed = seed};
+}
+
 } // namespace
 
 TEST_CASE("no two non-adjacent lines of a branch structure are closer than r") {
@@ -62,13 +72,7 @@ TEST_CASE("no two non-adjacent lines of a branch structure are closer than r") {
 }
 
 TEST_CASE("branches have their drawn number of lines inside the unit cube") {
-  BranchParams params;
-  params.seed = 11;
-  params.branches = 12;
-  params.minLines = 2;
-  params.maxLines = 4;
-  params.minDistance = 0.02;
-  const BranchStructure s = generateBranches(params);
+  const BranchStructure s = generateBranches(crowding(11, 12, 2, 4, 0.02));
   REQUIRE(s.branches.size() == 12);
   int requestedVertices = 0;
   std::size_t placed = 0;
@@ -97,12 +101,7 @@ TEST_CASE("branches have their drawn number of lines inside the unit cube") {
 }
 
 TEST_CASE("a crowded structure reports the vertices it could not place") {
-  BranchParams params;
-  params.seed = 3;
-  params.branches = 40;
-  params.minLines = 5;
-  params.maxLines = 5;
-  params.minDistance = 0.08;
+  BranchParams params = crowding(3, 40, 5, 5, 0.08);
   params.maxAttemptsPerVertex = 20;
   const BranchStructure s = generateBranches(params);
   CHECK(s.unplacedVertices > 0);

@@ -148,22 +148,31 @@ TEST_CASE("RAW + .inf export writes the bytes and the three dimensions") {
                         "float volumes as NRRD");
 }
 
-TEST_CASE("a write into a missing folder fails naming the file and leaves nothing") {
+// The durable write itself is core's (tests/core/text_helpers_test.cpp); these check that the
+// stimulus writers go through it.
+TEST_CASE("a stimulus write into a missing folder fails naming the file and leaves nothing") {
   const depthcue::test::TempDir temp;
   const fs::path& dir = temp.path();
-  const fs::path target = dir / "no-such-folder" / "x.json";
-  CHECK_THROWS_AS(writeFileAtomically(target, "{}"), depthcue::IoError);
-  CHECK_THROWS_WITH(writeFileAtomically(target, "{}"),
-                    Catch::StartsWith(target.string() + ": cannot write: "));
+  const fs::path target = dir / "no-such-folder" / "x.nrrd";
+  VolumeData v;
+  v.dims = {1, 1, 1};
+  v.voxels = std::vector<std::uint8_t>{7};
+  CHECK_THROWS_AS(writeNrrd(target, v), depthcue::IoError);
+  CHECK_THROWS_WITH(writeNrrd(target, v), Catch::StartsWith(target.string() + ": cannot write: "));
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}) == 0);
 }
 
-TEST_CASE("an atomic write replaces the old content completely") {
+TEST_CASE("a stimulus write replaces the old content completely") {
   const depthcue::test::TempDir temp;
   const fs::path& dir = temp.path();
-  writeFileAtomically(dir / "a.txt", "a long first version");
-  writeFileAtomically(dir / "a.txt", "short");
-  CHECK(slurp(dir / "a.txt") == "short");
+  VolumeData v;
+  v.dims = {4, 4, 4};
+  v.voxels = std::vector<std::uint8_t>(64, 1);
+  writeNrrd(dir / "a.nrrd", v);
+  v.dims = {1, 1, 1};
+  v.voxels = std::vector<std::uint8_t>{2};
+  writeNrrd(dir / "a.nrrd", v);
+  CHECK(slurp(dir / "a.nrrd") == nrrdBytes(v));
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}) == 1);
 }
 

@@ -2,7 +2,7 @@
 
 #include "command_list.hpp"
 
-#include "depthcue/app/scene_json.hpp"
+#include "depthcue/core/atomic_file.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/protocols/display_description.hpp"
 #include "depthcue/renderer/display_analytics.hpp"
@@ -11,7 +11,7 @@
 #include "depthcue/renderer/light_field_projection.hpp"
 #include "depthcue/renderer/light_field_simulator.hpp"
 #include "depthcue/stimuli/digest.hpp"
-#include "depthcue/stimuli/export.hpp"
+#include "depthcue/stimuli/scene_json.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -123,7 +123,7 @@ int runRenderScene(Args& args, Streams& io) {
   args.finish();
 
   const protocols::DisplayDescription display = protocols::loadDisplay(*displayPath);
-  const LoadedScene loaded = readSceneJson(*scenePath);
+  const stimuli::LoadedScene loaded = stimuli::readSceneJson(*scenePath);
   if (loaded.volumesWithoutVoxels > 0) {
     // Drawing the geometry alone would be a silently wrong picture of this scene.
     throw InputError(fmt::format(
@@ -166,7 +166,7 @@ int runRenderScene(Args& args, Streams& io) {
     fileList += fmt::format("{}\"{}\"", fileList.empty() ? "" : ", ", f);
   }
   // The manifest goes last: a folder with a manifest holds a complete rendering.
-  stimuli::writeFileAtomically(
+  depthcue::writeFileAtomically(
       out / "manifest.json",
       fmt::format("{{\n  \"display\": \"{}\",\n  \"scene\": \"{}\",\n  \"digest\": \"{}\",\n"
                   "  \"digest_verified\": {},\n  \"gl\": {},\n  \"files\": [{}]{}\n}}\n",
@@ -228,7 +228,7 @@ int runDisplaySimulate(Args& args, Streams& io) {
   }
   const protocols::DisplayDescription display = protocols::loadDisplay(file);
   const auto& lightField = requireLightField(display, args);
-  const LoadedScene loaded = readSceneJson(*scenePath);
+  const stimuli::LoadedScene loaded = stimuli::readSceneJson(*scenePath);
   renderer::GlContext context;
   const auto frame = renderer::renderLightField(lightField, loaded.scene);
   const fs::path out(*outText);

@@ -6,6 +6,7 @@
 #include "depthcue/core/quoted_text.hpp"
 #include "depthcue/experiments/display_presenter.hpp"
 #include "depthcue/experiments/trial_plan.hpp"
+#include "depthcue/renderer/frame_images.hpp"
 #include "depthcue/renderer/gl_context.hpp"
 #include "depthcue/results/result_schema.hpp"
 #include "depthcue/results/session_writer.hpp"
@@ -141,7 +142,7 @@ int runRender(Args& args, Streams& io) {
   const experiments::PresentedFrame rendered = presenter.render(timeS);
   const fs::path dir(*out);
   const std::vector<std::string> files =
-      experiments::writeFrameImages(protocol.display(), rendered, dir);
+      renderer::writeFrameImages(protocol.display(), rendered, dir);
   std::string fileList;
   for (const std::string& f : files) {
     fileList += fmt::format("{}{}", fileList.empty() ? "" : ", ", jsonString(f));

@@ -1,5 +1,6 @@
 #include "command_list.hpp"
 
+#include "depthcue/core/atomic_file.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/stimuli/branch_structure.hpp"
 #include "depthcue/stimuli/cylinder_volume.hpp"
@@ -8,6 +9,7 @@
 #include "depthcue/stimuli/focus_squares.hpp"
 #include "depthcue/stimuli/perlin_noise.hpp"
 #include "depthcue/stimuli/rectangle_pair.hpp"
+#include "depthcue/stimuli/scene_json.hpp"
 
 #include <array>
 #include <charconv>
@@ -150,7 +152,7 @@ int runRectangles(Args& args, Streams& io) {
   const RectanglePair pair = withContext("rectangles", [&] { return makeRectanglePair(params); });
   if (sceneOut) {
     // The full scene, for `depthcue render-scene`.
-    writeFileAtomically(*sceneOut, sceneJson(pair.scene));
+    depthcue::writeFileAtomically(*sceneOut, sceneJson(pair.scene));
   }
   const auto rect = [](const Rectangle& r) {
     return fmt::format("{{\"centreMm\": [{}, {}, {}], \"widthMm\": {}, \"heightMm\": {}}}",
@@ -199,9 +201,9 @@ int runBranches(Args& args, Streams& io) {
   const Scene scene = branchScene(structure, BranchPlacement{});
   const std::uint64_t digest = sceneDigest(scene);
   if (sceneOut) {
-    writeFileAtomically(*sceneOut, sceneJson(scene));
+    depthcue::writeFileAtomically(*sceneOut, sceneJson(scene));
   }
-  writeFileAtomically(out, branchesJson(structure, params, digest));
+  depthcue::writeFileAtomically(out, branchesJson(structure, params, digest));
   io.out << fmt::format("digest: {}\ntruth: {} corners\nunplaced vertices: {}\nwrote {}\n",
                         digestHex(digest), structure.truthCorners, structure.unplacedVertices, out);
   return 0;

@@ -10,6 +10,7 @@
 #include "depthcue/experiments/controller.hpp"
 #include "depthcue/protocols/display_description.hpp"
 #include "depthcue/renderer/display_renderer.hpp"
+#include "depthcue/renderer/frame_images.hpp"
 
 #include <filesystem>
 #include <memory>
@@ -19,12 +20,8 @@
 
 namespace depthcue::experiments {
 
-// One frame as the display would show it; exactly one member is set, by display kind.
-struct PresentedFrame {
-  std::optional<renderer::LightFieldFrame> lightField;
-  std::optional<renderer::Image8> monitor;
-  std::optional<renderer::StereoFrame> stereo;
-};
+// One frame as the display would show it (renderer/frame_images.hpp, which also writes it).
+using PresentedFrame = renderer::PresentedFrame;
 
 class DisplayPresenter {
 public:
@@ -45,13 +42,5 @@ private:
   struct State;
   std::unique_ptr<State> state_;
 };
-
-// Writes a frame's images into `directory` (created): a light field gives views/ (every
-// projector), framelets/ and simulated_design_viewer.png (what the design viewer sees, through
-// the light field simulator); a 2D monitor monitor.png; a stereo monitor left.png, right.png,
-// composed.png. Returns the files written, relative to `directory`.
-std::vector<std::string> writeFrameImages(const protocols::DisplayDescription& display,
-                                          const PresentedFrame& frame,
-                                          const std::filesystem::path& directory);
 
 } // namespace depthcue::experiments

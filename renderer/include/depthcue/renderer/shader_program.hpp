@@ -32,6 +32,12 @@ std::string shaderSource(std::string_view fileName);
 // Names of every embedded shader file.
 std::vector<std::string> embeddedShaderNames();
 
+// Compiles one stage; throws ShaderError "shader NAME failed to compile: LOG".
+GLuint compileShader(GLenum stage, const std::string& source, std::string_view name);
+// Links the compiled `shaders` into a program and deletes them, linked or not; throws
+// ShaderError "program LABEL failed to link: LOG".
+GLuint linkProgram(const std::vector<GLuint>& shaders, std::string_view label);
+
 class ShaderProgram {
 public:
   // Compiles and links the named files (the stage comes from the extension: .vert, .frag,

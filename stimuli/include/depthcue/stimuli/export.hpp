@@ -1,8 +1,8 @@
 #pragma once
 
 // Writing stimuli to files. Every write goes to a temporary name in the destination folder
-// and is renamed into place only when complete, so a crash never leaves a half-written file
-// under the final name.
+// and is renamed into place only when complete (depthcue/core/atomic_file.hpp), so a crash
+// never leaves a half-written file under the final name. The scene JSON: scene_json.hpp.
 
 #include "depthcue/stimuli/branch_structure.hpp"
 #include "depthcue/stimuli/scene.hpp"
@@ -12,10 +12,6 @@
 #include <string_view>
 
 namespace depthcue::stimuli {
-
-// Writes `bytes` to `path` atomically (depthcue/core/atomic_file.hpp: temporary file, fsync,
-// rename, fsync of the folder); throws IoError naming path.
-void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
 
 // NRRD 0004, raw little-endian data, with sizes, spacings and units "mm".
 std::string nrrdBytes(const VolumeData& volume);
@@ -31,9 +27,5 @@ void writeRawInf(const std::filesystem::path& rawPath, const VolumeData& volume)
 // parameters and the digest of the scene it produces.
 std::string branchesJson(const BranchStructure& structure, const BranchParams& params,
                          std::uint64_t digest);
-
-// JSON of a scene's geometry (polylines, boxes, rectangles, markers; volumes by dims and
-// spacing only).
-std::string sceneJson(const Scene& scene);
 
 } // namespace depthcue::stimuli

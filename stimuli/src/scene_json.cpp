@@ -1,14 +1,16 @@
-#include "depthcue/app/scene_json.hpp"
+#include "depthcue/stimuli/scene_json.hpp"
 
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/json_text.hpp"
 #include "depthcue/stimuli/digest.hpp"
+#include "export_format.hpp"
 
 #include <fmt/format.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-namespace depthcue::app {
+namespace depthcue::stimuli {
 
 namespace {
 
@@ -24,8 +26,8 @@ public:
     try {
       root = json::parse(text_);
     } catch (const json::parse_error& e) {
-      throw InputError(
-          fmt::format("{}:{}: not valid JSON: {}", file_, lineOf(e.byte), shortMessage(e.what())));
+      throw InputError(fmt::format("not valid JSON: {}", shortMessage(e.what())),
+                       SourceLocation{file_, static_cast<int>(lineOf(e.byte)), 0, ""});
     }
     const json* sceneNode = &root;
     if (root.is_object() && root.contains("scene")) {
@@ -42,7 +44,7 @@ public:
     }
     for (const auto& [i, v] : indexed(s, "volumes")) {
       // Voxels are not in the JSON; keep the shape so the scene's extent is known.
-      stimuli::VolumeInstance instance;
+      VolumeInstance instance;
       const std::string at = fmt::format("volumes[{}]", i);
       const auto dims = vec3(v, "dims", at + ".dims");
       instance.volume.dims = glm::u32vec3(dims);
@@ -55,7 +57,7 @@ public:
     }
     for (const auto& [i, p] : indexed(s, "polylines")) {
       const std::string at = fmt::format("polylines[{}]", i);
-      stimuli::Polyline line;
+      Polyline line;
       const json& points = member(p, "pointsMm", at + ".pointsMm");
       if (!points.is_array()) {
         fail(at + ".pointsMm", "must be an array of [x, y, z]");
@@ -88,11 +90,11 @@ public:
            colour(m, "colour", at + ".colour"), string(m, "label", at + ".label")});
     }
     if (!loaded.digestInFile.empty() && loaded.scene.volumes.empty()) {
-      const std::string actual = stimuli::digestHex(stimuli::sceneDigest(loaded.scene));
+      const std::string actual = digestHex(sceneDigest(loaded.scene));
       if (actual != loaded.digestInFile) {
-        throw InputError(fmt::format(
-            "{}: field 'digest': the file says {} but its content hashes to {} (edited by hand?)",
-            file_, loaded.digestInFile, actual));
+        fail("digest", fmt::format("the file says {} but its content hashes to {} (edited by "
+                                   "hand?)",
+                                   loaded.digestInFile, actual));
       }
       loaded.digestVerified = true;
     }
@@ -101,7 +103,7 @@ public:
 
 private:
   [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw InputError(fmt::format("{}: field '{}': {}", file_, field, what));
+    throw InputError(what, SourceLocation{file_, 0, 0, fmt::format("field '{}'", field)});
   }
 
   static std::string shortMessage(const std::string& what) {
@@ -201,6 +203,61 @@ private:
 
 } // namespace
 
+std::string sceneJson(const Scene& scene) {
+  using namespace format;
+  std::string out = "{\n";
+  out += fmt::format("  \"kind\": {},\n", jsonString(scene.kind));
+  out += fmt::format("  \"digest\": \"{}\",\n", digestHex(sceneDigest(scene)));
+  out += jsonArray(
+      "volumes", scene.volumes,
+      [](const VolumeInstance& v) {
+        return fmt::format("{{\"dims\": [{}, {}, {}], \"spacingMm\": {}, \"type\": \"{}\", "
+                           "\"centreMm\": {}, \"spinAxis\": {}, \"spinDegPerS\": {}}}",
+                           v.volume.dims.x, v.volume.dims.y, v.volume.dims.z,
+                           vec3Json(v.volume.spacingMm), nrrdType(v.volume.type()),
+                           vec3Json(v.centreMm), vec3Json(v.spinAxis), number(v.spinDegPerS));
+      },
+      false);
+  out += jsonArray(
+      "polylines", scene.polylines,
+      [](const Polyline& p) {
+        std::string points;
+        for (std::size_t k = 0; k < p.pointsMm.size(); ++k) {
+          points += (k == 0 ? "" : ", ") + vec3Json(p.pointsMm[k]);
+        }
+        return fmt::format(
+            "{{\"pointsMm\": [{}], \"colour\": {}, \"widthMm\": {}, \"closed\": {}}}", points,
+            colourJson(p.colour), number(p.widthMm), p.closed);
+      },
+      false);
+  out += jsonArray(
+      "boxes", scene.boxes,
+      [](const Box& b) {
+        return fmt::format("{{\"centreMm\": {}, \"sizeMm\": {}, \"colour\": {}}}",
+                           vec3Json(b.centreMm), vec3Json(b.sizeMm), colourJson(b.colour));
+      },
+      false);
+  out += jsonArray(
+      "rectangles", scene.rectangles,
+      [](const Rectangle& r) {
+        return fmt::format("{{\"centreMm\": {}, \"widthMm\": {}, \"heightMm\": {}, "
+                           "\"colour\": {}, \"filled\": {}}}",
+                           vec3Json(r.centreMm), number(r.widthMm), number(r.heightMm),
+                           colourJson(r.colour), r.filled);
+      },
+      false);
+  out += jsonArray(
+      "markers", scene.markers,
+      [](const Marker& m) {
+        return fmt::format("{{\"positionMm\": {}, \"sizeMm\": {}, \"colour\": {}, \"label\": {}}}",
+                           vec3Json(m.positionMm), number(m.sizeMm), colourJson(m.colour),
+                           jsonString(m.label));
+      },
+      true);
+  out += "}\n";
+  return out;
+}
+
 LoadedScene readSceneJson(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -211,4 +268,4 @@ LoadedScene readSceneJson(const std::filesystem::path& path) {
   return SceneParser(path.string(), text.str()).parse();
 }
 
-} // namespace depthcue::app
+} // namespace depthcue::stimuli
