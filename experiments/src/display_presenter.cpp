@@ -1,14 +1,11 @@
 #include "depthcue/experiments/display_presenter.hpp"
 
 #include "depthcue/core/error.hpp"
-#include "depthcue/renderer/light_field_simulator.hpp"
 #include "depthcue/renderer/volume_display.hpp"
 
 #include <fmt/format.h>
 
 namespace depthcue::experiments {
-
-namespace fs = std::filesystem;
 
 struct DisplayPresenter::State {
   const protocols::DisplayDescription& display;

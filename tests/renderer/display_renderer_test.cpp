@@ -67,6 +67,13 @@ stimuli::Scene squareAt(const glm::dvec3& centreMm, double sizeMm) {
   return scene;
 }
 
+// A w × h RGBA image with every sample `value`.
+Image8 filled(int w, int h, std::uint8_t value) {
+  Image8 image(w, h, 4);
+  std::fill(image.pixels.begin(), image.pixels.end(), value);
+  return image;
+}
+
 } // namespace
 
 TEST_CASE("the light field vertex shader puts points where the C++ projection does", "[gl]") {
@@ -162,10 +169,8 @@ TEST_CASE("stereo eyes see a point behind the screen with uncrossed parallax", "
 }
 
 TEST_CASE("a red-cyan anaglyph keeps each eye in its own channels") {
-  Image8 left(4, 2, 4);
-  Image8 right(4, 2, 4);
-  std::fill(left.pixels.begin(), left.pixels.end(), std::uint8_t{200});
-  std::fill(right.pixels.begin(), right.pixels.end(), std::uint8_t{0});
+  const Image8 left = filled(4, 2, 200);
+  const Image8 right = filled(4, 2, 0);
   const Image8 out = composeStereo(left, right, protocols::StereoOutput::AnaglyphRedCyan);
   CHECK(out.at(1, 1, 0) == 200);
   CHECK(out.at(1, 1, 1) == 0);
@@ -177,10 +182,8 @@ TEST_CASE("a red-cyan anaglyph keeps each eye in its own channels") {
 }
 
 TEST_CASE("side-by-side, top-bottom and row-interleaved place each eye where it belongs") {
-  Image8 left(4, 4, 4);
-  Image8 right(4, 4, 4);
-  std::fill(left.pixels.begin(), left.pixels.end(), std::uint8_t{10});
-  std::fill(right.pixels.begin(), right.pixels.end(), std::uint8_t{250});
+  const Image8 left = filled(4, 4, 10);
+  const Image8 right = filled(4, 4, 250);
   const Image8 sbs = composeStereo(left, right, protocols::StereoOutput::SideBySide);
   CHECK(sbs.at(1, 2, 0) == 10);
   CHECK(sbs.at(2, 2, 0) == 250);

@@ -107,6 +107,13 @@ const std::vector<float>& f32(const VolumeData& v) {
 
 const std::string kNrrd12 = "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 3 2\nencoding: raw\n";
 
+// bytes12() as two z slices of 6 bytes, in `first` and `second`.
+void writeSlices(const fs::path& first, const fs::path& second) {
+  const std::string all = bytes12();
+  write(first, all.substr(0, 6));
+  write(second, all.substr(6));
+}
+
 } // namespace
 
 // ---------------------------------------------------------------------------------------- NRRD
@@ -276,8 +283,7 @@ TEST_CASE("a detached NRRD header reads its one data file beside it or by absolu
 TEST_CASE("a NRRD data file LIST reads one slice per file by default, or slabs by subdim") {
   TempDir t;
   const std::string all = bytes12();
-  write(t / "s0.raw", all.substr(0, 6));
-  write(t / "s1.raw", all.substr(6));
+  writeSlices(t / "s0.raw", t / "s1.raw");
   write(t / "list.nhdr", kNrrd12 + "data file: LIST\ns0.raw\ns1.raw\n");
   CHECK(u8(loadVolume(t / "list.nhdr")) == expected12());
   // subdim 1: each file one row of 2 values, 6 files.
@@ -294,8 +300,7 @@ TEST_CASE("a NRRD data file LIST reads one slice per file by default, or slabs b
 TEST_CASE("a NRRD printf-style data file pattern expands to its numbered files") {
   TempDir t;
   const std::string all = bytes12();
-  write(t / "slice007.raw", all.substr(0, 6));
-  write(t / "slice009.raw", all.substr(6));
+  writeSlices(t / "slice007.raw", t / "slice009.raw");
   write(t / "p.nhdr", kNrrd12 + "data file: slice%03d.raw 7 9 2\n");
   CHECK(u8(loadVolume(t / "p.nhdr")) == expected12());
   // Descending indices, an explicit subdim of 2, gzip per file, and %% for a literal '%'.
@@ -416,14 +421,11 @@ TEST_CASE("MetaImage zlib-compressed data and HeaderSize load") {
 
 TEST_CASE("MetaImage LIST and pattern data files load slice by slice") {
   TempDir t;
-  const std::string all = bytes12();
-  write(t / "a.raw", all.substr(0, 6));
-  write(t / "b.raw", all.substr(6));
+  writeSlices(t / "a.raw", t / "b.raw");
   write(t / "l.mhd", "NDims = 3\nDimSize = 2 3 2\nElementType = MET_UCHAR\n"
                      "ElementDataFile = LIST 2D\na.raw\nb.raw\n");
   CHECK(u8(loadVolume(t / "l.mhd")) == expected12());
-  write(t / "im01.raw", all.substr(0, 6));
-  write(t / "im02.raw", all.substr(6));
+  writeSlices(t / "im01.raw", t / "im02.raw");
   write(t / "p.mhd", "NDims = 3\nDimSize = 2 3 2\nElementType = MET_UCHAR\n"
                      "ElementDataFile = im%02d.raw 1 2 1\n");
   CHECK(u8(loadVolume(t / "p.mhd")) == expected12());
