@@ -11,6 +11,7 @@ target_include_directories(depthcue_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_compile_definitions(depthcue_test_support PUBLIC
   DEPTHCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DEPTHCUE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  DEPTHCUE_TEST_IMAGE_FAILURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/image-failures"
   DEPTHCUE_BINARY="$<TARGET_FILE:depthcue>")
 depthcue_set_warnings(depthcue_test_support)
 

@@ -3,12 +3,14 @@
 #include "depthcue/renderer/gl_context.hpp"
 #include "depthcue/renderer/light_field_projection.hpp"
 #include "depthcue/renderer/light_field_simulator.hpp"
+#include "image_compare.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
 #include <string>
 
+using depthcue::test::imagesMatch;
 using namespace depthcue;
 using namespace depthcue::renderer;
 
@@ -65,6 +67,13 @@ stimuli::Scene squareAt(const glm::dvec3& centreMm, double sizeMm) {
   return scene;
 }
 
+// A w × h RGBA image with every sample `value`.
+Image8 filled(int w, int h, std::uint8_t value) {
+  Image8 image(w, h, 4);
+  std::fill(image.pixels.begin(), image.pixels.end(), value);
+  return image;
+}
+
 } // namespace
 
 TEST_CASE("the light field vertex shader puts points where the C++ projection does", "[gl]") {
@@ -97,7 +106,7 @@ TEST_CASE("framelets rendered on the GPU decode to the views they carry", "[gl]"
   const auto views = unpackFramelets(frame.framelets, frameletLayoutOf(display));
   REQUIRE(views.size() == 96);
   for (std::size_t p = 0; p < views.size(); ++p) {
-    CHECK(views[p].pixels == frame.views[p].pixels);
+    CHECK(imagesMatch(views[p], frame.views[p], "gpu-framelets-view-" + std::to_string(p)));
   }
 }
 
@@ -160,10 +169,8 @@ TEST_CASE("stereo eyes see a point behind the screen with uncrossed parallax", "
 }
 
 TEST_CASE("a red-cyan anaglyph keeps each eye in its own channels") {
-  Image8 left(4, 2, 4);
-  Image8 right(4, 2, 4);
-  std::fill(left.pixels.begin(), left.pixels.end(), std::uint8_t{200});
-  std::fill(right.pixels.begin(), right.pixels.end(), std::uint8_t{0});
+  const Image8 left = filled(4, 2, 200);
+  const Image8 right = filled(4, 2, 0);
   const Image8 out = composeStereo(left, right, protocols::StereoOutput::AnaglyphRedCyan);
   CHECK(out.at(1, 1, 0) == 200);
   CHECK(out.at(1, 1, 1) == 0);
@@ -175,10 +182,8 @@ TEST_CASE("a red-cyan anaglyph keeps each eye in its own channels") {
 }
 
 TEST_CASE("side-by-side, top-bottom and row-interleaved place each eye where it belongs") {
-  Image8 left(4, 4, 4);
-  Image8 right(4, 4, 4);
-  std::fill(left.pixels.begin(), left.pixels.end(), std::uint8_t{10});
-  std::fill(right.pixels.begin(), right.pixels.end(), std::uint8_t{250});
+  const Image8 left = filled(4, 4, 10);
+  const Image8 right = filled(4, 4, 250);
   const Image8 sbs = composeStereo(left, right, protocols::StereoOutput::SideBySide);
   CHECK(sbs.at(1, 2, 0) == 10);
   CHECK(sbs.at(2, 2, 0) == 250);

@@ -107,6 +107,13 @@ const std::vector<float>& f32(const VolumeData& v) {
 
 const std::string kNrrd12 = "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 3 2\nencoding: raw\n";
 
+// bytes12() as two z slices of 6 bytes, in `first` and `second`.
+void writeSlices(const fs::path& first, const fs::path& second) {
+  const std::string all = bytes12();
+  write(first, all.substr(0, 6));
+  write(second, all.substr(6));
+}
+
 } // namespace
 
 // ---------------------------------------------------------------------------------------- NRRD
@@ -276,8 +283,7 @@ TEST_CASE("a detached NRRD header reads its one data file beside it or by absolu
 TEST_CASE("a NRRD data file LIST reads one slice per file by default, or slabs by subdim") {
   TempDir t;
   const std::string all = bytes12();
-  write(t / "s0.raw", all.substr(0, 6));
-  write(t / "s1.raw", all.substr(6));
+  writeSlices(t / "s0.raw", t / "s1.raw");
   write(t / "list.nhdr", kNrrd12 + "data file: LIST\ns0.raw\ns1.raw\n");
   CHECK(u8(loadVolume(t / "list.nhdr")) == expected12());
   // subdim 1: each file one row of 2 values, 6 files.
@@ -294,8 +300,7 @@ TEST_CASE("a NRRD data file LIST reads one slice per file by default, or slabs b
 TEST_CASE("a NRRD printf-style data file pattern expands to its numbered files") {
   TempDir t;
   const std::string all = bytes12();
-  write(t / "slice007.raw", all.substr(0, 6));
-  write(t / "slice009.raw", all.substr(6));
+  writeSlices(t / "slice007.raw", t / "slice009.raw");
   write(t / "p.nhdr", kNrrd12 + "data file: slice%03d.raw 7 9 2\n");
   CHECK(u8(loadVolume(t / "p.nhdr")) == expected12());
   // Descending indices, an explicit subdim of 2, gzip per file, and %% for a literal '%'.
@@ -416,14 +421,11 @@ TEST_CASE("MetaImage zlib-compressed data and HeaderSize load") {
 
 TEST_CASE("MetaImage LIST and pattern data files load slice by slice") {
   TempDir t;
-  const std::string all = bytes12();
-  write(t / "a.raw", all.substr(0, 6));
-  write(t / "b.raw", all.substr(6));
+  writeSlices(t / "a.raw", t / "b.raw");
   write(t / "l.mhd", "NDims = 3\nDimSize = 2 3 2\nElementType = MET_UCHAR\n"
                      "ElementDataFile = LIST 2D\na.raw\nb.raw\n");
   CHECK(u8(loadVolume(t / "l.mhd")) == expected12());
-  write(t / "im01.raw", all.substr(0, 6));
-  write(t / "im02.raw", all.substr(6));
+  writeSlices(t / "im01.raw", t / "im02.raw");
   write(t / "p.mhd", "NDims = 3\nDimSize = 2 3 2\nElementType = MET_UCHAR\n"
                      "ElementDataFile = im%02d.raw 1 2 1\n");
   CHECK(u8(loadVolume(t / "p.mhd")) == expected12());
@@ -688,6 +690,41 @@ TEST_CASE("MetaImage header errors name the file, the line and the key") {
   write(t / "m.mhd", ok + "CompressedData = True\nElementDataFile = short.raw\n");
   CHECK_THROWS_WITH(loadVolume(t / "m.mhd"),
                     Contains(n + ":5: data file 'short.raw': compressed data corrupt: "));
+}
+
+// A deliberate change: header numbers are read by core's parseDouble, which refuses inf and
+// nan (the loaders' own parser took them). nan stays the word NRRD writes for an unknown
+// spacing (see "NRRD spacings take their units...").
+TEST_CASE("inf and nan header values are refused with a one-line message naming the field") {
+  TempDir t;
+  const auto refused = [&](const std::string& file, const std::string& header, int line,
+                           const std::string& field, const std::string& message) {
+    write(t / file, header);
+    INFO(header);
+    try {
+      loadVolume(t / file);
+      FAIL("accepted");
+    } catch (const InputError& e) {
+      CHECK(std::string(e.what()) ==
+            t.str(file) + ":" + std::to_string(line) + ": " + field + ": " + message);
+      CHECK(std::string(e.what()).find('\n') == std::string::npos);
+      REQUIRE(e.location().has_value());
+      CHECK(e.location()->line == line);
+      CHECK(e.location()->field == field);
+    }
+  };
+  refused("i.nrrd", kNrrd12 + "spacings: 1 inf 1\n", 6, "field 'spacings'",
+          "'inf' is not a number");
+  refused("i.nrrd", kNrrd12 + "spacings: -inf 1 1\n", 6, "field 'spacings'",
+          "'-inf' is not a number");
+  refused("i.nrrd", kNrrd12 + "space directions: (1,0,0) (0,nan,0) (0,0,1)\n", 6,
+          "field 'space directions'",
+          "expected three vectors like (1,0,0), found '(1,0,0) (0,nan,0) (0,0,1)'");
+  const std::string meta = "NDims = 3\nDimSize = 2 3 2\nElementType = MET_UCHAR\n";
+  refused("i.mhd", meta + "ElementSpacing = 1 inf 1\nElementDataFile = x.raw\n", 4,
+          "'ElementSpacing'", "'inf' is not a positive number");
+  refused("i.mhd", meta + "ElementSpacing = nan 1 1\nElementDataFile = x.raw\n", 4,
+          "'ElementSpacing'", "'nan' is not a positive number");
 }
 
 TEST_CASE("a truncated .mha LOCAL volume is refused by name") {
