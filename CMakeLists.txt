@@ -19,8 +19,10 @@ option(DEPTHCUE_SANITIZE
   OFF)
 if(DEPTHCUE_SANITIZE)
   # Any undefined behaviour stops the test that hit it, as an ASan report does.
+  # GCC's -Wmaybe-uninitialized is unreliable under the sanitizers' instrumentation (it
+  # fires inside libstdc++'s std::function and std::regex); the Release tier keeps it.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
-    -fno-omit-frame-pointer)
+    -fno-omit-frame-pointer -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -9,36 +9,42 @@
 
 namespace depthcue {
 
+namespace detail {
+
+// The escaping every user-text form shares: CR, LF and tab by their short escapes, backslash
+// and `quote` (when not 0) by a backslash, and every other control byte below 0x20 (and DEL
+// where `escapeDel`) as `hexPrefix` and two lower-case hex digits.
+inline void appendEscaped(std::string& out, std::string_view text, char quote,
+                          std::string_view hexPrefix, bool escapeDel) {
+  static constexpr char hex[] = "0123456789abcdef";
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\\' || (quote != 0 && c == quote)) {
+      out += '\\';
+      out += c;
+    } else if (byte < 0x20 || (escapeDel && byte == 0x7f)) {
+      out += hexPrefix;
+      out += hex[byte >> 4];
+      out += hex[byte & 0xf];
+    } else {
+      out += c;
+    }
+  }
+}
+
+} // namespace detail
+
 // The text with CR, LF, tab, backslash and every other control byte escaped C-style ("\n",
 // "\r", "\t", "\\", "\x1b"); all other bytes (UTF-8 included) as given.
 inline std::string escapedText(std::string_view text) {
-  static constexpr char hex[] = "0123456789abcdef";
   std::string out;
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    switch (c) {
-    case '\n':
-      out += "\\n";
-      break;
-    case '\r':
-      out += "\\r";
-      break;
-    case '\t':
-      out += "\\t";
-      break;
-    case '\\':
-      out += "\\\\";
-      break;
-    default:
-      if (byte < 0x20 || byte == 0x7f) {
-        out += "\\x";
-        out += hex[byte >> 4];
-        out += hex[byte & 0xf];
-      } else {
-        out += c;
-      }
-    }
-  }
+  detail::appendEscaped(out, text, 0, "\\x", true);
   return out;
 }
 
