@@ -1,7 +1,8 @@
 #include "depthcue/analysis/optimize.hpp"
 
+#include "depthcue/core/error.hpp"
+
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <numeric>
@@ -12,7 +13,7 @@ NelderMeadResult nelderMead(const std::function<double(std::span<const double>)>
                             std::vector<double> start, std::span<const double> step,
                             const NelderMeadOptions& options) {
   const std::size_t n = start.size();
-  assert(step.size() == n);
+  requireState(step.size() == n, "nelderMead", "give one step per coordinate of the start");
   std::vector<std::vector<double>> vertex(n + 1, start);
   std::vector<double> value(n + 1);
   for (std::size_t i = 0; i < n; ++i) {

@@ -454,14 +454,13 @@ ResponseMapping parseResponses(const XmlElement& e) {
 
 std::uint64_t parseSeedValue(const XmlElement& e, std::string_view attribute) {
   const std::string text = e.requiredString(attribute);
-  // Not core's parseInteger: a seed takes the whole uint64 range, beyond long long.
-  std::uint64_t value = 0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc{} || ptr != text.data() + text.size()) {
+  // parseUnsigned, not parseInteger: a seed takes the whole uint64 range, beyond long long.
+  const auto value = parseUnsigned(text);
+  if (!value) {
     e.failAttribute(attribute,
                     fmt::format("'{}' is not a whole number in [0, 18446744073709551615]", text));
   }
-  return value;
+  return *value;
 }
 
 ModelObserverDefinition parseModelObserver(const XmlElement& e) {

@@ -1,5 +1,6 @@
 #include "depthcue/renderer/gl_context.hpp"
 
+#include "depthcue/core/parse_number.hpp"
 #include "depthcue/renderer/gl.hpp"
 
 #include <EGL/egl.h>
@@ -9,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fmt/format.h>
+#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -65,13 +67,12 @@ GlContextOptions glContextOptionsFromEnvironment() {
   }
   if (const char* device = std::getenv("DEPTHCUE_EGL_DEVICE"); device && *device) {
     const std::string_view value(device);
-    int index = -1;
-    const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), index);
-    if (ec != std::errc{} || end != value.data() + value.size() || index < 0) {
+    const auto index = parseInteger(value);
+    if (!index || *index < 0 || *index > std::numeric_limits<int>::max()) {
       throw UsageError(
           fmt::format("DEPTHCUE_EGL_DEVICE: '{}' is not a device index (0, 1, ...)", value));
     }
-    options.deviceIndex = index;
+    options.deviceIndex = static_cast<int>(*index);
   }
   return options;
 }

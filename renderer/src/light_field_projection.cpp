@@ -1,13 +1,15 @@
 #include "depthcue/renderer/light_field_projection.hpp"
 
-#include <cassert>
+#include "depthcue/core/error.hpp"
+
 #include <glm/geometric.hpp>
 
 namespace depthcue::renderer {
 
 LightFieldProjectionParams lightFieldProjectionParams(const protocols::LightFieldDisplay& display,
                                                       int index) {
-  assert(index >= 0 && index < static_cast<int>(display.projectors.size()));
+  requireState(index >= 0 && index < static_cast<int>(display.projectors.size()),
+               "lightFieldProjectionParams", "the projector index is not one of the display's");
   const protocols::LightFieldProjector& p = display.projectors[static_cast<std::size_t>(index)];
   LightFieldProjectionParams params;
   params.emitterMm = p.emitterMm;

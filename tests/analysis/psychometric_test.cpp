@@ -102,6 +102,10 @@ TEST_CASE("Nelder-Mead finds the minimum of Rosenbrock's function") {
   CHECK(r.converged);
   CHECK(std::abs(r.x[0] - 1.0) < 1e-6);
   CHECK(std::abs(r.x[1] - 1.0) < 1e-6);
+  // A step list that does not match the start is a caller's mistake, named in every build.
+  const std::vector<double> oneStep = {0.5};
+  CHECK_THROWS_WITH(nelderMead(rosenbrock, {-1.2, 1.0}, oneStep),
+                    "nelderMead: give one step per coordinate of the start");
 }
 
 TEST_CASE("Fits of exactly expected counts recover the true parameters of every shape") {

@@ -73,3 +73,13 @@ TEST_CASE("an atomic write that cannot create its file names it and leaves nothi
   CHECK(std::distance(std::filesystem::directory_iterator(dir.path()),
                       std::filesystem::directory_iterator{}) == 0);
 }
+
+TEST_CASE("seeds parse over the whole 64-bit range, without a sign") {
+  CHECK(depthcue::parseUnsigned("0") == 0u);
+  CHECK(depthcue::parseUnsigned("+7") == 7u);
+  CHECK(depthcue::parseUnsigned("18446744073709551615") == 18446744073709551615u);
+  for (const char* bad : {"", "+", "-1", "+-1", "18446744073709551616", "1.0", " 1", "0x1"}) {
+    INFO(bad);
+    CHECK_FALSE(depthcue::parseUnsigned(bad).has_value());
+  }
+}

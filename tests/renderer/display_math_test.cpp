@@ -412,3 +412,11 @@ TEST_CASE("the orbit's zoom scales the scene about its centre") {
   const glm::dvec4 c = orbitMatrix(zoomed) * glm::dvec4(0, 0, -100, 1);
   CHECK(c.x == Approx(0.0).margin(1e-12));
 }
+
+TEST_CASE("a projector index outside the display names the call and the reason") {
+  const pr::LightFieldDisplay display = holovizio();
+  CHECK_THROWS_WITH(lightFieldProjectionParams(display, 96),
+                    "lightFieldProjectionParams: the projector index is not one of the display's");
+  CHECK_THROWS_WITH(lightFieldProjectionParams(display, -1),
+                    "lightFieldProjectionParams: the projector index is not one of the display's");
+}

@@ -1,5 +1,7 @@
 #include "bench_raycast.hpp"
 
+#include "depthcue/core/parse_number.hpp"
+
 #include "benchmark_list.hpp"
 
 #include "depthcue/protocols/display_description.hpp"
@@ -69,14 +71,14 @@ stimuli::VolumeInstance loadBenchVolume(const std::string& spec) {
   stimuli::VolumeInstance instance;
   if (spec.starts_with("generated:")) {
     const std::string_view digits = std::string_view(spec).substr(10);
-    int n = 0;
-    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
-    if (ec != std::errc{} || end != digits.data() + digits.size() || n < 8 || n > 1024) {
+    const auto parsed = parseInteger(digits);
+    if (!parsed || *parsed < 8 || *parsed > 1024) {
       throw UsageError(fmt::format(
           "depthcue bench: --volume '{}': expected generated:N with N in [8, 1024]", spec));
     }
     // Nested shells with a soft core: most voxels empty, like a scan in air.
     auto& v = instance.volume;
+    const auto n = static_cast<int>(*parsed);
     v.dims = glm::uvec3(static_cast<unsigned>(n));
     std::vector<std::uint8_t> voxels(v.voxelCount(), 0);
     std::size_t i = 0;
@@ -121,13 +123,12 @@ Measurement measure(const std::string& display, stimuli::VolumeInstance instance
   if (display.starts_with("desktop:")) {
     const std::string_view size = std::string_view(display).substr(8);
     const auto x = size.find('x');
-    int w = 0;
-    int h = 0;
-    const bool ok =
-        x != std::string_view::npos &&
-        std::from_chars(size.data(), size.data() + x, w).ec == std::errc{} &&
-        std::from_chars(size.data() + x + 1, size.data() + size.size(), h).ec == std::errc{} &&
-        w > 0 && h > 0 && w <= 8192 && h <= 8192;
+    // Whole numbers on both sides of the 'x' (12ax34 is not 12 by 34).
+    const auto wide = x == std::string_view::npos ? std::nullopt : parseInteger(size.substr(0, x));
+    const auto high = x == std::string_view::npos ? std::nullopt : parseInteger(size.substr(x + 1));
+    const bool ok = wide && high && *wide > 0 && *high > 0 && *wide <= 8192 && *high <= 8192;
+    const int w = ok ? static_cast<int>(*wide) : 0;
+    const int h = ok ? static_cast<int>(*high) : 0;
     if (!ok) {
       throw UsageError(
           fmt::format("depthcue bench: --display '{}': expected desktop:WxH", display));

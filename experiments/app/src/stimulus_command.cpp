@@ -1,5 +1,7 @@
 #include "command_list.hpp"
 
+#include "depthcue/core/parse_number.hpp"
+
 #include "depthcue/core/atomic_file.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/stimuli/branch_structure.hpp"
@@ -28,13 +30,11 @@ std::uint64_t requiredSeed(Args& args, std::string_view sub) {
   if (!text) {
     args.fail(fmt::format("{}: --seed is required", sub));
   }
-  std::uint64_t seed = 0;
-  const char* end = text->data() + text->size();
-  auto [ptr, ec] = std::from_chars(text->data(), end, seed);
-  if (text->empty() || ec != std::errc{} || ptr != end) {
+  const auto seed = parseUnsigned(*text);
+  if (!seed) {
     args.fail(fmt::format("{}: --seed: '{}' is not a whole number in 0..2^64-1", sub, *text));
   }
-  return seed;
+  return *seed;
 }
 
 double requiredNumber(Args& args, std::string_view sub, std::string_view name) {

@@ -1,5 +1,7 @@
 #include "depthcue/gui/response_collector.hpp"
 
+#include "depthcue/core/parse_number.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <fmt/format.h>
@@ -55,15 +57,13 @@ std::optional<experiments::Answer> ResponseCollector::typedKey(std::string_view 
     return std::nullopt;
   }
   if (kind_ == EntryKind::Number) {
-    long long value = 0;
-    const auto [end, ec] = std::from_chars(typed_.data(), typed_.data() + typed_.size(), value);
+    const auto parsed = parseInteger(typed_);
     const auto& range = *responses_.number;
-    if (ec != std::errc() || end != typed_.data() + typed_.size() || value < range.min ||
-        value > range.max) {
+    if (!parsed || *parsed < range.min || *parsed > range.max) {
       problem_ = fmt::format("answer with a number from {} to {}", range.min, range.max);
       return std::nullopt;
     }
-    return answered(std::to_string(value), timeS);
+    return answered(std::to_string(*parsed), timeS);
   }
   return answered(typed_, timeS);
 }

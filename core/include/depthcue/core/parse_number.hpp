@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <string_view>
 #include <system_error>
@@ -51,6 +52,22 @@ inline std::optional<long long> parseInteger(std::string_view text) {
     return std::nullopt;
   }
   long long value = 0;
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec != std::errc{} || ptr != end) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+// A decimal whole number in [0, 2^64 - 1] (seeds use all 64 bits, beyond long long); an
+// optional '+', no '-'; nullopt otherwise.
+inline std::optional<std::uint64_t> parseUnsigned(std::string_view text) {
+  const char* begin = text.data();
+  const char* end = text.data() + text.size();
+  if (!detail::skipPlus(begin, end) || *begin == '-') {
+    return std::nullopt;
+  }
+  std::uint64_t value = 0;
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   if (ec != std::errc{} || ptr != end) {
     return std::nullopt;
