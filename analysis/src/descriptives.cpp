@@ -4,6 +4,7 @@
 #include "depthcue/core/error.hpp"
 #include "shifted_sums.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -41,6 +42,15 @@ GroupDescriptives describe(const Group& group, double confidence) {
     d.ciHigh = d.mean + q * sem;
   }
   return d;
+}
+
+std::optional<double> median(std::vector<double> values) {
+  if (values.empty()) {
+    return std::nullopt;
+  }
+  const std::size_t m = values.size() / 2;
+  std::sort(values.begin(), values.end());
+  return values.size() % 2 == 1 ? values[m] : 0.5 * (values[m - 1] + values[m]);
 }
 
 } // namespace depthcue::analysis

@@ -1,5 +1,6 @@
 #include "depthcue/analysis/variance_tests.hpp"
 
+#include "depthcue/analysis/descriptives.hpp"
 #include "depthcue/analysis/distributions.hpp"
 #include "depthcue/core/error.hpp"
 #include "shifted_sums.hpp"
@@ -16,12 +17,6 @@ namespace {
 
 enum class Centre { Mean, Median };
 
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
 VarianceTest deviationAnova(std::span<const Group> groups, Centre centre, const std::string& test) {
   detail::checkGroups(groups, test);
   const double shift = groups.front().values.front();
@@ -35,7 +30,7 @@ VarianceTest deviationAnova(std::span<const Group> groups, Centre centre, const 
       shifted.push_back(x - shift);
     }
     const double c =
-        centre == Centre::Mean ? detail::shiftedMoments(shifted, 0.0).mean : median(shifted);
+        centre == Centre::Mean ? detail::shiftedMoments(shifted, 0.0).mean : *median(shifted);
     Group z{g.name, {}};
     z.values.reserve(shifted.size());
     for (double x : shifted) {

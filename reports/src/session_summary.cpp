@@ -1,5 +1,6 @@
 #include "depthcue/reports/session_summary.hpp"
 
+#include "depthcue/analysis/descriptives.hpp"
 #include "depthcue/reports/format.hpp"
 #include "depthcue/results/csv_field.hpp"
 
@@ -11,6 +12,7 @@ namespace depthcue::reports {
 
 namespace {
 
+using analysis::median;
 using results::Table;
 
 // Main-trial answers and reaction times of one cell of a summary.
@@ -48,15 +50,6 @@ std::map<Key, Tally> tallyMainTrials(const Table& pooled, KeyOf&& keyOf) {
 }
 
 } // namespace
-
-std::optional<double> median(std::vector<double> values) {
-  if (values.empty()) {
-    return std::nullopt;
-  }
-  std::sort(values.begin(), values.end());
-  const std::size_t m = values.size() / 2;
-  return values.size() % 2 == 1 ? values[m] : 0.5 * (values[m - 1] + values[m]);
-}
 
 std::vector<ConditionSummary> conditionSummaries(const Table& pooled) {
   const std::size_t cKind = pooled.columnIndex("display_kind");

@@ -129,7 +129,8 @@ std::size_t columnPosition(std::string_view file, std::span<const std::string> h
                            std::string_view name) {
   const auto it = std::find(header.begin(), header.end(), name);
   if (it == header.end()) {
-    throw InputError(fmt::format("{}:1: no column '{}'; not a depthcue session file", file, name));
+    throw InputError(fmt::format("no column '{}'; not a depthcue session file", name),
+                     SourceLocation{std::string(file), 1, 0, {}});
   }
   return static_cast<std::size_t>(it - header.begin());
 }

@@ -314,3 +314,69 @@ TEST_CASE("analyze --lapse-max bounds a free lapse and needs --lapse free") {
   CHECK(errorWith({"--lapse", "free", "--lapse-max", "x"}) ==
         "depthcue analyze: --lapse-max: 'x' is not a number\n");
 }
+
+namespace {
+
+// Two subjects' trial rows over five levels: correct more often at larger levels, fixed so
+// the fits are the same on every run.
+std::string psychometricRows() {
+  std::string csv = "subject,level,correct\n";
+  const int levels[] = {5, 10, 20, 40, 80};
+  for (const std::string subject : {"s1", "s2"}) {
+    for (int li = 0; li < 5; ++li) {
+      for (int t = 0; t < 10; ++t) {
+        const bool correct = t < 4 + li + (subject == "s2" ? 1 : 0);
+        csv += fmt::format("{},{},{}\n", subject, levels[li], correct ? 1 : 0);
+      }
+    }
+  }
+  return csv;
+}
+
+} // namespace
+
+// The report logic is tested in tests/reports; these run the command to hold each flag to the
+// option it sets.
+TEST_CASE("analyze's formats and tests reach the report: csv, markdown, json with Welch") {
+  const auto csv = depthcue::test::runDepthcueOk({"analyze", exampleFile, "--dv", "percent_correct",
+                                                  "--factor", "display", "--format", "csv"});
+  CHECK_THAT(csv.out, Catch::StartsWith("section,"));
+  CHECK_THAT(csv.out, Catch::Contains("light_field"));
+  const auto markdown =
+      depthcue::test::runDepthcueOk({"analyze", exampleFile, "--dv", "percent_correct", "--factor",
+                                     "display", "--format", "markdown"});
+  CHECK_THAT(markdown.out, Catch::Contains("| display |"));
+  CHECK_THAT(markdown.out, Catch::Contains("| light_field |"));
+  const auto welch =
+      depthcue::test::runDepthcueOk({"analyze", exampleFile, "--dv", "percent_correct", "--factor",
+                                     "display", "--test", "welch", "--format", "json"});
+  CHECK_THAT(welch.out, Catch::Contains("\"welch\": {\"f\": "));
+  CHECK_THAT(welch.out, Catch::Contains("\"levene\": null"));
+  const auto plain =
+      depthcue::test::runDepthcueOk({"analyze", exampleFile, "--dv", "percent_correct", "--factor",
+                                     "display", "--format", "json"});
+  CHECK_THAT(plain.out, Catch::Contains("\"welch\": null"));
+}
+
+TEST_CASE("analyze --fit's options reach the fit: --by, --function, --guess free, --bootstrap") {
+  TempDir dir("analyze-fit-options");
+  const std::string file = dir.write("trials.csv", psychometricRows());
+  const std::vector<std::string> args = {
+      "analyze", file,   "--fit",    "psychometric", "--level",  "level",       "--correct",
+      "correct", "--by", "subject",  "--function",   "logistic", "--bootstrap", "20",
+      "--seed",  "7",    "--format", "json"};
+  const auto first = depthcue::test::runDepthcueOk(args);
+  CHECK(first.out == depthcue::test::runDepthcueOk(args).out); // same seed, same bytes
+  CHECK_THAT(first.out, Catch::Contains("\"function\": \"logistic\""));
+  CHECK_THAT(first.out, Catch::Contains("\"by\": \"subject\""));
+  CHECK_THAT(first.out, Catch::Contains("\"bootstrap\": 20"));
+  CHECK_THAT(first.out, Catch::Contains("\"seed\": 7"));
+  CHECK_THAT(first.out, Catch::Contains("\"group\": \"s1\""));
+  CHECK_THAT(first.out, Catch::Contains("\"group\": \"s2\""));
+  CHECK_THAT(first.out, Catch::Contains("\"ci\": {\"mu\": ["));
+  const auto freeGuess = depthcue::test::runDepthcueOk({"analyze", file, "--fit", "psychometric",
+                                                        "--level", "level", "--correct", "correct",
+                                                        "--guess", "free", "--format", "json"});
+  CHECK_THAT(freeGuess.out, Catch::Contains("\"guess_free\": true"));
+  CHECK_THAT(first.out, Catch::Contains("\"guess_free\": false"));
+}

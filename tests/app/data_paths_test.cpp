@@ -2,42 +2,14 @@
 // a path compiled into the binary.
 
 #include "run_command.hpp"
+#include "scoped_env.hpp"
 
 #include <catch2/catch.hpp>
-#include <cstdlib>
 #include <string>
 
 using depthcue::test::runDepthcue;
 
-namespace {
-
-// Sets one environment variable for the lifetime of the object (the child inherits it).
-class ScopedEnv {
-public:
-  ScopedEnv(const char* name, const char* value) : name_(name) {
-    if (const char* old = std::getenv(name)) {
-      saved_ = old;
-      hadValue_ = true;
-    }
-    setenv(name, value, 1);
-  }
-  ~ScopedEnv() {
-    if (hadValue_) {
-      setenv(name_.c_str(), saved_.c_str(), 1);
-    } else {
-      unsetenv(name_.c_str());
-    }
-  }
-  ScopedEnv(const ScopedEnv&) = delete;
-  ScopedEnv& operator=(const ScopedEnv&) = delete;
-
-private:
-  std::string name_;
-  std::string saved_;
-  bool hadValue_ = false;
-};
-
-} // namespace
+using depthcue::test::ScopedEnv;
 
 TEST_CASE("the shared data folder comes from --data-dir, else DEPTHCUE_DATA_DIR") {
   {
@@ -47,9 +19,11 @@ TEST_CASE("the shared data folder comes from --data-dir, else DEPTHCUE_DATA_DIR"
     CHECK_THAT(r.out, Catch::Contains("skipped: /nonexistent-depthcue-data/volumes/embryo.nrrd "
                                       "not found"));
     const auto given = runDepthcue({"bench", "volumes", "--data-dir", "/elsewhere"});
+    CHECK(given.exitCode == 1);
     CHECK_THAT(given.out, Catch::Contains("skipped: /elsewhere/volumes/embryo.nrrd not found"));
   }
   // Without either, the scans beside the repository this binary sits in, from any folder.
+  const ScopedEnv noEnv("DEPTHCUE_DATA_DIR", std::nullopt);
   const auto found = runDepthcue({"bench", "volumes"}, "/");
   INFO(found.out);
   CHECK(found.exitCode == 0);

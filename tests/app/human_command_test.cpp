@@ -2,13 +2,16 @@
 // (or instead of) a window opening.
 
 #include "run_command.hpp"
+#include "scoped_env.hpp"
+#include "temp_files.hpp"
 
 #include <catch2/catch.hpp>
-#include <cstdlib>
+#include <filesystem>
 #include <optional>
 #include <string>
 
 using depthcue::test::runDepthcue;
+using depthcue::test::ScopedEnv;
 
 namespace {
 
@@ -16,33 +19,16 @@ const std::string kDemo = std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/experim
 const std::string kFocus =
     std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/experiments/focus_squares.xml";
 
-// Unsets the display variables for the lifetime of the object (the child inherits them).
-class NoDisplay {
-public:
-  NoDisplay() {
-    for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"}) {
-      const char* value = std::getenv(name);
-      saved_.emplace_back(name, value ? std::optional<std::string>(value) : std::nullopt);
-      unsetenv(name);
-    }
-  }
-  ~NoDisplay() {
-    for (const auto& [name, value] : saved_) {
-      if (value) {
-        setenv(name.c_str(), value->c_str(), 1);
-      }
-    }
-  }
-
-private:
-  std::vector<std::pair<std::string, std::optional<std::string>>> saved_;
+// Unsets the display variables for the lifetime of the object (the child inherits that).
+struct NoDisplay {
+  ScopedEnv display{"DISPLAY", std::nullopt};
+  ScopedEnv wayland{"WAYLAND_DISPLAY", std::nullopt};
+  ScopedEnv platform{"QT_QPA_PLATFORM", std::nullopt};
 };
 
+// Every case fails as a usage error does: exit 2, one line on stderr.
 void check(const std::vector<std::string>& args, const std::string& message) {
-  const auto result = runDepthcue(args);
-  INFO(result.out);
-  CHECK(result.exitCode == 2);
-  CHECK(result.err == message + "\n");
+  depthcue::test::checkOneLineError(args, message);
 }
 
 } // namespace
@@ -50,7 +36,8 @@ void check(const std::vector<std::string>& args, const std::string& message) {
 TEST_CASE("a human session without a display says how to get one, and writes nothing",
           "[needs-gui]") {
   const NoDisplay none;
-  check({"run", kDemo, "--subject", "S1", "--observer", "human", "--out", "/nonexistent/x"},
+  const depthcue::test::TempDir out("human-no-display");
+  check({"run", kDemo, "--subject", "S1", "--observer", "human", "--out", out.path().string()},
         "depthcue run: no display to open windows on (neither DISPLAY nor WAYLAND_DISPLAY is "
         "set); run it in a desktop session, or under xvfb-run for a virtual screen");
   check({"console"}, "depthcue console: no display to open windows on (neither DISPLAY nor "
@@ -59,6 +46,8 @@ TEST_CASE("a human session without a display says how to get one, and writes not
   check({"screens"}, "depthcue screens: no display to open windows on (neither DISPLAY nor "
                      "WAYLAND_DISPLAY is set); run it in a desktop session, or under xvfb-run "
                      "for a virtual screen");
+  // Refused before the session opened its results file.
+  CHECK(std::filesystem::is_empty(out.path()));
 }
 
 TEST_CASE("subject-window flags are checked before anything opens", "[needs-gui]") {

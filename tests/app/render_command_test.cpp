@@ -145,8 +145,10 @@ TEST_CASE("render reports every usage and input error in one line") {
         "depthcue render: --trial: 'x' is not a whole number");
   check({"render", p, "--trial", "0", "--subject", "abc", "--out", out},
         "subject id 'abc' has no number (needed for counterbalancing and seeding)");
-  std::ofstream(dir.path() / "rows.csv") << "trial,subject,display,adaptive,stimulus_level,"
-                                            "stimulus_digest\n1,S1,small monitor,,,0011\n";
+  // render needs these eight columns before it looks for the row (a session file has them all).
+  const std::string columns =
+      "trial,subject,display,adaptive,stimulus_level,stimulus_digest,protocol_sha256,trial_seed\n";
+  std::ofstream(dir.path() / "rows.csv") << columns << "1,S1,small monitor,,,0011,,\n";
   check(
       {"render", p, "--trial", "0", "--results", (dir.path() / "rows.csv").string(), "--out", out},
       (dir.path() / "rows.csv").string() + ": has no row for trial 0");
@@ -154,8 +156,7 @@ TEST_CASE("render reports every usage and input error in one line") {
   check(
       {"render", p, "--trial", "0", "--results", (dir.path() / "cols.csv").string(), "--out", out},
       (dir.path() / "cols.csv").string() + ":1: no column 'display'; not a depthcue session file");
-  std::ofstream(dir.path() / "disp.csv") << "trial,subject,display,adaptive,stimulus_level,"
-                                            "stimulus_digest\n0,S1,big monitor,,,0011\n";
+  std::ofstream(dir.path() / "disp.csv") << columns << "0,S1,big monitor,,,0011,,\n";
   check(
       {"render", p, "--trial", "0", "--results", (dir.path() / "disp.csv").string(), "--out", out},
       (dir.path() / "disp.csv").string() +

@@ -13,27 +13,28 @@ namespace {
 
 const std::filesystem::path kDisplays = test::bundledDisplays();
 
-// A valid protocol (the builder's default); each case below breaks it one way. Line numbers in
-// the expected messages count its lines (line 1 is the root element):
-//
-//  1 <depthcue-protocol version="1" name="t">
-//  2   <experiment controller="depth-discrimination">
-//  3     <parameter name="baseSizeMm" value="40"/>
-//  4   </experiment>
-//  5   <display file="monitor-2d.xml"/>
-//  6   <conditions>
-//  7     <factor name="depthMm"><level value="50"/><level value="20"/></factor>
-//  8   </conditions>
-//  9   <design repetitions="4" order="shuffled"/>
-// 10   <exposure durationMs="1000" after="black"/>
-// 11   <responses><key response="left" key="Left"/><key response="right" key="Right"/></responses>
-// 12   <seed value="42"/>
-// 13   <model-observer display="monitor-2d" seed="1">
-// 14     <psychometric shape="gauss" mu="20" sigma="5" guess="0.5" lapse="0.01"/>
-// 15     <reaction-time distribution="log-normal" medianMs="800" spread="0.3"/>
-// 16   </model-observer>
-// 17 </depthcue-protocol>
-const std::string kValid = test::ProtocolXml{}.text();
+// A valid protocol; each case below breaks it one way. Line numbers in the expected messages
+// count its lines (line 1 is the root element). The first test holds the protocol builder's
+// default to exactly this text, so the builder's layout is pinned here, once.
+const std::string kValid =
+    R"(<depthcue-protocol version="1" name="t">
+  <experiment controller="depth-discrimination">
+    <parameter name="baseSizeMm" value="40"/>
+  </experiment>
+  <display file="monitor-2d.xml"/>
+  <conditions>
+    <factor name="depthMm"><level value="50"/><level value="20"/></factor>
+  </conditions>
+  <design repetitions="4" order="shuffled"/>
+  <exposure durationMs="1000" after="black"/>
+  <responses><key response="left" key="Left"/><key response="right" key="Right"/></responses>
+  <seed value="42"/>
+  <model-observer display="monitor-2d" seed="1">
+    <psychometric shape="gauss" mu="20" sigma="5" guess="0.5" lapse="0.01"/>
+    <reaction-time distribution="log-normal" medianMs="800" spread="0.3"/>
+  </model-observer>
+</depthcue-protocol>
+)";
 
 std::string replaced(const std::string& from, const std::string& to) {
   std::string text = kValid;
@@ -73,6 +74,11 @@ std::string adaptive(const std::string& tracks) {
 }
 
 } // namespace
+
+TEST_CASE("the protocol builder's default is the pinned valid protocol, line for line") {
+  CHECK(test::ProtocolXml{}.text() == kValid);
+  CHECK_NOTHROW(parseProtocol(kValid, "p.xml", kDisplays));
+}
 
 TEST_CASE("The valid base protocol parses into its values") {
   const Protocol p = parseProtocol(kValid, "p.xml", kDisplays);

@@ -1,5 +1,6 @@
 // The demo's summaries of session files: per condition and per session, with one median.
 
+#include "depthcue/analysis/descriptives.hpp"
 #include "depthcue/reports/session_summary.hpp"
 #include "depthcue/results/csv_reader.hpp"
 
@@ -23,13 +24,13 @@ const std::string sessions = "session,subject,display_kind,practice,stimulus_lev
 
 } // namespace
 
-TEST_CASE("the median of an even count is the mean of the middle two") {
-  CHECK_FALSE(reports::median({}));
-  CHECK(*reports::median({3.0}) == 3.0);
-  CHECK(*reports::median({4.0, 1.0, 3.0}) == 3.0);
+TEST_CASE("the summaries' median of an even count is the mean of the middle two") {
+  CHECK_FALSE(analysis::median({}));
+  CHECK(*analysis::median({3.0}) == 3.0);
+  CHECK(*analysis::median({4.0, 1.0, 3.0}) == 3.0);
   // Deliberately so in the per-condition table too, which used the upper middle value before
   // the reports library (the per-session scores always took the mean of the two).
-  CHECK(*reports::median({4.0, 1.0, 3.0, 2.0}) == 2.5);
+  CHECK(*analysis::median({4.0, 1.0, 3.0, 2.0}) == 2.5);
 }
 
 TEST_CASE("per-condition summaries count main trials by display and level") {

@@ -1,5 +1,7 @@
 #include "depthcue/app/bench_support.hpp"
 
+#include "depthcue/analysis/descriptives.hpp"
+
 #include <algorithm>
 #include <fmt/format.h>
 #include <fstream>
@@ -9,13 +11,7 @@
 namespace depthcue::app {
 
 double Timing::medianMs() const {
-  if (runsMs.empty()) {
-    return 0.0;
-  }
-  std::vector<double> sorted = runsMs;
-  std::sort(sorted.begin(), sorted.end());
-  const std::size_t n = sorted.size();
-  return n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+  return analysis::median(runsMs).value_or(0.0);
 }
 
 double Timing::minMs() const {

@@ -25,17 +25,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The bundled files (data_paths.hpp: found at run time).
-const fs::path kSource = repositoryDir();
-
 int runDemo(Args& args, Streams& io) {
   const std::string protocolFile =
-      args.option("protocol").value_or((kSource / "protocols/experiments/demo.xml").string());
+      args.option("protocol").value_or(bundledFile("protocols/experiments/demo.xml").string());
   const std::string lightFieldFile =
       args.option("light-field")
-          .value_or((kSource / "protocols/displays/holovizio-96.xml").string());
+          .value_or(bundledFile("protocols/displays/holovizio-96.xml").string());
   const std::string monitorFile =
-      args.option("monitor").value_or((kSource / "protocols/displays/monitor-2d.xml").string());
+      args.option("monitor").value_or(bundledFile("protocols/displays/monitor-2d.xml").string());
   const fs::path out = args.option("out").value_or("demo-results");
   const long long subjects = args.integer("subjects").value_or(4);
   args.finish();

@@ -9,6 +9,7 @@
 #include "depthcue/experiments/trial_plan.hpp"
 #include "depthcue/renderer/frame_images.hpp"
 #include "depthcue/renderer/gl_context.hpp"
+#include "depthcue/results/result_schema.hpp"
 #include "depthcue/results/session_writer.hpp"
 #include "depthcue/results/trial_record.hpp"
 
@@ -55,14 +56,17 @@ int runRender(Args& args, Streams& io) {
   std::size_t rowLine = 0; // the row's line in the results file (header: line 1)
   if (resultsFile) {
     const results::SessionFileContents contents = results::readSessionFile(*resultsFile);
-    results::requireColumns(
-        *resultsFile, contents.header,
-        {"trial", "subject", "display", "adaptive", "stimulus_level", "stimulus_digest"});
-    const std::vector<results::TrialRecord> records = results::recordsOf(*resultsFile, contents);
-    for (std::size_t r = 0; r < records.size(); ++r) {
-      if (records[r].trial == trialIndex) {
-        row = records[r];
+    results::requireColumns(*resultsFile, contents.header,
+                            {"trial", "subject", "display", "adaptive", "stimulus_level",
+                             "stimulus_digest", "protocol_sha256", "trial_seed"});
+    // Only the asked-for row is read as a record: a bad cell in another trial's row does not
+    // stop this one from being re-rendered.
+    const std::size_t trialColumn = results::columnPosition(contents.header, "trial");
+    const std::string wanted = std::to_string(trialIndex);
+    for (std::size_t r = 0; r < contents.rows.size(); ++r) {
+      if (contents.rows[r][trialColumn] == wanted) {
         rowLine = r + 2;
+        row = results::fromRow(contents.header, contents.rows[r], *resultsFile, rowLine);
       }
     }
     if (!row) {
@@ -74,7 +78,6 @@ int runRender(Args& args, Streams& io) {
                                    *resultsFile, trialIndex, quotedText(row->display),
                                    protocol.display().name()));
     }
-    results::requireColumns(*resultsFile, contents.header, {"protocol_sha256", "trial_seed"});
     if (row->protocolSha256 != protocol.sha256()) {
       throw InputError(
           fmt::format("written by a protocol with SHA-256 {}; {}'s is {} (render "

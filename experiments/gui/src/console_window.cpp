@@ -726,7 +726,7 @@ void ConsoleWindow::analyze() {
   try {
     text += reports::render(reports::oneWayReport(*pooled, "correct", factor, mainTrials, {}),
                             reports::Format::Text);
-  } catch (const Error& e) {
+  } catch (const std::exception& e) { // nothing may escape into Qt's event loop
     text += fmt::format("ANOVA: {}\n", e.what());
   }
   try {

@@ -3,7 +3,6 @@
 #include "depthcue/core/parse_number.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <fmt/format.h>
 
 namespace depthcue::gui {

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace depthcue::analysis {
 
@@ -20,6 +21,9 @@ struct GroupDescriptives {
   std::optional<double> ciHigh; //   ... empty when n == 1
   double confidence = 0.95;
 };
+
+// The sample median (the mean of the two middle values for an even count); empty for no values.
+std::optional<double> median(std::vector<double> values);
 
 // Throws DomainError for an empty group, a non-finite value or a confidence outside (0, 1).
 GroupDescriptives describe(const Group& group, double confidence = 0.95);

@@ -31,8 +31,9 @@ inline int fsyncFolder(const std::filesystem::path& folder) {
   if (fd < 0) {
     return errno;
   }
-  const int error = ::fsync(fd) == 0 ? 0 : errno;
-  return ::close(fd) == 0 || error != 0 ? error : errno;
+  const int syncError = ::fsync(fd) == 0 ? 0 : errno;
+  const int closeError = ::close(fd) == 0 ? 0 : errno;
+  return syncError != 0 ? syncError : closeError; // the first failure is the one to report
 }
 
 // fsync of the folder holding `path`, so the directory entry of the rename is durable.

@@ -14,9 +14,6 @@
 
 namespace depthcue::reports {
 
-// The median (the mean of the middle two of an even count); nullopt for no values.
-std::optional<double> median(std::vector<double> values);
-
 struct ConditionSummary {
   std::string displayKind;
   std::optional<double> level; // the stimulus level; empty where the cell is missing
