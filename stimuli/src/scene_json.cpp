@@ -3,10 +3,12 @@
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/json_text.hpp"
 #include "depthcue/stimuli/digest.hpp"
+#include "depthcue/stimuli/volume_loader.hpp"
 #include "export_format.hpp"
 
 #include <fmt/format.h>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -46,8 +48,7 @@ public:
       // Voxels are not in the JSON; keep the shape so the scene's extent is known.
       VolumeInstance instance;
       const std::string at = fmt::format("volumes[{}]", i);
-      const auto dims = vec3(v, "dims", at + ".dims");
-      instance.volume.dims = glm::u32vec3(dims);
+      instance.volume.dims = dims(v, at + ".dims");
       instance.volume.spacingMm = vec3(v, "spacingMm", at + ".spacingMm");
       instance.centreMm = vec3(v, "centreMm", at + ".centreMm");
       instance.spinAxis = vec3(v, "spinAxis", at + ".spinAxis");
@@ -176,6 +177,33 @@ private:
       fail(field, "must be [x, y, z] numbers");
     }
     return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+  }
+
+  // A volume's shape: three whole voxel counts, each at least 1, no more voxels in all than a
+  // loaded volume may have (a cast of -1 or 2.5 would give a shape no file could hold).
+  glm::u32vec3 dims(const json& object, const std::string& field) const {
+    const json& v = member(object, "dims", field);
+    const char* const shape = "must be three whole numbers of voxels, each at least 1";
+    if (!v.is_array() || v.size() != 3) {
+      fail(field, shape);
+    }
+    glm::u32vec3 dims{0, 0, 0};
+    std::uint64_t count = 1;
+    for (int i = 0; i < 3; ++i) {
+      const json& n = v[static_cast<std::size_t>(i)];
+      if (!n.is_number_unsigned() || n.get<std::uint64_t>() < 1 ||
+          n.get<std::uint64_t>() > std::numeric_limits<std::uint32_t>::max()) {
+        fail(field, shape);
+      }
+      dims[i] = static_cast<std::uint32_t>(n.get<std::uint64_t>());
+      // Compared by division: count * dims[i] itself could pass 2^64 and wrap.
+      if (dims[i] > kMaxVolumeVoxels / count) {
+        fail(field, fmt::format("{} x {} x {} voxels is more than the {} a volume may have",
+                                v[0].dump(), v[1].dump(), v[2].dump(), kMaxVolumeVoxels));
+      }
+      count *= dims[i];
+    }
+    return dims;
   }
 
   glm::dvec3 vec3(const json& object, const char* key, const std::string& field) const {

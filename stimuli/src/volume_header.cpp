@@ -87,13 +87,14 @@ glm::u32vec3 parseDims(std::string_view value, const SourceLocation& where) {
                        where);
     }
     dims[i] = static_cast<std::uint32_t>(*v);
-    // Both factors are below 2^34 and 2^32 here, so this product cannot overflow 64 bits.
-    count *= static_cast<std::uint64_t>(*v);
-    if (count > kMaxVolumeVoxels) {
+    // Compared by division: the product itself (up to 2^34 times 2^32) could pass 2^64 and
+    // wrap to a small count, e.g. 131072 x 131072 x 1073741824 to 0.
+    if (static_cast<std::uint64_t>(*v) > kMaxVolumeVoxels / count) {
       throw InputError(fmt::format("{} x {} x {} voxels is more than the {} a volume may have",
                                    words[0], words[1], words[2], kMaxVolumeVoxels),
                        where);
     }
+    count *= static_cast<std::uint64_t>(*v);
   }
   return dims;
 }

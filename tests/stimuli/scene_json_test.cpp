@@ -89,6 +89,21 @@ TEST_CASE("a malformed scene file names the file and the field's path in one lin
         "\"colour\": [1, 1, 1], \"label\": \"m\"}]}",
         ": field 'markers[0].colour': must be [r, g, b, a]");
   fails("top.json", "[1, 2]", ": field 'scene': must be an object");
+  const auto volumeWithDims = [](const std::string& dims) {
+    return "{\"kind\": \"volume\", \"volumes\": [{\"dims\": " + dims +
+           ", \"spacingMm\": [1, 1, 1], \"type\": \"uint8\", \"centreMm\": [0, 0, 0], "
+           "\"spinAxis\": [0, 1, 0], \"spinDegPerS\": 0}]}";
+  };
+  const std::string badDims =
+      ": field 'volumes[0].dims': must be three whole numbers of voxels, each at least 1";
+  fails("dims-negative.json", volumeWithDims("[4, -1, 4]"), badDims);
+  fails("dims-fraction.json", volumeWithDims("[4, 2.5, 4]"), badDims);
+  fails("dims-zero.json", volumeWithDims("[0, 4, 4]"), badDims);
+  fails("dims-two.json", volumeWithDims("[4, 4]"), badDims);
+  fails("dims-huge.json", volumeWithDims("[4294967296, 1, 1]"), badDims);
+  fails("dims-many.json", volumeWithDims("[65536, 65536, 65536]"),
+        ": field 'volumes[0].dims': 65536 x 65536 x 65536 voxels is more than the 17179869184 a "
+        "volume may have");
   Scene justKind;
   justKind.kind = "x";
   fails("edited.json", "{\"kind\": \"x\", \"digest\": \"0000000000000000\", \"rectangles\": []}",

@@ -515,6 +515,10 @@ TEST_CASE("NRRD header errors name the file, the line and the field") {
   fails("NRRD0004\ndimension: 3\ntype: uchar\nsizes: 4294967295 4294967295 4294967295\n",
         ":4: field 'sizes': 4294967295 x 4294967295 x 4294967295 voxels is more than the "
         "17179869184 a volume may have");
+  // 2^17 x 2^17 x 2^30 is 2^64: a product taken in 64 bits wraps to 0 voxels.
+  fails("NRRD0004\ndimension: 3\ntype: uchar\nsizes: 131072 131072 1073741824\n",
+        ":4: field 'sizes': 131072 x 131072 x 1073741824 voxels is more than the 17179869184 a "
+        "volume may have");
   fails(kNrrd12.substr(0, kNrrd12.find("encoding")), ": required field 'encoding' is missing");
   fails(kNrrd12.substr(0, kNrrd12.find("encoding")) + "encoding: ascii\n",
         ":5: field 'encoding': encoding 'ascii' is not supported (raw, gzip)");
