@@ -76,7 +76,7 @@ void showOnScreen(QWindow& window, bool fullScreen, QSize imageSize) {
 
 SubjectWindow::SubjectWindow(const protocols::DisplayDescription& display,
                              SubjectWindowOptions options)
-    : display_(display), options_(std::move(options)) {
+    : display_(display), options_(std::move(options)), routes_(frameletRoutes(display)) {
   setSurfaceType(QSurface::OpenGLSurface);
   QSurfaceFormat format;
   format.setVersion(4, 5);
@@ -265,8 +265,9 @@ void SubjectWindow::open() {
   }
 }
 
-std::vector<protocols::LightFieldOutput> SubjectWindow::frameletRoutes() const {
-  const auto* lf = display_.lightField();
+std::vector<protocols::LightFieldOutput>
+SubjectWindow::frameletRoutes(const protocols::DisplayDescription& display) {
+  const auto* lf = display.lightField();
   if (lf == nullptr) {
     return {};
   }
@@ -481,13 +482,10 @@ experiments::Flip SubjectWindow::present(double exposureTimeS) {
   const double periodS = 1.0 / timing_.nominalRefreshHz;
   double firstFlip = 0.0;
   const bool framelets = frame.lightField && options_.lightField == LightFieldView::Framelets;
-  // Which framelet each output shows at each refresh of the 3D frame (one output: all, in
-  // order, unless the display file says otherwise).
-  const std::vector<protocols::LightFieldOutput> routes = frameletRoutes();
   std::size_t flips = 1;
   if (framelets) {
     flips = 0;
-    for (const protocols::LightFieldOutput& route : routes) {
+    for (const protocols::LightFieldOutput& route : routes_) {
       flips = std::max(flips, route.framelets.size());
     }
   }
@@ -495,10 +493,11 @@ experiments::Flip SubjectWindow::present(double exposureTimeS) {
   std::optional<double> lastStamp;
   for (std::size_t i = 0; i < flips; ++i) {
     const auto frameletOf = [&](std::size_t output) -> const renderer::Image8& {
-      const std::vector<int>& list = routes[output].framelets;
+      const std::vector<int>& list = routes_[output].framelets;
       return images[static_cast<std::size_t>(list[std::min(i, list.size() - 1)])];
     };
-    makeCurrent();
+    // This window's context is current here: made so above, kept by the swap, and made so
+    // again after the other outputs have drawn.
     if (quadBuffered(display_)) {
       drawImage(images[1], GL_BACK_RIGHT);
       drawImage(images[0], GL_BACK_LEFT);
@@ -518,7 +517,7 @@ experiments::Flip SubjectWindow::present(double exposureTimeS) {
       waitUntil(dueS - (timing_.vsync ? 0.5 * screenPeriodS : 0.0));
     }
     if (framelets) {
-      for (std::size_t k = 1; k < routes.size(); ++k) {
+      for (std::size_t k = 1; k < routes_.size(); ++k) {
         outputs_[k - 1]->showImage(frameletOf(k));
       }
       makeCurrent();
