@@ -248,7 +248,8 @@ LoadedVolume loadNrrd(const std::filesystem::path& path) {
     const std::string value(trimmed(std::string_view(line).substr(colon + 2)));
     header.add(line.substr(0, colon), value, lines.lineNumber());
     const auto words = splitWords(value);
-    inList = asciiLowercase(line.substr(0, colon)).find("data") == 0 && !words.empty() &&
+    // Only the data file field lists files ("data file" or "datafile", any case).
+    inList = nrrdKey(line.substr(0, colon)) == nrrdKey("data file") && !words.empty() &&
              words[0] == "LIST";
   }
   const std::uint64_t headerEnd = lines.offset();

@@ -570,6 +570,10 @@ TEST_CASE("NRRD data file errors name the header line and the data file") {
         ":8: data file 's2.raw': cannot open: no such file");
   fails(kNrrd12 + "data file: LIST 4\n",
         ":6: field 'data file': subdimension '4' is not between 1 and 3");
+  // Only the data file field starts a list: another field whose name begins with "data" and
+  // whose value is LIST does not turn the header's next lines into file names.
+  fails(kNrrd12 + "datatype: LIST\ns1.raw\n",
+        ":7: malformed header line 's1.raw' (expected 'field: value')");
   fails(kNrrd12 + "data file: s%d.raw 1 2 1\n",
         ":6: data file 's2.raw': cannot open: no such file");
   fails(kNrrd12 + "data file: s%s.raw 1 2 1\n",
