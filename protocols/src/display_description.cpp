@@ -4,6 +4,7 @@
 #include "depthcue/core/text.hpp"
 #include "xml_reader.hpp"
 
+#include <algorithm>
 #include <array>
 #include <fmt/format.h>
 #include <numbers>
@@ -221,6 +222,25 @@ int LightFieldDisplay::frameletCount() const {
   const int perFramelet = framelets.viewsPerFramelet();
   const int count = static_cast<int>(projectors.size());
   return perFramelet > 0 ? (count + perFramelet - 1) / perFramelet : 0;
+}
+
+std::vector<LightFieldOutput> LightFieldDisplay::routedOutputs() const {
+  if (!outputs.empty()) {
+    return outputs;
+  }
+  LightFieldOutput all;
+  for (int f = 0; f < frameletCount(); ++f) {
+    all.framelets.push_back(f);
+  }
+  return {all};
+}
+
+std::size_t LightFieldDisplay::refreshesPerFrame() const {
+  std::size_t longest = 0;
+  for (const LightFieldOutput& o : routedOutputs()) {
+    longest = std::max(longest, o.framelets.size());
+  }
+  return longest;
 }
 
 DisplayKind DisplayDescription::kind() const {

@@ -576,16 +576,7 @@ std::size_t RawParameter::choice(std::initializer_list<std::string_view> choices
 
 double exposureFrameRateHz(const DisplayDescription& display) {
   if (const LightFieldDisplay* lf = display.lightField()) {
-    // Outputs show their framelets side by side: a 3D frame takes as many refreshes as the
-    // longest output's list (all framelets when one output carries them).
-    std::size_t perOutput = static_cast<std::size_t>(lf->frameletCount());
-    if (!lf->outputs.empty()) {
-      perOutput = 0;
-      for (const LightFieldOutput& o : lf->outputs) {
-        perOutput = std::max(perOutput, o.framelets.size());
-      }
-    }
-    return lf->framelets.refreshHz / static_cast<double>(perOutput);
+    return lf->framelets.refreshHz / static_cast<double>(lf->refreshesPerFrame());
   }
   if (const MonitorDisplay* m = display.monitor2d()) {
     return m->refreshHz;

@@ -367,6 +367,17 @@ TEST_CASE("a light field's outputs name the framelets each carries, every framel
   CHECK(outputs[1].framelets == std::vector<int>{0});
   CHECK(outputs[1].screen.empty());
 
+  // As shown: without <outputs>, one output carries every framelet in order; a 3D frame
+  // takes as many refreshes as the longest output's list.
+  const DisplayDescription oneViewEach = parseDisplay(withOutputs(""), "t.xml", ".");
+  const auto shownNone = oneViewEach.lightField()->routedOutputs();
+  REQUIRE(shownNone.size() == 1);
+  CHECK(shownNone[0].framelets == std::vector<int>{0, 1});
+  CHECK(oneViewEach.lightField()->refreshesPerFrame() == 2);
+  CHECK(none.lightField()->refreshesPerFrame() == 1); // both views in one framelet
+  CHECK(two.lightField()->routedOutputs().size() == 2);
+  CHECK(two.lightField()->refreshesPerFrame() == 1);
+
   CHECK(errorFor(withOutputs(R"(<outputs><output framelets="0 2"/></outputs>)")) ==
         "t.xml:10:20: element <output> attribute 'framelets': '2' is not a framelet index (0 to "
         "1)");

@@ -76,7 +76,9 @@ void showOnScreen(QWindow& window, bool fullScreen, QSize imageSize) {
 
 SubjectWindow::SubjectWindow(const protocols::DisplayDescription& display,
                              SubjectWindowOptions options)
-    : display_(display), options_(std::move(options)), routes_(frameletRoutes(display)) {
+    : display_(display), options_(std::move(options)),
+      routes_(display.lightField() != nullptr ? display.lightField()->routedOutputs()
+                                              : std::vector<protocols::LightFieldOutput>{}) {
   setSurfaceType(QSurface::OpenGLSurface);
   QSurfaceFormat format;
   format.setVersion(4, 5);
@@ -263,22 +265,6 @@ void SubjectWindow::open() {
       timing_.warnings.push_back(std::move(w));
     }
   }
-}
-
-std::vector<protocols::LightFieldOutput>
-SubjectWindow::frameletRoutes(const protocols::DisplayDescription& display) {
-  const auto* lf = display.lightField();
-  if (lf == nullptr) {
-    return {};
-  }
-  if (!lf->outputs.empty()) {
-    return lf->outputs;
-  }
-  protocols::LightFieldOutput all;
-  for (int f = 0; f < lf->frameletCount(); ++f) {
-    all.framelets.push_back(f);
-  }
-  return {all};
 }
 
 void SubjectWindow::openOutputs(QSize imageSize) {
@@ -482,13 +468,7 @@ experiments::Flip SubjectWindow::present(double exposureTimeS) {
   const double periodS = 1.0 / timing_.nominalRefreshHz;
   double firstFlip = 0.0;
   const bool framelets = frame.lightField && options_.lightField == LightFieldView::Framelets;
-  std::size_t flips = 1;
-  if (framelets) {
-    flips = 0;
-    for (const protocols::LightFieldOutput& route : routes_) {
-      flips = std::max(flips, route.framelets.size());
-    }
-  }
+  const std::size_t flips = framelets ? display_.lightField()->refreshesPerFrame() : 1;
   int droppedWithin = 0;
   std::optional<double> lastStamp;
   for (std::size_t i = 0; i < flips; ++i) {

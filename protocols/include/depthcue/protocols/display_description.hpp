@@ -96,6 +96,11 @@ struct LightFieldDisplay {
 
   // Framelets per 3D frame: ceil(projectors / views per framelet).
   int frameletCount() const;
+  // The outputs as shown: `outputs`, or without them the one output carrying every framelet.
+  std::vector<LightFieldOutput> routedOutputs() const;
+  // Refreshes one 3D frame takes: outputs show their framelets side by side, so the longest
+  // output's list.
+  std::size_t refreshesPerFrame() const;
 };
 
 enum class MonitorProjection { Perspective, Orthographic };

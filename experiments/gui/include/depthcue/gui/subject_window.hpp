@@ -172,10 +172,6 @@ protected:
 private:
   void makeCurrent();
   void openOutputs(QSize imageSize);
-  // Which framelets each output shows at the refreshes of one 3D frame (one output: all, in
-  // order, unless the display file says otherwise); empty for other displays.
-  static std::vector<protocols::LightFieldOutput>
-  frameletRoutes(const protocols::DisplayDescription& display);
   // Draws `image` (RGBA, row 0 at the top) centred and 1:1 into the back buffer `buffer`
   // (GL_BACK, GL_BACK_LEFT or GL_BACK_RIGHT), black around it.
   void drawImage(const renderer::Image8& image, unsigned buffer);
@@ -186,7 +182,9 @@ private:
 
   const protocols::DisplayDescription& display_;
   SubjectWindowOptions options_;
-  const std::vector<protocols::LightFieldOutput> routes_; // fixed with the display: made once
+  // Which framelets each output shows at the refreshes of one 3D frame (a light field's
+  // routedOutputs(), made once: they are fixed with the display); empty for other displays.
+  const std::vector<protocols::LightFieldOutput> routes_;
   std::unique_ptr<QOpenGLContext> context_;
   std::unique_ptr<experiments::DisplayPresenter> presenter_;
   experiments::SteadyClock clock_;
