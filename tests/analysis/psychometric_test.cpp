@@ -2,6 +2,7 @@
 #include "depthcue/analysis/psychometric.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/random.hpp"
+#include "message_of.hpp"
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -70,12 +71,7 @@ double relative(double a, double b) {
 
 template <typename F>
 void requireDomainError(F&& f, const std::string& message) {
-  try {
-    f();
-    FAIL("no exception; expected: " << message);
-  } catch (const DomainError& e) {
-    CHECK(std::string(e.what()) == message);
-  }
+  CHECK(depthcue::test::messageOf<DomainError>(std::forward<F>(f)) == message);
 }
 
 const std::vector<LevelCount> smallData = {

@@ -1,11 +1,12 @@
 #include "depthcue/protocols/display_description.hpp"
+#include "message_of.hpp"
+#include "temp_files.hpp"
 #include "xml_reader.hpp" // private to protocols: LineIndex
 
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -47,14 +48,9 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text.replace(at, from.size(), to);
 }
 
-// The message parseDisplay() throws for `xml`, or "" when it parses.
+// The message parseDisplay() throws for `xml`, read as t.xml.
 std::string errorFor(const std::string& xml) {
-  try {
-    parseDisplay(xml, "t.xml", ".");
-  } catch (const XmlError& e) {
-    return e.what();
-  }
-  return "";
+  return test::messageOf<XmlError>([&] { parseDisplay(xml, "t.xml", "."); });
 }
 
 } // namespace
@@ -198,24 +194,16 @@ TEST_CASE("a correction table is resolved against the display file's folder and 
   </projectors>)");
   CHECK(errorFor(withTable) == "t.xml:8:136: element <projector> attribute 'correction': "
                                "'./lut-1.png' is not a readable file");
-  const auto dir = std::filesystem::temp_directory_path() / "depthcue-display-test-correction";
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "lut-1.png") << "table";
-  std::ofstream(dir / "lf.xml") << withTable;
-  const DisplayDescription d = loadDisplay(dir / "lf.xml");
+  const test::TempDir dir("display");
+  dir.write("lut-1.png", "table");
+  const DisplayDescription d = loadDisplay(dir.write("lf.xml", withTable));
   REQUIRE(std::get<LightFieldDisplay>(d.model()).projectors[1].correctionTable.has_value());
   CHECK(std::get<LightFieldDisplay>(d.model()).projectors[1].correctionTable == dir / "lut-1.png");
-  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("an unreadable display file is an IoError naming the file") {
-  try {
-    loadDisplay("/nonexistent/display.xml");
-    FAIL("no error");
-  } catch (const IoError& e) {
-    CHECK(std::string(e.what()) ==
-          "/nonexistent/display.xml: cannot open: No such file or directory");
-  }
+  CHECK(test::messageOf<IoError>([] { loadDisplay("/nonexistent/display.xml"); }) ==
+        "/nonexistent/display.xml: cannot open: No such file or directory");
 }
 
 TEST_CASE("a stereo monitor's eye separation is optional with the documented 63 mm default") {
@@ -242,7 +230,7 @@ TEST_CASE("stereo and monitor files reject what their kind does not allow") {
   const std::string monitor = replaced(
       replaced(kStereo, "  <stereo eyeSeparationMm=\"60\" output=\"side-by-side\"/>\n", ""),
       "stereo-monitor", "monitor-2d");
-  CHECK(errorFor(monitor).empty());
+  CHECK_NOTHROW(parseDisplay(monitor, "t.xml", "."));
   CHECK(errorFor(replaced(monitor, "</depthcue-display>",
                           "<stereo output=\"top-bottom\"/>\n</depthcue-display>")) ==
         "t.xml:4:1: element <stereo>: unknown inside <depthcue-display> (known: screen, viewing)");
@@ -392,7 +380,8 @@ TEST_CASE("numbers are read by core's one number parser: one sign at most, finit
         "t.xml:2:11: element <screen> attribute 'widthMm': 'inf' is not a number");
   CHECK(errorFor(replaced(kLightField, R"(widthMm="500")", R"(widthMm="nan")")) ==
         "t.xml:2:11: element <screen> attribute 'widthMm': 'nan' is not a number");
-  CHECK(errorFor(replaced(kLightField, R"(widthMm="500")", R"(widthMm="+500")")).empty());
+  CHECK_NOTHROW(
+      parseDisplay(replaced(kLightField, R"(widthMm="500")", R"(widthMm="+500")"), "t.xml", "."));
   // Deliberate too: framelet indices had a parser of their own that refused "+1"; they are
   // whole numbers like every other now.
   const DisplayDescription plus =

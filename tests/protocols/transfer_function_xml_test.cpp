@@ -1,9 +1,8 @@
 #include "depthcue/protocols/transfer_function_xml.hpp"
 #include "depthcue/protocols/xml_error.hpp"
+#include "temp_files.hpp"
 
 #include <catch2/catch.hpp>
-#include <filesystem>
-#include <fstream>
 
 using namespace depthcue;
 using namespace depthcue::protocols;
@@ -22,10 +21,9 @@ TEST_CASE("a transfer function file round-trips exactly through save and load") 
   f.name = "bone & \"skin\"";
   f.points = {
       {0.0, 0.0, 0.0, 0.0, 0.0}, {0.1 + 0.2, 1.0 / 3.0, 0.5, 0.25, 0.125}, {1.0, 1, 1, 1, 1}};
-  const auto path = std::filesystem::temp_directory_path() / "depthcue_tf_roundtrip.xml";
-  saveTransferFunction(path, f);
-  const TransferFunctionFile back = loadTransferFunction(path);
-  std::filesystem::remove(path);
+  const depthcue::test::TempDir dir("tf");
+  saveTransferFunction(dir / "roundtrip.xml", f);
+  const TransferFunctionFile back = loadTransferFunction(dir / "roundtrip.xml");
   CHECK(back.name == f.name);
   REQUIRE(back.points.size() == 3);
   CHECK(back.points[1].value == 0.1 + 0.2); // bit-exact, not approximately

@@ -1,13 +1,13 @@
 #include "depthcue/renderer/framebuffer.hpp"
 #include "depthcue/renderer/gl_context.hpp"
 #include "depthcue/renderer/shader_program.hpp"
+#include "temp_files.hpp"
 
 #include <catch2/catch.hpp>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 
 using namespace depthcue::renderer;
+using depthcue::test::TempDir;
 
 TEST_CASE("a headless EGL context offers OpenGL 4.5 core and names its driver", "[gl]") {
   GlContext context;
@@ -62,14 +62,12 @@ TEST_CASE("a program missing a required uniform is reported by name", "[gl]") {
 
 TEST_CASE("a shader that does not compile is reported with the file name", "[gl]") {
   GlContext context;
-  const auto dir = std::filesystem::temp_directory_path() / "depthcue-shader-test";
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "broken.frag") << "#version 450 core\nvoid main() { nonsense; }\n";
-  setenv("DEPTHCUE_SHADER_DIR", dir.c_str(), 1);
+  const TempDir dir("shader");
+  dir.write("broken.frag", "#version 450 core\nvoid main() { nonsense; }\n");
+  setenv("DEPTHCUE_SHADER_DIR", dir.path().c_str(), 1);
   CHECK_THROWS_WITH(ShaderProgram({"broken.frag"}, {}),
                     Catch::StartsWith("shader broken.frag failed to compile: "));
   unsetenv("DEPTHCUE_SHADER_DIR");
-  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("an unknown shader file is reported by name") {

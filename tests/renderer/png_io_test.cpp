@@ -1,4 +1,5 @@
 #include "depthcue/renderer/image.hpp"
+#include "temp_files.hpp"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -6,23 +7,15 @@
 #include <png.h>
 
 using namespace depthcue::renderer;
-
-namespace {
-
-std::filesystem::path tempDir() {
-  auto dir = std::filesystem::temp_directory_path() / "depthcue-png-test";
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-} // namespace
+using depthcue::test::TempDir;
 
 TEST_CASE("an 8-bit RGBA PNG round-trips exactly") {
+  const TempDir dir("png");
   Image8 image(5, 3, 4);
   for (std::size_t i = 0; i < image.pixels.size(); ++i) {
     image.pixels[i] = static_cast<std::uint8_t>(i * 7 % 256);
   }
-  const auto path = tempDir() / "round.png";
+  const auto path = dir / "round.png";
   writePng(path, image);
   const Image8 back = readPng(path);
   CHECK(back.width == 5);
@@ -31,17 +24,17 @@ TEST_CASE("an 8-bit RGBA PNG round-trips exactly") {
   CHECK(back.pixels == image.pixels);
   // No temporary file is left beside it.
   int entries = 0;
-  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(tempDir())) {
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path())) {
     ++entries;
   }
   CHECK(entries == 1);
-  std::filesystem::remove_all(tempDir());
 }
 
 TEST_CASE("a 16-bit PNG stores samples big-endian as the format requires") {
+  const TempDir dir("png");
   Image16 image(2, 1, 1);
   image.pixels = {0x1234, 0xFFFE};
-  const auto path = tempDir() / "deep.png";
+  const auto path = dir / "deep.png";
   writePng(path, image);
   // Read it with libpng directly, untransformed, to see the stored 16-bit values.
   std::FILE* file = std::fopen(path.c_str(), "rb");
@@ -59,7 +52,6 @@ TEST_CASE("a 16-bit PNG stores samples big-endian as the format requires") {
   CHECK(row[1] == 0x34);
   CHECK(row[2] == 0xFF);
   CHECK(row[3] == 0xFE);
-  std::filesystem::remove_all(tempDir());
 }
 
 TEST_CASE("float images quantise by rounding and clamping") {
@@ -72,19 +64,18 @@ TEST_CASE("float images quantise by rounding and clamping") {
 }
 
 TEST_CASE("reading a file that is not a PNG names the file") {
-  const auto path = tempDir() / "fake.png";
+  const TempDir dir("png");
+  const auto path = dir / "fake.png";
   std::ofstream(path) << "not a png at all";
   CHECK_THROWS_WITH(readPng(path), path.string() + ": not a PNG file");
-  CHECK_THROWS_WITH(readPng(tempDir() / "missing.png"),
-                    (tempDir() / "missing.png").string() + ": cannot open");
-  std::filesystem::remove_all(tempDir());
+  CHECK_THROWS_WITH(readPng(dir / "missing.png"), (dir / "missing.png").string() + ": cannot open");
 }
 
 TEST_CASE("a truncated PNG is reported as corrupt") {
+  const TempDir dir("png");
   Image8 image(64, 64, 3);
-  const auto path = tempDir() / "cut.png";
+  const auto path = dir / "cut.png";
   writePng(path, image);
   std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
   CHECK_THROWS_WITH(readPng(path), path.string() + ": corrupt or truncated PNG");
-  std::filesystem::remove_all(tempDir());
 }

@@ -1,13 +1,21 @@
 #include "depthcue/renderer/projector_correction.hpp"
 #include "image_compare.hpp"
+#include "temp_files.hpp"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
 
 using depthcue::test::imagesMatch;
+using depthcue::test::TempDir;
 using namespace depthcue::renderer;
 
 namespace {
+
+// The folder the tests write their tables to (each its own file names), removed at exit.
+const TempDir& scratch() {
+  static const TempDir dir("correction");
+  return dir;
+}
 
 Image8 gradient(int w, int h) {
   Image8 image(w, h, 4);
@@ -43,7 +51,7 @@ TEST_CASE("a correction table shifts content and scales colour as it says") {
 }
 
 TEST_CASE("a correction table survives its 16-bit PNG file") {
-  const auto path = std::filesystem::temp_directory_path() / "depthcue-correction.png";
+  const auto path = scratch() / "depthcue-correction.png";
   CorrectionTable table = identityCorrection(6, 4);
   table.sourceXPx[5] = 3.25f;
   table.gain[7] = 1.5f;
@@ -54,21 +62,18 @@ TEST_CASE("a correction table survives its 16-bit PNG file") {
   CHECK(back.gain == table.gain);
   CHECK_THROWS_WITH(loadCorrectionTable(path, 320, 240),
                     path.string() + ": correction table is 6x4, the projector is 320x240");
-  std::filesystem::remove(path);
 }
 
 TEST_CASE("an 8-bit PNG is refused as a correction table") {
-  const auto path = std::filesystem::temp_directory_path() / "depthcue-correction8.png";
+  const auto path = scratch() / "depthcue-correction8.png";
   writePng(path, Image8(6, 4, 4));
   CHECK_THROWS_WITH(loadCorrectionTable(path, 6, 4),
                     path.string() + ": a correction table must be a 16-bit RGBA PNG");
-  std::filesystem::remove(path);
 }
 
 TEST_CASE("a gain file next to a correction table scales red, green and blue separately") {
-  const auto dir = std::filesystem::temp_directory_path();
-  const auto path = dir / "depthcue-correction-rgb.png";
-  CHECK(channelGainPath(path) == dir / "depthcue-correction-rgb.gain.png");
+  const auto path = scratch() / "depthcue-correction-rgb.png";
+  CHECK(channelGainPath(path) == scratch() / "depthcue-correction-rgb.gain.png");
   CorrectionTable table = identityCorrection(12, 8);
   table.gain.assign(table.gain.size(), 0.5f);
   table.channelGain.assign(table.gain.size(), {1.5f, 1.0f, 0.25f});
@@ -87,12 +92,10 @@ TEST_CASE("a gain file next to a correction table scales red, green and blue sep
   writeCorrectionTable(path, identityCorrection(12, 8));
   CHECK_FALSE(std::filesystem::exists(channelGainPath(path)));
   CHECK(loadCorrectionTable(path, 12, 8).channelGain.empty());
-  std::filesystem::remove(path);
 }
 
 TEST_CASE("a gain file of the wrong size or format is refused naming it") {
-  const auto dir = std::filesystem::temp_directory_path();
-  const auto path = dir / "depthcue-correction-badgain.png";
+  const auto path = scratch() / "depthcue-correction-badgain.png";
   writeCorrectionTable(path, identityCorrection(6, 4));
   const auto gainPath = channelGainPath(path);
   writePng(gainPath, Image16(5, 4, 3));
@@ -101,12 +104,10 @@ TEST_CASE("a gain file of the wrong size or format is refused naming it") {
   writePng(gainPath, Image16(6, 4, 4));
   CHECK_THROWS_WITH(loadCorrectionTable(path, 6, 4),
                     gainPath.string() + ": a colour gain table must be a 16-bit RGB PNG");
-  std::filesystem::remove(gainPath);
-  std::filesystem::remove(path);
 }
 
 TEST_CASE("a truncated correction table is reported as corrupt, naming the file") {
-  const auto path = std::filesystem::temp_directory_path() / "depthcue-correction-cut.png";
+  const auto path = scratch() / "depthcue-correction-cut.png";
   writeCorrectionTable(path, identityCorrection(64, 48));
   // Keep the header and the start of the pixel data only.
   std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
@@ -115,5 +116,4 @@ TEST_CASE("a truncated correction table is reported as corrupt, naming the file"
   std::filesystem::resize_file(path, 20); // signature and part of the IHDR chunk
   CHECK_THROWS_WITH(loadCorrectionTable(path, 64, 48),
                     path.string() + ": corrupt or truncated PNG");
-  std::filesystem::remove(path);
 }

@@ -1,3 +1,4 @@
+#include "message_of.hpp"
 #include "temp_files.hpp"
 
 #include "depthcue/core/error.hpp"
@@ -10,7 +11,7 @@ using depthcue::InputError;
 using depthcue::IoError;
 using depthcue::results::readCsvFile;
 using depthcue::results::Table;
-using depthcue::test::TempDir;
+using namespace depthcue::test; // TempDir, messageOf
 
 namespace {
 
@@ -23,17 +24,7 @@ Table readText(const TempDir& dir, const std::string& bytes) {
 std::string errorOf(const std::string& bytes) {
   static const TempDir dir;
   const std::string path = dir.write("bad.csv", bytes);
-  try {
-    readCsvFile(path);
-  } catch (const InputError& e) {
-    std::string message = e.what();
-    const std::string prefix = (dir.path() / "").string();
-    if (message.starts_with(prefix)) {
-      message.erase(0, prefix.size());
-    }
-    return message;
-  }
-  return "no error";
+  return dir.withoutPath(messageOf<InputError>([&] { readCsvFile(path); }));
 }
 
 std::vector<std::string> row(const Table& t, std::size_t r) {
@@ -258,12 +249,8 @@ TEST_CASE("an empty or duplicate column name is an error") {
 TEST_CASE("a file that cannot be opened is an IoError naming it") {
   TempDir dir;
   const std::string missing = (dir.path() / "nope.csv").string();
-  try {
-    readCsvFile(missing);
-    FAIL("no error");
-  } catch (const IoError& e) {
-    CHECK(std::string(e.what()) == missing + ": cannot open: No such file or directory");
-  }
+  CHECK(messageOf<IoError>([&] { readCsvFile(missing); }) ==
+        missing + ": cannot open: No such file or directory");
 }
 
 TEST_CASE("a large file with quoted fields keeps every value") {

@@ -3,11 +3,11 @@
 #include "depthcue/results/result_schema.hpp"
 #include "depthcue/results/resume.hpp"
 #include "depthcue/results/session_writer.hpp"
+#include "message_of.hpp"
 #include "temp_files.hpp"
 
 #include <catch2/catch.hpp>
 #include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
 
@@ -52,20 +52,10 @@ fs::path sessionFile(const test::TempDir& dir, const std::vector<TrialRecord>& r
   return file;
 }
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 std::string refusal(const fs::path& file, const ResumeExpectation& expected) {
-  const std::string before = slurp(file);
-  std::string message = "(no error)";
-  try {
-    checkResume(file, expected);
-  } catch (const InputError& e) {
-    message = e.what();
-  }
-  CHECK(slurp(file) == before); // a refused resume changes nothing
+  const std::string before = test::readBytes(file);
+  const std::string message = test::messageOf<InputError>([&] { checkResume(file, expected); });
+  CHECK(test::readBytes(file) == before); // a refused resume changes nothing
   return message;
 }
 

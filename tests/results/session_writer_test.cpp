@@ -3,43 +3,24 @@
 #include "depthcue/results/provenance.hpp"
 #include "depthcue/results/result_schema.hpp"
 #include "depthcue/results/session_writer.hpp"
+#include "message_of.hpp"
+#include "temp_files.hpp"
 
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 using namespace depthcue;
 using namespace depthcue::results;
+using depthcue::test::messageOf;
+using depthcue::test::readBytes;
+using depthcue::test::TempDir;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("depthcue-writer-" + std::to_string(::getpid()) + "-" + std::to_string(counter()++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  static int& counter() {
-    static int n = 0;
-    return n;
-  }
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void append(const fs::path& p, const std::string& bytes) {
   std::ofstream out(p, std::ios::binary | std::ios::app);
@@ -61,41 +42,36 @@ std::size_t writeRows(const fs::path& file, const std::vector<std::vector<std::s
 
 TEST_CASE("a session file is never overwritten") {
   TempDir dir;
-  const fs::path file = dir.path / "s.csv";
+  const fs::path file = dir.path() / "s.csv";
   {
     SessionWriter writer = SessionWriter::create(file, kHeader);
     writer.appendRow(std::vector<std::string>{"0", "left", "512"});
   }
-  const std::string before = slurp(file);
+  const std::string before = readBytes(file);
   REQUIRE(before == "trial,response,rt\n0,left,512\n");
-  try {
-    SessionWriter::create(file, kHeader);
-    FAIL("create() accepted an existing file");
-  } catch (const IoError& e) {
-    CHECK(std::string(e.what()) ==
-          file.string() +
-              ": already exists; a session file is never overwritten (continue it "
-              "with --resume " +
-              file.string() + ")");
-  }
-  CHECK(slurp(file) == before);
+  CHECK(messageOf<IoError>([&] { SessionWriter::create(file, kHeader); }) ==
+        file.string() +
+            ": already exists; a session file is never overwritten (continue it "
+            "with --resume " +
+            file.string() + ")");
+  CHECK(readBytes(file) == before);
 }
 
 TEST_CASE("createUnique takes the next free name instead of overwriting") {
   TempDir dir;
-  const SessionWriter a = SessionWriter::createUnique(dir.path / "sub", "demo_S01", kHeader);
-  const SessionWriter b = SessionWriter::createUnique(dir.path / "sub", "demo_S01", kHeader);
-  const SessionWriter c = SessionWriter::createUnique(dir.path / "sub", "demo_S01", kHeader);
-  CHECK(a.path() == dir.path / "sub" / "demo_S01.csv");
-  CHECK(b.path() == dir.path / "sub" / "demo_S01-2.csv");
-  CHECK(c.path() == dir.path / "sub" / "demo_S01-3.csv");
+  const SessionWriter a = SessionWriter::createUnique(dir.path() / "sub", "demo_S01", kHeader);
+  const SessionWriter b = SessionWriter::createUnique(dir.path() / "sub", "demo_S01", kHeader);
+  const SessionWriter c = SessionWriter::createUnique(dir.path() / "sub", "demo_S01", kHeader);
+  CHECK(a.path() == dir.path() / "sub" / "demo_S01.csv");
+  CHECK(b.path() == dir.path() / "sub" / "demo_S01-2.csv");
+  CHECK(c.path() == dir.path() / "sub" / "demo_S01-3.csv");
 }
 
 TEST_CASE("missing values are written as empty cells and read back as missing") {
   TempDir dir;
-  const fs::path file = dir.path / "s.csv";
+  const fs::path file = dir.path() / "s.csv";
   CHECK(writeRows(file, {{"0", "left", ""}, {"1", "say \"hi\", then", "2.5"}}) == 2);
-  CHECK(slurp(file) == "trial,response,rt\n0,left,\n1,\"say \"\"hi\"\", then\",2.5\n");
+  CHECK(readBytes(file) == "trial,response,rt\n0,left,\n1,\"say \"\"hi\"\", then\",2.5\n");
   const Table table = readCsvFile(file);
   REQUIRE(table.rowCount() == 2);
   CHECK_FALSE(table.number(0, 2).has_value());
@@ -105,22 +81,18 @@ TEST_CASE("missing values are written as empty cells and read back as missing") 
 
 TEST_CASE("a row with the wrong number of fields is refused") {
   TempDir dir;
-  SessionWriter writer = SessionWriter::create(dir.path / "s.csv", kHeader);
-  try {
-    writer.appendRow(std::vector<std::string>{"0", "left"});
-    FAIL("a short row was written");
-  } catch (const InputError& e) {
-    CHECK(std::string(e.what()) ==
-          (dir.path / "s.csv").string() + ": a row of 2 fields for 3 columns");
-  }
+  SessionWriter writer = SessionWriter::create(dir.path() / "s.csv", kHeader);
+  CHECK(messageOf<InputError>([&] {
+          writer.appendRow(std::vector<std::string>{"0", "left"});
+        }) == (dir.path() / "s.csv").string() + ": a row of 2 fields for 3 columns");
   CHECK(writer.rowsWritten() == 0);
 }
 
 TEST_CASE("a torn last line is detected, dropped on resume, and the next row follows it") {
   TempDir dir;
-  const fs::path file = dir.path / "s.csv";
+  const fs::path file = dir.path() / "s.csv";
   writeRows(file, {{"0", "left", "500"}, {"1", "right", "600"}});
-  const std::string complete = slurp(file);
+  const std::string complete = readBytes(file);
   SECTION("torn in an unquoted field") {
     append(file, "2,lef");
     const SessionFileContents contents = readSessionFile(file);
@@ -142,55 +114,40 @@ TEST_CASE("a torn last line is detected, dropped on resume, and the next row fol
     CHECK(contents.rows[1] == std::vector<std::string>{"1", "right", "600"});
     CHECK(writer.rowsWritten() == 2);
     writer.appendRow(std::vector<std::string>{"2", "left", "710"});
-    CHECK(slurp(file) == complete + "2,left,710\n");
+    CHECK(readBytes(file) == complete + "2,left,710\n");
     CHECK(readCsvFile(file).rowCount() == 3);
   }
 }
 
 TEST_CASE("a complete file resumes without losing a byte") {
   TempDir dir;
-  const fs::path file = dir.path / "s.csv";
+  const fs::path file = dir.path() / "s.csv";
   { SessionWriter::create(file, kHeader).appendRow(std::vector<std::string>{"0", "left", ""}); }
   SessionFileContents contents;
   SessionWriter writer = SessionWriter::resume(file, kHeader, contents);
   CHECK(contents.tornBytes == 0);
   writer.appendRow(std::vector<std::string>{"1", "right", "3"});
-  CHECK(slurp(file) == "trial,response,rt\n0,left,\n1,right,3\n");
+  CHECK(readBytes(file) == "trial,response,rt\n0,left,\n1,right,3\n");
 }
 
 TEST_CASE("resuming a file with other columns names the first difference") {
   TempDir dir;
-  const fs::path file = dir.path / "s.csv";
+  const fs::path file = dir.path() / "s.csv";
   { SessionWriter::create(file, std::vector<std::string>{"trial", "answer", "rt"}); }
   SessionFileContents contents;
-  try {
-    SessionWriter::resume(file, kHeader, contents);
-    FAIL("resumed a file with another header");
-  } catch (const InputError& e) {
-    CHECK(std::string(e.what()) == file.string() +
-                                       ": header differs from this protocol's result columns: "
-                                       "column 2 is 'answer', expected 'response'");
-  }
+  CHECK(messageOf<InputError>([&] { SessionWriter::resume(file, kHeader, contents); }) ==
+        file.string() + ": header differs from this protocol's result columns: "
+                        "column 2 is 'answer', expected 'response'");
 }
 
 TEST_CASE("a file without a complete header line is not a session file") {
   TempDir dir;
-  const fs::path file = dir.path / "s.csv";
+  const fs::path file = dir.path() / "s.csv";
   append(file, "trial,resp");
-  try {
-    readSessionFile(file);
-    FAIL("read a file without a header");
-  } catch (const InputError& e) {
-    CHECK(std::string(e.what()) ==
-          file.string() + ":1: no complete header line; not a session file");
-  }
-  try {
-    readSessionFile(dir.path / "missing.csv");
-    FAIL("read a missing file");
-  } catch (const IoError& e) {
-    CHECK(std::string(e.what()) ==
-          (dir.path / "missing.csv").string() + ": cannot open: No such file or directory");
-  }
+  CHECK(messageOf<InputError>([&] { readSessionFile(file); }) ==
+        file.string() + ":1: no complete header line; not a session file");
+  CHECK(messageOf<IoError>([&] { readSessionFile(dir.path() / "missing.csv"); }) ==
+        (dir.path() / "missing.csv").string() + ": cannot open: No such file or directory");
 }
 
 TEST_CASE("the result header puts the factor columns between the digest and the level") {
@@ -229,11 +186,11 @@ TEST_CASE("the provenance sidecar is written atomically and keeps its start on r
   p.refreshHz = 12.5;
   p.sessionSeed = 18446744073709551615ULL;
   p.status = "running";
-  const fs::path file = sidecarPath(dir.path / "demo_S01.csv");
-  CHECK(file == dir.path / "demo_S01.json");
+  const fs::path file = sidecarPath(dir.path() / "demo_S01.csv");
+  CHECK(file == dir.path() / "demo_S01.json");
   writeProvenance(file, p);
   CHECK_FALSE(fs::exists(file.string() + ".tmp"));
-  const std::string text = slurp(file);
+  const std::string text = readBytes(file);
   CHECK(text.find("  \"subject\": \"S\\\"01\\\"\\n\",\n") != std::string::npos);
   CHECK(text.find("  \"session_seed\": \"18446744073709551615\",\n") != std::string::npos);
   CHECK(text.find("  \"refresh_hz\": 12.5,\n") != std::string::npos);
@@ -242,7 +199,7 @@ TEST_CASE("the provenance sidecar is written atomically and keeps its start on r
   REQUIRE(kept.has_value());
   CHECK(kept->startedUtc == p.startedUtc);
   CHECK(kept->resumedUtc == p.resumedUtc);
-  CHECK_FALSE(readKeptProvenance(dir.path / "none.json").has_value());
+  CHECK_FALSE(readKeptProvenance(dir.path() / "none.json").has_value());
 }
 
 TEST_CASE("utcNow is ISO 8601 with milliseconds") {
@@ -258,11 +215,11 @@ TEST_CASE("createUnique creates every missing folder of a nested path, and only 
   TempDir dir;
   // Three new levels below an existing folder: each is created (and its parent synced, which
   // only fails loudly: a folder that cannot be opened to sync would throw IoError here).
-  const fs::path nested = dir.path / "a" / "b" / "c";
+  const fs::path nested = dir.path() / "a" / "b" / "c";
   SessionWriter writer = SessionWriter::createUnique(nested, "s", kHeader);
   CHECK(writer.path() == nested / "s.csv");
-  CHECK(fs::is_directory(dir.path / "a" / "b"));
-  CHECK(slurp(nested / "s.csv") == "trial,response,rt\n");
+  CHECK(fs::is_directory(dir.path() / "a" / "b"));
+  CHECK(readBytes(nested / "s.csv") == "trial,response,rt\n");
   // An existing folder: nothing new, the next free name.
   SessionWriter second = SessionWriter::createUnique(nested, "s", kHeader);
   CHECK(second.path() == nested / "s-2.csv");

@@ -1,3 +1,4 @@
+#include "message_of.hpp"
 #include "temp_files.hpp"
 
 #include "depthcue/core/error.hpp"
@@ -10,26 +11,14 @@
 using depthcue::InputError;
 using depthcue::UsageError;
 using namespace depthcue::results;
+using depthcue::test::messageOf;
 using depthcue::test::TempDir;
 
 namespace {
 
-std::string stripDir(const TempDir& dir, std::string message) {
-  const std::string prefix = (dir.path() / "").string();
-  for (std::size_t at = message.find(prefix); at != std::string::npos; at = message.find(prefix)) {
-    message.erase(at, prefix.size());
-  }
-  return message;
-}
-
 template <typename Work>
 std::string inputErrorOf(const TempDir& dir, Work&& work) {
-  try {
-    work();
-  } catch (const InputError& e) {
-    return stripDir(dir, e.what());
-  }
-  return "no error";
+  return dir.withoutPath(messageOf<InputError>(std::forward<Work>(work)));
 }
 
 std::vector<std::size_t> allRows(const Table& t) {
@@ -129,9 +118,9 @@ TEST_CASE("pooling concatenates rows and remembers each row's file and line") {
   CHECK(t.cell(2, 1) == "2d");
   CHECK(t.cell(2, 2) == "3");
   CHECK(t.cell(3, 0) == "s\n4");
-  CHECK(stripDir(dir, t.location(0)) == "a.csv:2");
-  CHECK(stripDir(dir, t.location(3)) == "b.csv:3");
-  CHECK(stripDir(dir, t.location(4)) == "b.csv:5");
+  CHECK(dir.withoutPath(t.location(0)) == "a.csv:2");
+  CHECK(dir.withoutPath(t.location(3)) == "b.csv:3");
+  CHECK(dir.withoutPath(t.location(4)) == "b.csv:5");
 }
 
 TEST_CASE("pooled errors name the file the row came from") {
@@ -193,12 +182,8 @@ TEST_CASE("a filter splits at the first '=' and needs a column name") {
   CHECK(f.column == "note");
   CHECK(f.value == "a=b");
   CHECK(parseRowFilter("note=").value.empty());
-  try {
-    parseRowFilter("display");
-    FAIL("no error");
-  } catch (const UsageError& e) {
-    CHECK(std::string(e.what()) == "--where 'display': expected COLUMN=VALUE");
-  }
+  CHECK(messageOf<UsageError>([] { parseRowFilter("display"); }) ==
+        "--where 'display': expected COLUMN=VALUE");
   CHECK_THROWS_AS(parseRowFilter("=lf"), UsageError);
 }
 

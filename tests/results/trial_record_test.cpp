@@ -2,6 +2,7 @@
 #include "depthcue/results/result_schema.hpp"
 #include "depthcue/results/session_writer.hpp"
 #include "depthcue/results/trial_record.hpp"
+#include "message_of.hpp"
 #include "temp_files.hpp"
 
 #include <algorithm>
@@ -59,13 +60,9 @@ std::string cellOf(const std::vector<std::string>& header, const std::vector<std
   return row[columnPosition(header, column)];
 }
 
-std::string messageOf(const std::vector<std::string>& header, const std::vector<std::string>& row) {
-  try {
-    fromRow(header, row, "s.csv", 4);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
+// The message fromRow() refuses `row` with, read as line 4 of s.csv.
+std::string refusalOf(const std::vector<std::string>& header, const std::vector<std::string>& row) {
+  return test::messageOf<InputError>([&] { fromRow(header, row, "s.csv", 4); });
 }
 
 } // namespace
@@ -159,7 +156,7 @@ TEST_CASE("a bad cell is refused at its file, line and column") {
   const auto with = [&](std::size_t at, std::string cell) {
     std::vector<std::string> row = {"0", "1", "", "", "", ""};
     row[at] = std::move(cell);
-    return messageOf(header, row);
+    return refusalOf(header, row);
   };
   CHECK(with(0, "x") == "s.csv:4: column 'trial': 'x' is not a whole number");
   CHECK(with(0, "-1") == "s.csv:4: column 'trial': '-1' is not a whole number");
@@ -171,7 +168,7 @@ TEST_CASE("a bad cell is refused at its file, line and column") {
   CHECK(with(5, "1\n2") == "s.csv:4: column 'frames_dropped': '1\\n2' is not a whole number");
   CHECK(with(5, "3000000000") ==
         "s.csv:4: column 'frames_dropped': '3000000000' is not a whole number");
-  CHECK(messageOf(header, {"0", "1", "", "", "", ""}) == "(no error)");
+  CHECK_NOTHROW(fromRow(header, std::vector<std::string>{"0", "1", "", "", "", ""}, "s.csv", 4));
 }
 
 TEST_CASE("a record with no level for a factor column is a bug in the caller") {

@@ -6,20 +6,12 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 using namespace depthcue::stimuli;
+using depthcue::test::readBytes;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // FNV-1a written out independently, over bytes the test assembles by hand.
 std::uint64_t fnv1a(const std::vector<unsigned char>& bytes) {
@@ -120,7 +112,7 @@ TEST_CASE("NRRD export carries type, sizes and spacing, then the raw voxels") {
   const depthcue::test::TempDir temp;
   const fs::path& dir = temp.path();
   writeNrrd(dir / "v.nrrd", v);
-  const std::string text = slurp(dir / "v.nrrd");
+  const std::string text = readBytes(dir / "v.nrrd");
   const std::string header = "NRRD0004\n# depthcue stimulus volume\ntype: uint16\ndimension: 3\n"
                              "sizes: 2 2 1\nspacings: 0.5 0.25 2\nunits: \"mm\" \"mm\" \"mm\"\n"
                              "encoding: raw\nendian: little\n\n";
@@ -138,8 +130,8 @@ TEST_CASE("RAW + .inf export writes the bytes and the three dimensions") {
   const depthcue::test::TempDir temp;
   const fs::path& dir = temp.path();
   writeRawInf(dir / "cyl.raw", v);
-  CHECK(slurp(dir / "cyl.raw") == std::string("\x00\x01\x02\xfd\xfe\xff", 6));
-  CHECK(slurp(dir / "cyl.inf") == "3 1 2\n");
+  CHECK(readBytes(dir / "cyl.raw") == std::string("\x00\x01\x02\xfd\xfe\xff", 6));
+  CHECK(readBytes(dir / "cyl.inf") == "3 1 2\n");
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}) == 2);
   v.voxels = std::vector<float>(6, 0.5f);
   CHECK_THROWS_WITH(writeRawInf(dir / "f.raw", v),
@@ -172,7 +164,7 @@ TEST_CASE("a stimulus write replaces the old content completely") {
   v.dims = {1, 1, 1};
   v.voxels = std::vector<std::uint8_t>{2};
   writeNrrd(dir / "a.nrrd", v);
-  CHECK(slurp(dir / "a.nrrd") == nrrdBytes(v));
+  CHECK(readBytes(dir / "a.nrrd") == nrrdBytes(v));
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}) == 1);
 }
 

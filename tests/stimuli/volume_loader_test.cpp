@@ -4,6 +4,7 @@
 #include "depthcue/core/error.hpp"
 #include "depthcue/stimuli/export.hpp"
 #include "depthcue/stimuli/volume_loader.hpp"
+#include "temp_files.hpp"
 
 #include <bit>
 #include <catch2/catch.hpp>
@@ -13,7 +14,6 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 #include <zlib.h>
 
@@ -21,23 +21,10 @@ using namespace depthcue::stimuli;
 using Catch::Matchers::Contains;
 using depthcue::InputError;
 using depthcue::IoError;
+using depthcue::test::TempDir;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct TempDir {
-  fs::path dir;
-  TempDir() {
-    static int counter = 0;
-    dir = fs::temp_directory_path() /
-          ("depthcue_volume_loader_" + std::to_string(getpid()) + "_" + std::to_string(++counter));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~TempDir() { fs::remove_all(dir); }
-  fs::path operator/(const std::string& name) const { return dir / name; }
-  std::string str(const std::string& name) const { return (dir / name).string(); }
-};
 
 void write(const fs::path& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary);
@@ -460,25 +447,25 @@ TEST_CASE("a hand-made .inf may spread its three dimensions over lines") {
 TEST_CASE("a volume file of unknown extension is refused by name") {
   TempDir t;
   CHECK_THROWS_MATCHES(loadVolume(t / "v.vtk"), InputError,
-                       Catch::Matchers::Message(t.str("v.vtk") +
+                       Catch::Matchers::Message((t / "v.vtk").string() +
                                                 ": unknown volume format '.vtk' (expected .nrrd, "
                                                 ".nhdr, .mhd, .mha, or .raw with its .inf)"));
 }
 
 TEST_CASE("a missing header file is an IoError naming it") {
   TempDir t;
-  CHECK_THROWS_MATCHES(
-      loadVolume(t / "none.nrrd"), IoError,
-      Catch::Matchers::Message(t.str("none.nrrd") + ": cannot open: No such file or directory"));
-  CHECK_THROWS_MATCHES(
-      loadVolume(t / "none.mhd"), IoError,
-      Catch::Matchers::Message(t.str("none.mhd") + ": cannot open: No such file or directory"));
+  CHECK_THROWS_MATCHES(loadVolume(t / "none.nrrd"), IoError,
+                       Catch::Matchers::Message((t / "none.nrrd").string() +
+                                                ": cannot open: No such file or directory"));
+  CHECK_THROWS_MATCHES(loadVolume(t / "none.mhd"), IoError,
+                       Catch::Matchers::Message((t / "none.mhd").string() +
+                                                ": cannot open: No such file or directory"));
 }
 
 TEST_CASE("NRRD header errors name the file, the line and the field") {
   TempDir t;
   const fs::path f = t / "e.nrrd";
-  const std::string n = t.str("e.nrrd");
+  const std::string n = (t / "e.nrrd").string();
   const auto fails = [&](const std::string& header, const std::string& message) {
     write(f, header);
     INFO(header);
@@ -548,7 +535,7 @@ TEST_CASE("NRRD header errors name the file, the line and the field") {
 
 TEST_CASE("NRRD data file errors name the header line and the data file") {
   TempDir t;
-  const std::string n = t.str("d.nhdr");
+  const std::string n = (t / "d.nhdr").string();
   const auto fails = [&](const std::string& header, const std::string& message) {
     write(t / "d.nhdr", header);
     INFO(header);
@@ -606,7 +593,7 @@ TEST_CASE("NRRD data file errors name the header line and the data file") {
 TEST_CASE("truncated or corrupt attached NRRD data are refused by name") {
   TempDir t;
   const fs::path f = t / "a.nrrd";
-  const std::string n = t.str("a.nrrd");
+  const std::string n = (t / "a.nrrd").string();
   write(f, kNrrd12 + "\n" + bytes12().substr(0, 11));
   CHECK_THROWS_MATCHES(loadVolume(f), InputError,
                        Catch::Matchers::Message(n + ": data truncated: 11 bytes of data where 12 "
@@ -640,7 +627,7 @@ TEST_CASE("truncated or corrupt attached NRRD data are refused by name") {
 
 TEST_CASE("MetaImage header errors name the file, the line and the key") {
   TempDir t;
-  const std::string n = t.str("m.mhd");
+  const std::string n = (t / "m.mhd").string();
   const auto fails = [&](const std::string& header, const std::string& message) {
     write(t / "m.mhd", header);
     INFO(header);
@@ -706,7 +693,7 @@ TEST_CASE("inf and nan header values are refused with a one-line message naming 
       FAIL("accepted");
     } catch (const InputError& e) {
       CHECK(std::string(e.what()) ==
-            t.str(file) + ":" + std::to_string(line) + ": " + field + ": " + message);
+            (t / file).string() + ":" + std::to_string(line) + ": " + field + ": " + message);
       CHECK(std::string(e.what()).find('\n') == std::string::npos);
       REQUIRE(e.location().has_value());
       CHECK(e.location()->line == line);
@@ -733,7 +720,7 @@ TEST_CASE("a truncated .mha LOCAL volume is refused by name") {
                      "ElementDataFile = LOCAL\n" +
                          std::string(23, '\0'));
   CHECK_THROWS_MATCHES(loadVolume(t / "m.mha"), InputError,
-                       Catch::Matchers::Message(t.str("m.mha") +
+                       Catch::Matchers::Message((t / "m.mha").string() +
                                                 ": data truncated: 23 bytes of data where 12 "
                                                 "uint16 values need 24 bytes"));
 }
@@ -741,27 +728,32 @@ TEST_CASE("a truncated .mha LOCAL volume is refused by name") {
 TEST_CASE("RAW + .inf errors name the file that is wrong") {
   TempDir t;
   write(t / "v.raw", bytes12());
-  CHECK_THROWS_MATCHES(loadVolume(t / "v.raw"), InputError,
-                       Catch::Matchers::Message(t.str("v.raw") +
-                                                ": cannot open its dimensions file " +
-                                                t.str("v.inf") + ": No such file or directory"));
+  CHECK_THROWS_MATCHES(
+      loadVolume(t / "v.raw"), InputError,
+      Catch::Matchers::Message((t / "v.raw").string() + ": cannot open its dimensions file " +
+                               (t / "v.inf").string() + ": No such file or directory"));
   const auto fails = [&](const std::string& inf, const std::string& message) {
     write(t / "v.inf", inf);
     INFO(inf);
     CHECK_THROWS_MATCHES(loadVolume(t / "v.raw"), InputError, Catch::Matchers::Message(message));
   };
-  fails("2 3\n", t.str("v.inf") + ": expected three dimensions 'nx ny nz', found 2 words");
-  fails("2 3 2 1\n", t.str("v.inf") + ": expected three dimensions 'nx ny nz', found 4 words");
-  fails("2\n3\nzwei\n", t.str("v.inf") + ":3: dimension 'zwei' is not a positive integer");
-  fails("2 0 2\n", t.str("v.inf") + ":1: dimension '0' is not a positive integer");
+  fails("2 3\n", (t / "v.inf").string() + ": expected three dimensions 'nx ny nz', found 2 words");
+  fails("2 3 2 1\n",
+        (t / "v.inf").string() + ": expected three dimensions 'nx ny nz', found 4 words");
+  fails("2\n3\nzwei\n", (t / "v.inf").string() + ":3: dimension 'zwei' is not a positive integer");
+  fails("2 0 2\n", (t / "v.inf").string() + ":1: dimension '0' is not a positive integer");
   fails("3000000 3000000 3000000\n",
-        t.str("v.inf") + ": 3000000 x 3000000 x 3000000 voxels is more than the 17179869184 a "
-                         "volume may have");
-  fails(std::string(5000, ' '), t.str("v.inf") + ": not a dimensions file: longer than 4096 bytes");
-  fails("2 3 1\n", t.str("v.raw") + ": holds 12 bytes, but v.inf's dimensions 2 3 1 need 6 (the "
-                                    "format holds one unsigned byte per voxel)");
-  fails("2 3 3\n", t.str("v.raw") + ": data truncated: 12 bytes of data where 18 uint8 values "
-                                    "need 18 bytes");
+        (t / "v.inf").string() +
+            ": 3000000 x 3000000 x 3000000 voxels is more than the 17179869184 a "
+            "volume may have");
+  fails(std::string(5000, ' '),
+        (t / "v.inf").string() + ": not a dimensions file: longer than 4096 bytes");
+  fails("2 3 1\n", (t / "v.raw").string() +
+                       ": holds 12 bytes, but v.inf's dimensions 2 3 1 need 6 (the "
+                       "format holds one unsigned byte per voxel)");
+  fails("2 3 3\n", (t / "v.raw").string() +
+                       ": data truncated: 12 bytes of data where 18 uint8 values "
+                       "need 18 bytes");
 }
 
 TEST_CASE("every truncation and every flipped byte of a volume file loads or throws InputError") {
@@ -813,7 +805,7 @@ TEST_CASE("volumes named by a relative path load, attached and detached data ali
                          bytes12());
   write(t / "m.mhd", "NDims = 3\nDimSize = 2 3 2\nElementType = MET_UCHAR\n"
                      "ElementDataFile = v.raw\n");
-  const fs::path relative = fs::relative(t.dir);
+  const fs::path relative = fs::relative(t.path());
   REQUIRE(relative.is_relative());
   for (const char* name : {"a.nrrd", "d.nhdr", "l.mha", "m.mhd"}) {
     INFO(name);

@@ -28,12 +28,23 @@ public:
   TempDir& operator=(const TempDir&) = delete;
 
   const std::filesystem::path& path() const { return path_; }
+  // The path of `name` in this folder.
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
 
   // Writes `bytes` verbatim (binary, so CRLF and BOM stay as given) and returns the path.
   std::string write(const std::string& name, const std::string& bytes) const {
     const std::filesystem::path file = path_ / name;
     writeBytes(file, bytes);
     return file.string();
+  }
+
+  // `text` with every "<this folder>/" taken out, so a message quotes its files by name only.
+  std::string withoutPath(std::string text) const {
+    const std::string prefix = (path_ / "").string();
+    for (auto at = text.find(prefix); at != std::string::npos; at = text.find(prefix, at)) {
+      text.erase(at, prefix.size());
+    }
+    return text;
   }
 
 private:
