@@ -30,19 +30,6 @@ void averageInto(Image8& out, int x, int y, const Image8& eye, glm::ivec2 a, glm
 
 } // namespace
 
-FrameletLayout frameletLayoutOf(const protocols::LightFieldDisplay& display) {
-  const protocols::FrameletLayout& f = display.framelets;
-  FrameletLayout layout;
-  layout.frameWidthPx = f.widthPx;
-  layout.frameHeightPx = f.heightPx;
-  layout.viewWidthPx = f.viewWidthPx;
-  layout.viewHeightPx = f.viewHeightPx;
-  layout.viewColumns = f.columns;
-  layout.viewRows = f.rows;
-  layout.headerRows = f.headerHeightPx();
-  return layout;
-}
-
 struct LightFieldRenderer::State {
   std::vector<LightFieldProjectionParams> projectors;
   std::vector<std::optional<CorrectionTable>> corrections;
@@ -51,15 +38,14 @@ struct LightFieldRenderer::State {
   Framebuffer target; // framelet-sized or view-sized, after RenderOptions::lightFieldTarget
 
   State(const FrameletLayout& layout, LightFieldTarget kind)
-      : target(kind == LightFieldTarget::FrameletTiles ? layout.frameWidthPx : layout.viewWidthPx,
-               kind == LightFieldTarget::FrameletTiles ? layout.frameHeightPx
-                                                       : layout.viewHeightPx) {}
+      : target(kind == LightFieldTarget::FrameletTiles ? layout.widthPx : layout.viewWidthPx,
+               kind == LightFieldTarget::FrameletTiles ? layout.heightPx : layout.viewHeightPx) {}
 };
 
 LightFieldRenderer::LightFieldRenderer(const protocols::LightFieldDisplay& display,
                                        const RenderOptions& options)
-    : layout_(frameletLayoutOf(display)), options_(options) {
-  layout_.validate();
+    : layout_(display.framelets), options_(options) {
+  checkFrameletLayout(layout_);
   state_ = std::make_unique<State>(layout_, options.lightFieldTarget);
   ProjectorViews views = loadProjectorViews(display, layout_);
   state_->projectors = std::move(views.projectors);

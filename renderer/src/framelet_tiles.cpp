@@ -54,7 +54,7 @@ void drawFrameletTiles(const Framebuffer& target, const FrameletLayout& layout, 
                        int projectorCount, const glm::vec4& background,
                        const std::function<void(int, const ViewportPx&)>& draw) {
   target.bind();
-  clearRect({0, 0, 0, 1}, 0, 0, layout.frameWidthPx, layout.frameHeightPx);
+  clearRect({0, 0, 0, 1}, 0, 0, layout.widthPx, layout.heightPx);
   const int perFramelet = layout.viewsPerFramelet();
   for (int slot = 0; slot < perFramelet; ++slot) {
     const int p = f * perFramelet + slot;
@@ -62,7 +62,7 @@ void drawFrameletTiles(const Framebuffer& target, const FrameletLayout& layout, 
       break;
     }
     const FrameletLayout::TileOrigin tile = layout.tileOrigin(slot);
-    const int yGl = layout.frameHeightPx - tile.yTop - layout.viewHeightPx;
+    const int yGl = layout.heightPx - tile.yTop - layout.viewHeightPx;
     clearRect(background, tile.x, yGl, layout.viewWidthPx, layout.viewHeightPx);
     draw(p, {tile.x, yGl, layout.viewWidthPx, layout.viewHeightPx});
   }

@@ -59,11 +59,11 @@ private:
 };
 
 int cellsPerRow(const FrameletLayout& layout) {
-  return layout.frameWidthPx / kHeaderCellWidthPx;
+  return layout.widthPx / kHeaderCellWidthPx;
 }
 
 int cellHeight(const FrameletLayout& layout) {
-  return layout.headerRows / 2;
+  return layout.headerHeightPx() / 2;
 }
 
 std::size_t capacityBits(const FrameletLayout& layout) {
@@ -72,18 +72,19 @@ std::size_t capacityBits(const FrameletLayout& layout) {
 
 } // namespace
 
-void FrameletLayout::validate() const {
-  if (frameWidthPx <= 0 || frameHeightPx <= 0 || viewWidthPx <= 0 || viewHeightPx <= 0 ||
-      viewColumns <= 0 || viewRows <= 0 || headerRows < 2) {
+void checkFrameletLayout(const FrameletLayout& layout) {
+  if (layout.widthPx <= 0 || layout.heightPx <= 0 || layout.viewWidthPx <= 0 ||
+      layout.viewHeightPx <= 0 || layout.columns <= 0 || layout.rows <= 0 ||
+      layout.headerHeightPx() < 2) {
     throw InputError("framelet layout: sizes and counts must be positive, header at least 2 rows");
   }
-  if (viewColumns * viewWidthPx > frameWidthPx ||
-      headerRows + viewRows * viewHeightPx > frameHeightPx) {
+  if (layout.columns * layout.viewWidthPx > layout.widthPx) {
     throw InputError(fmt::format(
         "framelet layout: {}x{} views of {}x{} px and a {}-row header do not fit a {}x{} frame",
-        viewColumns, viewRows, viewWidthPx, viewHeightPx, headerRows, frameWidthPx, frameHeightPx));
+        layout.columns, layout.rows, layout.viewWidthPx, layout.viewHeightPx,
+        layout.headerHeightPx(), layout.widthPx, layout.heightPx));
   }
-  if (frameWidthPx < kHeaderCellWidthPx) {
+  if (layout.widthPx < kHeaderCellWidthPx) {
     throw InputError("framelet layout: frame narrower than one header cell");
   }
 }
@@ -102,9 +103,8 @@ std::uint16_t crc16Ccitt(std::span<const std::uint8_t> bytes) {
 
 void encodeFrameletHeader(Image8& frame, const FrameletLayout& layout,
                           const FrameletHeader& header) {
-  layout.validate();
-  if (frame.width != layout.frameWidthPx || frame.height != layout.frameHeightPx ||
-      frame.channels < 3) {
+  checkFrameletLayout(layout);
+  if (frame.width != layout.widthPx || frame.height != layout.heightPx || frame.channels < 3) {
     throw Error("framelet header: frame does not match the layout");
   }
   if (header.frameletIndex < 0 || header.frameletIndex > 255 || header.frameletCount < 1 ||
@@ -154,13 +154,12 @@ void encodeFrameletHeader(Image8& frame, const FrameletLayout& layout,
 }
 
 FrameletHeader decodeFrameletHeader(const Image8& frame, const FrameletLayout& layout) {
-  layout.validate();
-  if (frame.width != layout.frameWidthPx || frame.height != layout.frameHeightPx ||
-      frame.channels < 3) {
+  checkFrameletLayout(layout);
+  if (frame.width != layout.widthPx || frame.height != layout.heightPx || frame.channels < 3) {
     throw FrameletDecodeError(fmt::format("framelet header: a {}x{} frame does not match the "
                                           "{}x{} layout",
-                                          frame.width, frame.height, layout.frameWidthPx,
-                                          layout.frameHeightPx));
+                                          frame.width, frame.height, layout.widthPx,
+                                          layout.heightPx));
   }
   const int perRow = cellsPerRow(layout);
   const int height = cellHeight(layout);
@@ -204,12 +203,12 @@ FrameletHeader decodeFrameletHeader(const Image8& frame, const FrameletLayout& l
 }
 
 std::vector<Image8> packFramelets(std::span<const Image8> views, const FrameletLayout& layout) {
-  layout.validate();
+  checkFrameletLayout(layout);
   const int perFramelet = layout.viewsPerFramelet();
   const int count = (static_cast<int>(views.size()) + perFramelet - 1) / perFramelet;
   std::vector<Image8> framelets;
   for (int f = 0; f < count; ++f) {
-    Image8 frame(layout.frameWidthPx, layout.frameHeightPx, 4);
+    Image8 frame(layout.widthPx, layout.heightPx, 4);
     for (std::size_t i = 3; i < frame.pixels.size(); i += 4) {
       frame.pixels[i] = 255;
     }

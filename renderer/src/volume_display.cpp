@@ -88,8 +88,7 @@ struct VolumeLightFieldRenderer::State {
   // where the target has them; both null for a volume alone.
   std::unique_ptr<GeometryRenderer> geometry;
   std::unique_ptr<Framebuffer> geometryLayer;
-  explicit State(const FrameletLayout& layout)
-      : target(layout.frameWidthPx, layout.frameHeightPx) {}
+  explicit State(const FrameletLayout& layout) : target(layout.widthPx, layout.heightPx) {}
 
   // Draws framelet f's views into the target.
   void drawFramelet(VolumeRaycaster& raycaster, const FrameletLayout& layout, int f,
@@ -108,8 +107,8 @@ struct VolumeLightFieldRenderer::State {
 };
 
 VolumeLightFieldRenderer::VolumeLightFieldRenderer(const protocols::LightFieldDisplay& display)
-    : layout_(frameletLayoutOf(display)) {
-  layout_.validate();
+    : layout_(display.framelets) {
+  checkFrameletLayout(layout_);
   state_ = std::make_unique<State>(layout_);
   ProjectorViews views = loadProjectorViews(display, layout_);
   state_->projectors = std::move(views.projectors);

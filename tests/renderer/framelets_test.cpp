@@ -8,6 +8,18 @@ using namespace depthcue::renderer;
 
 namespace {
 
+// The seed display's signal: 1280 x 1024 frames of 4 x 4 views of 320 x 240 below a 64-row
+// header.
+FrameletLayout seedLayout() {
+  return {.widthPx = 1280,
+          .heightPx = 1024,
+          .columns = 4,
+          .rows = 4,
+          .viewWidthPx = 320,
+          .viewHeightPx = 240,
+          .refreshHz = 75.0};
+}
+
 Image8 viewFilled(const FrameletLayout& layout, int projector) {
   Image8 view(layout.viewWidthPx, layout.viewHeightPx, 4);
   for (int y = 0; y < view.height; ++y) {
@@ -39,7 +51,7 @@ TEST_CASE("CRC-16/CCITT-FALSE gives the catalogued check value") {
 }
 
 TEST_CASE("96 views pack into 6 framelets whose headers name their projectors") {
-  const FrameletLayout layout;
+  const FrameletLayout layout = seedLayout();
   const std::vector<Image8> views = filledViews(layout, 96);
   const auto framelets = packFramelets(views, layout);
   REQUIRE(framelets.size() == 6);
@@ -65,7 +77,7 @@ TEST_CASE("96 views pack into 6 framelets whose headers name their projectors") 
 }
 
 TEST_CASE("a partly filled last framelet lists only its used slots") {
-  const FrameletLayout layout;
+  const FrameletLayout layout = seedLayout();
   const std::vector<Image8> views = filledViews(layout, 20);
   const auto framelets = packFramelets(views, layout);
   REQUIRE(framelets.size() == 2);
@@ -74,8 +86,8 @@ TEST_CASE("a partly filled last framelet lists only its used slots") {
 }
 
 TEST_CASE("a damaged header is rejected with the reason") {
-  const FrameletLayout layout;
-  Image8 frame(layout.frameWidthPx, layout.frameHeightPx, 4);
+  const FrameletLayout layout = seedLayout();
+  Image8 frame(layout.widthPx, layout.heightPx, 4);
   encodeFrameletHeader(frame, layout, FrameletHeader{2, 6, {32, 33, 34}});
   CHECK(decodeFrameletHeader(frame, layout).projectors == std::vector<int>{32, 33, 34});
   SECTION("a flipped content bit fails the CRC") {
@@ -89,19 +101,19 @@ TEST_CASE("a damaged header is rejected with the reason") {
                       Catch::StartsWith("framelet header: CRC 0x"));
   }
   SECTION("a black frame has no magic") {
-    Image8 black(layout.frameWidthPx, layout.frameHeightPx, 4);
+    Image8 black(layout.widthPx, layout.heightPx, 4);
     CHECK_THROWS_WITH(decodeFrameletHeader(black, layout),
                       "framelet header: magic 0x000 is not 0xDC3");
   }
 }
 
 TEST_CASE("the header survives a mild blur of the cell edges") {
-  const FrameletLayout layout;
-  Image8 frame(layout.frameWidthPx, layout.frameHeightPx, 4);
+  const FrameletLayout layout = seedLayout();
+  Image8 frame(layout.widthPx, layout.heightPx, 4);
   encodeFrameletHeader(frame, layout, FrameletHeader{0, 1, {5, 6}});
   // Average each pixel with its right neighbour, as a scaler might.
-  for (int y = 0; y < layout.headerRows; ++y) {
-    for (int x = 0; x + 1 < layout.frameWidthPx; ++x) {
+  for (int y = 0; y < layout.headerHeightPx(); ++y) {
+    for (int x = 0; x + 1 < layout.widthPx; ++x) {
       for (int c = 0; c < 3; ++c) {
         frame.at(x, y, c) =
             static_cast<std::uint8_t>((frame.at(x, y, c) + frame.at(x + 1, y, c)) / 2);
@@ -112,8 +124,13 @@ TEST_CASE("the header survives a mild blur of the cell edges") {
 }
 
 TEST_CASE("a layout whose views do not fit the frame is refused") {
-  FrameletLayout layout;
-  layout.viewRows = 5;
-  CHECK_THROWS_WITH(layout.validate(), "framelet layout: 4x5 views of 320x240 px and a 64-row "
-                                       "header do not fit a 1280x1024 frame");
+  FrameletLayout wide = seedLayout();
+  wide.columns = 5;
+  CHECK_THROWS_WITH(checkFrameletLayout(wide), "framelet layout: 5x4 views of 320x240 px and a "
+                                               "64-row header do not fit a 1280x1024 frame");
+  // The header takes the rows above the views: five rows of views leave none for it.
+  FrameletLayout tall = seedLayout();
+  tall.rows = 5;
+  CHECK_THROWS_WITH(checkFrameletLayout(tall),
+                    "framelet layout: sizes and counts must be positive, header at least 2 rows");
 }

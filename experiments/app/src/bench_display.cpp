@@ -55,8 +55,7 @@ int runDisplayBench(Args& args, Streams& io) {
 
   io.out << fmt::format("display: {} ({} projectors of {}x{}, {} framelets of {}x{})\n",
                         display.name(), lf.projectors.size(), layout.viewWidthPx,
-                        layout.viewHeightPx, lf.frameletCount(), layout.frameWidthPx,
-                        layout.frameHeightPx);
+                        layout.viewHeightPx, lf.frameletCount(), layout.widthPx, layout.heightPx);
   io.out << fmt::format("scene: {} polylines, {} boxes (20 branches, seed 1)\n",
                         scene.polylines.size(), scene.boxes.size());
   io.out << fmt::format(

@@ -73,6 +73,15 @@ struct FrameletLayout {
 
   int viewsPerFramelet() const { return columns * rows; }
   int headerHeightPx() const { return heightPx - rows * viewHeightPx; }
+  // Tile `slot` of a framelet: its left column and its top row (image rows, top-down; the
+  // header rows come first).
+  struct TileOrigin {
+    int x = 0;
+    int yTop = 0;
+  };
+  TileOrigin tileOrigin(int slot) const {
+    return {(slot % columns) * viewWidthPx, headerHeightPx() + (slot / columns) * viewHeightPx};
+  }
 };
 
 // One video output of a light field: the framelets it carries, in the order it shows them, and

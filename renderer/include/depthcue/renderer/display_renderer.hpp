@@ -35,8 +35,11 @@ struct RenderOptions {
   ClipRangeMm clip{10.0, 10000.0};
 };
 
-// The display-independent framelet layout of a light field display file.
-FrameletLayout frameletLayoutOf(const protocols::LightFieldDisplay& display);
+// The framelet layout of a light field display file: its own <framelets>, which the renderer
+// packs as they stand.
+inline const FrameletLayout& frameletLayoutOf(const protocols::LightFieldDisplay& display) {
+  return display.framelets;
+}
 
 struct LightFieldFrame {
   std::vector<Image8> views;     // one per projector, top row first, corrected

@@ -4,11 +4,12 @@
 // frame (1280 × 1024 for the seed display) holding a grid of projector views (4 × 4 views of
 // 320 × 240) below a colour-coded header that names the projectors of its views.
 //
-// Header encoding (version 1). The header strip is the top `headerRows` rows of the frame.
-// It is divided into cells of `kHeaderCellWidthPx` × (headerRows / 2) px, two rows of cells,
-// read left to right, top row first. Each cell carries 3 bits, one per colour channel, a
-// channel at 255 meaning 1 and at 0 meaning 0 (decoders threshold at 128 at the cell centre,
-// so mild scaling or blur does not break it). The bit stream, most significant bit first:
+// Header encoding (version 1). The header strip is the top `headerHeightPx()` rows of the
+// frame. It is divided into cells of `kHeaderCellWidthPx` × (headerHeightPx() / 2) px, two
+// rows of cells, read left to right, top row first. Each cell carries 3 bits, one per colour
+// channel, a channel at 255 meaning 1 and at 0 meaning 0 (decoders threshold at 128 at the
+// cell centre, so mild scaling or blur does not break it). The bit stream, most significant bit
+// first:
 //   12 bits magic 0xDC3 ("depthcue"), 4 bits version (1),
 //    8 bits framelet index, 8 bits framelet count in the 3D frame,
 //    8 bits number of views n, then n × 8 bits projector index (0-based) of each view slot
@@ -18,6 +19,7 @@
 // listed. 1280 px / 16 px = 80 cells per row, 160 cells = 480 bits: room for 54 views.
 
 #include "depthcue/core/error.hpp"
+#include "depthcue/protocols/display_description.hpp"
 #include "depthcue/renderer/image.hpp"
 
 #include <cstdint>
@@ -30,28 +32,13 @@ inline constexpr int kHeaderCellWidthPx = 16;
 inline constexpr std::uint16_t kFrameletMagic = 0xDC3;
 inline constexpr int kFrameletHeaderVersion = 1;
 
-struct FrameletLayout {
-  int frameWidthPx = 1280;
-  int frameHeightPx = 1024;
-  int viewWidthPx = 320;
-  int viewHeightPx = 240;
-  int viewColumns = 4;
-  int viewRows = 4;
-  int headerRows = 64; // frameHeightPx − viewRows × viewHeightPx
+// The layout is the display file's (protocols::FrameletLayout: frames of widthPx × heightPx,
+// columns × rows views, the header in the rows above them).
+using protocols::FrameletLayout;
 
-  int viewsPerFramelet() const { return viewColumns * viewRows; }
-  // Tile `slot` of a framelet: its left column and its top row (image rows, top-down; the
-  // header rows come first).
-  struct TileOrigin {
-    int x = 0;
-    int yTop = 0;
-  };
-  TileOrigin tileOrigin(int slot) const {
-    return {(slot % viewColumns) * viewWidthPx, headerRows + (slot / viewColumns) * viewHeightPx};
-  }
-  // Checks that the views and header fit the frame; throws InputError otherwise.
-  void validate() const;
-};
+// Checks that the views fit the frame below a header of at least two rows (one row of cells
+// each) and that the frame is at least one header cell wide; throws InputError otherwise.
+void checkFrameletLayout(const FrameletLayout& layout);
 
 struct FrameletHeader {
   int frameletIndex = 0;
