@@ -5,6 +5,7 @@
 #include "depthcue/renderer/light_field_simulator.hpp"
 #include "image_compare.hpp"
 
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
@@ -72,6 +73,11 @@ Image8 filled(int w, int h, std::uint8_t value) {
   Image8 image(w, h, 4);
   std::fill(image.pixels.begin(), image.pixels.end(), value);
   return image;
+}
+
+// The red, green and blue of pixel (x, y).
+std::array<int, 3> rgbAt(const Image8& image, int x, int y) {
+  return {image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2)};
 }
 
 } // namespace
@@ -172,13 +178,9 @@ TEST_CASE("a red-cyan anaglyph keeps each eye in its own channels") {
   const Image8 left = filled(4, 2, 200);
   const Image8 right = filled(4, 2, 0);
   const Image8 out = composeStereo(left, right, protocols::StereoOutput::AnaglyphRedCyan);
-  CHECK(out.at(1, 1, 0) == 200);
-  CHECK(out.at(1, 1, 1) == 0);
-  CHECK(out.at(1, 1, 2) == 0);
+  CHECK(rgbAt(out, 1, 1) == std::array{200, 0, 0});
   const Image8 swapped = composeStereo(right, left, protocols::StereoOutput::AnaglyphRedCyan);
-  CHECK(swapped.at(1, 1, 0) == 0);
-  CHECK(swapped.at(1, 1, 1) == 200);
-  CHECK(swapped.at(1, 1, 2) == 200);
+  CHECK(rgbAt(swapped, 1, 1) == std::array{0, 200, 200});
 }
 
 TEST_CASE("side-by-side, top-bottom and row-interleaved place each eye where it belongs") {
