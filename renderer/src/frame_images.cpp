@@ -18,19 +18,8 @@ std::vector<std::string> writeFrameImages(const protocols::DisplayDescription& d
   }
   std::vector<std::string> files;
   if (frame.lightField) {
-    fs::create_directories(directory / "views");
-    fs::create_directories(directory / "framelets");
     const auto& lf = *frame.lightField;
-    for (std::size_t p = 0; p < lf.views.size(); ++p) {
-      const std::string name = fmt::format("views/view_{:03d}.png", p);
-      writePng(directory / name, lf.views[p]);
-      files.push_back(name);
-    }
-    for (std::size_t f = 0; f < lf.framelets.size(); ++f) {
-      const std::string name = fmt::format("framelets/framelet_{}.png", f);
-      writePng(directory / name, lf.framelets[f]);
-      files.push_back(name);
-    }
+    files = writeLightFieldViews(lf, directory);
     const protocols::LightFieldDisplay& d = *display.lightField();
     const glm::dvec3 eye(0.0, d.viewer.yMm, d.viewer.zMm);
     writePng(directory / "simulated_design_viewer.png",
@@ -44,6 +33,24 @@ std::vector<std::string> writeFrameImages(const protocols::DisplayDescription& d
     writePng(directory / "right.png", frame.stereo->right);
     writePng(directory / "composed.png", frame.stereo->composed);
     files.insert(files.end(), {"left.png", "right.png", "composed.png"});
+  }
+  return files;
+}
+
+std::vector<std::string> writeLightFieldViews(const LightFieldFrame& frame,
+                                              const fs::path& directory) {
+  fs::create_directories(directory / "views");
+  fs::create_directories(directory / "framelets");
+  std::vector<std::string> files;
+  for (std::size_t p = 0; p < frame.views.size(); ++p) {
+    const std::string name = fmt::format("views/view_{:03d}.png", p);
+    writePng(directory / name, frame.views[p]);
+    files.push_back(name);
+  }
+  for (std::size_t f = 0; f < frame.framelets.size(); ++f) {
+    const std::string name = fmt::format("framelets/framelet_{}.png", f);
+    writePng(directory / name, frame.framelets[f]);
+    files.push_back(name);
   }
   return files;
 }

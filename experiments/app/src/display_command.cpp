@@ -8,10 +8,12 @@
 #include "depthcue/core/json_text.hpp"
 #include "depthcue/protocols/display_description.hpp"
 #include "depthcue/renderer/display_analytics.hpp"
+#include "depthcue/renderer/display_analytics_tables.hpp"
 #include "depthcue/renderer/light_field_projection.hpp"
+#include "depthcue/renderer/monitor_viewing.hpp"
+#include "depthcue/renderer/scene_rendering.hpp"
 #include "display_rendering.hpp"
 
-#include <array>
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
@@ -28,14 +30,9 @@ namespace pr = depthcue::protocols;
 namespace rd = depthcue::renderer;
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-// The study's choice of wanted point size for its distortion plot.
-constexpr double kDefaultWantedPointSizeMm = 2.5;
 // --plot's figures: a size that reads well in a paper column and on screen.
 constexpr int kChartWidthPx = 900;
 constexpr int kChartHeightPx = 600;
-constexpr std::array<double, 8> kPointSizeDepthsMm = {0, 10, 25, 50, 100, 150, 200, 300};
-constexpr std::array<double, 9> kGridViewerYMm = {-200, -150, -100, -50, 0, 50, 100, 150, 200};
-constexpr std::array<double, 8> kGridViewerZMm = {250, 500, 750, 1000, 1500, 2000, 3000, 5000};
 
 // Round-trip number for JSON; adding 0.0 turns -0 (the depth of a point on the screen) into 0.
 std::string num(double value) {
@@ -54,18 +51,15 @@ const pr::LightFieldDisplay& needLightField(const Args& args, const pr::DisplayD
 void printMonitor(const pr::MonitorDisplay& m, std::ostream& out) {
   out << fmt::format("screen: {:.6g} x {:.6g} mm, {} x {} px at {:.6g} Hz\n", m.widthMm, m.heightMm,
                      m.widthPx, m.heightPx, m.refreshHz);
-  const double pitchX = m.widthMm / m.widthPx;
-  const double pitchY = m.heightMm / m.heightPx;
-  out << fmt::format("pixel pitch: {:.6g} x {:.6g} mm\n", pitchX, pitchY);
+  const rd::MonitorViewing viewing = rd::monitorViewing(m);
+  out << fmt::format("pixel pitch: {:.6g} x {:.6g} mm\n", viewing.pixelPitchMm.x,
+                     viewing.pixelPitchMm.y);
   out << fmt::format("viewing distance: {:.6g} mm, projection {}\n", m.viewingDistanceMm,
                      pr::monitorProjectionName(m.projection));
-  // Angles the screen and one pixel subtend at the eye in front of the screen centre.
-  const double d = m.viewingDistanceMm;
   out << fmt::format("screen angle at the eye: {:.6g} x {:.6g} deg\n",
-                     2.0 * std::atan(m.widthMm / 2.0 / d) * kDegPerRad,
-                     2.0 * std::atan(m.heightMm / 2.0 / d) * kDegPerRad);
+                     viewing.screenAngleRad.x * kDegPerRad, viewing.screenAngleRad.y * kDegPerRad);
   out << fmt::format("pixel angle at the eye (centre): {:.6g} arcmin\n",
-                     2.0 * std::atan(pitchX / 2.0 / d) * kDegPerRad * 60.0);
+                     viewing.centrePixelAngleRad * kDegPerRad * 60.0);
 }
 
 void printLightField(const pr::LightFieldDisplay& lf, std::ostream& out) {
@@ -181,7 +175,7 @@ int runProject(Args& args, Streams& io) {
 
 int runAnalytics(Args& args, Streams& io) {
   const bool json = args.flag("json");
-  const double wanted = args.number("point-size-mm").value_or(kDefaultWantedPointSizeMm);
+  const double wanted = args.number("point-size-mm").value_or(rd::kStudyWantedPointSizeMm);
   const auto plotDir = args.option("plot");
   if (plotDir && frontEnds().writeChart == nullptr) {
     args.fail(builtWithoutGui("--plot"));
@@ -200,19 +194,10 @@ int runAnalytics(Args& args, Streams& io) {
   args.finish();
   const pr::DisplayDescription d = pr::loadDisplay(file);
   const pr::LightFieldDisplay& lf = needLightField(args, d);
-  const auto outOfRange =
-      box ? rd::projectorsOutOfRange(lf, *box) : std::vector<rd::ProjectorRange>{};
-
-  const double n = rd::closestViewingDistanceMm(lf);
-  const rd::DepthBudget budget = rd::depthBudget(lf, wanted);
-  // Viewers must be in front of the extreme point at z = D.
-  std::vector<double> zs;
-  for (double z : kGridViewerZMm) {
-    if (z > budget.depthMm) {
-      zs.push_back(z);
-    }
-  }
-  const rd::DistortionGrid grid = rd::distortionGrid(lf, budget, kGridViewerYMm, zs);
+  const rd::AnalyticsTables tables = rd::analyticsTables(lf, wanted, box);
+  const double n = tables.closestViewingDistanceMm;
+  const rd::DistortionGrid& grid = tables.grid;
+  const rd::DepthBudget& budget = grid.budget;
   const rd::ViewerDistortion& worst = grid.largest();
   if (plotDir) {
     // Plots first, so a plotting failure leaves nothing printed as if it had worked.
@@ -232,10 +217,9 @@ int runAnalytics(Args& args, Streams& io) {
     out += fmt::format("  \"display\": {},\n", jsonString(d.name()));
     out += fmt::format("  \"closest_viewing_distance_mm\": {},\n", num(n));
     out += "  \"point_size\": [";
-    for (std::size_t i = 0; i < kPointSizeDepthsMm.size(); ++i) {
-      out +=
-          fmt::format("{}{{\"depth_mm\": {}, \"point_size_mm\": {}}}", i == 0 ? "" : ", ",
-                      num(kPointSizeDepthsMm[i]), num(rd::pointSizeMm(lf, kPointSizeDepthsMm[i])));
+    for (std::size_t i = 0; i < tables.pointSizes.size(); ++i) {
+      out += fmt::format("{}{{\"depth_mm\": {}, \"point_size_mm\": {}}}", i == 0 ? "" : ", ",
+                         num(tables.pointSizes[i].depthMm), num(tables.pointSizes[i].pointSizeMm));
     }
     out += "],\n";
     out +=
@@ -271,7 +255,8 @@ int runAnalytics(Args& args, Streams& io) {
                        num(worst.angleRad * kDegPerRad));
     out += box ? "  },\n" : "  }\n";
     if (box) {
-      out += fmt::format("  \"projectors_out_of_range\": {}\n", outOfRangeJson(outOfRange));
+      out += fmt::format("  \"projectors_out_of_range\": {}\n",
+                         rd::projectorIdsJson(*tables.outOfRange));
     }
     out += "}\n";
     io.out << out;
@@ -282,8 +267,8 @@ int runAnalytics(Args& args, Streams& io) {
   io.out << fmt::format("closest viewing distance N: {:.6g} mm\n", n);
   io.out << "point size over depth (either side of the screen):\n";
   io.out << "  depth_mm  point_size_mm\n";
-  for (double z : kPointSizeDepthsMm) {
-    io.out << fmt::format("  {:>8.6g}  {:.6g}\n", z, rd::pointSizeMm(lf, z));
+  for (const rd::PointSizeAtDepth& row : tables.pointSizes) {
+    io.out << fmt::format("  {:>8.6g}  {:.6g}\n", row.depthMm, row.pointSizeMm);
   }
   io.out << fmt::format("depth budget for a point size of {:.6g} mm: D = {:.6g} mm, usable height "
                         "H = {:.6g} mm\n",
@@ -310,7 +295,7 @@ int runAnalytics(Args& args, Streams& io) {
   if (box) {
     io.out << fmt::format("box ({}, {}, {}) .. ({}, {}, {}) mm: {}\n", box->minMm.x, box->minMm.y,
                           box->minMm.z, box->maxMm.x, box->maxMm.y, box->maxMm.z,
-                          outOfRangeLine(outOfRange));
+                          outOfRangeLine(*tables.outOfRange));
   }
   return 0;
 }

@@ -2,18 +2,19 @@
 
 #include "command_list.hpp"
 
-#include "depthcue/core/atomic_file.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/protocols/display_description.hpp"
 #include "depthcue/renderer/display_analytics.hpp"
 #include "depthcue/renderer/display_renderer.hpp"
+#include "depthcue/renderer/distortion_test.hpp"
+#include "depthcue/renderer/frame_images.hpp"
 #include "depthcue/renderer/gl_context.hpp"
-#include "depthcue/renderer/light_field_projection.hpp"
 #include "depthcue/renderer/light_field_simulator.hpp"
+#include "depthcue/renderer/scene_rendering.hpp"
+#include "depthcue/renderer/simulated_eyes.hpp"
 #include "depthcue/stimuli/digest.hpp"
 #include "depthcue/stimuli/scene_json.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
@@ -76,33 +77,6 @@ fs::path requireOutDir(Args& args) {
   return *out;
 }
 
-void writeViews(const fs::path& dir, const renderer::LightFieldFrame& frame) {
-  fs::create_directories(dir / "views");
-  fs::create_directories(dir / "framelets");
-  for (std::size_t p = 0; p < frame.views.size(); ++p) {
-    renderer::writePng(dir / "views" / fmt::format("view_{:03d}.png", p), frame.views[p]);
-  }
-  for (std::size_t f = 0; f < frame.framelets.size(); ++f) {
-    renderer::writePng(dir / "framelets" / fmt::format("framelet_{}.png", f), frame.framelets[f]);
-  }
-}
-
-std::string jsonEscape(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-    }
-    out += c;
-  }
-  return out;
-}
-
-std::string glInfoJson(const renderer::GlInfo& info) {
-  return fmt::format("{{\"vendor\": \"{}\", \"renderer\": \"{}\", \"version\": \"{}\"}}",
-                     jsonEscape(info.vendor), jsonEscape(info.renderer), jsonEscape(info.version));
-}
-
 int runRenderScene(Args& args, Streams& io) {
   const auto displayPath = args.option("display");
   const auto scenePath = args.option("scene");
@@ -132,46 +106,18 @@ int runRenderScene(Args& args, Streams& io) {
         *scenePath, loaded.volumesWithoutVoxels));
   }
   renderer::GlContext context;
-  std::vector<std::string> files;
-  std::string rangeJson; // light field only: the projectors that cannot hold the scene
-  if (const auto* lightField = display.lightField()) {
-    const auto box = renderer::sceneBoundingBox(loaded.scene);
-    const auto outOfRange = box ? renderer::projectorsOutOfRange(*lightField, *box)
-                                : std::vector<renderer::ProjectorRange>{};
-    rangeJson = fmt::format(",\n  \"projectorsOutOfRange\": {}", outOfRangeJson(outOfRange));
-    const auto frame = renderer::renderLightField(*lightField, loaded.scene, options);
-    writeViews(out, frame);
-    const glm::dvec3 eye(0.0, lightField->viewer.yMm, lightField->viewer.zMm);
-    renderer::writePng(
-        out / "simulated_design_viewer.png",
-        renderer::toImage8(renderer::simulateLightFieldView(*lightField, frame.views, eye)));
-    files = {"views/view_000.png ...", "framelets/framelet_0.png ...",
-             "simulated_design_viewer.png"};
+  const renderer::SceneRendering rendering =
+      renderer::renderSceneThrough(display, loaded.scene, options);
+  renderer::writeFrameImages(display, rendering.frame, out);
+  if (rendering.frame.lightField) {
     io.out << fmt::format("{} views, {} framelets, simulated design-viewer image\n{}\n",
-                          frame.views.size(), frame.framelets.size(), outOfRangeLine(outOfRange));
-  } else if (const auto* monitor = display.monitor2d()) {
-    renderer::writePng(out / "monitor.png",
-                       renderer::renderMonitor(*monitor, loaded.scene, options));
-    files = {"monitor.png"};
-  } else if (const auto* stereo = display.stereoMonitor()) {
-    const auto frame = renderer::renderStereo(*stereo, loaded.scene, options);
-    renderer::writePng(out / "left.png", frame.left);
-    renderer::writePng(out / "right.png", frame.right);
-    renderer::writePng(out / "composed.png", frame.composed);
-    files = {"left.png", "right.png", "composed.png"};
+                          rendering.frame.lightField->views.size(),
+                          rendering.frame.lightField->framelets.size(),
+                          outOfRangeLine(*rendering.outOfRange));
   }
   const std::string digest = stimuli::digestHex(stimuli::sceneDigest(loaded.scene));
-  std::string fileList;
-  for (const auto& f : files) {
-    fileList += fmt::format("{}\"{}\"", fileList.empty() ? "" : ", ", f);
-  }
-  // The manifest goes last: a folder with a manifest holds a complete rendering.
-  depthcue::writeFileAtomically(
-      out / "manifest.json",
-      fmt::format("{{\n  \"display\": \"{}\",\n  \"scene\": \"{}\",\n  \"digest\": \"{}\",\n"
-                  "  \"digest_verified\": {},\n  \"gl\": {},\n  \"files\": [{}]{}\n}}\n",
-                  jsonEscape(display.sourceName()), jsonEscape(*scenePath), digest,
-                  loaded.digestVerified, glInfoJson(context.info()), fileList, rangeJson));
+  renderer::writeSceneManifest(display, rendering,
+                               {*scenePath, digest, loaded.digestVerified, context.info()}, out);
   io.out << fmt::format("digest {}\nwrote {}\n", digest, out.string());
   return 0;
 }
@@ -187,14 +133,6 @@ std::string outOfRangeLine(const std::vector<renderer::ProjectorRange>& outOfRan
     ids += fmt::format("{}{}", ids.empty() ? "" : ", ", r.projector);
   }
   return fmt::format("projectors out of range: {} (ids {})", outOfRange.size(), ids);
-}
-
-std::string outOfRangeJson(const std::vector<renderer::ProjectorRange>& outOfRange) {
-  std::string ids;
-  for (const auto& r : outOfRange) {
-    ids += fmt::format("{}{}", ids.empty() ? "" : ", ", r.projector);
-  }
-  return "[" + ids + "]";
 }
 
 int runDisplaySimulate(Args& args, Streams& io) {
@@ -238,19 +176,10 @@ int runDisplaySimulate(Args& args, Streams& io) {
     io.out << fmt::format("wrote {} (eye at {}, {}, {} mm)\n", out.string(), eye.x, eye.y, eye.z);
     return 0;
   }
-  const glm::dvec3 left = eye - glm::dvec3(0.5 * *separation, 0.0, 0.0);
-  const glm::dvec3 right = eye + glm::dvec3(0.5 * *separation, 0.0, 0.0);
-  const auto leftImage =
-      renderer::toImage8(renderer::simulateLightFieldView(lightField, frame.views, left, sim));
-  const auto rightImage =
-      renderer::toImage8(renderer::simulateLightFieldView(lightField, frame.views, right, sim));
-  const fs::path stem = out.parent_path() / out.stem();
-  renderer::writePng(stem.string() + "-left.png", leftImage);
-  renderer::writePng(stem.string() + "-right.png", rightImage);
-  renderer::writePng(out, renderer::composeStereo(leftImage, rightImage,
-                                                  protocols::StereoOutput::AnaglyphRedCyan));
-  io.out << fmt::format("wrote {}-left.png, {}-right.png and the anaglyph {}\n", stem.string(),
-                        stem.string(), out.string());
+  const auto files = renderer::writeEyePair(
+      renderer::simulateEyePair(lightField, frame.views, eye, *separation, sim), out);
+  io.out << fmt::format("wrote {}, {} and the anaglyph {}\n", files.left.string(),
+                        files.right.string(), files.anaglyph.string());
   return 0;
 }
 
@@ -274,50 +203,16 @@ int runDisplayDistortionTest(Args& args, Streams& io) {
   }
   const protocols::DisplayDescription display = protocols::loadDisplay(file);
   const auto& design = requireLightField(display, args);
-  for (std::size_t p = 0; p < design.projectors.size(); ++p) {
-    const auto params = renderer::lightFieldProjectionParams(design, static_cast<int>(p));
-    if (!renderer::isProjectable(params, glm::dvec3(0.0, 0.0, depthMm))) {
-      args.fail(fmt::format("--depth-mm {}: projector {} cannot project that depth (it must lie "
-                            "between the emitter at z = {} mm and the design viewer at z = {} mm)",
-                            depthMm, p, params.emitterMm.z, design.viewer.zMm));
-    }
+  if (const auto unable = renderer::firstProjectorUnableToProject(design, depthMm)) {
+    args.fail(fmt::format("--depth-mm {}: projector {} cannot project that depth (it must lie "
+                          "between the emitter at z = {} mm and the design viewer at z = {} mm)",
+                          depthMm, unable->projector, unable->emitterZMm, design.viewer.zMm));
   }
-  // The same front face drawn twice: white through the display as described (vertical from
-  // the design viewer), yellow through a copy whose design viewer is the given position.
-  auto frontFace = [&](const glm::vec4& colour) {
-    stimuli::Scene scene;
-    scene.kind = "distortion-test";
-    stimuli::Polyline square;
-    const double h = 0.5 * cubeMm;
-    square.pointsMm = {{-h, -h, depthMm}, {h, -h, depthMm}, {h, h, depthMm}, {-h, h, depthMm}};
-    square.closed = true;
-    square.colour = colour;
-    scene.polylines.push_back(square);
-    return scene;
-  };
-  protocols::LightFieldDisplay moved = design;
-  moved.viewer.yMm = yz[0];
-  moved.viewer.zMm = yz[1];
+  const renderer::DistortionTestSetup setup{yz[0], yz[1], cubeMm, depthMm};
   renderer::GlContext context;
-  const auto white = renderer::renderLightField(design, frontFace({1, 1, 1, 1}));
-  const auto yellow = renderer::renderLightField(moved, frontFace({1, 1, 0, 1}));
-  renderer::LightFieldFrame combined = white;
-  for (std::size_t p = 0; p < combined.views.size(); ++p) {
-    auto& pixels = combined.views[p].pixels;
-    const auto& other = yellow.views[p].pixels;
-    for (std::size_t i = 0; i < pixels.size(); ++i) {
-      pixels[i] = std::max(pixels[i], other[i]);
-    }
-  }
-  combined.framelets = renderer::packFramelets(combined.views, renderer::frameletLayoutOf(design));
-  writeViews(out, combined);
-  const glm::dvec3 eye(0.0, yz[0], yz[1]);
-  renderer::writePng(
-      out / "simulated_viewer.png",
-      renderer::toImage8(renderer::simulateLightFieldView(design, combined.views, eye)));
-  // The numbers behind the picture: the error at the top corners of the face.
-  const auto distortion =
-      renderer::fixedViewerDistortion(design.viewer, yz[0], yz[1], 0.5 * cubeMm, depthMm);
+  const renderer::DistortionTest test = renderer::renderDistortionTest(design, setup);
+  renderer::writeDistortionTest(design, setup, test, out);
+  const renderer::ViewerDistortion& distortion = test.topEdge;
   io.out << fmt::format("viewer at y {} mm, z {} mm; design viewer at y {} mm, z {} mm\n", yz[0],
                         yz[1], design.viewer.yMm, design.viewer.zMm);
   io.out << fmt::format("top edge of the face: screen error {:.3f} mm, angle {:.4f} deg\n",

@@ -14,10 +14,9 @@ namespace depthcue::app {
 int runDisplaySimulate(Args& args, Streams& io);
 int runDisplayDistortionTest(Args& args, Streams& io);
 
-// "projectors out of range: 3 (ids 0, 1, 95)" or "projectors out of range: none".
+// "projectors out of range: 3 (ids 0, 1, 95)" or "projectors out of range: none"; as JSON:
+// renderer::projectorIdsJson.
 std::string outOfRangeLine(const std::vector<renderer::ProjectorRange>& outOfRange);
-// The same as a JSON value: [0, 1, 95], or [] for none.
-std::string outOfRangeJson(const std::vector<renderer::ProjectorRange>& outOfRange);
 
 extern const char* const kDisplaySimulateUsage;
 extern const char* const kDisplayDistortionTestUsage;

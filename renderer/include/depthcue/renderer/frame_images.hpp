@@ -30,4 +30,9 @@ std::vector<std::string> writeFrameImages(const protocols::DisplayDescription& d
                                           const PresentedFrame& frame,
                                           const std::filesystem::path& directory);
 
+// A light field frame's views/ (view_000.png, ...) and framelets/ (framelet_0.png, ...) under
+// `directory`, which must exist. Returns the files written, relative to `directory`.
+std::vector<std::string> writeLightFieldViews(const LightFieldFrame& frame,
+                                              const std::filesystem::path& directory);
+
 } // namespace depthcue::renderer
