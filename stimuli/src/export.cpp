@@ -129,4 +129,24 @@ std::string branchesJson(const BranchStructure& structure, const BranchParams& p
   return out;
 }
 
+namespace {
+
+std::string rectangleJson(const Rectangle& r) {
+  return fmt::format("{{\"centreMm\": [{}, {}, {}], \"widthMm\": {}, \"heightMm\": {}}}",
+                     r.centreMm.x, r.centreMm.y, r.centreMm.z, r.widthMm, r.heightMm);
+}
+
+} // namespace
+
+std::string rectanglePairJson(const RectanglePair& pair, const RectanglePairParams& params) {
+  return fmt::format("{{\n  \"kind\": \"rectangles\",\n  \"digest\": \"{}\",\n"
+                     "  \"seed\": {},\n  \"front\": \"{}\",\n  \"compensated\": {},\n"
+                     "  \"frontWidthMm\": {},\n  \"backWidthMm\": {},\n  \"gapMm\": {},\n"
+                     "  \"left\": {},\n  \"right\": {}\n}}\n",
+                     digestHex(sceneDigest(pair.scene)), params.seed, sideName(pair.frontSide),
+                     params.compensateSize, pair.frontWidthMm, pair.backWidthMm, pair.gapMm,
+                     rectangleJson(pair.scene.rectangles[0]),
+                     rectangleJson(pair.scene.rectangles[1]));
+}
+
 } // namespace depthcue::stimuli

@@ -37,4 +37,10 @@ VolumeData loadVolume(const std::filesystem::path& path) {
   return loadVolumeFile(path).volume;
 }
 
+std::size_t voxelMemoryBytes(const VolumeData& volume) {
+  const VoxelType type = volume.type();
+  const std::size_t bytes = type == VoxelType::UInt8 ? 1 : (type == VoxelType::UInt16 ? 2 : 4);
+  return volume.voxelCount() * bytes;
+}
+
 } // namespace depthcue::stimuli

@@ -7,65 +7,16 @@
 #include "depthcue/protocols/display_description.hpp"
 #include "depthcue/protocols/transfer_function_xml.hpp"
 #include "depthcue/renderer/gl_context.hpp"
+#include "depthcue/renderer/raycast_workload.hpp"
+#include "depthcue/stimuli/nested_shells_volume.hpp"
 #include "depthcue/stimuli/volume_loader.hpp"
 
-#include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <fmt/format.h>
-#include <glm/gtc/matrix_transform.hpp>
 #include <ostream>
 
 namespace depthcue::app::raycastbench {
 
 using namespace depthcue::renderer;
-
-namespace {
-
-constexpr double kDesktopFovDeg = 30.0;
-constexpr double kDesktopPixelMm = 0.25;
-
-// Box entry/exit of a world-space ray (slab test in box coordinates), length in mm.
-double chordMm(const glm::dmat4& worldToBox, const glm::dvec3& o, const glm::dvec3& d, double tMin,
-               double tMax) {
-  const glm::dvec3 ob(worldToBox * glm::dvec4(o, 1.0));
-  const glm::dvec3 db(glm::dmat3(worldToBox) * d);
-  double t0 = tMin;
-  double t1 = tMax;
-  for (int a = 0; a < 3; ++a) {
-    if (std::abs(db[a]) < 1e-300) {
-      if (ob[a] < 0.0 || ob[a] > 1.0) {
-        return 0.0;
-      }
-      continue;
-    }
-    double ta = -ob[a] / db[a];
-    double tb = (1.0 - ob[a]) / db[a];
-    if (ta > tb) {
-      std::swap(ta, tb);
-    }
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-  }
-  return t1 > t0 ? t1 - t0 : 0.0;
-}
-
-void countRays(Measurement& m, double chord, double stepMm) {
-  m.rays += 1.0;
-  if (chord > 0.0) {
-    m.boxRays += 1.0;
-    m.nominalSamples += std::ceil(chord / stepMm);
-  }
-}
-
-void scaleToHeight(stimuli::VolumeInstance& instance, double heightMm) {
-  const glm::dvec3 extent = instance.volume.extentMm();
-  const double scale = 0.8 * heightMm / std::max({extent.x, extent.y, extent.z});
-  instance.volume.spacingMm *= scale;
-  instance.centreMm = glm::dvec3(0.0);
-}
-
-} // namespace
 
 stimuli::VolumeInstance loadBenchVolume(const std::string& spec) {
   stimuli::VolumeInstance instance;
@@ -76,26 +27,7 @@ stimuli::VolumeInstance loadBenchVolume(const std::string& spec) {
       throw UsageError(fmt::format(
           "depthcue bench: --volume '{}': expected generated:N with N in [8, 1024]", spec));
     }
-    // Nested shells with a soft core: most voxels empty, like a scan in air.
-    auto& v = instance.volume;
-    const auto n = static_cast<int>(*parsed);
-    v.dims = glm::uvec3(static_cast<unsigned>(n));
-    std::vector<std::uint8_t> voxels(v.voxelCount(), 0);
-    std::size_t i = 0;
-    for (int z = 0; z < n; ++z) {
-      for (int y = 0; y < n; ++y) {
-        for (int x = 0; x < n; ++x, ++i) {
-          const glm::dvec3 p = (glm::dvec3(x, y, z) + 0.5) / static_cast<double>(n) - 0.5;
-          const double r = glm::length(p * glm::dvec3(1.0, 1.2, 1.4));
-          const double shell = std::exp(-std::pow((r - 0.38) / 0.02, 2.0));
-          const double core =
-              r < 0.3 ? 0.35 + 0.15 * std::sin(40.0 * p.x) * std::sin(30.0 * p.y) : 0.0;
-          voxels[i] =
-              static_cast<std::uint8_t>(std::clamp(255.0 * std::max(shell, core), 0.0, 255.0));
-        }
-      }
-    }
-    v.voxels = std::move(voxels);
+    instance.volume = stimuli::nestedShellsVolume(static_cast<int>(*parsed));
     return instance;
   }
   instance.volume = stimuli::loadVolume(spec);
@@ -133,14 +65,8 @@ Measurement measure(const std::string& display, stimuli::VolumeInstance instance
       throw UsageError(
           fmt::format("depthcue bench: --display '{}': expected desktop:WxH", display));
     }
-    protocols::MonitorDisplay monitor;
-    monitor.widthPx = w;
-    monitor.heightPx = h;
-    monitor.widthMm = w * kDesktopPixelMm;
-    monitor.heightMm = h * kDesktopPixelMm;
-    monitor.viewingDistanceMm =
-        monitor.heightMm / 2.0 / std::tan(glm::radians(kDesktopFovDeg / 2.0));
-    scaleToHeight(instance, monitor.heightMm);
+    const protocols::MonitorDisplay monitor = benchDesktopMonitor(w, h);
+    fitVolumeToScreenHeight(instance, monitor.heightMm);
     const CameraMatrices camera = monitorCamera(monitor, {}, {10.0, 100000.0});
     raycaster.setVolume(instance);
     raycaster.setTransferFunction(function);
@@ -151,19 +77,7 @@ Measurement measure(const std::string& display, stimuli::VolumeInstance instance
       raycaster.drawCamera(camera, {0, 0, w, h}, frame, 0);
       glFinish();
     });
-    const glm::dmat4 worldToBox = glm::inverse(volumeBoxToWorld(instance, 0.0));
-    const glm::dmat4 inv = glm::inverse(camera.projection * camera.view);
-    for (int py = 0; py < h; ++py) {
-      for (int px = 0; px < w; ++px) {
-        const glm::dvec2 ndc((px + 0.5) / w * 2.0 - 1.0, (py + 0.5) / h * 2.0 - 1.0);
-        const glm::dvec4 n = inv * glm::dvec4(ndc, -1.0, 1.0);
-        const glm::dvec4 f = inv * glm::dvec4(ndc, 1.0, 1.0);
-        const glm::dvec3 o = glm::dvec3(n) / n.w;
-        const glm::dvec3 far = glm::dvec3(f) / f.w;
-        countRays(m, chordMm(worldToBox, o, glm::normalize(far - o), 0.0, glm::length(far - o)),
-                  raycaster.stepMm());
-      }
-    }
+    m.workload = monitorRayWorkload(camera, w, h, instance, raycaster.stepMm());
     const glm::dvec3 s = instance.volume.spacingMm;
     m.description = fmt::format("desktop {}x{}, perspective, vertical field of view {} deg", w, h,
                                 kDesktopFovDeg);
@@ -181,27 +95,13 @@ Measurement measure(const std::string& display, stimuli::VolumeInstance instance
                     "file or desktop:WxH (this file is a {})",
                     display, protocols::displayKindName(description.kind())));
   }
-  scaleToHeight(instance, lightField->screenHeightMm);
+  fitVolumeToScreenHeight(instance, lightField->screenHeightMm);
   raycaster.setVolume(instance);
   raycaster.setTransferFunction(function);
   raycaster.setOptions(options);
   VolumeLightFieldRenderer renderer(*lightField);
   m.timing = timeRuns(frames, [&] { renderer.draw(raycaster, frame); });
-  const glm::dmat4 worldToBox = glm::inverse(volumeBoxToWorld(instance, 0.0));
-  for (int p = 0; p < renderer.projectorCount(); ++p) {
-    const auto params = lightFieldProjectionParams(*lightField, p);
-    for (int py = 0; py < params.heightPx; ++py) {
-      for (int px = 0; px < params.widthPx; ++px) {
-        const glm::dvec2 ndc((px + 0.5) / params.widthPx * 2.0 - 1.0,
-                             (py + 0.5) / params.heightPx * 2.0 - 1.0);
-        const LightFieldRay ray = lightFieldRay(params, screenPointFromNdc(params, ndc));
-        const double tMin = params.viewerYZMm.y / ray.direction.z;
-        const double tMax = params.emitterMm.z / ray.direction.z;
-        countRays(m, chordMm(worldToBox, ray.originMm, ray.direction, tMin, tMax),
-                  raycaster.stepMm());
-      }
-    }
-  }
+  m.workload = lightFieldRayWorkload(*lightField, instance, raycaster.stepMm());
   m.description = fmt::format("light field '{}', {} views of {}x{}", description.name(),
                               renderer.projectorCount(), renderer.layout().viewWidthPx,
                               renderer.layout().viewHeightPx);
@@ -286,10 +186,10 @@ int runRaycastBench(Args& args, Streams& io) {
                         m.timing.medianMs(), m.timing.minMs(), m.timing.maxMs(),
                         m.timing.runsMs.size());
   io.out << fmt::format("rays/s: {:.4g} ({:.0f} rays/frame, {:.0f} entering the volume)\n",
-                        m.rays / seconds, m.rays, m.boxRays);
+                        m.workload.rays / seconds, m.workload.rays, m.workload.boxRays);
   io.out << fmt::format("samples/s: {:.4g} nominal (chord / step, before empty-space skipping "
                         "and early termination; {:.4g} per frame)\n",
-                        m.nominalSamples / seconds, m.nominalSamples);
+                        m.workload.nominalSamples / seconds, m.workload.nominalSamples);
   if (!m.vtkSetup.empty()) {
     io.out << m.vtkSetup << "\n";
   }

@@ -5,6 +5,7 @@
 // measurement with its ray and sample counts.
 
 #include "depthcue/app/bench_support.hpp"
+#include "depthcue/renderer/raycast_workload.hpp"
 #include "depthcue/renderer/volume_display.hpp"
 
 #include <optional>
@@ -19,11 +20,9 @@ renderer::TransferFunction benchTransferFunction(const std::optional<std::string
 
 struct Measurement {
   Timing timing;
-  double rays = 0.0;           // rays cast per frame (one per pixel of every view)
-  double boxRays = 0.0;        // of those, rays that enter the volume's box
-  double nominalSamples = 0.0; // Σ chord / step over box rays (before skipping, termination)
-  std::string description;     // display and framing
-  std::string vtkSetup;        // the framing in the form scripts/compare-vtk.py reads
+  renderer::RayWorkload workload; // rays, box rays and nominal samples per frame
+  std::string description;        // display and framing
+  std::string vtkSetup;           // the framing in the form scripts/compare-vtk.py reads
 };
 
 // Times `frames` frames (after one warm-up) of `instance` on "desktop:WxH" or a display file.

@@ -27,12 +27,7 @@ int runVolumesBench(Args& args, Streams& io) {
     }
     const stimuli::LoadedVolume volume = stimuli::loadVolumeFile(file);
     const Timing t = timeRuns(9, [&] { sink += stimuli::loadVolume(file).voxelCount(); });
-    const double megabytes =
-        static_cast<double>(volume.volume.voxelCount()) *
-        (volume.volume.type() == stimuli::VoxelType::UInt8
-             ? 1.0
-             : (volume.volume.type() == stimuli::VoxelType::UInt16 ? 2.0 : 4.0)) /
-        1e6;
+    const double megabytes = static_cast<double>(stimuli::voxelMemoryBytes(volume.volume)) / 1e6;
     const std::string dims =
         fmt::format("{}x{}x{}", volume.volume.dims.x, volume.volume.dims.y, volume.volume.dims.z);
     io.out << fmt::format("{:<20} {:<12} {:<6} median {:8.3f} ms  (min {:.3f}, max {:.3f}, "

@@ -154,17 +154,7 @@ int runRectangles(Args& args, Streams& io) {
     // The full scene, for `depthcue render-scene`.
     depthcue::writeFileAtomically(*sceneOut, sceneJson(pair.scene));
   }
-  const auto rect = [](const Rectangle& r) {
-    return fmt::format("{{\"centreMm\": [{}, {}, {}], \"widthMm\": {}, \"heightMm\": {}}}",
-                       r.centreMm.x, r.centreMm.y, r.centreMm.z, r.widthMm, r.heightMm);
-  };
-  io.out << fmt::format("{{\n  \"kind\": \"rectangles\",\n  \"digest\": \"{}\",\n"
-                        "  \"seed\": {},\n  \"front\": \"{}\",\n  \"compensated\": {},\n"
-                        "  \"frontWidthMm\": {},\n  \"backWidthMm\": {},\n  \"gapMm\": {},\n"
-                        "  \"left\": {},\n  \"right\": {}\n}}\n",
-                        digestHex(sceneDigest(pair.scene)), params.seed, sideName(pair.frontSide),
-                        params.compensateSize, pair.frontWidthMm, pair.backWidthMm, pair.gapMm,
-                        rect(pair.scene.rectangles[0]), rect(pair.scene.rectangles[1]));
+  io.out << rectanglePairJson(pair, params);
   return 0;
 }
 

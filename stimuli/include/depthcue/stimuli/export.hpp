@@ -5,6 +5,7 @@
 // never leaves a half-written file under the final name. The scene JSON: scene_json.hpp.
 
 #include "depthcue/stimuli/branch_structure.hpp"
+#include "depthcue/stimuli/rectangle_pair.hpp"
 #include "depthcue/stimuli/scene.hpp"
 
 #include <filesystem>
@@ -27,5 +28,9 @@ void writeRawInf(const std::filesystem::path& rawPath, const VolumeData& volume)
 // parameters and the digest of the scene it produces.
 std::string branchesJson(const BranchStructure& structure, const BranchParams& params,
                          std::uint64_t digest);
+
+// JSON of a rectangle pair (`depthcue stimulus rectangles`): digest, seed, front side, whether
+// the size was compensated, the widths and gap, and both rectangles (numbers in mm).
+std::string rectanglePairJson(const RectanglePair& pair, const RectanglePairParams& params);
 
 } // namespace depthcue::stimuli

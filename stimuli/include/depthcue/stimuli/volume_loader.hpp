@@ -50,6 +50,9 @@ inline constexpr std::uint64_t kMaxVolumeVoxels = std::uint64_t{1} << 34;
 VolumeData loadVolume(const std::filesystem::path& path);
 LoadedVolume loadVolumeFile(const std::filesystem::path& path);
 
+// What the loaded voxels take in memory: the voxel count times 1, 2 or 4 bytes by type.
+std::size_t voxelMemoryBytes(const VolumeData& volume);
+
 // NRRD, attached or detached; dimension 3; spacing from `spacings` or the lengths of the
 // `space directions` vectors (1 mm where neither is given or a spacing is nan), converted to
 // mm from `space units`/`units` (mm, cm, m, um).
