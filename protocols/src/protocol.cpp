@@ -104,6 +104,14 @@ DisplayDescription applyOverrides(const XmlElement& e, const DisplayOverrides& o
 
 // --- conditions -------------------------------------------------------------------------------
 
+std::size_t conditionCount(const std::vector<Factor>& factors) {
+  std::size_t n = 1;
+  for (const Factor& f : factors) {
+    n *= f.levels.size();
+  }
+  return n;
+}
+
 std::vector<Factor> parseConditions(const XmlElement& e) {
   e.expectAttributes({});
   e.expectChildren({"factor"});
@@ -137,17 +145,18 @@ std::vector<Factor> parseConditions(const XmlElement& e) {
     if (factor.levels.empty()) {
       f.fail(fmt::format("factor '{}' needs at least one <level>", factor.name));
     }
+    // Checked before multiplying: both factors of the product stay small enough for 64 bits
+    // (conditions so far <= kMaxConditions, levels <= the file's size).
+    const std::size_t before = conditionCount(factors);
+    if (factor.levels.size() > kMaxConditions / before) {
+      f.fail(fmt::format("with factor '{}' ({} levels) the protocol has {} conditions, more than "
+                         "the {} a protocol may have",
+                         factor.name, factor.levels.size(), before * factor.levels.size(),
+                         kMaxConditions));
+    }
     factors.push_back(std::move(factor));
   }
   return factors;
-}
-
-std::size_t conditionCount(const std::vector<Factor>& factors) {
-  std::size_t n = 1;
-  for (const Factor& f : factors) {
-    n *= f.levels.size();
-  }
-  return n;
 }
 
 // "factor=level, factor=level" naming every factor once → condition index (last factor fastest).
@@ -199,6 +208,43 @@ std::size_t parseConditionSelector(const XmlElement& e, const std::vector<Factor
 }
 
 // --- design -----------------------------------------------------------------------------------
+
+// The session's trial count within kMaxSessionTrials, refused at the element that passes it:
+// the design's repetitions, the adaptive track that adds the most, or the practice.
+void checkSessionTrials(const Protocol::Data& d, const XmlElement* design,
+                        const XmlElement* adaptive, const std::optional<XmlElement>& practice) {
+  // Every count here is at most kMaxConditions x 100 000 or a sum of a few such: no overflow.
+  std::size_t trials = 0;
+  if (d.design && design != nullptr) {
+    const std::size_t conditions = conditionCount(d.factors);
+    trials = conditions * static_cast<std::size_t>(d.design->repetitions);
+    if (trials > kMaxSessionTrials) {
+      design->failAttribute(
+          "repetitions", fmt::format("{} conditions x {} repetitions are {} trials, more than "
+                                     "the {} a session may have",
+                                     conditions, d.design->repetitions, trials, kMaxSessionTrials));
+    }
+  }
+  if (d.adaptive && adaptive != nullptr) {
+    for (const AdaptiveTrack& track : d.adaptive->tracks) {
+      trials += static_cast<std::size_t>(track.maxTrials());
+      if (trials > kMaxSessionTrials) {
+        adaptive->fail(fmt::format("with track '{}' the tracks' maxTrials add up to {} trials, "
+                                   "more than the {} a session may have",
+                                   track.id(), trials, kMaxSessionTrials));
+      }
+    }
+  }
+  if (d.practice && practice) {
+    const std::size_t all = trials + static_cast<std::size_t>(d.practice->trials);
+    if (all > kMaxSessionTrials) {
+      practice->failAttribute("trials",
+                              fmt::format("{} practice trials make the session {} trials, more "
+                                          "than the {} a session may have",
+                                          d.practice->trials, all, kMaxSessionTrials));
+    }
+  }
+}
 
 Design parseDesign(const XmlElement& e, const std::vector<Factor>& factors) {
   e.expectAttributes({"repetitions", "order", "blocks", "blockBy", "shuffleWithinBlocks"});
@@ -732,6 +778,8 @@ Protocol parseProtocol(std::string xml, std::string sourceName,
     }
     d.practice = p;
   }
+  checkSessionTrials(d, design ? &*design : nullptr, adaptive ? &*adaptive : nullptr,
+                     root.optionalChild("practice"));
 
   if (const auto screens = root.optionalChild("screens")) {
     screens->expectAttributes({"continueKey"});

@@ -314,3 +314,46 @@ TEST_CASE("an adaptive trial specified without its level names the call and the 
   CHECK_THROWS_WITH(controller->specify(plan, plan.trials[0], std::nullopt),
                     "Controller::specify: an adaptive trial needs the level its track chose");
 }
+
+TEST_CASE("every integer parameter of every controller has an upper bound") {
+  // Nothing validate accepts may overflow an int or spin a run: a count without a ceiling
+  // (branches="2147483648", maxLines="1000000000") did both before it had one.
+  for (const ControllerEntry& entry : controllerRegistry()) {
+    const auto controller = entry.make();
+    for (const ParameterInfo& p : controller->parameters()) {
+      if (p.type == ParameterType::Integer) {
+        INFO(entry.info.id << " " << p.name);
+        REQUIRE(p.integerRange.max.has_value());
+        CHECK(*p.integerRange.max <= 1000000);
+        CHECK_THAT(p.rangeText(), Catch::StartsWith("must be in ["));
+      }
+    }
+  }
+}
+
+TEST_CASE("branch counting's counts beyond their range are refused where they are written") {
+  const auto controller = makeController("branch-counting");
+  const auto refusal = [&](const std::string& name, const std::string& value) {
+    const auto protocol = parsed(xmlFor("branch-counting", {{name, value}})
+                                     .display("monitor-2d.xml")
+                                     .drop("conditions")
+                                     .design("1", "sequential")
+                                     .put(cornersFrom0To60()));
+    return messageOf([&] { controller->configure(protocol); });
+  };
+  CHECK(refusal("branches", "2147483648") ==
+        "t.xml:3:5: parameter 'branches': 2147483648 is out of range (must be in [1, 1000])");
+  CHECK(refusal("branches", "1000000000") ==
+        "t.xml:3:5: parameter 'branches': 1000000000 is out of range (must be in [1, 1000])");
+  CHECK(refusal("maxLines", "1000000000") ==
+        "t.xml:3:5: parameter 'maxLines': 1000000000 is out of range (must be in [1, 100])");
+  CHECK(refusal("maxAttemptsPerVertex", "100001") ==
+        "t.xml:3:5: parameter 'maxAttemptsPerVertex': 100001 is out of range (must be in [1, "
+        "100000])");
+  const auto largest = parsed(xmlFor("branch-counting", {{"branches", "1000"}})
+                                  .display("monitor-2d.xml")
+                                  .drop("conditions")
+                                  .design("1", "sequential")
+                                  .put(cornersFrom0To60()));
+  CHECK_NOTHROW(controller->configure(largest)); // the bound itself is allowed
+}

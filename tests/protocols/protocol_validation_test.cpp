@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fmt/format.h>
 #include <string>
 
 using namespace depthcue;
@@ -421,4 +422,60 @@ TEST_CASE("Protocol rule: response and continue keys are Qt key names, Escape ex
   CHECK(p.screens().continueKey == "Space");
   const Protocol q = parsedWith(kDesign, kDesign + R"(<screens continueKey="return"/>)");
   CHECK(q.screens().continueKey == "Return");
+}
+
+namespace {
+
+// <factor name=".."> with `count` levels 1, 2, ... on one line.
+std::string factorOf(const std::string& name, int count) {
+  std::string xml = fmt::format("<factor name=\"{}\">", name);
+  for (int v = 1; v <= count; ++v) {
+    xml += fmt::format("<level value=\"{}\"/>", v);
+  }
+  xml += "</factor>";
+  return xml;
+}
+
+const std::string kFactor =
+    R"(<factor name="depthMm"><level value="50"/><level value="20"/></factor>)";
+
+} // namespace
+
+TEST_CASE("a plan's size is bounded where the protocol asks for it, without wrapping") {
+  // 3 factors of 256 levels: 16.7 million conditions; validate grew past 16 GB before.
+  CHECK(errorWith(kFactor, factorOf("a", 256) + "\n    " + factorOf("b", 256) + "\n    " +
+                               factorOf("c", 256)) ==
+        "p.xml:8:5: element <factor>: with factor 'b' (256 levels) the protocol has 65536 "
+        "conditions, more than the 10000 a protocol may have");
+  // 2^9 x 2^9 x ... x 2^10 is 2^64, which wrapped to 0 conditions (a division by zero
+  // followed); refused at the second factor.
+  std::string wrapping;
+  for (int f = 0; f < 7; ++f) {
+    wrapping += f > 0 ? "\n    " : "";
+    wrapping += factorOf(fmt::format("f{}", f), f < 6 ? 512 : 1024);
+  }
+  CHECK(errorWith(kFactor, wrapping) ==
+        "p.xml:8:5: element <factor>: with factor 'f1' (512 levels) the protocol has 262144 "
+        "conditions, more than the 10000 a protocol may have");
+  CHECK_NOTHROW(parsedWith(kFactor, factorOf("a", 100) + factorOf("b", 100))); // 10 000 exactly
+
+  // Trials: conditions x repetitions, the tracks' maxTrials, then the practice.
+  CHECK(errorWith(kFactor + "\n  </conditions>\n  " + kDesign,
+                  factorOf("a", 100) + factorOf("b", 100) +
+                      "\n  </conditions>\n  <design repetitions=\"11\" order=\"shuffled\"/>") ==
+        "p.xml:9:11: element <design> attribute 'repetitions': 10000 conditions x 11 repetitions "
+        "are 110000 trials, more than the 100000 a session may have");
+  CHECK_NOTHROW(parsedWith(kFactor + "\n  </conditions>\n  " + kDesign,
+                           factorOf("a", 100) + factorOf("b", 100) +
+                               "\n  </conditions>\n  <design repetitions=\"10\" "
+                               "order=\"shuffled\"/>"));
+  const std::string big = sub(kStaircase, R"(maxTrials="40")", R"(maxTrials="60000")");
+  CHECK(errorWith(kDesign, adaptive(big + sub(big, R"(id="s")", R"(id="t")"))) ==
+        "p.xml:9:3: element <adaptive>: with track 't' the tracks' maxTrials add up to 120000 "
+        "trials, more than the 100000 a session may have");
+  const std::string full = sub(kStaircase, R"(maxTrials="40")", R"(maxTrials="100000")");
+  CHECK_NOTHROW(parsedWith(kDesign, adaptive(full)));
+  CHECK(errorWith(kDesign, adaptive(full) + "\n  <practice trials=\"1\" level=\"50\"/>") ==
+        "p.xml:10:13: element <practice> attribute 'trials': 1 practice trials make the session "
+        "100001 trials, more than the 100000 a session may have");
 }

@@ -21,19 +21,24 @@ public:
   BranchCounting()
       : Controller(branchCountingInfo(),
                    {
+                       // Upper bounds: placement grows with branches x lines x attempts
+                       // and every line is checked against all placed ones; the study used
+                       // 20 branches of 1 to 5 lines, and far fewer than these limits find
+                       // no room at the default distance. Unbounded, a protocol could ask
+                       // for 2^31 (an int overflow) or 10^9 (minutes of spinning).
                        {.name = "branches",
                         .type = ParameterType::Integer,
-                        .integerRange = IntegerRange::atLeast(1),
+                        .integerRange = IntegerRange::between(1, 1000),
                         .defaultValue = "20",
                         .description = "number of branches B"},
                        {.name = "minLines",
                         .type = ParameterType::Integer,
-                        .integerRange = IntegerRange::atLeast(1),
+                        .integerRange = IntegerRange::between(1, 100),
                         .defaultValue = "1",
                         .description = "fewest lines per branch"},
                        {.name = "maxLines",
                         .type = ParameterType::Integer,
-                        .integerRange = IntegerRange::atLeast(1),
+                        .integerRange = IntegerRange::between(1, 100),
                         .defaultValue = "5",
                         .description = "most lines per branch (>= minLines)"},
                        {.name = "minDistance",
@@ -42,7 +47,7 @@ public:
                         .description = "least distance between lines, unit-cube units"},
                        {.name = "maxAttemptsPerVertex",
                         .type = ParameterType::Integer,
-                        .integerRange = IntegerRange::atLeast(1),
+                        .integerRange = IntegerRange::between(1, 100000),
                         .defaultValue = "100",
                         .description = "placement retries per vertex"},
                        {.name = "cubeEdgeMm",
@@ -71,7 +76,7 @@ private:
   void doConfigure() override {
     const auto integer = [this](std::string_view name, long long fallback) {
       const protocols::RawParameter* raw = protocol().parameter(name);
-      return raw != nullptr ? raw->integer(IntegerRange::atLeast(1)) : fallback;
+      return raw != nullptr ? raw->integer(IntegerRange::between(1, 100)) : fallback;
     };
     if (integer("minLines", 1) > integer("maxLines", 5)) {
       const protocols::RawParameter* raw = protocol().parameter("maxLines");

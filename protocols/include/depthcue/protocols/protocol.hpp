@@ -28,6 +28,17 @@ namespace depthcue::protocols {
 // The protocol format versions this build reads.
 inline constexpr int kProtocolFormatVersion = 1;
 
+// How large a plan a protocol may ask for. A few kilobytes of XML can name millions of
+// conditions (3 factors of 256 levels: 16.7 million; 7 factors of 512 to 1024 levels: 2^64,
+// which wraps to 0 in a size_t), and the plan, each condition's level names and the results
+// grow with them. 10 000 conditions and 100 000 trials (27 hours at one trial a second) are
+// beyond any session a person sits through; the plan then holds under 10 MB (one small record
+// per trial) and the condition table well under 100 MB. A protocol past either limit is refused
+// where it is read, at the factor, the repetitions, the <adaptive> tracks or the practice that
+// passes it.
+inline constexpr std::size_t kMaxConditions = 10000;
+inline constexpr std::size_t kMaxSessionTrials = 100000;
+
 // One `<parameter name=".." value=".."/>` as written, with the element's position, so the
 // controller that reads it reports "file:line:column: parameter 'baseSizeMm': ...".
 struct RawParameter {
