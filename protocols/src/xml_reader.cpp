@@ -1,5 +1,7 @@
 #include "xml_reader.hpp"
 
+#include "depthcue/core/input_file.hpp"
+
 #include "depthcue/core/parse_number.hpp"
 #include "depthcue/core/text.hpp"
 
@@ -82,16 +84,7 @@ TextPosition LineIndex::position(std::size_t offset) const {
 }
 
 std::string readTextFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw IoError(fmt::format("cannot open: {}", std::strerror(errno)), fileLocation(path));
-  }
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) {
-    throw IoError(fmt::format("cannot read: {}", std::strerror(errno)), fileLocation(path));
-  }
-  return std::move(content).str();
+  return readRegularFile(path, fileLocation(path));
 }
 
 // ---------------------------------------------------------------------------------------------

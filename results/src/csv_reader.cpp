@@ -1,14 +1,14 @@
 #include "depthcue/results/csv_reader.hpp"
 
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/input_file.hpp"
 #include "depthcue/core/quoted_text.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <fmt/format.h>
 #include <memory>
+#include <unordered_map>
 
 namespace depthcue::results {
 
@@ -143,29 +143,30 @@ Table parseCsv(std::string text, std::string fileName) {
   std::vector<std::string_view> headerCells;
   parser.next(headerCells, nullptr);
   std::vector<std::string> columns;
+  // Each name's field number, to find a duplicate in one look-up (the views point into the
+  // buffer, which outlives the map).
+  std::unordered_map<std::string_view, std::size_t> fieldOfName;
+  fieldOfName.reserve(headerCells.size());
   for (std::size_t i = 0; i < headerCells.size(); ++i) {
     const std::string_view name = headerCells[i];
     if (name.empty()) {
       throw InputError(fmt::format("header field {} is empty: every column needs a name", i + 1),
                        parser.recordPlace());
     }
-    for (std::size_t j = 0; j < columns.size(); ++j) {
-      if (columns[j] == name) {
-        throw InputError(
-            fmt::format("duplicate column name {} (also field {})", quotedText(name), j + 1),
-            parser.recordPlace(fmt::format("header field {}", i + 1)));
-      }
+    const auto [found, added] = fieldOfName.emplace(name, i + 1);
+    if (!added) {
+      throw InputError(
+          fmt::format("duplicate column name {} (also field {})", quotedText(name), found->second),
+          parser.recordPlace(fmt::format("header field {}", i + 1)));
     }
     columns.emplace_back(name);
   }
   const std::size_t width = columns.size();
   build.setColumns(columns);
 
-  // One view per cell: reserve from the line count so a large file grows its arrays once.
-  const auto lines = static_cast<std::size_t>(std::count(buffer->begin(), buffer->end(), '\n'));
-  build.cells().reserve((lines + 1) * width);
-  build.origins().reserve(lines + 1);
-
+  // One view per cell, allocated as rows are read: the arrays grow geometrically, and a
+  // reservation from the file's line breaks times the header's width would trust the file
+  // (a wide header over many blank lines asked for terabytes).
   std::vector<std::string_view>& cells = build.cells();
   while (!parser.atEnd()) {
     const std::size_t count = parser.next(cells, &columns);
@@ -193,32 +194,7 @@ Table parseCsv(std::string text, std::string fileName) {
 
 Table readCsvFile(const std::filesystem::path& path) {
   const std::string name = path.string();
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(name.c_str(), "rb"),
-                                                       &std::fclose);
-  if (!file) {
-    throw IoError(fmt::format("cannot open: {}", std::strerror(errno)),
-                  SourceLocation{name, 0, 0, {}});
-  }
-  std::error_code ec;
-  const auto expected = std::filesystem::file_size(path, ec);
-  // Read in one go into a buffer of the expected size plus one byte: a short read then means
-  // end of file without a second, doubled buffer; keep reading in case the file grew.
-  std::string text(ec ? std::size_t{1} << 16 : static_cast<std::size_t>(expected) + 1, '\0');
-  std::size_t have = 0;
-  for (;;) {
-    const std::size_t got = std::fread(text.data() + have, 1, text.size() - have, file.get());
-    have += got;
-    if (have < text.size() || got == 0) {
-      break; // end of file (or an error, checked below)
-    }
-    text.resize(text.size() * 2);
-  }
-  if (std::ferror(file.get())) {
-    throw IoError(fmt::format("cannot read: {}", std::strerror(errno)),
-                  SourceLocation{name, 0, 0, {}});
-  }
-  text.resize(have);
-  return parseCsv(std::move(text), name);
+  return parseCsv(readRegularFile(path, SourceLocation{name, 0, 0, {}}), name);
 }
 
 } // namespace depthcue::results

@@ -1,6 +1,7 @@
 #include "depthcue/stimuli/scene_json.hpp"
 
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/input_file.hpp"
 #include "depthcue/core/json_text.hpp"
 #include "depthcue/stimuli/digest.hpp"
 #include "depthcue/stimuli/volume_loader.hpp"
@@ -30,6 +31,11 @@ public:
     } catch (const json::parse_error& e) {
       throw InputError(fmt::format("not valid JSON: {}", shortMessage(e.what())),
                        SourceLocation{file_, static_cast<int>(lineOf(e.byte)), 0, ""});
+    } catch (const json::exception& e) {
+      // The parser's other errors (out_of_range.406: a number beyond double's range) carry
+      // no place; a second, DOM-less pass learns where the parser stopped.
+      throw InputError(fmt::format("not valid JSON: {}", withoutId(e.what())),
+                       SourceLocation{file_, static_cast<int>(lineOf(failingByte())), 0, ""});
     }
     const json* sceneNode = &root;
     if (root.is_object() && root.contains("scene")) {
@@ -111,6 +117,39 @@ private:
     // "[json.exception.parse_error.101] parse error at line 3, column 1: syntax error ..."
     const auto colon = what.find(": ");
     return colon == std::string::npos ? what : what.substr(colon + 2);
+  }
+
+  // "[json.exception.out_of_range.406] number overflow parsing '1e400'" without the id.
+  static std::string withoutId(const std::string& what) {
+    const auto close = what.find("] ");
+    return close == std::string::npos ? what : what.substr(close + 2);
+  }
+
+  // Where the parser fails on text_, from a SAX pass that builds nothing and is told the
+  // position of the error; 0 (no line) should the text parse after all.
+  std::size_t failingByte() const {
+    struct Locator : nlohmann::json_sax<json> {
+      std::size_t byte = 0;
+      bool null() override { return true; }
+      bool boolean(bool) override { return true; }
+      bool number_integer(number_integer_t) override { return true; }
+      bool number_unsigned(number_unsigned_t) override { return true; }
+      bool number_float(number_float_t, const string_t&) override { return true; }
+      bool string(string_t&) override { return true; }
+      bool binary(binary_t&) override { return true; }
+      bool start_object(std::size_t) override { return true; }
+      bool key(string_t&) override { return true; }
+      bool end_object() override { return true; }
+      bool start_array(std::size_t) override { return true; }
+      bool end_array() override { return true; }
+      bool parse_error(std::size_t position, const std::string&,
+                       const nlohmann::detail::exception&) override {
+        byte = position;
+        return false;
+      }
+    } locator;
+    json::sax_parse(text_, &locator);
+    return locator.byte;
   }
 
   std::size_t lineOf(std::size_t byte) const {
@@ -287,13 +326,9 @@ std::string sceneJson(const Scene& scene) {
 }
 
 LoadedScene readSceneJson(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw IoError(fmt::format("{}: cannot open scene file", path.string()));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return SceneParser(path.string(), text.str()).parse();
+  const SourceLocation where{path.string(), 0, 0, ""};
+  const RegularFile file(path, where, "cannot open scene file");
+  return SceneParser(path.string(), file.readAll(where)).parse();
 }
 
 } // namespace depthcue::stimuli

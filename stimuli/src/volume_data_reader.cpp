@@ -1,5 +1,7 @@
 #include "volume_data_reader.hpp"
 
+#include "depthcue/core/input_file.hpp"
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -50,17 +52,18 @@ std::string valuesNeed(const DataLayout& layout, const DataPiece& piece) {
 
 std::ifstream openPiece(const DataPiece& piece, std::uint64_t& fileSize) {
   std::error_code error;
-  const bool isFile = std::filesystem::is_regular_file(piece.file, error);
-  std::ifstream in;
-  if (isFile) {
-    in.open(piece.file, std::ios::binary);
+  if (!std::filesystem::exists(piece.file, error)) {
+    throw InputError("cannot open: no such file", piece.place);
   }
-  if (!isFile || !in) {
-    const int code = errno;
-    throw InputError(fmt::format("cannot open: {}", isFile ? std::strerror(code) : "no such file"),
-                     piece.place);
+  // Refuses a FIFO or a device without blocking on it (RegularFile opens non-blocking).
+  // std::ifstream cannot adopt the checked descriptor, so it opens the path again: a file
+  // swapped for a FIFO in that moment would still block, a window only a hostile local user
+  // could hit.
+  fileSize = RegularFile(piece.file, piece.place).size();
+  std::ifstream in(piece.file, std::ios::binary);
+  if (!in) {
+    throw InputError(fmt::format("cannot open: {}", std::strerror(errno)), piece.place);
   }
-  fileSize = std::filesystem::file_size(piece.file);
   return in;
 }
 

@@ -91,25 +91,48 @@ std::string applyConversion(const Conversion& c, std::int64_t index) {
 
 } // namespace
 
+std::uint64_t patternFileCount(std::int64_t min, std::int64_t max, std::int64_t step,
+                               const SourceLocation& where) {
+  for (const std::int64_t index : {min, max, step}) {
+    if (index < -kMaxPatternIndex || index > kMaxPatternIndex) {
+      throw InputError(fmt::format("index {} is beyond +-{}", index, kMaxPatternIndex), where);
+    }
+  }
+  // Within the bound, max - min and every min + k * step fit an int64 with room to spare.
+  if (step == 0 || (max != min && (max - min > 0) != (step > 0))) {
+    throw InputError(fmt::format("indices {} to {} in steps of {} name no file", min, max, step),
+                     where);
+  }
+  return static_cast<std::uint64_t>((max - min) / step) + 1;
+}
+
 std::vector<std::string> expandFilePattern(std::string_view pattern, std::int64_t min,
                                            std::int64_t max, std::int64_t step,
                                            const SourceLocation& where) {
   const Conversion conversion = parseConversion(pattern, where);
-  if (step == 0 || (max - min) / step < 0 || (max != min && (max - min > 0) != (step > 0))) {
-    throw InputError(fmt::format("indices {} to {} in steps of {} name no file", min, max, step),
-                     where);
-  }
-  const std::int64_t count = (max - min) / step + 1;
-  if (count > (std::int64_t{1} << 24)) {
-    throw InputError(fmt::format("indices {} to {} in steps of {} name {} files, too many", min,
-                                 max, step, count),
+  const std::uint64_t count = patternFileCount(min, max, step, where);
+  if (count > kMaxDataFiles) {
+    throw InputError(fmt::format("indices {} to {} in steps of {} name {} files, more than the {} "
+                                 "a volume may have",
+                                 min, max, step, count, kMaxDataFiles),
                      where);
   }
   std::vector<std::string> names;
-  for (std::int64_t k = 0; k < count; ++k) {
-    names.push_back(applyConversion(conversion, min + k * step));
+  names.reserve(static_cast<std::size_t>(count));
+  for (std::uint64_t k = 0; k < count; ++k) {
+    names.push_back(applyConversion(conversion, min + static_cast<std::int64_t>(k) * step));
   }
   return names;
+}
+
+void addListed(std::vector<NamedFile>& listed, std::string name, int line, const HeaderMap& header,
+               const HeaderEntry& entry) {
+  if (listed.size() == kMaxDataFiles) {
+    throw InputError(
+        fmt::format("LIST names more than the {} files a volume may have", kMaxDataFiles),
+        SourceLocation{header.file(), line, 0, header.where(entry).field});
+  }
+  listed.emplace_back(std::move(name), line);
 }
 
 std::uint64_t valuesPerFile(const glm::u32vec3& dims, int subdim) {
@@ -172,6 +195,15 @@ int parseSubdim(const HeaderMap& header, const HeaderEntry& entry, const DataFil
   return static_cast<int>(*v);
 }
 
+InputError fileCountError(const HeaderMap& header, const HeaderEntry& entry,
+                          const DataFileForms& forms, const glm::u32vec3& dims, int subdim,
+                          std::uint64_t named) {
+  return header.error(entry, fmt::format("{} files named, but {} {} {} {} with {} dimensions per "
+                                         "file {} {}",
+                                         named, forms.sizesKey, dims.x, dims.y, dims.z, subdim,
+                                         forms.sizesNeed, filesNeeded(dims, subdim)));
+}
+
 } // namespace
 
 std::vector<DataPiece> namedPieces(const HeaderMap& header, const HeaderEntry& entry,
@@ -193,6 +225,11 @@ std::vector<DataPiece> namedPieces(const HeaderMap& header, const HeaderEntry& e
     const std::int64_t max = parseIndex(header, entry, words[2]);
     const std::int64_t step = parseIndex(header, entry, words[3]);
     subdim = words.size() == 5 ? parseSubdim(header, entry, forms, words[4]) : 2;
+    // The count must match before a name is made: a pattern may name millions of files.
+    const std::uint64_t count = patternFileCount(min, max, step, header.where(entry));
+    if (count != filesNeeded(dims, subdim)) {
+      throw fileCountError(header, entry, forms, dims, subdim, count);
+    }
     for (std::string& name : expandFilePattern(words[0], min, max, step, header.where(entry))) {
       names.emplace_back(std::move(name), entry.line);
     }
@@ -202,12 +239,8 @@ std::vector<DataPiece> namedPieces(const HeaderMap& header, const HeaderEntry& e
     }
     names.emplace_back(entry.value, entry.line);
   }
-  const std::uint64_t needed = filesNeeded(dims, subdim);
-  if (names.size() != needed) {
-    throw header.error(entry, fmt::format("{} files named, but {} {} {} {} with {} dimensions per "
-                                          "file {} {}",
-                                          names.size(), forms.sizesKey, dims.x, dims.y, dims.z,
-                                          subdim, forms.sizesNeed, needed));
+  if (names.size() != filesNeeded(dims, subdim)) {
+    throw fileCountError(header, entry, forms, dims, subdim, names.size());
   }
   std::vector<DataPiece> pieces;
   for (const auto& [name, line] : names) {

@@ -18,9 +18,24 @@
 
 namespace depthcue::stimuli::volume_io {
 
+// The most data files one volume may name (a LIST or a pattern). Each file is opened and read
+// on its own; real image stacks have hundreds to a few thousand slices, and 65536 keeps the
+// names and pieces to a few MB where a 96-byte header naming 16 M files once held 1.2 GB.
+inline constexpr std::uint64_t kMaxDataFiles = std::uint64_t{1} << 16;
+
+// The largest magnitude of a pattern's min, max and step: a billion names any real slice
+// number and keeps index arithmetic far from int64's limits.
+inline constexpr std::int64_t kMaxPatternIndex = 1'000'000'000;
+
+// The number of files indices min, min+step, ... up to max (inclusive) name. Throws
+// InputError at `where` for an index beyond kMaxPatternIndex or indices that name no file.
+std::uint64_t patternFileCount(std::int64_t min, std::int64_t max, std::int64_t step,
+                               const SourceLocation& where);
+
 // Expands a printf-style pattern holding exactly one integer conversion (%d, %03d, %i, %u,
 // %5d; %% for a literal percent) for each index min, min+step, ... up to max (inclusive).
-// Throws InputError at `where` for a malformed pattern or indices that name no file.
+// Throws InputError at `where` for a malformed pattern, indices patternFileCount refuses, or
+// more than kMaxDataFiles names.
 std::vector<std::string> expandFilePattern(std::string_view pattern, std::int64_t min,
                                            std::int64_t max, std::int64_t step,
                                            const SourceLocation& where);
@@ -31,6 +46,11 @@ std::uint64_t filesNeeded(const glm::u32vec3& dims, int subdim);
 
 // A file name and the header line that names it.
 using NamedFile = std::pair<std::string, int>;
+
+// Adds a LIST's name from header line `line` to `listed`; throws InputError at that line and
+// `entry`'s field when the list would pass kMaxDataFiles, before the name is kept.
+void addListed(std::vector<NamedFile>& listed, std::string name, int line, const HeaderMap& header,
+               const HeaderEntry& entry);
 
 // How a format spells its data-file entry (NRRD's "data file", MetaImage's ElementDataFile).
 struct DataFileForms {
@@ -44,7 +64,8 @@ struct DataFileForms {
 };
 
 // The pieces a data-file entry names, in order: "LIST [subdim]" (the `listed` names on the
-// lines after the header), "pattern min max step [subdim]" (expandFilePattern), or a single
+// lines after the header, at most kMaxDataFiles), "pattern min max step [subdim]"
+// (expandFilePattern), or a single
 // file. Lists and patterns hold 2 axes a file unless they say otherwise; the count of files
 // must fit `dims`. Each piece is a copy of `like` with its file (relative names resolved
 // beside `headerPath`), place ("head.nhdr:9: data file 'head.17'") and share of the values.

@@ -1,5 +1,6 @@
 #include "volume_header.hpp"
 
+#include "depthcue/core/input_file.hpp"
 #include "depthcue/core/parse_number.hpp"
 #include "depthcue/core/text.hpp"
 #include "depthcue/stimuli/volume_loader.hpp"
@@ -11,19 +12,38 @@
 
 namespace depthcue::stimuli::volume_io {
 
-HeaderLines::HeaderLines(const std::filesystem::path& path)
-    : file_(path.string()), in_(path, std::ios::binary) {
-  if (!in_) {
-    throw IoError(fmt::format("{}: cannot open: {}", file_, std::strerror(errno)));
+HeaderLines::HeaderLines(const std::filesystem::path& path) : file_(path.string()) {
+  RegularFile file(path, SourceLocation{file_, 0, 0, ""});
+  in_ = file.releaseToStdio();
+  if (in_ == nullptr) {
+    throw IoError(fmt::format("cannot open: {}", std::strerror(errno)),
+                  SourceLocation{file_, 0, 0, ""});
   }
 }
 
+HeaderLines::~HeaderLines() {
+  std::fclose(in_);
+}
+
 bool HeaderLines::next(std::string& line) {
-  if (!std::getline(in_, line)) {
+  line.clear();
+  int c = 0;
+  while ((c = std::getc(in_)) != EOF && c != '\n') {
+    if (line.size() == kMaxHeaderLineBytes) {
+      throw InputError(fmt::format("header line is longer than {} bytes", kMaxHeaderLineBytes),
+                       SourceLocation{file_, line_ + 1, 0, ""});
+    }
+    line += static_cast<char>(c);
+  }
+  if (std::ferror(in_)) {
+    throw IoError(fmt::format("cannot read: {}", std::strerror(errno)),
+                  SourceLocation{file_, line_ + 1, 0, ""});
+  }
+  if (c == EOF && line.empty()) {
     return false;
   }
   ++line_;
-  offset_ += line.size() + (in_.eof() ? 0 : 1);
+  offset_ += line.size() + (c == '\n' ? 1 : 0);
   if (!line.empty() && line.back() == '\r') {
     line.pop_back();
   }
@@ -40,6 +60,10 @@ std::string shown(std::string_view s) {
 }
 
 void HeaderMap::add(std::string key, std::string value, int line) {
+  if (entries_.size() == kMaxHeaderEntries) {
+    throw InputError(fmt::format("more than {} header entries", kMaxHeaderEntries),
+                     SourceLocation{file_, line, 0, ""});
+  }
   std::string normal = normalise_(key);
   const auto found = entries_.find(normal);
   if (found != entries_.end()) {

@@ -7,8 +7,8 @@
 #include "depthcue/core/error.hpp"
 
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <glm/vec3.hpp>
 #include <map>
 #include <string>
@@ -16,13 +16,27 @@
 
 namespace depthcue::stimuli::volume_io {
 
+// The longest header line read, in bytes. Every field a volume header needs is a few dozen
+// bytes, and a LIST names one file a line; 64 KiB leaves room for long paths and comments
+// while a line of junk (a 1 GiB line once held 2 GB) fails before it is held.
+inline constexpr std::size_t kMaxHeaderLineBytes = std::size_t{64} << 10;
+
+// The most entries a header may give. NRRD and MetaImage define a few dozen fields; without a
+// bound, millions of distinct made-up keys would all be kept.
+inline constexpr std::size_t kMaxHeaderEntries = 1024;
+
 // Reads a header file line by line, counting lines and the bytes consumed (attached data
-// follow the header in the same file).
+// follow the header in the same file). The file must be a regular file (RegularFile).
 class HeaderLines {
 public:
   // Opens the file or throws IoError naming it.
   explicit HeaderLines(const std::filesystem::path& path);
-  bool next(std::string& line); // strips a trailing '\r'
+  ~HeaderLines();
+  HeaderLines(const HeaderLines&) = delete;
+  HeaderLines& operator=(const HeaderLines&) = delete;
+  // Strips a trailing '\r'; throws InputError at the line when it is longer than
+  // kMaxHeaderLineBytes.
+  bool next(std::string& line);
   int lineNumber() const { return line_; }
   std::uint64_t offset() const { return offset_; }
   // The line last read: "file:line".
@@ -30,7 +44,7 @@ public:
 
 private:
   std::string file_;
-  std::ifstream in_;
+  std::FILE* in_ = nullptr;
   int line_ = 0;
   std::uint64_t offset_ = 0;
 };

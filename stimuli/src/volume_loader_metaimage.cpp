@@ -112,7 +112,7 @@ LoadedVolume loadMetaImage(const std::filesystem::path& path) {
   if (!dataWords.empty() && dataWords[0] == "LIST") {
     while (lines.next(line)) {
       if (!trimmed(line).empty()) {
-        listed.emplace_back(std::string(trimmed(line)), lines.lineNumber());
+        addListed(listed, std::string(trimmed(line)), lines.lineNumber(), header, dataFile);
       }
     }
   }

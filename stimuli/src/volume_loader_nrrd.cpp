@@ -229,7 +229,8 @@ LoadedVolume loadNrrd(const std::filesystem::path& path) {
       break; // the blank line ends the header; attached data follow it
     }
     if (inList) {
-      listed.emplace_back(std::string(trimmed(line)), lines.lineNumber());
+      addListed(listed, std::string(trimmed(line)), lines.lineNumber(), header,
+                *header.find("data file"));
       continue;
     }
     if (line.front() == '#') {

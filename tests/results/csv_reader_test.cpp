@@ -1,3 +1,4 @@
+#include "child_process.hpp"
 #include "message_of.hpp"
 #include "temp_files.hpp"
 
@@ -6,6 +7,8 @@
 #include "depthcue/results/csv_reader.hpp"
 
 #include <catch2/catch.hpp>
+#include <chrono>
+#include <sys/stat.h>
 
 using depthcue::InputError;
 using depthcue::IoError;
@@ -270,4 +273,46 @@ TEST_CASE("a large file with quoted fields keeps every value") {
     CHECK(*t.number(r, 2) == static_cast<double>(r * 3));
     CHECK(t.origin(r).line == r + 2);
   }
+}
+
+namespace {
+
+// A header of `width` distinct names c0,c1,...
+std::string wideHeader(std::size_t width) {
+  std::string header;
+  for (std::size_t i = 0; i < width; ++i) {
+    header += (i == 0 ? "c" : ",c") + std::to_string(i);
+  }
+  return header;
+}
+
+} // namespace
+
+TEST_CASE("a wide header over many blank lines is read without reserving for every line") {
+  // 100 000 columns over 1 000 000 trailing line breaks: reserving (lines + 1) x width cells
+  // asked for 1.6 TB and ended in std::bad_alloc; read as it comes, it is a table of no rows.
+  const Table table = depthcue::results::parseCsv(
+      wideHeader(100'000) + "\n" + std::string(1'000'000, '\n'), "wide.csv");
+  CHECK(table.columnCount() == 100'000);
+  CHECK(table.rowCount() == 0);
+}
+
+TEST_CASE("a duplicate among 100 000 column names is found in linear time") {
+  // Compared pairwise the check took 25 s; a hash set takes milliseconds, so 2 s is ample even
+  // in a sanitizer build.
+  const auto start = std::chrono::steady_clock::now();
+  CHECK(errorOf(wideHeader(100'000) + ",c7\n") ==
+        "bad.csv:1: header field 100001: duplicate column name 'c7' (also field 8)");
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(2));
+}
+
+TEST_CASE("a results CSV that is a FIFO or a device is refused at once") {
+  TempDir dir;
+  const std::string fifo = (dir.path() / "pipe.csv").string();
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  CHECK(errorInChild([&] { readCsvFile(fifo); }) == fifo + ": not a regular file (a FIFO)");
+  CHECK(errorInChild([&] { readCsvFile("/dev/zero"); }) ==
+        "/dev/zero: not a regular file (a character device)");
+  CHECK(errorInChild([&] { readCsvFile(dir.path()); }) ==
+        dir.path().string() + ": not a regular file (a directory)");
 }
