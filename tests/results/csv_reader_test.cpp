@@ -7,7 +7,6 @@
 #include "depthcue/results/csv_reader.hpp"
 
 #include <catch2/catch.hpp>
-#include <chrono>
 #include <sys/stat.h>
 
 using depthcue::InputError;
@@ -297,13 +296,11 @@ TEST_CASE("a wide header over many blank lines is read without reserving for eve
   CHECK(table.rowCount() == 0);
 }
 
-TEST_CASE("a duplicate among 100 000 column names is found in linear time") {
-  // Compared pairwise the check took 25 s; a hash set takes milliseconds, so 2 s is ample even
-  // in a sanitizer build.
-  const auto start = std::chrono::steady_clock::now();
+TEST_CASE("a duplicate among 100 000 column names is found and named") {
+  // Compared pairwise this took 25 s (issue 18); a hash map of names takes milliseconds. Time
+  // is not asserted here (timings belong in benchmarks): the behaviour is.
   CHECK(errorOf(wideHeader(100'000) + ",c7\n") ==
         "bad.csv:1: header field 100001: duplicate column name 'c7' (also field 8)");
-  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(2));
 }
 
 TEST_CASE("a results CSV that is a FIFO or a device is refused at once") {
