@@ -17,6 +17,19 @@ option(DEPTHCUE_BUILD_GUI
 option(DEPTHCUE_SANITIZE
   "Instrument everything with AddressSanitizer and UndefinedBehaviorSanitizer (a Debug tier)"
   OFF)
+option(DEPTHCUE_FUZZ
+  "Build the libFuzzer harnesses (tests/fuzz) with Clang, ASan and UBSan: a tree of its own"
+  OFF)
+if(DEPTHCUE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DEPTHCUE_FUZZ needs Clang (libFuzzer): configure with "
+      "-DCMAKE_CXX_COMPILER=clang++ (found ${CMAKE_CXX_COMPILER_ID})")
+  endif()
+  # Every library instrumented for coverage-guided fuzzing; the harnesses link libFuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(DEPTHCUE_SANITIZE)
   # Any undefined behaviour stops the test that hit it, as an ASan report does.
   # GCC's -Wmaybe-uninitialized is unreliable under the sanitizers' instrumentation (it
@@ -45,6 +58,9 @@ endforeach()
 add_subdirectory(experiments)
 if(DEPTHCUE_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(DEPTHCUE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # The display-free modules must stay display-free (DESIGN.md: they build without a GPU).

@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# The whole test suite, in two tiers over every ctest label (cpu, gl, gui):
+# The whole test suite, in two tiers over every ctest label (cpu, gl, gui), and a third:
 #   1. Release (-O3, -Werror), as users build it: set-up and build, the formatting check, the
 #      tests;
 #   2. Debug with AddressSanitizer and UndefinedBehaviorSanitizer (DEPTHCUE_SANITIZE), so the
-#      asserts run and any memory error or undefined behaviour fails the run.
+#      asserts run and any memory error or undefined behaviour fails the run;
+#   3. where Clang is installed (Debian's clang-14 brings libFuzzer), the fuzz harnesses of
+#      tests/fuzz: each reader's seed corpus replayed, then DEPTHCUE_FUZZ_SECONDS (15) of
+#      mutation per reader under ASan + UBSan. Without Clang the tier says so and is skipped.
 # The [gui] tier needs an X display: without one, ctest runs on a virtual Xvfb screen of
 # 1280 x 1024 at 24 bits (big enough for a light field framelet and the pilot view).
 set -euo pipefail
@@ -44,3 +47,15 @@ cmake --build "$sanitize_dir" --parallel "$(nproc)"
 export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 run_ctest "$sanitize_dir"
+
+fuzz_dir=${DEPTHCUE_FUZZ_BUILD_DIR:-build/fuzz}
+if command -v clang++ >/dev/null 2>&1; then
+  echo "run-tests: tier 3: fuzz harnesses (Clang, libFuzzer, ASan + UBSan)"
+  cmake -S . -B "$fuzz_dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ \
+    -DDEPTHCUE_FUZZ=ON -DDEPTHCUE_BUILD_TESTS=OFF -DDEPTHCUE_BUILD_GUI=OFF \
+    -DCMAKE_CXX_FLAGS_DEBUG="-g -O1"
+  cmake --build "$fuzz_dir" --target depthcue_fuzz --parallel "$(nproc)"
+  ctest --test-dir "$fuzz_dir" -L fuzz --output-on-failure --parallel "$(nproc)"
+else
+  echo "run-tests: tier 3 (fuzz harnesses) skipped: no clang++ (install clang-14 to run it)"
+fi

@@ -23,6 +23,7 @@ public:
 
   int width() const { return width_; }
   int height() const { return height_; }
+  ColourFormat format() const { return format_; }
   GLuint colourTexture() const { return colour_; }
   GLuint depthTexture() const { return depth_; }
   GLuint id() const { return framebuffer_; }
