@@ -6,6 +6,7 @@
 #include "depthcue/results/provenance.hpp"
 #include "depthcue/results/result_schema.hpp"
 #include "depthcue/results/resume.hpp"
+#include "depthcue/results/session_lock.hpp"
 #include "depthcue/results/session_writer.hpp"
 #include "depthcue/results/trial_record.hpp"
 #include "depthcue/stimuli/digest.hpp"
@@ -126,8 +127,11 @@ SessionRunner::SessionRunner(const protocols::Protocol& protocol, const Controll
   provenance.startedUtc = results::utcNow();
   if (options.resumeFile) {
     // Every check comes before anything opens the file for writing: a refused resume leaves
-    // the file as it was, torn tail included.
+    // the file as it was, torn tail included. The lock comes before the checks: a second
+    // process resuming the same file would otherwise read the same rows and append the same
+    // trials after them.
     const fs::path& file = *options.resumeFile;
+    results::SessionLock lock = results::SessionLock::acquire(file);
     const results::ResumedSession resumed = results::checkResume(
         file, resumeExpectation(protocol, s.plan, options.subjectId, s.header));
     if (!resumed.adaptiveState.empty()) {
@@ -147,7 +151,8 @@ SessionRunner::SessionRunner(const protocols::Protocol& protocol, const Controll
     }
     provenance.resumedUtc = resumed.resumedUtc;
     provenance.resumedUtc.push_back(results::utcNow());
-    s.writer.emplace(results::SessionWriter::resumeChecked(file, s.header, resumed.contents));
+    s.writer.emplace(
+        results::SessionWriter::resumeChecked(file, s.header, resumed.contents, std::move(lock)));
   } else {
     s.writer.emplace(results::SessionWriter::createUnique(
         options.outDir, sessionStem(protocol, options.subjectId), s.header));

@@ -123,6 +123,11 @@ std::optional<KeptProvenance> readKeptProvenance(const fs::path& path) {
   if (!in) {
     return std::nullopt;
   }
+  // Empty: created with the session file and never written (killed before the session's
+  // first write of it), which says no more than a missing one.
+  if (in.peek() == std::ifstream::traits_type::eof()) {
+    return std::nullopt;
+  }
   KeptProvenance kept;
   std::string line;
   std::size_t number = 0;

@@ -4,6 +4,7 @@
 #include "depthcue/core/error.hpp"
 #include "depthcue/results/csv_field.hpp"
 #include "depthcue/results/csv_reader.hpp"
+#include "depthcue/results/provenance.hpp"
 #include "depthcue/results/resume.hpp"
 #include "depthcue/results/trial_record.hpp"
 
@@ -57,6 +58,47 @@ std::string readWholeFile(const fs::path& path) {
   return std::move(buffer).str();
 }
 
+// Creates an empty `path` unless it exists (false then): O_EXCL, so that of two processes
+// racing for one name only one wins.
+bool createExclusively(const fs::path& path) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    if (errno == EEXIST) {
+      return false;
+    }
+    throw IoError(fmt::format("{}: cannot create: {}", path.string(), errnoText()));
+  }
+  ::close(fd);
+  return true;
+}
+
+// Opens a new session file for appending; -1 when it exists.
+int createSessionFile(const fs::path& path) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0 && errno != EEXIST) {
+    throw IoError(fmt::format("{}: cannot create: {}", path.string(), errnoText()));
+  }
+  return fd;
+}
+
+// Creates the sidecar of the session file just created as `fd` at `path`; where the sidecar
+// exists already, removes that new session file again and returns false (it is empty, and
+// ours: the caller holds its lock).
+bool createSidecarOf(const fs::path& path, int fd) {
+  try {
+    if (createExclusively(sidecarPath(path))) {
+      return true;
+    }
+  } catch (const IoError&) {
+    ::close(fd);
+    ::unlink(path.c_str());
+    throw;
+  }
+  ::close(fd);
+  ::unlink(path.c_str());
+  return false;
+}
+
 } // namespace
 
 SessionFileContents readSessionFile(const fs::path& path) {
@@ -84,12 +126,13 @@ SessionFileContents readSessionFile(const fs::path& path) {
 }
 
 SessionWriter::SessionWriter(fs::path path, int fd, std::span<const std::string> header,
-                             std::size_t rows)
-    : path_(std::move(path)), fd_(fd), header_(header.begin(), header.end()), rows_(rows) {}
+                             std::size_t rows, SessionLock lock)
+    : path_(std::move(path)), fd_(fd), header_(header.begin(), header.end()), rows_(rows),
+      lock_(std::move(lock)) {}
 
 SessionWriter::SessionWriter(SessionWriter&& other) noexcept
     : path_(std::move(other.path_)), fd_(std::exchange(other.fd_, -1)),
-      header_(std::move(other.header_)), rows_(other.rows_) {}
+      header_(std::move(other.header_)), rows_(other.rows_), lock_(std::move(other.lock_)) {}
 
 SessionWriter& SessionWriter::operator=(SessionWriter&& other) noexcept {
   if (this != &other) {
@@ -100,6 +143,7 @@ SessionWriter& SessionWriter::operator=(SessionWriter&& other) noexcept {
     fd_ = std::exchange(other.fd_, -1);
     header_ = std::move(other.header_);
     rows_ = other.rows_;
+    lock_ = std::move(other.lock_);
   }
   return *this;
 }
@@ -111,17 +155,20 @@ SessionWriter::~SessionWriter() {
 }
 
 SessionWriter SessionWriter::create(const fs::path& path, std::span<const std::string> header) {
+  SessionLock lock = SessionLock::acquire(path);
   // O_EXCL makes "never overwrite" atomic: two sessions racing for one name cannot both win.
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_APPEND | O_CLOEXEC, 0644);
+  const int fd = createSessionFile(path);
   if (fd < 0) {
-    if (errno == EEXIST) {
-      throw IoError(fmt::format("{}: already exists; a session file is never overwritten "
-                                "(continue it with --resume {})",
-                                path.string(), path.string()));
-    }
-    throw IoError(fmt::format("{}: cannot create: {}", path.string(), errnoText()));
+    throw IoError(fmt::format("{}: already exists; a session file is never overwritten "
+                              "(continue it with --resume {})",
+                              path.string(), path.string()));
   }
-  SessionWriter writer(path, fd, header, 0);
+  if (!createSidecarOf(path, fd)) {
+    throw IoError(fmt::format("{}: already exists; a session's sidecar is never overwritten "
+                              "(choose another session name)",
+                              sidecarPath(path).string()));
+  }
+  SessionWriter writer(path, fd, header, 0, std::move(lock));
   writer.writeAll(csvRecord(header));
   syncDirectory(path.parent_path());
   return writer;
@@ -149,15 +196,17 @@ SessionWriter SessionWriter::createUnique(const fs::path& directory, const std::
   for (int n = 1;; ++n) {
     const fs::path candidate =
         directory / (n == 1 ? stem + ".csv" : fmt::format("{}-{}.csv", stem, n));
-    const int fd =
-        ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_APPEND | O_CLOEXEC, 0644);
-    if (fd < 0) {
-      if (errno == EEXIST) {
-        continue;
-      }
-      throw IoError(fmt::format("{}: cannot create: {}", candidate.string(), errnoText()));
+    // A name another process holds is taken (it may be resuming it); so is one whose CSV or
+    // sidecar exists: the pair is one session's, and neither file is ever replaced.
+    std::optional<SessionLock> lock = SessionLock::tryAcquire(candidate);
+    if (!lock) {
+      continue;
     }
-    SessionWriter writer(candidate, fd, header, 0);
+    const int fd = createSessionFile(candidate);
+    if (fd < 0 || !createSidecarOf(candidate, fd)) {
+      continue;
+    }
+    SessionWriter writer(candidate, fd, header, 0, std::move(*lock));
     writer.writeAll(csvRecord(header));
     syncDirectory(directory);
     return writer;
@@ -166,13 +215,14 @@ SessionWriter SessionWriter::createUnique(const fs::path& directory, const std::
 
 SessionWriter SessionWriter::resume(const fs::path& path, std::span<const std::string> header,
                                     SessionFileContents& contents) {
+  SessionLock lock = SessionLock::acquire(path); // before the read: the rows must stay ours
   contents = readSessionFile(path);
-  return resumeChecked(path, header, contents);
+  return resumeChecked(path, header, contents, std::move(lock));
 }
 
 SessionWriter SessionWriter::resumeChecked(const fs::path& path,
                                            std::span<const std::string> header,
-                                           const SessionFileContents& contents) {
+                                           const SessionFileContents& contents, SessionLock lock) {
   checkSessionHeader(path, contents, header);
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd < 0) {
@@ -186,7 +236,7 @@ SessionWriter SessionWriter::resumeChecked(const fs::path& path,
       throw IoError(fmt::format("{}: cannot cut off the torn last line: {}", path.string(), why));
     }
   }
-  return SessionWriter(path, fd, header, contents.rows.size());
+  return SessionWriter(path, fd, header, contents.rows.size(), std::move(lock));
 }
 
 void SessionWriter::writeAll(const std::string& bytes) {

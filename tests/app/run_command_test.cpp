@@ -1,4 +1,5 @@
 #include "depthcue/results/csv_reader.hpp"
+#include "depthcue/results/session_lock.hpp"
 #include "depthcue/results/session_writer.hpp"
 #include "file_bytes.hpp"
 #include "protocol_xml.hpp"
@@ -51,11 +52,15 @@ std::vector<std::string> runArgs(const fs::path& protocol, const std::string& su
   return {"run", protocol.string(), "--subject", subject, "--out", out.string()};
 }
 
-// Starts `depthcue args...` with stdout on a pipe, reads it until `lines` lines starting with
-// "trial " have arrived, then kills the child with SIGKILL. Returns whether the child died of
-// the signal (rather than finishing first). With `delayMs`, waits that long after the last of
-// those lines before the kill, so it lands while the next trial is being rendered.
-bool killAfterTrialLines(const std::vector<std::string>& args, int lines, int delayMs = 0) {
+// A `depthcue` child whose stdout the test reads.
+struct Child {
+  pid_t pid = -1;
+  int out = -1; // the read end of its stdout
+};
+
+// Starts `depthcue args...` with stdout on a pipe and reads it until `lines` lines starting
+// with "trial " have arrived (or the child closes it).
+Child startUntilTrialLines(const std::vector<std::string>& args, int lines) {
   int pipeFds[2];
   REQUIRE(::pipe(pipeFds) == 0);
   const pid_t pid = ::fork();
@@ -82,14 +87,34 @@ bool killAfterTrialLines(const std::vector<std::string>& args, int lines, int de
       seen += line.rfind("trial ", 0) == 0 ? 1 : 0;
     }
   }
+  return Child{pid, pipeFds[0]};
+}
+
+// Kills `child` with SIGKILL; whether it died of the signal (rather than finishing first).
+bool killChild(const Child& child) {
+  ::kill(child.pid, SIGKILL);
+  ::close(child.out);
+  int status = 0;
+  ::waitpid(child.pid, &status, 0);
+  return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+}
+
+// Starts `depthcue args...`, waits for `lines` trial lines as startUntilTrialLines does, then
+// kills the child with SIGKILL. Returns whether the child died of the signal. With `delayMs`,
+// waits that long after the last of those lines before the kill, so it lands while the next
+// trial is being rendered.
+bool killAfterTrialLines(const std::vector<std::string>& args, int lines, int delayMs = 0) {
+  const Child child = startUntilTrialLines(args, lines);
   if (delayMs > 0) {
     ::usleep(static_cast<useconds_t>(delayMs) * 1000);
   }
-  ::kill(pid, SIGKILL);
-  ::close(pipeFds[0]);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+  return killChild(child);
+}
+
+// The refusal of a session file that another process holds.
+std::string inUseMessage(const fs::path& file, pid_t holder) {
+  return file.string() + ": in use by another depthcue session (pid " + std::to_string(holder) +
+         "); wait for it to end, or stop that process, before running this session again";
 }
 
 } // namespace
@@ -127,6 +152,55 @@ TEST_CASE("a session killed with SIGKILL stays readable and resumes to the unint
                           0) == 0);
   CHECK(timelessRows(killed) == referenceRows);
   CHECK_FALSE(fs::exists(dir.path() / "killed" / "kill_S04-2.csv"));
+}
+
+TEST_CASE("run --resume refuses a session file another process holds, naming its pid, and "
+          "changes nothing",
+          "[gl]") {
+  const SmallMonitorDir dir("run-locked");
+  const fs::path protocol = writeStaircaseProtocol(dir.path() / "kill.xml");
+  const fs::path killed = dir.path() / "killed" / "kill_S04.csv";
+  REQUIRE(killAfterTrialLines(runArgs(protocol, "S04", dir.path() / "killed"), 5));
+  std::ofstream(killed, std::ios::app) << "kill_S04,S04,kill.xml,0123"; // a torn tail too
+  const fs::path sidecar = dir.path() / "killed" / "kill_S04.json";
+  const std::string csvBefore = depthcue::test::readBytes(killed);
+  const std::string sidecarBefore = depthcue::test::readBytes(sidecar);
+  {
+    const auto held = depthcue::results::SessionLock::acquire(killed);
+    const auto refused = depthcue::test::checkOneLineError(
+        {"run", protocol.string(), "--subject", "S04", "--resume", killed.string()},
+        inUseMessage(killed, ::getpid()));
+    CHECK(refused.out.empty());
+    CHECK(depthcue::test::readBytes(killed) == csvBefore);
+    CHECK(depthcue::test::readBytes(sidecar) == sidecarBefore);
+  }
+  // Let go, the same command resumes.
+  runDepthcueOk({"run", protocol.string(), "--subject", "S04", "--resume", killed.string()});
+  CHECK(depthcue::results::readCsvFile(killed).rowCount() == 60);
+}
+
+TEST_CASE("two concurrent resumes of one session: the second refuses naming the first's pid, "
+          "and once the first is killed the session resumes to the uninterrupted rows",
+          "[gl]") {
+  const SmallMonitorDir dir("run-concurrent");
+  const fs::path protocol = writeStaircaseProtocol(dir.path() / "kill.xml");
+  runDepthcueOk(runArgs(protocol, "S04", dir.path() / "whole"));
+  const auto referenceRows = timelessRows(dir.path() / "whole" / "kill_S04.csv");
+
+  const fs::path killed = dir.path() / "killed" / "kill_S04.csv";
+  REQUIRE(killAfterTrialLines(runArgs(protocol, "S04", dir.path() / "killed"), 5));
+  const std::vector<std::string> resume = {"run", protocol.string(), "--subject",
+                                           "S04", "--resume",        killed.string()};
+  // The first resume is running trials; the second is refused while it does.
+  const Child first = startUntilTrialLines(resume, 2);
+  const auto second = depthcue::test::checkOneLineError(resume, inUseMessage(killed, first.pid));
+  CHECK(second.out.empty());
+  // Killed, the first holds nothing: the lock is the kernel's and died with it.
+  REQUIRE(killChild(first));
+  CHECK(fs::exists(depthcue::results::SessionLock::lockFileFor(killed))); // left, unlocked
+  runDepthcueOk(resume);
+  CHECK(timelessRows(killed) == referenceRows); // no row lost, none twice
+  CHECK_FALSE(fs::exists(depthcue::results::SessionLock::lockFileFor(killed)));
 }
 
 TEST_CASE("run names the result file and never overwrites an earlier session", "[gl]") {

@@ -9,6 +9,7 @@
 #include "depthcue/experiments/session.hpp"
 #include "depthcue/experiments/session_setup.hpp"
 #include "depthcue/gui/console_window.hpp"
+#include "depthcue/results/session_lock.hpp"
 #include "depthcue/results/session_writer.hpp"
 
 #include <QGuiApplication>
@@ -16,6 +17,7 @@
 #include <QScreen>
 #include <catch2/catch.hpp>
 #include <fstream>
+#include <unistd.h>
 
 using namespace depthcue;
 namespace fs = std::filesystem;
@@ -134,6 +136,18 @@ TEST_CASE("the console runs a session end to end, refuses an existing subject un
                  Catch::Contains("tick resume to continue it"));
 
   console.setResume(true);
+  {
+    // Another process resuming the same file (the lock held here through the library the
+    // console resumes with): refused with the command line's words, and the file untouched.
+    const std::string before = test::readBytes(file);
+    const results::SessionLock held = results::SessionLock::acquire(file);
+    CHECK_FALSE(console.start());
+    CHECK(console.statusText().toStdString() ==
+          file.string() + ": in use by another depthcue session (pid " +
+              std::to_string(::getpid()) +
+              "); wait for it to end, or stop that process, before running this session again");
+    CHECK(test::readBytes(file) == before);
+  }
   ended = false;
   REQUIRE(console.start());
   CHECK_THAT(console.statusText().toStdString(), Catch::Contains("(resumed after 4 trial(s))"));

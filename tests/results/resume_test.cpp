@@ -104,6 +104,7 @@ TEST_CASE("a resume is refused at the first row that is not this session's") {
     const fs::path file = sessionFile(dir, rows);
     CHECK(refusal(file, expectation()) == file.string() + message);
     fs::remove(file);
+    fs::remove(sidecarPath(file)); // created with the file, never overwritten
   }
 }
 

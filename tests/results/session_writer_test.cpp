@@ -224,3 +224,36 @@ TEST_CASE("createUnique creates every missing folder of a nested path, and only 
   SessionWriter second = SessionWriter::createUnique(nested, "s", kHeader);
   CHECK(second.path() == nested / "s-2.csv");
 }
+
+TEST_CASE("createUnique never replaces an existing sidecar: it takes the next stem free for "
+          "both files") {
+  TempDir dir;
+  // A sidecar without its CSV (the CSV moved away, or lost): the stem is still taken.
+  std::ofstream(dir.path() / "demo_S01.json") << "{\"kept\": true}\n";
+  std::ofstream(dir.path() / "demo_S01-2.csv") << "trial,response,rt\n";
+  const SessionWriter writer = SessionWriter::createUnique(dir.path(), "demo_S01", kHeader);
+  CHECK(writer.path() == dir.path() / "demo_S01-3.csv");
+  CHECK(fs::exists(dir.path() / "demo_S01-3.json")); // created with the CSV, exclusively
+  CHECK(readBytes(dir.path() / "demo_S01.json") == "{\"kept\": true}\n");
+  CHECK_FALSE(fs::exists(dir.path() / "demo_S01.csv"));    // no CSV left at the taken stem
+  CHECK_FALSE(fs::exists(dir.path() / "demo_S01-2.json")); // nor a sidecar beside a taken CSV
+}
+
+TEST_CASE("create refuses a path whose sidecar exists and leaves no file behind") {
+  TempDir dir;
+  const fs::path file = dir.path() / "s.csv";
+  std::ofstream(dir.path() / "s.json") << "{}\n";
+  CHECK(messageOf<IoError>([&] { SessionWriter::create(file, kHeader); }) ==
+        (dir.path() / "s.json").string() +
+            ": already exists; a session's sidecar is never overwritten (choose another session "
+            "name)");
+  CHECK_FALSE(fs::exists(file));
+  CHECK(readBytes(dir.path() / "s.json") == "{}\n");
+}
+
+TEST_CASE("an empty sidecar, created with its session file and never written, keeps nothing") {
+  TempDir dir;
+  { SessionWriter::create(dir.path() / "s.csv", kHeader); }
+  CHECK(readBytes(dir.path() / "s.json").empty());
+  CHECK_FALSE(readKeptProvenance(dir.path() / "s.json").has_value());
+}

@@ -75,7 +75,8 @@ SessionResult runSession(const protocols::Protocol& protocol, const Controller& 
 std::string sanitisedFileName(std::string_view text);
 
 // The session file name stem for a new session: "<protocol file stem>_<subject>" with
-// characters outside [A-Za-z0-9._-] replaced by '_' (createUnique adds -2, -3, ...).
+// characters outside [A-Za-z0-9._-] replaced by '_' (createUnique adds -2, -3, ...
+// where STEM.csv or STEM.json exists).
 std::string sessionStem(const protocols::Protocol& protocol, const std::string& subjectId);
 
 } // namespace depthcue::experiments

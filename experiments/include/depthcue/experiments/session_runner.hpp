@@ -87,9 +87,12 @@ struct SessionResult {
 
 class SessionRunner {
 public:
-  // Checks a resume file (subject, protocol, display, seeds, adaptive state) before anything
-  // opens it for writing, then creates or reopens the CSV and writes the sidecar. Throws
-  // InputError for a resume file that belongs to another session, IoError for files.
+  // Locks the session file (results::SessionLock, held until the runner is destroyed), checks
+  // a resume file (subject, protocol, display, seeds, adaptive state) before anything opens
+  // it for writing, then creates or reopens the CSV and writes the sidecar. Throws
+  // InputError for a resume file that belongs to another session, IoError for files and for
+  // a file another process is running ("FILE: in use by another depthcue session (pid N);
+  // ...").
   // `controller` must be configured with `protocol`; both must outlive the runner.
   SessionRunner(const protocols::Protocol& protocol, const Controller& controller,
                 const SessionOptions& options, const SessionEnvironment& environment);

@@ -62,7 +62,8 @@ void writeProvenance(const std::filesystem::path& path, const Provenance& proven
 
 // Reads back the fields written by provenanceJson that a resumed session keeps (started_utc,
 // resumed_utc) or checks (display_sha256, refresh_hz, with the sidecar's line of each for
-// error messages); nullopt when the file is missing. InputError when a line is not ours.
+// error messages); nullopt when the file is missing or empty (created with the session file,
+// never written). InputError when a line is not ours.
 struct KeptProvenance {
   std::string startedUtc;
   std::vector<std::string> resumedUtc;
