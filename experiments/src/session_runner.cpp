@@ -110,6 +110,9 @@ struct SessionRunner::State {
     provenance.trialsCompleted = writer->rowsWritten();
     results::writeProvenance(result.sidecarFile, provenance);
     finished = true;
+    // The file is complete or aborted: closed now, and its lock let go, so a console that
+    // keeps this runner for its summary does not hold the session against its own resume.
+    writer.reset();
   }
 };
 

@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 #include <csignal>
 #include <cstdlib>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -59,10 +60,16 @@ struct Child {
 };
 
 // Starts `depthcue args...` with stdout on a pipe and reads it until `lines` lines starting
-// with "trial " have arrived (or the child closes it).
-Child startUntilTrialLines(const std::vector<std::string>& args, int lines) {
+// with "trial " have arrived (or the child closes it). With `pipeCapacityBytes`, the pipe holds
+// only that much: a child whose output is no longer read then blocks once it has written that
+// much more, wherever it is in its session (it flushes each trial line).
+Child startUntilTrialLines(const std::vector<std::string>& args, int lines,
+                           int pipeCapacityBytes = 0) {
   int pipeFds[2];
   REQUIRE(::pipe(pipeFds) == 0);
+  if (pipeCapacityBytes > 0) {
+    REQUIRE(::fcntl(pipeFds[1], F_SETPIPE_SZ, pipeCapacityBytes) >= pipeCapacityBytes);
+  }
   const pid_t pid = ::fork();
   REQUIRE(pid >= 0);
   if (pid == 0) {
@@ -191,8 +198,11 @@ TEST_CASE("two concurrent resumes of one session: the second refuses naming the 
   REQUIRE(killAfterTrialLines(runArgs(protocol, "S04", dir.path() / "killed"), 5));
   const std::vector<std::string> resume = {"run", protocol.string(), "--subject",
                                            "S04", "--resume",        killed.string()};
-  // The first resume is running trials; the second is refused while it does.
-  const Child first = startUntilTrialLines(resume, 2);
+  // The first resume holds the session mid-way: a whole session takes a fraction of a second,
+  // so it is kept from finishing by its output, a one-page pipe no longer read after two trial
+  // lines (the 50-odd lines still to come are more than a page). The second is refused while
+  // the first is blocked there, lock held.
+  const Child first = startUntilTrialLines(resume, 2, 4096);
   const auto second = depthcue::test::checkOneLineError(resume, inUseMessage(killed, first.pid));
   CHECK(second.out.empty());
   // Killed, the first holds nothing: the lock is the kernel's and died with it.
