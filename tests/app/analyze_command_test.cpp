@@ -338,24 +338,22 @@ std::string psychometricRows() {
 // The report logic is tested in tests/reports; these run the command to hold each flag to the
 // option it sets.
 TEST_CASE("analyze's formats and tests reach the report: csv, markdown, json with Welch") {
-  const auto csv = depthcue::test::runDepthcueOk({"analyze", exampleFile, "--dv", "percent_correct",
-                                                  "--factor", "display", "--format", "csv"});
-  CHECK_THAT(csv.out, Catch::StartsWith("section,"));
-  CHECK_THAT(csv.out, Catch::Contains("light_field"));
-  const auto markdown =
-      depthcue::test::runDepthcueOk({"analyze", exampleFile, "--dv", "percent_correct", "--factor",
-                                     "display", "--format", "markdown"});
-  CHECK_THAT(markdown.out, Catch::Contains("| display |"));
-  CHECK_THAT(markdown.out, Catch::Contains("| light_field |"));
-  const auto welch =
-      depthcue::test::runDepthcueOk({"analyze", exampleFile, "--dv", "percent_correct", "--factor",
-                                     "display", "--test", "welch", "--format", "json"});
-  CHECK_THAT(welch.out, Catch::Contains("\"welch\": {\"f\": "));
-  CHECK_THAT(welch.out, Catch::Contains("\"levene\": null"));
-  const auto plain =
-      depthcue::test::runDepthcueOk({"analyze", exampleFile, "--dv", "percent_correct", "--factor",
-                                     "display", "--format", "json"});
-  CHECK_THAT(plain.out, Catch::Contains("\"welch\": null"));
+  const auto analyze = [](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"analyze",         exampleFile, "--dv",
+                                     "percent_correct", "--factor",  "display"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return depthcue::test::runDepthcueOk(args).out;
+  };
+  const std::string csv = analyze({"--format", "csv"});
+  CHECK_THAT(csv, Catch::StartsWith("section,"));
+  CHECK_THAT(csv, Catch::Contains("light_field"));
+  const std::string markdown = analyze({"--format", "markdown"});
+  CHECK_THAT(markdown, Catch::Contains("| display |"));
+  CHECK_THAT(markdown, Catch::Contains("| light_field |"));
+  const std::string welch = analyze({"--test", "welch", "--format", "json"});
+  CHECK_THAT(welch, Catch::Contains("\"welch\": {\"f\": "));
+  CHECK_THAT(welch, Catch::Contains("\"levene\": null"));
+  CHECK_THAT(analyze({"--format", "json"}), Catch::Contains("\"welch\": null"));
 }
 
 TEST_CASE("analyze --fit's options reach the fit: --by, --function, --guess free, --bootstrap") {

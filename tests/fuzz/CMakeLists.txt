@@ -34,7 +34,8 @@ foreach(name protocol display csv scene_json volume_header adaptive_state)
   add_executable(${exe} fuzz_${name}.cpp)
   target_link_libraries(${exe} PRIVATE ${fuzz_${name}_libs})
   target_compile_definitions(${exe} PRIVATE
-    DEPTHCUE_BUNDLED_PROTOCOLS="${fuzz_protocols}" DEPTHCUE_BUNDLED_DISPLAYS="${fuzz_displays}")
+    DEPTHCUE_BUNDLED_PROTOCOLS="${fuzz_protocols}" DEPTHCUE_BUNDLED_DISPLAYS="${fuzz_displays}"
+    DEPTHCUE_FUZZ_PROTOCOL="${CMAKE_CURRENT_SOURCE_DIR}/adaptive_state_protocol.xml")
   target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
   add_dependencies(depthcue_fuzz ${exe})
   add_test(NAME fuzz:${name}

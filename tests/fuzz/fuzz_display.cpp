@@ -3,10 +3,6 @@
 
 #include "depthcue/protocols/display_description.hpp"
 
-#ifndef DEPTHCUE_BUNDLED_DISPLAYS
-#error "DEPTHCUE_BUNDLED_DISPLAYS names protocols/displays (correction tables are relative to it)"
-#endif
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace depthcue;
   fuzz::refusalsAllowed([&] {

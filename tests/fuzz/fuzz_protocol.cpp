@@ -6,10 +6,6 @@
 #include "depthcue/experiments/trial_plan.hpp"
 #include "depthcue/protocols/protocol.hpp"
 
-#ifndef DEPTHCUE_BUNDLED_PROTOCOLS
-#error "DEPTHCUE_BUNDLED_PROTOCOLS names protocols/experiments (display files are relative to it)"
-#endif
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace depthcue;
   fuzz::refusalsAllowed([&] {

@@ -16,6 +16,12 @@
 #include <string_view>
 #include <unistd.h>
 
+// Where the bundled protocols and displays are (tests/fuzz/CMakeLists.txt defines both): a
+// protocol's display file and a display's correction tables are relative to them.
+#if !defined(DEPTHCUE_BUNDLED_PROTOCOLS) || !defined(DEPTHCUE_BUNDLED_DISPLAYS)
+#error "DEPTHCUE_BUNDLED_PROTOCOLS and DEPTHCUE_BUNDLED_DISPLAYS must name the bundled folders"
+#endif
+
 namespace depthcue::fuzz {
 
 inline std::string_view textOf(const std::uint8_t* data, std::size_t size) {

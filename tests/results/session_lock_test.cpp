@@ -19,7 +19,6 @@
 
 using namespace depthcue;
 using namespace depthcue::results;
-using depthcue::test::messageOf;
 using depthcue::test::readBytes;
 using depthcue::test::TempDir;
 namespace fs = std::filesystem;
@@ -88,7 +87,7 @@ TEST_CASE("a session lock refuses a second holder, naming the holder's pid, unti
     CHECK(readBytes(SessionLock::lockFileFor(file)) == std::to_string(::getpid()) + "\n");
     // flock() belongs to an open file description: a second open, in this process too, is
     // refused as another process would be.
-    CHECK(messageOf<IoError>([&] { SessionLock::acquire(file); }) == inUse(file, ::getpid()));
+    CHECK(test::messageOf<IoError>([&] { SessionLock::acquire(file); }) == inUse(file, ::getpid()));
     CHECK_FALSE(SessionLock::tryAcquire(file).has_value());
   }
   CHECK_FALSE(fs::exists(SessionLock::lockFileFor(file))); // removed when let go
@@ -104,7 +103,7 @@ TEST_CASE("a session lock held by another process is refused with its pid, and i
   Reaper reaper{holder};
   SessionFileContents contents;
   const std::string before = readBytes(file);
-  CHECK(messageOf<IoError>([&] { SessionWriter::resume(file, kHeader, contents); }) ==
+  CHECK(test::messageOf<IoError>([&] { SessionWriter::resume(file, kHeader, contents); }) ==
         inUse(file, holder));
   CHECK(readBytes(file) == before);
   killAndReap(reaper);
@@ -119,7 +118,7 @@ TEST_CASE("a new session file is locked from its creation for the writer's whole
   TempDir dir;
   {
     SessionWriter writer = SessionWriter::createUnique(dir.path(), "s", kHeader);
-    CHECK(messageOf<IoError>([&] { SessionLock::acquire(writer.path()); }) ==
+    CHECK(test::messageOf<IoError>([&] { SessionLock::acquire(writer.path()); }) ==
           inUse(writer.path(), ::getpid()));
     SessionWriter moved = std::move(writer); // the lock goes with the writer
     CHECK_FALSE(SessionLock::tryAcquire(moved.path()).has_value());
