@@ -2,6 +2,7 @@
 // .inf beside it.
 
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/input_file.hpp"
 #include "depthcue/core/parse_number.hpp"
 #include "depthcue/core/text.hpp"
 #include "volume_data_reader.hpp"
@@ -10,8 +11,9 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <fcntl.h>
 #include <fmt/format.h>
-#include <fstream>
+#include <unistd.h>
 
 namespace depthcue::stimuli {
 
@@ -20,18 +22,20 @@ using namespace volume_io;
 LoadedVolume loadRawInf(const std::filesystem::path& rawPath) {
   std::filesystem::path infPath = rawPath;
   infPath.replace_extension(".inf");
-  std::ifstream inf(infPath, std::ios::binary);
-  if (!inf) {
+  // A missing or unreadable .inf is named with the volume it belongs to; one that opens is
+  // read as every input is (RegularFile: a FIFO or a device is refused at once, not read).
+  const int probe = ::open(infPath.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (probe < 0) {
     throw InputError(fmt::format("{}: cannot open its dimensions file {}: {}", rawPath.string(),
                                  infPath.string(), std::strerror(errno)));
   }
-  // Three whole numbers, as the study's hand-made files and writeRawInf hold them.
-  std::string text;
-  text.resize(4096);
-  inf.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(inf.gcount()));
+  ::close(probe);
   const SourceLocation where{infPath.string(), 0, 0, ""};
-  if (!inf.eof()) {
+  // Three whole numbers, as the study's hand-made files and writeRawInf hold them.
+  constexpr std::uint64_t kMaxInfBytes = 4096;
+  const RegularFile inf(infPath, where);
+  const std::string text = inf.size() > kMaxInfBytes ? std::string() : inf.readAll(where);
+  if (inf.size() > kMaxInfBytes || text.size() > kMaxInfBytes) {
     throw InputError("not a dimensions file: longer than 4096 bytes", where);
   }
   const auto words = splitWords(text);

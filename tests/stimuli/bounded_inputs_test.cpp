@@ -45,6 +45,13 @@ TEST_CASE("scene files and volume headers that are FIFOs are refused at once") {
   }
 }
 
+TEST_CASE("a study .inf dimensions file that is a FIFO is refused at once") {
+  TempDir dir("special-inf");
+  const std::string raw = dir.write("v.raw", std::string(8, '\0'));
+  const std::string fifo = makeFifo(dir, "v.inf");
+  CHECK(errorInChild([&] { loadVolume(raw); }) == fifo + ": not a regular file (a FIFO)");
+}
+
 TEST_CASE("a volume data file that is a FIFO is refused at once") {
   TempDir dir("special-data");
   const std::string fifo = makeFifo(dir, "d.raw");
