@@ -5,6 +5,7 @@
 
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/parse_number.hpp"
+#include "depthcue/core/quoted_text.hpp"
 #include "depthcue/core/text.hpp"
 
 #include <fmt/format.h>
@@ -29,7 +30,8 @@ template <typename Answer>
 inline std::vector<Answer> parseHistory(std::string_view state, std::string_view tag,
                                         std::string_view what) {
   if (state.substr(0, tag.size()) != tag) {
-    throw InputError(fmt::format("{} state '{}' does not start with '{}'", what, state, tag));
+    throw InputError(
+        fmt::format("{} state {} does not start with '{}'", what, quotedShortText(state), tag));
   }
   const std::vector<std::string_view> entries = splitAt(state.substr(tag.size()), ';');
   std::vector<Answer> answers;
@@ -40,14 +42,15 @@ inline std::vector<Answer> parseHistory(std::string_view state, std::string_view
         colon == std::string_view::npos ? std::nullopt : parseDouble(entry.substr(0, colon));
     const std::string_view answer = colon == std::string_view::npos ? "" : entry.substr(colon + 1);
     if (!level || (answer != "0" && answer != "1")) {
-      throw InputError(fmt::format("{} state: entry '{}' is not <level>:<0|1>", what, entry));
+      throw InputError(
+          fmt::format("{} state: entry {} is not <level>:<0|1>", what, quotedShortText(entry)));
     }
     answers.push_back({*level, answer == "1"});
   }
   // Every entry ends in ';', so the piece after the last one is empty.
   if (!entries.back().empty()) {
-    throw InputError(
-        fmt::format("{} state: entry '{}' is not terminated by ';'", what, entries.back()));
+    throw InputError(fmt::format("{} state: entry {} is not terminated by ';'", what,
+                                 quotedShortText(entries.back())));
   }
   return answers;
 }

@@ -1,6 +1,7 @@
 #include "depthcue/experiments/adaptive_tracks.hpp"
 
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/quoted_text.hpp"
 
 #include <fmt/format.h>
 
@@ -98,7 +99,7 @@ void AdaptiveTracks::restore(std::string_view state) {
     const std::string_view item = state.substr(start, bar - start);
     const std::size_t eq = item.find('=');
     if (eq == std::string_view::npos) {
-      throw InputError(fmt::format("'{}' is not <track id>=<state>", item));
+      throw InputError(fmt::format("{} is not <track id>=<state>", quotedShortText(item)));
     }
     const std::string_view trackId = item.substr(0, eq);
     std::size_t found = tracks_.size();
@@ -108,10 +109,10 @@ void AdaptiveTracks::restore(std::string_view state) {
       }
     }
     if (found == tracks_.size()) {
-      throw InputError(fmt::format("unknown track '{}'", trackId));
+      throw InputError(fmt::format("unknown track {}", quotedShortText(trackId)));
     }
     if (states[found]) {
-      throw InputError(fmt::format("track '{}' appears twice", trackId));
+      throw InputError(fmt::format("track {} appears twice", quotedShortText(trackId)));
     }
     states[found] = std::string(item.substr(eq + 1));
     start = bar + 1;

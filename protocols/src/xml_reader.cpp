@@ -84,7 +84,7 @@ TextPosition LineIndex::position(std::size_t offset) const {
 }
 
 std::string readTextFile(const std::filesystem::path& path) {
-  return readRegularFile(path, fileLocation(path));
+  return readTextInput(path, fileLocation(path));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -194,7 +194,7 @@ Table parseCsv(std::string text, std::string fileName) {
 
 Table readCsvFile(const std::filesystem::path& path) {
   const std::string name = path.string();
-  return parseCsv(readRegularFile(path, SourceLocation{name, 0, 0, {}}), name);
+  return parseCsv(readTextInput(path, SourceLocation{name, 0, 0, {}}), name);
 }
 
 } // namespace depthcue::results

@@ -2,6 +2,7 @@
 
 #include "depthcue/core/atomic_file.hpp"
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/input_file.hpp"
 #include "depthcue/results/csv_field.hpp"
 #include "depthcue/results/csv_reader.hpp"
 #include "depthcue/results/provenance.hpp"
@@ -12,8 +13,6 @@
 #include <cstring>
 #include <fcntl.h>
 #include <fmt/format.h>
-#include <fstream>
-#include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <utility>
@@ -43,19 +42,6 @@ std::size_t completePrefixLength(std::string_view text) {
     }
   }
   return end;
-}
-
-std::string readWholeFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw IoError(fmt::format("{}: cannot open: {}", path.string(), errnoText()));
-  }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) {
-    throw IoError(fmt::format("{}: cannot read", path.string()));
-  }
-  return std::move(buffer).str();
 }
 
 // Creates an empty `path` unless it exists (false then): O_EXCL, so that of two processes
@@ -102,11 +88,15 @@ bool createSidecarOf(const fs::path& path, int fd) {
 } // namespace
 
 SessionFileContents readSessionFile(const fs::path& path) {
-  std::string text = readWholeFile(path);
+  // Read as every input is: a FIFO or a device named by --resume is refused, not waited on.
+  const SourceLocation where{path.string(), 0, 0, ""};
+  std::string text = readRegularFile(path, where);
   SessionFileContents contents;
   contents.completeBytes = completePrefixLength(text);
   contents.tornBytes = text.size() - contents.completeBytes;
   text.resize(contents.completeBytes);
+  // A torn tail may be anything (a crash can leave zeros there); the rows kept must be text.
+  checkTextEncoding(text, where);
   if (text.empty()) {
     throw InputError(
         fmt::format("{}:1: no complete header line; not a session file", path.string()));

@@ -327,8 +327,7 @@ std::string sceneJson(const Scene& scene) {
 
 LoadedScene readSceneJson(const std::filesystem::path& path) {
   const SourceLocation where{path.string(), 0, 0, ""};
-  const RegularFile file(path, where, "cannot open scene file");
-  return SceneParser(path.string(), file.readAll(where)).parse();
+  return SceneParser(path.string(), readTextInput(path, where)).parse();
 }
 
 } // namespace depthcue::stimuli

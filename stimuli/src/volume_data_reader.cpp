@@ -7,10 +7,11 @@
 #include <bit>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fmt/format.h>
-#include <fstream>
 #include <limits>
+#include <unistd.h>
 #include <zlib.h>
 
 namespace depthcue::stimuli::volume_io {
@@ -50,44 +51,73 @@ std::string valuesNeed(const DataLayout& layout, const DataPiece& piece) {
                      piece.values * bytesPerValue(layout.type));
 }
 
-std::ifstream openPiece(const DataPiece& piece, std::uint64_t& fileSize) {
-  std::error_code error;
-  if (!std::filesystem::exists(piece.file, error)) {
-    throw InputError("cannot open: no such file", piece.place);
+// A piece's data file, read through the very descriptor RegularFile checked (a FIFO or a
+// device refused without blocking on it), so no file swapped in after the check is read.
+class DataFile {
+public:
+  explicit DataFile(const DataPiece& piece) {
+    // A file the header names but that is not there is the header's fault: an input error.
+    if (::access(piece.file.c_str(), F_OK) != 0 && errno == ENOENT) {
+      throw InputError(fmt::format("cannot open: {}", std::strerror(ENOENT)), piece.place);
+    }
+    RegularFile file(piece.file, piece.place);
+    size_ = file.size();
+    in_ = file.releaseToStdio();
+    if (in_ == nullptr) {
+      throw IoError(fmt::format("cannot open: {}", std::strerror(errno)), piece.place);
+    }
   }
-  // Refuses a FIFO or a device without blocking on it (RegularFile opens non-blocking).
-  // std::ifstream cannot adopt the checked descriptor, so it opens the path again: a file
-  // swapped for a FIFO in that moment would still block, a window only a hostile local user
-  // could hit.
-  fileSize = RegularFile(piece.file, piece.place).size();
-  std::ifstream in(piece.file, std::ios::binary);
-  if (!in) {
-    throw InputError(fmt::format("cannot open: {}", std::strerror(errno)), piece.place);
+  ~DataFile() { std::fclose(in_); }
+  DataFile(const DataFile&) = delete;
+  DataFile& operator=(const DataFile&) = delete;
+
+  // The size when opened.
+  std::uint64_t size() const { return size_; }
+  bool seek(std::uint64_t offset) {
+    return ::fseeko(in_, static_cast<off_t>(offset), SEEK_SET) == 0;
   }
-  return in;
-}
+  std::uint64_t tell() const { return static_cast<std::uint64_t>(::ftello(in_)); }
+  // Reads past the next line break; false where the file ends before one.
+  bool skipLine() {
+    for (int c = std::getc(in_); c != EOF; c = std::getc(in_)) {
+      if (c == '\n') {
+        return true;
+      }
+    }
+    return false;
+  }
+  // Reads up to `count` bytes into `out`; returns how many it read.
+  std::uint64_t read(std::uint8_t* out, std::uint64_t count) {
+    return std::fread(out, 1, static_cast<std::size_t>(count), in_);
+  }
+
+private:
+  std::FILE* in_ = nullptr;
+  std::uint64_t size_ = 0;
+};
 
 // Skips `piece.lineSkip` lines from startOffset; returns where the data region then begins.
-std::uint64_t skipLines(std::ifstream& in, const DataPiece& piece, std::uint64_t fileSize) {
-  if (piece.startOffset > fileSize) {
+std::uint64_t skipLines(DataFile& in, const DataPiece& piece) {
+  if (piece.startOffset > in.size()) {
     throw InputError("data truncated: the file ends inside the header", piece.place);
   }
-  in.seekg(static_cast<std::streamoff>(piece.startOffset));
+  if (!in.seek(piece.startOffset)) {
+    throw IoError(fmt::format("cannot read: {}", std::strerror(errno)), piece.place);
+  }
   for (std::uint64_t i = 0; i < piece.lineSkip; ++i) {
-    in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
-    if (!in || in.eof()) { // eof: no newline ends the line, so no data can follow it
+    if (!in.skipLine()) { // no newline ends the line, so no data can follow it
       throw InputError(
           fmt::format("data truncated: the file ends before the {} lines to skip", piece.lineSkip),
           piece.place);
     }
   }
-  return static_cast<std::uint64_t>(in.tellg());
+  return in.tell();
 }
 
 // Where a raw piece's values start, checked to lie wholly inside the file.
-std::uint64_t rawDataOffset(std::ifstream& in, const DataLayout& layout, const DataPiece& piece,
-                            std::uint64_t fileSize) {
-  const std::uint64_t region = skipLines(in, piece, fileSize);
+std::uint64_t rawDataOffset(DataFile& in, const DataLayout& layout, const DataPiece& piece) {
+  const std::uint64_t fileSize = in.size();
+  const std::uint64_t region = skipLines(in, piece);
   const std::uint64_t need = piece.values * bytesPerValue(layout.type);
   const std::uint64_t available = fileSize - region;
   if (piece.byteSkip == -1) {
@@ -109,22 +139,19 @@ std::uint64_t rawDataOffset(std::ifstream& in, const DataLayout& layout, const D
   return region + skip;
 }
 
-void readRaw(std::ifstream& in, std::uint64_t offset, std::uint8_t* out, std::uint64_t count,
+void readRaw(DataFile& in, std::uint64_t offset, std::uint8_t* out, std::uint64_t count,
              const DataPiece& piece) {
-  in.clear();
-  in.seekg(static_cast<std::streamoff>(offset));
-  in.read(reinterpret_cast<char*>(out), static_cast<std::streamsize>(count));
-  if (static_cast<std::uint64_t>(in.gcount()) != count) {
-    throw InputError(fmt::format("read error after {} of {} bytes", in.gcount(), count),
-                     piece.place);
+  const std::uint64_t got = in.seek(offset) ? in.read(out, count) : 0;
+  if (got != count) {
+    throw InputError(fmt::format("read error after {} of {} bytes", got, count), piece.place);
   }
 }
 
 // Inflates one piece, discarding byteSkip bytes and appending its values' bytes to `out`.
-void inflatePiece(std::ifstream& in, const DataLayout& layout, const DataPiece& piece,
-                  std::uint64_t fileSize, std::vector<std::uint8_t>& out) {
-  const std::uint64_t region = skipLines(in, piece, fileSize);
-  const std::uint64_t compressedSize = fileSize - region;
+void inflatePiece(DataFile& in, const DataLayout& layout, const DataPiece& piece,
+                  std::vector<std::uint8_t>& out) {
+  const std::uint64_t region = skipLines(in, piece);
+  const std::uint64_t compressedSize = in.size() - region;
   const std::uint64_t skip = static_cast<std::uint64_t>(piece.byteSkip);
   const std::uint64_t need = piece.values * bytesPerValue(layout.type);
   const std::uint64_t wanted = skip + need;
@@ -272,24 +299,21 @@ LoadedVolume readVolume(const DataLayout& layout, std::string format) {
     // Every file's size first, so the volume is allocated only once all of them can fill it.
     std::vector<std::uint64_t> offsets;
     for (const DataPiece& piece : layout.pieces) {
-      std::uint64_t fileSize = 0;
-      std::ifstream in = openPiece(piece, fileSize);
-      offsets.push_back(rawDataOffset(in, layout, piece, fileSize));
+      DataFile in(piece);
+      offsets.push_back(rawDataOffset(in, layout, piece));
     }
     bytes.resize(total * bpv);
     std::uint64_t at = 0;
     for (std::size_t i = 0; i < layout.pieces.size(); ++i) {
       const DataPiece& piece = layout.pieces[i];
-      std::uint64_t fileSize = 0;
-      std::ifstream in = openPiece(piece, fileSize);
+      DataFile in(piece);
       readRaw(in, offsets[i], bytes.data() + at, piece.values * bpv, piece);
       at += piece.values * bpv;
     }
   } else {
     for (const DataPiece& piece : layout.pieces) {
-      std::uint64_t fileSize = 0;
-      std::ifstream in = openPiece(piece, fileSize);
-      inflatePiece(in, layout, piece, fileSize, bytes);
+      DataFile in(piece);
+      inflatePiece(in, layout, piece, bytes);
     }
   }
   if (bytes.size() != total * bpv) {

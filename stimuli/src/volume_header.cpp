@@ -43,6 +43,8 @@ bool HeaderLines::next(std::string& line) {
     return false;
   }
   ++line_;
+  // A header is text: UTF-16 or a NUL byte would otherwise surface as a puzzling field error.
+  checkTextEncoding(line, SourceLocation{file_, line_, 0, ""});
   offset_ += line.size() + (c == '\n' ? 1 : 0);
   if (!line.empty() && line.back() == '\r') {
     line.pop_back();

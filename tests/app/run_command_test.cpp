@@ -1,3 +1,4 @@
+#include "depthcue/core/random.hpp"
 #include "depthcue/results/csv_reader.hpp"
 #include "depthcue/results/session_lock.hpp"
 #include "depthcue/results/session_writer.hpp"
@@ -383,4 +384,50 @@ TEST_CASE("a session killed in the middle of an exposure loses at most that tria
       runDepthcueOk({"run", protocol.string(), "--subject", "S04", "--resume", killed.string()});
   CHECK((resumed.err.empty() || resumed.err.rfind("note: dropped a torn last line (", 0) == 0));
   CHECK(timelessRows(killed) == referenceRows);
+}
+
+// Twenty kills at moments drawn from a seeded stream (the same on every machine): after 0 to 3
+// new trial lines and 0 to 4 ms more (a headless trial takes about 3 ms here), so they land
+// during start-up, the lock and resume checks, an exposure, or the write of a row. The first run is
+// killed after its first trial line (its file then exists); each later kill lands in a --resume.
+// After every kill the rows on disk are the uninterrupted run's first rows; the last resume
+// completes the session to exactly those rows: none lost, none twice.
+TEST_CASE("a session killed at 20 seeded random moments and resumed after each ends with the "
+          "uninterrupted rows",
+          "[gl]") {
+  const SmallMonitorDir dir("run-kill-random");
+  const fs::path protocol = writeStaircaseProtocol(dir.path() / "kill.xml", 60);
+  runDepthcueOk(runArgs(protocol, "S04", dir.path() / "whole"));
+  const auto referenceRows = timelessRows(dir.path() / "whole" / "kill_S04.csv");
+  REQUIRE(referenceRows.size() == 120);
+
+  const fs::path killed = dir.path() / "killed" / "kill_S04.csv";
+  const std::vector<std::string> resume = {"run", protocol.string(), "--subject",
+                                           "S04", "--resume",        killed.string()};
+  depthcue::Random moments(20261218);
+  int kills = 0;
+  bool finished = false;
+  for (int k = 0; k < 20 && !finished; ++k) {
+    const int lines = k == 0 ? 1 : static_cast<int>(moments.below(4));
+    const auto delayUs = static_cast<useconds_t>(moments.below(4001));
+    const Child child = startUntilTrialLines(
+        k == 0 ? runArgs(protocol, "S04", dir.path() / "killed") : resume, lines);
+    ::usleep(delayUs);
+    finished = !killChild(child); // it ended on its own: the session was complete
+    kills += finished ? 0 : 1;
+    INFO("kill " << k + 1 << " after " << lines << " trial lines and " << delayUs << " us");
+    const auto rows = timelessRows(killed);
+    REQUIRE(rows.size() <= referenceRows.size());
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      CHECK(rows[r] == referenceRows[r]);
+    }
+  }
+  if (timelessRows(killed).size() < referenceRows.size()) {
+    runDepthcueOk(resume);
+  }
+  CHECK(timelessRows(killed) == referenceRows);
+  // The moments are drawn so that the session outlasts them: were it to finish early, the
+  // test would no longer kill 20 times.
+  CHECK(kills == 20);
+  CHECK_FALSE(fs::exists(dir.path() / "killed" / "kill_S04-2.csv"));
 }

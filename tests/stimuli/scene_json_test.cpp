@@ -124,6 +124,7 @@ TEST_CASE("a malformed scene file names the file and the field's path in one lin
 TEST_CASE("a scene file that cannot be opened is an IoError naming it") {
   TempDir dir;
   const std::string missing = (dir.path() / "none.json").string();
-  CHECK_THROWS_MATCHES(readSceneJson(missing), IoError,
-                       Catch::Matchers::Message(missing + ": cannot open scene file"));
+  CHECK_THROWS_MATCHES(
+      readSceneJson(missing), IoError,
+      Catch::Matchers::Message(missing + ": cannot open: No such file or directory"));
 }

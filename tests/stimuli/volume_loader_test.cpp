@@ -548,13 +548,14 @@ TEST_CASE("NRRD data file errors name the header line and the data file") {
   };
   fails(kNrrd12, ": required field 'data file' is missing: a detached header (.nhdr) names "
                  "its data file");
-  fails(kNrrd12 + "data file: gone.raw\n", ":6: data file 'gone.raw': cannot open: no such file");
+  fails(kNrrd12 + "data file: gone.raw\n",
+        ":6: data file 'gone.raw': cannot open: No such file or directory");
   write(t / "s1.raw", std::string(6, '\0'));
   fails(kNrrd12 + "data file: LIST\ns1.raw\n",
         ":6: field 'data file': 1 files named, but sizes 2 3 2 with 2 dimensions per file need "
         "2");
   fails(kNrrd12 + "data file: LIST\ns1.raw\ns2.raw\n",
-        ":8: data file 's2.raw': cannot open: no such file");
+        ":8: data file 's2.raw': cannot open: No such file or directory");
   fails(kNrrd12 + "data file: LIST 4\n",
         ":6: field 'data file': subdimension '4' is not between 1 and 3");
   // Only the data file field starts a list: another field whose name begins with "data" and
@@ -562,7 +563,7 @@ TEST_CASE("NRRD data file errors name the header line and the data file") {
   fails(kNrrd12 + "datatype: LIST\ns1.raw\n",
         ":7: malformed header line 's1.raw' (expected 'field: value')");
   fails(kNrrd12 + "data file: s%d.raw 1 2 1\n",
-        ":6: data file 's2.raw': cannot open: no such file");
+        ":6: data file 's2.raw': cannot open: No such file or directory");
   fails(kNrrd12 + "data file: s%s.raw 1 2 1\n",
         ":6: field 'data file': file name pattern 's%s.raw' must hold exactly one integer "
         "conversion such as %d or %03d");
@@ -672,7 +673,8 @@ TEST_CASE("MetaImage header errors name the file, the line and the key") {
         ":4: 'HeaderSize': '-5' is not an integer of at least -1");
   fails(ok + "CompressedData = True\nHeaderSize = -1\nElementDataFile = x.raw\n",
         ":5: 'HeaderSize': -1 (data at the end) needs uncompressed data");
-  fails(ok + "ElementDataFile = x.raw\n", ":4: data file 'x.raw': cannot open: no such file");
+  fails(ok + "ElementDataFile = x.raw\n",
+        ":4: data file 'x.raw': cannot open: No such file or directory");
   fails(ok + "ElementDataFile = LIST 5D\n",
         ":4: 'ElementDataFile': dimensions per file '5' are not between 1 and 3");
   fails(ok + "ElementDataFile = LIST\na.raw\n",

@@ -2,6 +2,8 @@
 
 // Runs the real `depthcue` binary as a child process for end-to-end tests of the command line.
 
+#include "child_process.hpp"
+
 #include <string>
 #include <vector>
 
@@ -25,8 +27,20 @@ CommandResult runDepthcueOk(const std::vector<std::string>& args,
 // code 2 and exactly `message` and a newline on stderr. Returns the result for more checks.
 CommandResult checkOneLineError(const std::vector<std::string>& args, const std::string& message);
 
+struct BoundedCommandResult : CommandResult {
+  bool timedOut = false;    // killed when limits.wallTime passed
+  long peakResidentKiB = 0; // the child's largest resident set
+};
+
+// Runs `depthcue args` as runDepthcue does, under `limits`: killed after limits.wallTime, and
+// its address space at most limits.addressSpaceGrowthBytes more than the test process's (the
+// binary is exec'd in a child that inherits the limit, as `prlimit --as` would set it).
+BoundedCommandResult runDepthcueBounded(const std::vector<std::string>& args, ChildLimits limits);
+
 // In a child process: replaces it with DEPTHCUE_BINARY run with `args`; exits 127 where that
-// fails. For tests that handle the child's streams themselves.
+// fails. DEPTHCUE_TEST_BINARY in the environment names another binary to run instead, so the
+// command-line tests can show what an earlier build of depthcue did with the same inputs. For tests
+// that handle the child's streams themselves.
 [[noreturn]] void execDepthcue(const std::vector<std::string>& args);
 
 // Number of '\n'-terminated lines in `text` (a trailing partial line counts as one).

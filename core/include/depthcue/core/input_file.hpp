@@ -11,6 +11,7 @@
 
 #include "depthcue/core/error.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -128,6 +130,57 @@ private:
 // The whole of the regular file `path`; errors as RegularFile's and readAll's, at `where`.
 inline std::string readRegularFile(const std::filesystem::path& path, const SourceLocation& where) {
   return RegularFile(path, where).readAll(where);
+}
+
+// Refuses what a text input (a protocol, a display, a CSV, a scene) must not be: UTF-16 or
+// UTF-32, which every reader would otherwise misread as a puzzling syntax error at column 2,
+// and text with NUL bytes, which is a binary file or a damaged one (a crash can leave a
+// block of zeros in a file) and which readers would otherwise keep inside a cell or a name.
+// A UTF-8 byte-order mark is allowed. Throws InputError at `where`, with the line and column
+// of the first NUL byte (counted from where.line where `text` is a part starting on that line).
+inline void checkTextEncoding(std::string_view text, const SourceLocation& where) {
+  struct Mark {
+    std::string_view bytes;
+    const char* encoding;
+  };
+  // UTF-32 first: its little-endian mark begins with UTF-16's.
+  static constexpr Mark kMarks[] = {{std::string_view("\xFF\xFE\0\0", 4), "UTF-32"},
+                                    {std::string_view("\0\0\xFE\xFF", 4), "UTF-32"},
+                                    {"\xFF\xFE", "UTF-16"},
+                                    {"\xFE\xFF", "UTF-16"}};
+  for (const Mark& mark : kMarks) {
+    if (text.starts_with(mark.bytes)) {
+      std::string hex;
+      for (const char c : mark.bytes) {
+        static constexpr char kDigits[] = "0123456789ABCDEF";
+        const auto byte = static_cast<unsigned char>(c);
+        hex += hex.empty() ? "" : " ";
+        hex += kDigits[byte >> 4];
+        hex += kDigits[byte & 15];
+      }
+      throw InputError(std::string(mark.encoding) + " text (byte-order mark " + hex +
+                           "); depthcue reads UTF-8: save the file as UTF-8",
+                       where);
+    }
+  }
+  const std::size_t nul = text.find('\0');
+  if (nul == std::string_view::npos) {
+    return;
+  }
+  const std::string_view before = text.substr(0, nul);
+  const std::size_t lineStart = before.rfind('\n');
+  SourceLocation at = where;
+  at.line =
+      std::max(where.line, 1) + static_cast<int>(std::count(before.begin(), before.end(), '\n'));
+  at.column = 1 + static_cast<int>(lineStart == std::string_view::npos ? nul : nul - lineStart - 1);
+  throw InputError("NUL byte: not a text file, or a damaged one", at);
+}
+
+// The whole of the text file `path`, checked by checkTextEncoding; errors at `where`.
+inline std::string readTextInput(const std::filesystem::path& path, const SourceLocation& where) {
+  std::string text = readRegularFile(path, where);
+  checkTextEncoding(text, where);
+  return text;
 }
 
 } // namespace depthcue

@@ -4,6 +4,7 @@
 // Every message quotes such text with quotedText(), so a cell holding "1\n2" cannot split the
 // message over two lines or hide characters from the reader.
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -53,6 +54,25 @@ inline std::string quotedText(std::string_view text) {
   std::string out(1, '\'');
   out += escapedText(text);
   out += '\'';
+  return out;
+}
+
+// quotedText of the first `maxBytes` bytes alone where `text` is longer, marked "...' (N
+// bytes)", so a damaged input cannot put megabytes into a message. The cut backs off to a
+// UTF-8 character's start.
+inline std::string quotedShortText(std::string_view text, std::size_t maxBytes = 60) {
+  if (text.size() <= maxBytes) {
+    return quotedText(text);
+  }
+  std::size_t cut = maxBytes;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) {
+    --cut;
+  }
+  std::string out(1, '\'');
+  out += escapedText(text.substr(0, cut));
+  out += "...' (";
+  out += std::to_string(text.size());
+  out += " bytes)";
   return out;
 }
 
