@@ -119,18 +119,20 @@ std::string withFactors(int factors, int levels) {
   return protocol.text();
 }
 
-// The bundled branch-counting protocol with one parameter's value changed.
-std::string branchCounting(const std::string& parameter, const std::string& value) {
+// The bundled branch-counting protocol with parameters' values changed.
+std::string branchCounting(const std::vector<std::pair<std::string, std::string>>& changes) {
   const std::string bundled = depthcue::test::readBytes(
       fs::path(DEPTHCUE_SOURCE_DIR) / "protocols/experiments/branch_counting.xml");
-  const std::string display =
-      replaced(bundled, "../displays/holovizio-96.xml",
-               (depthcue::test::bundledDisplays() / "holovizio-96.xml").string());
-  const std::string attribute = "name=\"" + parameter + "\" value=\"";
-  const auto at = display.find(attribute);
-  REQUIRE(at != std::string::npos);
-  const auto from = at + attribute.size();
-  return display.substr(0, from) + value + display.substr(display.find('"', from));
+  std::string text = replaced(bundled, "../displays/holovizio-96.xml",
+                              (depthcue::test::bundledDisplays() / "holovizio-96.xml").string());
+  for (const auto& [parameter, value] : changes) {
+    const std::string attribute = "name=\"" + parameter + "\" value=\"";
+    const auto at = text.find(attribute);
+    REQUIRE(at != std::string::npos);
+    const auto from = at + attribute.size();
+    text = text.substr(0, from) + value + text.substr(text.find('"', from));
+  }
+  return text;
 }
 
 const std::vector<BadInput>& protocolTable() {
@@ -187,14 +189,30 @@ const std::vector<BadInput>& protocolTable() {
        "p.xml:9:11: element <design> attribute 'repetitions': 1000000000 is out of range (must be "
        "in [1, 100000])"},
       {"branches=2147483648 (fault 3: failed unlocated at run)",
-       [](const auto& dir) { return validate(dir, branchCounting("branches", "2147483648")); },
+       [](const auto& dir) {
+         return validate(dir, branchCounting({{"branches", "2147483648"}}));
+       },
        "p.xml:17:5: parameter 'branches': 2147483648 is out of range (must be in [1, 1000])"},
       {"branches=1e9 (fault 3: run spun for minutes)",
-       [](const auto& dir) { return validate(dir, branchCounting("branches", "1e9")); },
+       [](const auto& dir) {
+         return validate(dir, branchCounting({{"branches", "1e9"}}));
+       },
        "p.xml:17:5: parameter 'branches': '1e9' is not a whole number"},
       {"maxLines=1e9 (fault 3: overflowed the branch generator)",
-       [](const auto& dir) { return validate(dir, branchCounting("maxLines", "1e9")); },
+       [](const auto& dir) {
+         return validate(dir, branchCounting({{"maxLines", "1e9"}}));
+       },
        "p.xml:19:5: parameter 'maxLines': '1e9' is not a whole number"},
+      {"1000 branches of 100 lines, 100 000 attempts each (fault 3: in range, but hours of "
+       "placement)",
+       [](const auto& dir) {
+         return validate(dir, branchCounting({{"branches", "1000"},
+                                              {"maxLines", "100"},
+                                              {"maxAttemptsPerVertex", "100000"}}));
+       },
+       "p.xml:21:5: parameter 'maxAttemptsPerVertex': 100000 attempts for up to 101000 vertices "
+       "(1000 branches of up to 100 lines) may take 1.02e+15 distance checks a trial, more than "
+       "the 4e+09 allowed; lower maxAttemptsPerVertex, branches or maxLines"},
       {"a missing file",
        [](const auto& dir) {
          return std::vector<std::string>{"validate", (dir / "no.xml").string()};

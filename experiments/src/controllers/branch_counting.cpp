@@ -15,6 +15,12 @@ namespace {
 using protocols::IntegerRange;
 using protocols::NumberRange;
 
+// The most distance checks one trial's branch placement may need at worst (well under a
+// minute here; real placements stop far sooner, as a branch ends at its first vertex that
+// finds no room). The study's 20 branches of up to 5 lines with 100 attempts need 1.44e6 at
+// worst, and the largest branch count with the default lines and attempts 3.6e9.
+constexpr double kMaxPlacementChecks = 4e9;
+
 // Experiment 4 of the study: count the corners of the red-marked branch among 20.
 class BranchCounting final : public Controller {
 public:
@@ -49,7 +55,8 @@ public:
                         .type = ParameterType::Integer,
                         .integerRange = IntegerRange::between(1, 100000),
                         .defaultValue = "100",
-                        .description = "placement retries per vertex"},
+                        .description = "placement retries per vertex; attempts x (branches x "
+                                       "(maxLines + 1))^2 must stay <= 4e9"},
                        {.name = "cubeEdgeMm",
                         .realRange = NumberRange::positive(),
                         .defaultValue = "200",
@@ -74,10 +81,27 @@ public:
 
 private:
   void doConfigure() override {
-    const auto integer = [this](std::string_view name, long long fallback) {
+    const auto integer = [this](std::string_view name, long long fallback, long long most = 100) {
       const protocols::RawParameter* raw = protocol().parameter(name);
-      return raw != nullptr ? raw->integer(IntegerRange::between(1, 100)) : fallback;
+      return raw != nullptr ? raw->integer(IntegerRange::between(1, most)) : fallback;
     };
+    // Placement checks each attempt at a vertex against every line placed so far: at worst
+    // attempts x (branches x (maxLines + 1))^2 distance checks a trial. Each parameter within
+    // its range can still multiply to hours (1000 branches of 100 lines with 100 000 attempts:
+    // about 10^15), so the product is bounded too, here where validate sees it.
+    const double branches = static_cast<double>(integer("branches", 20, 1000));
+    const double vertices = branches * static_cast<double>(integer("maxLines", 5) + 1);
+    const auto attempts = integer("maxAttemptsPerVertex", 100, 100000);
+    if (static_cast<double>(attempts) * vertices * vertices > kMaxPlacementChecks) {
+      const protocols::RawParameter* raw = protocol().parameter("maxAttemptsPerVertex");
+      const std::string location = raw != nullptr ? raw->location : protocol().experimentLocation();
+      throw protocols::XmlError(fmt::format(
+          "{}: parameter 'maxAttemptsPerVertex': {} attempts for up to {} vertices ({} branches "
+          "of up to {} lines) may take {:.3g} distance checks a trial, more than the {:.3g} "
+          "allowed; lower maxAttemptsPerVertex, branches or maxLines",
+          location, attempts, vertices, branches, integer("maxLines", 5),
+          static_cast<double>(attempts) * vertices * vertices, kMaxPlacementChecks));
+    }
     if (integer("minLines", 1) > integer("maxLines", 5)) {
       const protocols::RawParameter* raw = protocol().parameter("maxLines");
       const std::string location = raw != nullptr ? raw->location : protocol().experimentLocation();
