@@ -251,6 +251,11 @@ PreparedTrial Controller::prepare(const TrialSpec& spec) const {
   return doPrepare(spec);
 }
 
+void Controller::checkTrial(const TrialSpec& spec) const {
+  requireState(configured(), "Controller::checkTrial", "configure() the controller first");
+  doCheckTrial(spec);
+}
+
 Score Controller::score(const PreparedTrial& trial, const Answer& answer) const {
   requireState(configured(), "Controller::score", "configure() the controller first");
   const protocols::ResponseMapping& responses = protocol_->responses();

@@ -3,6 +3,7 @@
 #include "depthcue/core/error.hpp"
 #include "depthcue/experiments/adaptive_tracks.hpp"
 #include "depthcue/experiments/session.hpp"
+#include "depthcue/experiments/session_setup.hpp"
 #include "depthcue/results/provenance.hpp"
 #include "depthcue/results/result_schema.hpp"
 #include "depthcue/results/resume.hpp"
@@ -120,6 +121,9 @@ SessionRunner::SessionRunner(const protocols::Protocol& protocol, const Controll
                              const SessionOptions& options, const SessionEnvironment& environment)
     : state_(std::make_unique<State>(protocol, controller, options)) {
   State& s = *state_;
+  // Before any file is touched: a trial that cannot be prepared fails the run here, not as
+  // an aborted session after the trials before it.
+  checkPlannedTrials(protocol, controller, s.plan);
   std::vector<std::string> factorNames;
   for (const protocols::Factor& f : protocol.factors()) {
     factorNames.push_back(f.name);

@@ -3,6 +3,8 @@
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/sha256.hpp"
 
+#include <fmt/format.h>
+
 namespace depthcue::experiments {
 
 protocols::Protocol loadProtocolOn(const std::string& protocolFile,
@@ -24,6 +26,24 @@ std::unique_ptr<Controller> configuredController(const protocols::Protocol& prot
   }
   controller->configure(protocol);
   return controller;
+}
+
+void checkPlannedTrials(const protocols::Protocol& protocol, const Controller& controller,
+                        const TrialPlan& plan) {
+  for (const PlannedTrial& trial : plan.trials) {
+    if (trial.track) {
+      continue; // its level is known only when its track hands it out
+    }
+    try {
+      controller.checkTrial(controller.specify(plan, trial, std::nullopt));
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("trial {} (seed {}): {}", trial.index + 1, trial.seed, e.what()),
+                       protocol.experimentSourceLocation());
+    } catch (const DomainError& e) {
+      throw InputError(fmt::format("trial {} (seed {}): {}", trial.index + 1, trial.seed, e.what()),
+                       protocol.experimentSourceLocation());
+    }
+  }
 }
 
 double expectedSessionS(const protocols::Protocol& protocol, const TrialPlan& plan) {

@@ -19,12 +19,15 @@ namespace {
 
 using nlohmann::json;
 
+constexpr int kMaxSceneNesting = 64;
+
 class SceneParser {
 public:
   SceneParser(std::string file, std::string text)
       : file_(std::move(file)), text_(std::move(text)) {}
 
   LoadedScene parse() {
+    checkNesting();
     json root;
     try {
       root = json::parse(text_);
@@ -109,6 +112,37 @@ public:
   }
 
 private:
+  // A scene is four levels deep; a document nested far deeper is not one, and parsing it
+  // would build one object per level (a million levels took 300 MB under ASan). Brackets
+  // inside strings do not count.
+  void checkNesting() const {
+    int depth = 0;
+    int line = 1;
+    bool inString = false;
+    for (std::size_t i = 0; i < text_.size(); ++i) {
+      const char c = text_[i];
+      if (c == '\n') {
+        ++line;
+      } else if (inString) {
+        if (c == '\\') {
+          ++i; // the escaped character cannot end the string
+        } else if (c == '"') {
+          inString = false;
+        }
+      } else if (c == '"') {
+        inString = true;
+      } else if (c == '[' || c == '{') {
+        if (++depth > kMaxSceneNesting) {
+          throw InputError(
+              fmt::format("not a scene: nested deeper than {} levels", kMaxSceneNesting),
+              SourceLocation{file_, line, 0, ""});
+        }
+      } else if (c == ']' || c == '}') {
+        --depth;
+      }
+    }
+  }
+
   [[noreturn]] void fail(const std::string& field, const std::string& what) const {
     throw InputError(what, SourceLocation{file_, 0, 0, fmt::format("field '{}'", field)});
   }

@@ -213,6 +213,13 @@ const std::vector<BadInput>& protocolTable() {
        "p.xml:21:5: parameter 'maxAttemptsPerVertex': 100000 attempts for up to 101000 vertices "
        "(1000 branches of up to 100 lines) may take 1.02e+15 distance checks a trial, more than "
        "the 4e+09 allowed; lower maxAttemptsPerVertex, branches or maxLines"},
+      {"1000 branches, too dense for their minimum distance (fault 3: failed only at run)",
+       [](const auto& dir) {
+         return validate(dir, branchCounting({{"branches", "1000"}}));
+       },
+       "p.xml:16:3: trial 1 (seed 15621184685966023): branch structure: min distance 0.05 leaves "
+       "no room for the target branch (branch 690 has no line; 2604 vertices unplaced); use a "
+       "smaller min distance"},
       {"a missing file",
        [](const auto& dir) {
          return std::vector<std::string>{"validate", (dir / "no.xml").string()};
@@ -450,10 +457,10 @@ const std::vector<BadInput>& sceneTable() {
        "s.json: field 'kind': must be a string"},
       {"arrays nested a million deep",
        [](const auto& dir) { return renderScene(dir, nested("[", "", "]")); },
-       "s.json: field 'scene': must be an object"},
+       "s.json:1: not a scene: nested deeper than 64 levels"},
       {"objects nested a million deep",
        [](const auto& dir) { return renderScene(dir, nested("{\"a\":", "0", "}")); },
-       "s.json: field 'kind': required"},
+       "s.json:1: not a scene: nested deeper than 64 levels"},
       {"cut off in the middle",
        [](const auto& dir) { return renderScene(dir, "{\n  \"kind\": \"x\",\n  \"vol"); },
        "s.json:3: not valid JSON: syntax error while parsing object key - invalid string: missing "
@@ -520,4 +527,20 @@ TEST_CASE("the result CSV reader's bad-input table: exit 2, one located line, bo
 TEST_CASE("the scene JSON reader's bad-input table: exit 2, one located line, bounded memory "
           "and time") {
   checkTable("scene", sceneTable());
+}
+
+// What validate refuses of a plan, run refuses too, and before a session file exists: the
+// too-dense structure once failed at its first trial, leaving an aborted session behind.
+TEST_CASE("run refuses a trial its controller cannot prepare before it creates a session file",
+          "[gl]") {
+  const SmallMonitorDir dir("run-unplaceable");
+  const std::string protocol = dir.write("p.xml", branchCounting({{"branches", "1000"}}));
+  const fs::path out = dir / "results";
+  depthcue::test::checkOneLineError(
+      {"run", protocol, "--subject", "1", "--out", out.string()},
+      dir.path().string() +
+          "/p.xml:16:3: trial 1 (seed 15621184685966023): branch structure: min distance 0.05 "
+          "leaves no room for the target branch (branch 690 has no line; 2604 vertices "
+          "unplaced); use a smaller min distance");
+  CHECK_FALSE(fs::exists(out));
 }

@@ -7,6 +7,7 @@
 
 #include "depthcue/core/error.hpp"
 #include "depthcue/experiments/controller.hpp"
+#include "depthcue/experiments/session_setup.hpp"
 #include "depthcue/experiments/trial_plan.hpp"
 #include "depthcue/protocols/protocol.hpp"
 
@@ -61,6 +62,7 @@ int runValidate(Args& args, Streams& io) {
   // The same lookup `run` does, so an unknown controller names its <experiment> element.
   auto controller = configuredController(protocol);
   const ex::TrialPlan plan = ex::planTrials(protocol, subject);
+  ex::checkPlannedTrials(protocol, *controller, plan);
 
   auto& out = io.out;
   out << fmt::format("protocol: {} ({})\n", protocol.name(), protocol.sourceName());

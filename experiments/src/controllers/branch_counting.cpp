@@ -121,7 +121,7 @@ private:
     return std::nullopt;
   }
 
-  PreparedTrial doPrepare(const TrialSpec& spec) const override {
+  static stimuli::BranchParams branchParams(const TrialSpec& spec) {
     stimuli::BranchParams params;
     params.branches = detail::specInt(spec, "branches");
     params.minLines = detail::specInt(spec, "minLines");
@@ -129,7 +129,17 @@ private:
     params.minDistance = detail::specReal(spec, "minDistance");
     params.maxAttemptsPerVertex = detail::specInt(spec, "maxAttemptsPerVertex");
     params.seed = spec.seed;
-    const stimuli::BranchStructure structure = stimuli::generateBranches(params);
+    return params;
+  }
+
+  // Placement is what can fail (no room for the target branch), and it is cheap next to a
+  // trial's rendering: every planned trial's structure is placed once before the session.
+  void doCheckTrial(const TrialSpec& spec) const override {
+    (void)stimuli::generateBranches(branchParams(spec));
+  }
+
+  PreparedTrial doPrepare(const TrialSpec& spec) const override {
+    const stimuli::BranchStructure structure = stimuli::generateBranches(branchParams(spec));
     stimuli::BranchPlacement placement;
     placement.cubeEdgeMm = detail::specReal(spec, "cubeEdgeMm");
     placement.vertexCubeMm = detail::specReal(spec, "vertexCubeMm");

@@ -129,6 +129,11 @@ public:
   // Generates the trial's scene and expected response from the spec alone (re-rendering a
   // trial needs nothing else).
   PreparedTrial prepare(const TrialSpec& spec) const;
+  // Throws what prepare() would throw for the trial where the controller can find that out
+  // cheaply (branch counting places its branches: a structure too dense for its minimum
+  // distance); does nothing for the others. validate and run call it for every planned trial
+  // before a session file exists (checkPlannedTrials), so neither accepts what cannot run.
+  void checkTrial(const TrialSpec& spec) const;
   // Scores an answer. Throws InputError "trial N: response 'x' is not one of: left, right"
   // for a response the protocol does not define.
   Score score(const PreparedTrial& trial, const Answer& answer) const;
@@ -157,6 +162,7 @@ private:
   // focusSetting).
   virtual bool doAcceptsFactor(std::string_view name) const;
   virtual PreparedTrial doPrepare(const TrialSpec& spec) const = 0;
+  virtual void doCheckTrial(const TrialSpec&) const {}
   virtual Score doScore(const PreparedTrial& trial, const Answer& answer) const = 0;
   virtual bool doAsksForAnswer() const { return true; }
   virtual std::optional<std::string> doEvidenceImagesName(const TrialSpec&) const {

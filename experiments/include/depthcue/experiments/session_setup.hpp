@@ -20,6 +20,13 @@ protocols::Protocol loadProtocolOn(const std::string& protocolFile,
 // The protocol's controller, configured (errors name the protocol's locations).
 std::unique_ptr<Controller> configuredController(const protocols::Protocol& protocol);
 
+// Checks every planned trial that has no adaptive track with controller.checkTrial(): a
+// trial its controller cannot prepare fails here, at the protocol's <experiment> element,
+// as "FILE:LINE:COL: trial N (seed S): ...", before any session file is created. Trial
+// seeds follow the subject number, so a plan is checked for its own subject.
+void checkPlannedTrials(const protocols::Protocol& protocol, const Controller& controller,
+                        const TrialPlan& plan);
+
 // The session's expected length in seconds, for planning: every planned trial's exposure plus
 // the median answer time of the protocol's model observer for its display (2 s per answer
 // where it has none). Breaks and screens are not counted.
