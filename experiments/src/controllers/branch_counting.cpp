@@ -15,10 +15,11 @@ namespace {
 using protocols::IntegerRange;
 using protocols::NumberRange;
 
-// The most distance checks one trial's branch placement may need at worst (well under a
-// minute here; real placements stop far sooner, as a branch ends at its first vertex that
-// finds no room). The study's 20 branches of up to 5 lines with 100 attempts need 1.44e6 at
-// worst, and the largest branch count with the default lines and attempts 3.6e9.
+// The most segment-distance checks one trial's branch placement may need at worst; real
+// placements stop far sooner, as a branch ends at its first vertex that finds no room (1000
+// branches at the default distance place in under a second here). The study's 20 branches of up to
+// 5 lines with 100 attempts need 1.44e6 at worst, and the largest branch count with the default
+// lines and attempts 3.6e9.
 constexpr double kMaxPlacementChecks = 4e9;
 
 // Experiment 4 of the study: count the corners of the red-marked branch among 20.
