@@ -75,18 +75,31 @@ double Quest::quantileLog10(double q) const {
   if (!(q > 0.0 && q < 1.0)) {
     throw DomainError(fmt::format("QUEST quantile {} is not in (0, 1)", q));
   }
+  // The cumulative sum at grid point i includes point i's mass (Psychtoolbox's cumsum), and
+  // the quantile interpolates linearly between the grid points where the sum grows, so a
+  // flat stretch (mass 0) does not stretch the interpolation.
+  std::vector<double> cumulative(posterior_.size());
   double sum = 0.0;
-  for (double p : posterior_) {
-    sum += p;
+  for (std::size_t i = 0; i < posterior_.size(); ++i) {
+    sum += posterior_[i];
+    cumulative[i] = sum;
   }
-  double cumulative = 0.0;
-  for (std::size_t i = 0; i < grid_.size(); ++i) {
-    cumulative += posterior_[i];
-    if (cumulative >= q * sum) {
-      return grid_[i];
+  const double target = q * sum;
+  if (target < cumulative.front()) {
+    return grid_.front();
+  }
+  std::size_t below = 0; // the last point where the sum grew with cumulative <= target
+  for (std::size_t i = 1; i < grid_.size(); ++i) {
+    if (!(cumulative[i] > cumulative[below])) {
+      continue; // no mass here: not a point of the interpolation
     }
+    if (cumulative[i] >= target) {
+      const double f = (target - cumulative[below]) / (cumulative[i] - cumulative[below]);
+      return grid_[below] + f * (grid_[i] - grid_[below]);
+    }
+    below = i;
   }
-  return grid_.back();
+  return grid_[below]; // all the mass at or before `below`
 }
 
 double Quest::sdLog10() const {

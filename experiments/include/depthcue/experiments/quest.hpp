@@ -39,7 +39,11 @@ public:
   // Posterior summaries of log10 T.
   double meanLog10() const;
   double modeLog10() const;
-  double quantileLog10(double q) const; // q in (0, 1)
+  // q in (0, 1). As Psychtoolbox's QuestQuantile: the cumulative posterior at grid point i
+  // includes i's mass, and the quantile interpolates it linearly between the grid points where
+  // it grows (so a symmetric posterior's median lies half a grain below its centre); below the
+  // first point's mass, the first grid point.
+  double quantileLog10(double q) const;
   double sdLog10() const;
   // Final estimate: 10^meanLog10().
   double threshold() const;
