@@ -1,6 +1,7 @@
 #include "depthcue/experiments/session_runner.hpp"
 
 #include "depthcue/core/error.hpp"
+#include "depthcue/experiments/adaptive_summary.hpp"
 #include "depthcue/experiments/adaptive_tracks.hpp"
 #include "depthcue/experiments/session.hpp"
 #include "depthcue/experiments/session_setup.hpp"
@@ -106,6 +107,12 @@ struct SessionRunner::State {
         plan(planTrials(p, subjectNumberFromId(o.subjectId))), tracks(p) {}
 
   void finish(std::string_view status) {
+    // Each track's estimate as the session leaves it, finished or cut short.
+    result.tracks = summarizeTracks(tracks);
+    provenance.adaptiveTracks.clear();
+    for (const TrackSummary& t : result.tracks) {
+      provenance.adaptiveTracks.push_back(trackSummaryJson(t));
+    }
     provenance.status = std::string(status);
     provenance.endedUtc = results::utcNow();
     provenance.trialsCompleted = writer->rowsWritten();

@@ -318,7 +318,12 @@ StaircaseDefinition parseStaircase(const XmlElement& e, const std::vector<Factor
   }
   s.stopReversals = e.optionalInteger("stopReversals", kCount);
   s.maxTrials = static_cast<int>(e.requiredInteger("maxTrials", kCount));
-  s.thresholdReversals = static_cast<int>(e.requiredInteger("thresholdReversals", kCount));
+  // Default: the last 6 reversals (fewer when the staircase stops sooner), the usual count
+  // after the first reversals, which still carry the start's bias, are left out.
+  s.thresholdReversals = static_cast<int>(
+      e.optionalInteger("thresholdReversals", kCount)
+          .value_or(std::min<long long>(kDefaultThresholdReversals,
+                                        s.stopReversals.value_or(kDefaultThresholdReversals))));
   if (s.stopReversals && s.thresholdReversals > *s.stopReversals) {
     e.failAttribute("thresholdReversals", fmt::format("{} is more than stopReversals {}",
                                                       s.thresholdReversals, *s.stopReversals));

@@ -103,7 +103,12 @@ std::string provenanceJson(const Provenance& p) {
   add("resumed_utc", resumed);
   add("status", jsonString(p.status));
   add("trials_planned", std::to_string(p.trialsPlanned));
-  add("trials_completed", std::to_string(p.trialsCompleted), true);
+  add("trials_completed", std::to_string(p.trialsCompleted));
+  std::string tracks = "[";
+  for (std::size_t i = 0; i < p.adaptiveTracks.size(); ++i) {
+    tracks += (i > 0 ? ", " : "") + p.adaptiveTracks[i];
+  }
+  add("adaptive_tracks", tracks + "]", true);
   out += "}\n";
   return out;
 }
@@ -154,6 +159,12 @@ std::optional<KeptProvenance> readKeptProvenance(const fs::path& path) {
         throw bad();
       }
       kept.startedUtc = *s;
+    } else if (strip("protocol")) {
+      auto s = unescape(v);
+      if (!s) {
+        throw bad();
+      }
+      kept.protocolPath = *s;
     } else if (strip("display_sha256")) {
       auto s = unescape(v);
       if (!s) {

@@ -135,8 +135,9 @@ TEST_CASE("a session killed with SIGKILL stays readable and resumes to the unint
   const auto whole = runDepthcueOk(runArgs(protocol, "S04", dir.path() / "whole"));
   const fs::path reference = dir.path() / "whole" / "kill_S04.csv";
   CHECK(whole.out.rfind("results: " + reference.string() + "\n", 0) == 0);
-  // "results: ...", the note that S04 is subject number 4, 60 trial lines, "done: ...".
-  CHECK(depthcue::test::lineCount(whole.out) == 1 + 1 + 60 + 1);
+  // "results: ...", the note that S04 is subject number 4, 60 trial lines, the two tracks'
+  // thresholds, "done: ...".
+  CHECK(depthcue::test::lineCount(whole.out) == 1 + 1 + 60 + 2 + 1);
 
   const fs::path killed = dir.path() / "killed" / "kill_S04.csv";
   REQUIRE(killAfterTrialLines(runArgs(protocol, "S04", dir.path() / "killed"), 5));

@@ -1,5 +1,7 @@
 #include "depthcue/analysis/psychometric.hpp"
 #include "depthcue/core/random.hpp"
+#include "depthcue/experiments/adaptive_report.hpp"
+#include "depthcue/experiments/adaptive_summary.hpp"
 #include "depthcue/experiments/adaptive_tracks.hpp"
 #include "depthcue/experiments/controller.hpp"
 #include "depthcue/experiments/model_observer.hpp"
@@ -16,6 +18,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <fmt/format.h>
 #include <sstream>
 #include <string>
 
@@ -468,6 +471,133 @@ TEST_CASE("an interleaved staircase and QUEST track converge on the model observ
   CHECK(std::abs(quest - target(0.82)) < bound(0.82));
   // The two procedures aim at different points of one function: QUEST's lies higher.
   CHECK(target(0.82) - target(pStaircase) > 5.0);
+}
+
+namespace {
+
+// The model observer's point of proportion correct p: its p(d) = 0.5 + 0.5·Φ((d − 25) / 10),
+// so d = 25 + 10·z with Φ(z) = 2p − 1 (Φ⁻¹ by bisection on erfc, independent of the code
+// under test).
+double observerPoint(double p) {
+  const double q = 2.0 * p - 1.0;
+  double lo = -5.0, hi = 5.0;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (0.5 * std::erfc(-mid / std::sqrt(2.0)) < q ? lo : hi) = mid;
+  }
+  return 25.0 + 10.0 * 0.5 * (lo + hi);
+}
+
+// The "adaptive_tracks" line of a sidecar, as written.
+std::string sidecarTracks(const fs::path& sidecar) {
+  const std::string text = readBytes(sidecar);
+  const std::string key = "\"adaptive_tracks\": ";
+  const std::size_t at = text.find(key);
+  REQUIRE(at != std::string::npos);
+  return text.substr(at + key.size(), text.find('\n', at) - at - key.size());
+}
+
+std::string jsonList(const std::vector<TrackSummary>& tracks) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    out += (i > 0 ? ", " : "") + trackSummaryJson(tracks[i]);
+  }
+  return out + "]";
+}
+
+} // namespace
+
+TEST_CASE("QUEST's 95 % credible interval covers the model observer's 82 % point in 20 sessions",
+          "[gl]") {
+  // 20 sessions of 40 QUEST trials, each subject's own seed. QUEST assumes a Weibull on log
+  // level with β 3.5; the observer is a normal ogive on linear depth, so the model is not
+  // QUEST's and nominal coverage is not guaranteed: the test states what it gets. A calibrated
+  // 95 % interval covers in 19 of 20 on average; fewer than 16 happens with chance 0.26 %.
+  SessionDir dir("quest-coverage");
+  const auto protocol = protocolIn(
+      dir,
+      sessionXml().adaptive(
+          "alternate",
+          {R"(<quest id="q" parameter="depthMm" startLevel="15" startSdLog10="0.5" gamma="0.5" min="1" max="100" maxTrials="40"/>)"}));
+  const double target = observerPoint(0.82);
+  int covered = 0;
+  double sumError = 0.0;
+  for (int subject = 1; subject <= 20; ++subject) {
+    const std::string id = fmt::format("S{:02}", subject);
+    const SessionResult result = runModelSession(protocol, test::newSession(id, dir.path() / id));
+    REQUIRE(result.tracks.size() == 1);
+    const TrackSummary& s = result.tracks[0];
+    REQUIRE(s.quest);
+    CHECK(s.finished);
+    const double low = std::pow(10.0, s.quest->lowLog10);
+    const double high = std::pow(10.0, s.quest->highLog10);
+    UNSCOPED_INFO(id << ": " << *s.estimate() << " [" << low << ", " << high << "]");
+    covered += low <= target && target <= high ? 1 : 0;
+    sumError += std::log10(*s.estimate()) - std::log10(target);
+  }
+  INFO("target " << target << "; covered in " << covered << " of 20; mean log10 error "
+                 << sumError / 20.0);
+  WARN("QUEST 95 % credible interval covered the observer's 82 % point ("
+       << target << " mm) in " << covered << " of 20; mean log10 error " << sumError / 20.0);
+  CHECK(covered >= 16);
+}
+
+TEST_CASE("a session's track estimates reach its result and sidecar, and a replay of its rows "
+          "reproduces them",
+          "[gl]") {
+  SessionDir dir("track-summary");
+  const auto protocol = protocolIn(
+      dir,
+      sessionXml().adaptive(
+          "alternate",
+          {R"(<staircase id="s" parameter="depthMm" start="60" up="1" down="2" stepSizes="8 4 2" min="1" max="100" maxTrials="20" thresholdReversals="4"/>)",
+           R"(<quest id="q" parameter="depthMm" startLevel="15" startSdLog10="0.5" gamma="0.5" min="1" max="100" maxTrials="20"/>)"}));
+  const SessionResult result =
+      runModelSession(protocol, test::newSession("S05", dir.path() / "out"));
+  REQUIRE(result.tracks.size() == 2);
+  CHECK(result.tracks[0].id == "s");
+  CHECK(result.tracks[1].id == "q");
+  CHECK(result.tracks[0].finished);
+  CHECK(result.tracks[1].stopRule == "finished: 20 of 20 trials");
+  // The estimates are those of the tracks' last recorded state.
+  const results::Table t = results::readCsvFile(result.resultsFile);
+  AdaptiveTracks tracks(protocol);
+  tracks.restore(t.cell(t.rowCount() - 1, t.columnIndex("adaptive_state")));
+  CHECK(result.tracks[0].estimate() == tracks.threshold(0));
+  CHECK(*result.tracks[1].estimate() == Approx(*tracks.threshold(1)).epsilon(1e-15));
+  CHECK(sidecarTracks(result.sidecarFile) == jsonList(result.tracks));
+  // The replay, from the rows' levels and answers alone, says the same to the last digit.
+  const AdaptiveReport report = adaptiveReport(t, {{}, {protocol.sourceName()}}, {});
+  REQUIRE(report.tracks.size() == 2);
+  std::vector<TrackSummary> replayed;
+  for (const ReplayedTrack& r : report.tracks) {
+    CHECK(r.session == "p_S05");
+    CHECK(r.levels.size() == 20);
+    replayed.push_back(r.summary);
+  }
+  CHECK(jsonList(replayed) == jsonList(result.tracks));
+  // The replay marks the staircase's reversals where its reversal levels are.
+  std::vector<double> marked;
+  const ReplayedTrack& staircase = report.tracks[0];
+  for (std::size_t i = 0; i < staircase.levels.size(); ++i) {
+    if (staircase.reversal[i]) {
+      marked.push_back(staircase.levels[i]);
+    }
+  }
+  CHECK(marked == staircase.summary.staircase->reversalLevels);
+}
+
+TEST_CASE("a session stopped early reports its tracks cut short", "[gl]") {
+  SessionDir dir("track-cut");
+  const auto protocol = protocolIn(dir, staircaseXml());
+  const SessionResult result =
+      runModelSession(protocol, test::newSession("S06", dir.path() / "out"), 7);
+  REQUIRE(result.aborted);
+  REQUIRE(result.tracks.size() == 2);
+  CHECK_FALSE(result.tracks[0].finished);
+  CHECK(result.tracks[0].stopRule == "cut short after 4 of 12 trials");
+  CHECK(result.tracks[1].stopRule == "cut short after 3 of 12 trials");
+  CHECK(sidecarTracks(result.sidecarFile) == jsonList(result.tracks));
 }
 
 TEST_CASE("after the exposure the session presents a black frame, or holds the last one", "[gl]") {

@@ -212,6 +212,12 @@ TEST_CASE("the console follows a model observer's staircase session live in the 
   CHECK(tracks.size() == 2);
   CHECK(tracks.at("from-above") == 15);
   CHECK(tracks.at("from-below") == 15);
-  CHECK_THAT(console.summaryText().toStdString(), Catch::StartsWith("complete: 33 trial(s)"));
+  const std::string summary = console.summaryText().toStdString();
+  CHECK_THAT(summary, Catch::StartsWith("complete: 33 trial(s)"));
+  // Each track's threshold, as the command line prints it at the end.
+  CHECK_THAT(summary,
+             Catch::Matches(R"([\s\S]*\ntrack from-above \(staircase, depthMm\): )"
+                            R"([^\n]*; finished: 15 of 15 trials\ntrack from-below )"
+                            R"(\(staircase, depthMm\): [^\n]*; finished: 15 of 15 trials)"));
   saveScreenshot(console, "console-staircase.png");
 }

@@ -5,11 +5,15 @@
 
 #include <QApplication>
 #include <QBuffer>
+#include <QColor>
 #include <QGraphicsScene>
 #include <QPainter>
+#include <QPen>
 #include <QSvgGenerator>
+#include <QtCharts/QAreaSeries>
 #include <QtCharts/QChart>
 #include <QtCharts/QLineSeries>
+#include <QtCharts/QScatterSeries>
 #include <QtCharts/QValueAxis>
 #include <cmath>
 #include <fmt/format.h>
@@ -34,6 +38,90 @@ void ensureApplication() {
   new QApplication(argc, argv);
 }
 
+// The Qt series of `s`, its points filled in (the chart parents a band's edge lines).
+QAbstractSeries* makeSeries(const app::LineSeries& s, QChart* chart) {
+  const std::size_t n = std::min(s.x.size(), s.y.size());
+  QAbstractSeries* series = nullptr;
+  switch (s.style) {
+  case app::SeriesStyle::Line: {
+    auto* line = new QLineSeries();
+    for (std::size_t i = 0; i < n; ++i) {
+      line->append(s.x[i], s.y[i]);
+    }
+    series = line;
+    break;
+  }
+  case app::SeriesStyle::Dots:
+  case app::SeriesStyle::Rings: {
+    auto* dots = new QScatterSeries();
+    for (std::size_t i = 0; i < n; ++i) {
+      dots->append(s.x[i], s.y[i]);
+    }
+    series = dots;
+    break;
+  }
+  case app::SeriesStyle::Band: {
+    auto* low = new QLineSeries(chart);
+    auto* high = new QLineSeries(chart);
+    for (std::size_t i = 0; i < n && i < s.yHigh.size(); ++i) {
+      low->append(s.x[i], s.y[i]);
+      high->append(s.x[i], s.yHigh[i]);
+    }
+    series = new QAreaSeries(high, low);
+    break;
+  }
+  }
+  series->setName(QString::fromStdString(s.name));
+  return series;
+}
+
+// Colours and marks of `s` on its series. Called after QChart::addSeries, which applies the
+// chart theme's colours and would overwrite these.
+void styleSeries(QAbstractSeries* series, const app::LineSeries& s) {
+  const bool themed = s.color.empty();
+  const QColor given(QString::fromStdString(s.color));
+  switch (s.style) {
+  case app::SeriesStyle::Line: {
+    auto* line = static_cast<QLineSeries*>(series);
+    QPen pen = line->pen();
+    if (!themed) {
+      pen.setColor(given);
+    }
+    if (s.emphasised) {
+      pen.setWidthF(2.5);
+      pen.setStyle(Qt::DashLine);
+    }
+    line->setPen(pen);
+    break;
+  }
+  case app::SeriesStyle::Dots:
+  case app::SeriesStyle::Rings: {
+    auto* dots = static_cast<QScatterSeries*>(series);
+    const QColor color = themed ? QColor(Qt::black) : given;
+    dots->setMarkerShape(QScatterSeries::MarkerShapeCircle);
+    if (s.style == app::SeriesStyle::Dots) {
+      dots->setMarkerSize(9.0);
+      dots->setColor(color);
+      dots->setBorderColor(color);
+    } else {
+      // Larger than a dot, so it circles the dot drawn at the same point.
+      dots->setMarkerSize(17.0);
+      dots->setBrush(Qt::NoBrush);
+      dots->setPen(QPen(color, 1.5));
+    }
+    break;
+  }
+  case app::SeriesStyle::Band: {
+    auto* band = static_cast<QAreaSeries*>(series);
+    QColor color = themed ? QColor(70, 130, 180) : given;
+    band->setPen(QPen(color, 1.0));
+    color.setAlphaF(0.25);
+    band->setBrush(color);
+    break;
+  }
+  }
+}
+
 // The chart laid out at the output size in a scene of its own (a QChartView that is never
 // shown would not lay it out).
 std::unique_ptr<QGraphicsScene> makeScene(const app::LineChart& spec, int widthPx, int heightPx) {
@@ -47,23 +135,27 @@ std::unique_ptr<QGraphicsScene> makeScene(const app::LineChart& spec, int widthP
   chart->addAxis(yAxis, Qt::AlignLeft);
   double xMin = INFINITY, xMax = -INFINITY, yMin = INFINITY, yMax = -INFINITY;
   for (const app::LineSeries& s : spec.series) {
-    auto* series = new QLineSeries();
-    series->setName(QString::fromStdString(s.name));
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-      series->append(s.x[i], s.y[i]);
       xMin = std::min(xMin, s.x[i]);
       xMax = std::max(xMax, s.x[i]);
       yMin = std::min(yMin, s.y[i]);
-      yMax = std::max(yMax, s.y[i]);
+      yMax = std::max(yMax, i < s.yHigh.size() ? std::max(s.y[i], s.yHigh[i]) : s.y[i]);
     }
+    QAbstractSeries* series = makeSeries(s, chart);
     chart->addSeries(series);
+    styleSeries(series, s);
     series->attachAxis(xAxis);
     series->attachAxis(yAxis);
   }
   if (std::isfinite(xMin)) {
     xAxis->setRange(xMin, xMax > xMin ? xMax : xMin + 1.0);
     const double pad = yMax > yMin ? 0.05 * (yMax - yMin) : 1.0;
-    yAxis->setRange(std::min(0.0, yMin), yMax + pad);
+    yAxis->setRange(spec.yFromZero ? std::min(0.0, yMin) : yMin - pad, yMax + pad);
+    // Round ticks (0, 10, 20, ...) rather than the data's own ends.
+    xAxis->applyNiceNumbers();
+    yAxis->applyNiceNumbers();
+    xAxis->setLabelFormat("%.4g");
+    yAxis->setLabelFormat("%.4g");
   }
   chart->legend()->setAlignment(Qt::AlignRight);
   chart->setGeometry(0, 0, widthPx, heightPx);

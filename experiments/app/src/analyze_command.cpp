@@ -1,7 +1,10 @@
 #include "command_list.hpp"
 
+#include "depthcue/app/adaptive_charts.hpp"
+#include "depthcue/app/front_ends.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/quoted_text.hpp"
+#include "depthcue/experiments/adaptive_report.hpp"
 #include "depthcue/reports/one_way.hpp"
 #include "depthcue/reports/psychometric_fits.hpp"
 #include "depthcue/results/pooling.hpp"
@@ -132,9 +135,76 @@ auto withCommandPrefix(Work&& work) -> decltype(work()) {
   }
 }
 
+constexpr int kChartWidthPx = 900;
+constexpr int kChartHeightPx = 600;
+
+// "subject,display" -> {"subject", "display"}; an empty name is an error.
+std::vector<std::string> parseByList(Args& args, const std::string& text) {
+  std::vector<std::string> names;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    std::string name = text.substr(start, comma == std::string::npos ? comma : comma - start);
+    if (name.empty()) {
+      args.fail(
+          fmt::format("--by {}: expected column names separated by commas", quotedText(text)));
+    }
+    names.push_back(std::move(name));
+    if (comma == std::string::npos) {
+      return names;
+    }
+    start = comma + 1;
+  }
+}
+
+int runAdaptive(Args& args, Streams& io, reports::Format format,
+                const std::vector<results::RowFilter>& filters) {
+  experiments::AdaptiveRequest request;
+  if (const auto by = args.option("by")) {
+    request.by = parseByList(args, *by);
+  }
+  for (const std::string& p : args.options("protocol")) {
+    request.protocols.emplace_back(p);
+  }
+  const auto plotDir = args.option("plot");
+  if (plotDir && frontEnds().writeChart == nullptr) {
+    args.fail(builtWithoutGui("--plot"));
+  }
+  const std::vector<std::string> files = args.positionals();
+  args.finish();
+  if (files.empty()) {
+    args.fail("missing result FILE (one or more CSV files)");
+  }
+  const experiments::AdaptiveReport report = withCommandPrefix(
+      [&] { return experiments::adaptiveReport(results::poolCsvFiles(files), request, filters); });
+  if (plotDir) {
+    // Plots first, so a plotting failure leaves nothing printed as if it had worked.
+    const std::vector<std::string> stems = trackChartStems(report.tracks);
+    for (std::size_t i = 0; i < report.tracks.size(); ++i) {
+      const experiments::ReplayedTrack& track = report.tracks[i];
+      std::vector<std::filesystem::path> written = frontEnds().writeChart(
+          trackLevelChart(track), *plotDir, stems[i] + "_levels", kChartWidthPx, kChartHeightPx);
+      if (track.summary.quest) {
+        const auto more =
+            frontEnds().writeChart(questPosteriorChart(track), *plotDir, stems[i] + "_posterior",
+                                   kChartWidthPx, kChartHeightPx);
+        written.insert(written.end(), more.begin(), more.end());
+      }
+      for (const auto& path : written) {
+        io.err << fmt::format("wrote {}\n", path.string());
+      }
+    }
+  }
+  io.out << experiments::render(report, format);
+  return 0;
+}
+
 int runAnalyze(Args& args, Streams& io) {
   const reports::Format format = parseFormat(args);
   const std::vector<results::RowFilter> filters = parseFilters(args);
+  if (args.flag("adaptive")) {
+    return runAdaptive(args, io, format, filters);
+  }
   if (const std::optional<std::string> fit = args.option("fit")) {
     if (*fit != "psychometric") {
       args.fail(fmt::format("--fit {}: expected psychometric", quotedText(*fit)));
@@ -177,7 +247,8 @@ int runAnalyze(Args& args, Streams& io) {
 
 const Command& analyzeCommand() {
   static const Command command{
-      "analyze", "pool result CSV files and run a one-way ANOVA or a psychometric fit",
+      "analyze",
+      "pool result CSV files: one-way ANOVA, psychometric fits, adaptive-track thresholds",
       "usage: depthcue analyze FILE... --dv COLUMN --factor COLUMN [--where COLUMN=VALUE ...]\n"
       "                        [--test anova|welch|levene|brown-forsythe|all]\n"
       "                        [--format text|json|csv|markdown]\n"
@@ -185,7 +256,9 @@ const Command& analyzeCommand() {
       "                        [--by COLUMN] [--function gauss|logistic|weibull]\n"
       "                        [--total COLUMN] [--guess G|free] [--lapse L|free]\n"
       "                        [--lapse-max L] [--bootstrap N] [--seed S]\n"
-      "                        [--threshold P] [--where COLUMN=VALUE ...] [--format ...]\n\n"
+      "                        [--threshold P] [--where COLUMN=VALUE ...] [--format ...]\n"
+      "       depthcue analyze FILE... --adaptive [--by COLUMN,...] [--protocol FILE ...]\n"
+      "                        [--plot DIR] [--where COLUMN=VALUE ...] [--format ...]\n\n"
       "Pools the rows of every FILE (their headers must hold the same columns) and keeps those\n"
       "matching every --where. The first form groups the --dv values by the --factor column\n"
       "and prints group descriptives and the one-way ANOVA table; --test adds Welch's ANOVA,\n"
@@ -194,7 +267,13 @@ const Command& analyzeCommand() {
       "0/1 correct) or, with --total, to count rows (level, correct trials, trials), one fit\n"
       "per --by group; defaults: gauss, guess 0.5, lapse 0 (free: in [0, --lapse-max], 0.1\n"
       "unless given), threshold 0.75, no bootstrap, seed 1. A group whose fitted free\n"
-      "asymptotes exclude the threshold proportion reports it as NA. Empty cells and NA are\n"
+      "asymptotes exclude the threshold proportion reports it as NA. The third form replays\n"
+      "every adaptive track (staircase, QUEST) from its rows' levels and answers, checks each\n"
+      "row's adaptive_state against the replay, and prints each track's threshold and its\n"
+      "uncertainty, then the thresholds' mean, SD and 95% CI per --by group and track; the\n"
+      "protocols are found by SHA-256 among the --protocol files or at the path the file's\n"
+      "sidecar records; --plot writes each track's levels (and QUEST posterior) as PNG and\n"
+      "SVG into DIR. Empty cells and NA are\n"
       "missing: excluded and counted, never read as 0. Messages about a place in a FILE start\n"
       "with it; the others with 'depthcue analyze:'. JSON keys: docs/analyze-json.md.\n",
       runAnalyze};

@@ -60,6 +60,9 @@ int reportEnd(const experiments::SessionResult& result, Streams& io) {
     io.err << fmt::format("note: dropped a torn last line ({} bytes) of {}\n",
                           result.tornBytesDropped, result.resultsFile.string());
   }
+  for (const experiments::TrackSummary& track : result.tracks) {
+    io.out << trackSummaryLine(track) << '\n';
+  }
   if (result.aborted) {
     io.out << fmt::format("aborted after {} trial(s); continue with --resume {}\n",
                           result.rowsResumed + result.rowsWritten, result.resultsFile.string());

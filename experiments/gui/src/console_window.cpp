@@ -4,6 +4,7 @@
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/parse_number.hpp"
 #include "depthcue/core/sha256.hpp"
+#include "depthcue/experiments/adaptive_summary.hpp"
 #include "depthcue/experiments/model_observer.hpp"
 #include "depthcue/experiments/session.hpp"
 #include "depthcue/experiments/session_setup.hpp"
@@ -658,6 +659,11 @@ void ConsoleWindow::onFinished(bool aborted) {
   }
   text += fmt::format("; dropped frames {}; provenance {}", droppedFrames_,
                       result.sidecarFile.string());
+  // Each adaptive track's threshold, the number the session was run for.
+  for (const experiments::TrackSummary& track : result.tracks) {
+    text += '\n';
+    text += experiments::trackSummaryLine(track);
+  }
   summary_->setText(q(text));
   status_->setText(aborted ? "aborted" : "session complete");
   if (window_) {

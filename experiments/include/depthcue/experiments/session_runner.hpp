@@ -10,6 +10,7 @@
 // and the after-practice screen comes only when the file ends inside practice. A screen is
 // acknowledged by asking for the next step.
 
+#include "depthcue/experiments/adaptive_summary.hpp"
 #include "depthcue/experiments/controller.hpp"
 #include "depthcue/experiments/observer.hpp"
 #include "depthcue/experiments/presenter.hpp"
@@ -83,6 +84,9 @@ struct SessionResult {
   std::size_t skippedTrials = 0; // adaptive trials whose track had already finished
   bool aborted = false;
   std::string glRenderer;
+  // Every adaptive track's estimate when the session ended or was aborted (empty without
+  // tracks, and until then).
+  std::vector<TrackSummary> tracks;
 };
 
 class SessionRunner {

@@ -159,7 +159,8 @@ inline constexpr EnumNames<StepScale, 2> stepScaleName{{"linear", "log"}};
 // n consecutive wrong answers move the level up (easier) by the current step, m consecutive
 // correct ones move it down (harder); the step is stepSizes[min(reversals, count − 1)]. The
 // level is clamped to [min, max]. It stops after stopReversals reversals or maxTrials trials,
-// whichever comes first; the threshold is the mean of the levels at the last K reversals.
+// whichever comes first; the threshold is the mean of the levels at the last K reversals
+// (K left out: kDefaultThresholdReversals, or stopReversals when smaller).
 struct StaircaseDefinition {
   std::string id;
   std::string parameter;
@@ -175,6 +176,10 @@ struct StaircaseDefinition {
   int thresholdReversals = 0;       // K >= 1, <= stopReversals when that is given
   std::string location;
 };
+
+// A staircase's thresholdReversals when the protocol leaves it out: 6, or stopReversals when
+// that is smaller.
+inline constexpr int kDefaultThresholdReversals = 6;
 
 enum class QuestPlacement { Mean, Mode, Quantile };
 inline constexpr EnumNames<QuestPlacement, 3> questPlacementName{{"mean", "mode", "quantile"}};

@@ -48,6 +48,10 @@ struct Provenance {
   std::vector<std::string> resumedUtc; // start time of every --resume
   std::size_t trialsPlanned = 0;
   std::size_t trialsCompleted = 0;
+  // The adaptive tracks' estimates at the end or abort, one JSON object per track as
+  // experiments::trackSummaryJson writes it (this module does not know the procedures);
+  // written as "adaptive_tracks": [...] on one line, [] while running or without tracks.
+  std::vector<std::string> adaptiveTracks;
 };
 
 // The JSON text: one key per line, keys in the order of the struct, snake_case; strings
@@ -71,6 +75,7 @@ struct KeptProvenance {
   std::size_t displaySha256Line = 0;
   std::optional<double> refreshHz;
   std::size_t refreshHzLine = 0;
+  std::string protocolPath; // the protocol as the session was given it ("" when absent)
 };
 std::optional<KeptProvenance> readKeptProvenance(const std::filesystem::path& path);
 
