@@ -681,7 +681,13 @@ PsychometricFit fitPsychometric(std::span<const LevelCount> data,
     fit.note = fit.note.empty() ? why : fit.note + "; " + why;
   }
 
-  if (options.bootstrapSamples > 0) {
+  if (options.bootstrapSamples > 0 && !fit.converged) {
+    // Resamples drawn from a fit pinned at a bound land on the same bound: their percentile
+    // interval has zero width, which would read as certainty where there is none.
+    const std::string why = "no bootstrap intervals: the fit did not converge, so resampling "
+                            "from it only repeats the bound";
+    fit.note = fit.note.empty() ? why : fit.note + "; " + why;
+  } else if (options.bootstrapSamples > 0) {
     std::vector<double> fitted;
     for (const Row& row : problem.rows) {
       fitted.push_back(

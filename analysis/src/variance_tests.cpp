@@ -47,6 +47,16 @@ VarianceTest deviationAnova(std::span<const Group> groups, Centre centre, const 
                                   "within-group degrees of freedom",
                                   test));
   }
+  // With one or two values a group's absolute deviations from its centre are equal whatever
+  // the values, so when no group has three the within-group spread is zero by construction:
+  // F would be infinite (or 0/0) for any data, which says nothing about the variances.
+  if (std::all_of(groups.begin(), groups.end(),
+                  [](const Group& g) { return g.values.size() <= 2; })) {
+    throw DomainError(fmt::format("{}: undefined when no group has more than two values (the "
+                                  "absolute deviations from a group's {} are then equal by "
+                                  "construction)",
+                                  test, centre == Centre::Mean ? "mean" : "median"));
+  }
   const detail::Decomposition d = detail::decompose(deviations);
   detail::checkFiniteSums({d.ssBetween, d.ssWithin, d.ssBetween + d.ssWithin}, test);
   if (d.ssBetween + d.ssWithin == 0.0) {

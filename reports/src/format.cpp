@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <map>
 
 namespace depthcue::reports {
 
@@ -31,6 +32,35 @@ std::string human(double x) {
 
 std::string human(const std::optional<double>& x) {
   return x ? human(*x) : "NA";
+}
+
+std::string human(double x, int digits) {
+  if (std::isinf(x)) {
+    return x > 0 ? "Inf" : "-Inf";
+  }
+  return fmt::format("{:.{}g}", x, digits);
+}
+
+std::string human(const std::optional<double>& x, int digits) {
+  return x ? human(*x, digits) : "NA";
+}
+
+int distinguishingDigits(std::span<const double> values, int least) {
+  for (int digits = least; digits < 17; ++digits) {
+    std::map<std::string, double> printed;
+    bool distinct = true;
+    for (const double v : values) {
+      const auto [it, added] = printed.emplace(human(v, digits), v);
+      if (!added && it->second != v) {
+        distinct = false;
+        break;
+      }
+    }
+    if (distinct) {
+      return digits;
+    }
+  }
+  return 17;
 }
 
 std::string humanP(double p) {

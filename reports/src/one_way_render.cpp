@@ -30,10 +30,17 @@ std::vector<TestLine> testLines(const OneWayReport& r) {
 }
 
 Rows descriptivesRows(const OneWayReport& r) {
+  // Means and their intervals with enough digits to tell the groups apart (data with a large
+  // offset differ only far down); spreads at the usual 6.
+  std::vector<double> means;
+  for (const GroupDescriptives& g : r.groups) {
+    means.push_back(g.mean);
+  }
+  const int digits = distinguishingDigits(means);
   Rows rows = {{r.factor, "n", "mean", "sd", "sem", "95% CI low", "95% CI high"}};
   for (const GroupDescriptives& g : r.groups) {
-    rows.push_back({g.name, std::to_string(g.n), human(g.mean), human(g.sd), human(g.sem),
-                    human(g.ciLow), human(g.ciHigh)});
+    rows.push_back({g.name, std::to_string(g.n), human(g.mean, digits), human(g.sd), human(g.sem),
+                    human(g.ciLow, digits), human(g.ciHigh, digits)});
   }
   return rows;
 }

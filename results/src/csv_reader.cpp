@@ -46,8 +46,7 @@ public:
       ++fieldCount;
       if (pos_ < size_ && data_[pos_] == '"') {
         cells.push_back(quotedField(fieldCount, header));
-        if (pos_ < size_ && data_[pos_] != ',' && data_[pos_] != '\n' &&
-            !(data_[pos_] == '\r' && (pos_ + 1 == size_ || data_[pos_ + 1] == '\n'))) {
+        if (pos_ < size_ && data_[pos_] != ',' && data_[pos_] != '\n' && data_[pos_] != '\r') {
           fail(fieldCount, header, "text after the closing quote");
         }
       } else {
@@ -61,7 +60,8 @@ public:
         ++pos_;
         continue;
       }
-      pos_ += c == '\r' ? 2 : 1; // CRLF or LF ends the record (past the end for a final CR)
+      // LF, CRLF or a lone CR (old Mac files, as R and pandas read them) ends the record.
+      pos_ += c == '\r' && pos_ + 1 < size_ && data_[pos_ + 1] == '\n' ? 2 : 1;
       ++line_;
       return fieldCount;
     }
@@ -81,11 +81,8 @@ private:
     const std::size_t start = pos_;
     while (pos_ < size_) {
       const char c = data_[pos_];
-      if (c == ',' || c == '\n') {
+      if (c == ',' || c == '\n' || c == '\r') {
         break;
-      }
-      if (c == '\r' && (pos_ + 1 == size_ || data_[pos_ + 1] == '\n')) {
-        break; // CRLF, or a CR that ends the file
       }
       if (c == '"') {
         fail(field, header,
@@ -107,7 +104,7 @@ private:
       }
       const char* quote = static_cast<const char*>(found);
       const std::size_t length = static_cast<std::size_t>(quote - (data_ + pos_));
-      line_ += static_cast<std::size_t>(std::count(data_ + pos_, data_ + pos_ + length, '\n'));
+      line_ += lineBreaks(data_ + pos_, length);
       std::memmove(write, data_ + pos_, length);
       write += length;
       pos_ += length + 1;
@@ -118,6 +115,16 @@ private:
       }
       return {begin, static_cast<std::size_t>(write - begin)};
     }
+  }
+
+  // Line breaks in a quoted field's text: LF, CRLF and lone CR each count once.
+  static std::size_t lineBreaks(const char* text, std::size_t length) {
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < length; ++i) {
+      count +=
+          text[i] == '\n' || (text[i] == '\r' && (i + 1 == length || text[i + 1] != '\n')) ? 1 : 0;
+    }
+    return count;
   }
 
   char* data_;

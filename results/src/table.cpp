@@ -10,6 +10,9 @@ namespace depthcue::results {
 
 namespace {
 
+// How much of a bad cell a message quotes.
+constexpr std::size_t kQuotedCellBytes = 40;
+
 std::string joinedFiles(const std::vector<std::string>& files) {
   std::string text;
   for (std::size_t i = 0; i < files.size() && i < 3; ++i) {
@@ -58,15 +61,28 @@ SourceLocation Table::sourceLocation(std::size_t row, std::string field) const {
 }
 
 std::optional<double> Table::number(std::size_t row, std::size_t column) const {
-  const std::string_view text = cell(row, column);
+  // Blanks around a number are read past, as R and pandas read " 1"; a cell of blanks alone
+  // is empty.
+  const std::string_view raw = cell(row, column);
+  const std::string_view text = trimBlanks(raw);
   if (isMissing(text)) {
     return std::nullopt;
   }
   if (auto value = parseNumber(text)) {
     return value;
   }
-  throw InputError(fmt::format("{} is not a number", quotedText(text)),
-                   sourceLocation(row, fmt::format("column {}", quotedText(columns_[column]))));
+  // The cell cut short: a damaged file's megabyte field must not become a megabyte message.
+  throw InputError(
+      fmt::format("{} {}", quotedShortText(raw, kQuotedCellBytes), notADoubleReason(text)),
+      sourceLocation(row, fmt::format("column {}", quotedText(columns_[column]))));
+}
+
+std::string_view trimBlanks(std::string_view cell) {
+  const std::size_t first = cell.find_first_not_of(" \t");
+  if (first == std::string_view::npos) {
+    return {};
+  }
+  return cell.substr(first, cell.find_last_not_of(" \t") - first + 1);
 }
 
 bool isMissing(std::string_view cell) {

@@ -405,6 +405,21 @@ TEST_CASE("Perfectly separable data drive sigma to its lower bound without NaN")
   CHECK(fit.deviance < 1e-6);
 }
 
+TEST_CASE("A fit that did not converge gets no bootstrap intervals, and the note says why") {
+  // The case: levels 1, 1, 2, 3, 4, 4 with answers 0, 0, 0, 1, 1, 1 are separable; every
+  // resample from the step lands on the same bound, a zero-width interval that is no interval.
+  const std::vector<LevelCount> data = {{1.0, 0, 2}, {2.0, 0, 1}, {3.0, 1, 1}, {4.0, 2, 2}};
+  PsychometricOptions options;
+  options.bootstrapSamples = 50;
+  const PsychometricFit fit = fitPsychometric(data, options);
+  CHECK_FALSE(fit.converged);
+  CHECK_FALSE(fit.muCi);
+  CHECK_FALSE(fit.sigmaCi);
+  CHECK_FALSE(fit.thresholdCi);
+  CHECK_THAT(fit.note, Catch::EndsWith("; no bootstrap intervals: the fit did not converge, so "
+                                       "resampling from it only repeats the bound"));
+}
+
 TEST_CASE("Data that never rise above chance are reported as not located") {
   const std::vector<LevelCount> data = {{1.0, 40, 100}, {2.0, 45, 100}, {3.0, 42, 100}};
   const PsychometricFit fit = fitPsychometric(data, {});

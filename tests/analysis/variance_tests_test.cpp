@@ -68,10 +68,30 @@ TEST_CASE("equal spreads give F = 0 and constant but different spreads give F = 
   const std::vector<Group> same{{"a", {1, 2, 3}}, {"b", {11, 12, 13}}};
   CHECK(leveneTest(same).f == 0.0);
   CHECK(leveneTest(same).p == 1.0);
-  const std::vector<Group> pairs{{"a", {1, 2}}, {"b", {0, 4}}};
-  const auto l = leveneTest(pairs);
+  // Deviations 1, 1, 1, 1 and 2, 2, 2, 2: the spreads differ and nothing varies within.
+  const std::vector<Group> constant{{"a", {1, 3, 1, 3}}, {"b", {0, 4, 0, 4}}};
+  const auto l = leveneTest(constant);
   CHECK(std::isinf(l.f));
   CHECK(l.p == 0.0);
+}
+
+TEST_CASE("variance tests are undefined when no group has more than two values") {
+  // Two values' deviations from their mean or median are equal whatever they are: F = inf
+  // here would be an artefact of the group sizes, so it is refused, with the reason.
+  const std::vector<Group> pairs{{"a", {0, 1}}, {"b", {0, 1.0001}}};
+  CHECK_THROWS_MATCHES(leveneTest(pairs), DomainError,
+                       Catch::Message("Levene's test: undefined when no group has more than two "
+                                      "values (the absolute deviations from a group's mean are "
+                                      "then equal by construction)"));
+  CHECK_THROWS_MATCHES(brownForsytheTest(pairs), DomainError,
+                       Catch::Message("Brown-Forsythe test: undefined when no group has more "
+                                      "than two values (the absolute deviations from a group's "
+                                      "median are then equal by construction)"));
+  const std::vector<Group> mixed{{"a", {1}}, {"b", {0, 4}}};
+  CHECK_THROWS_AS(leveneTest(mixed), DomainError);
+  // One group of three is enough for a defined test.
+  const std::vector<Group> three{{"a", {0, 1, 5}}, {"b", {0, 1.0001}}};
+  CHECK(std::isfinite(leveneTest(three).f));
 }
 
 // Their refusal of values near the double range: anova_test.cpp, with the ANOVAs.
@@ -87,7 +107,7 @@ TEST_CASE("variance tests refuse degenerate input with a clear message") {
   CHECK_THROWS_MATCHES(leveneTest(singles), DomainError,
                        Catch::Message("Levene's test: every group has a single value, so there "
                                       "are no within-group degrees of freedom"));
-  const std::vector<Group> flat{{"a", {1, 2}}, {"b", {5, 6}}};
+  const std::vector<Group> flat{{"a", {1, 3, 1, 3}}, {"b", {5, 7, 5, 7}}};
   CHECK_THROWS_MATCHES(brownForsytheTest(flat), DomainError,
                        Catch::Message("Brown-Forsythe test: every absolute deviation from the "
                                       "group median is the same, so F = 0/0 is undefined"));

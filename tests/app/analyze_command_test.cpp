@@ -151,6 +151,26 @@ TEST_CASE("a non-numeric value is reported with file, line and column") {
   TempDir dir;
   const std::string file = dir.write("bad.csv", "g,v\na,1\na,2\nb,three\nb,4\n");
   CHECK(oneWayErrorOf(file) == file + ":4: column 'v': 'three' is not a number\n");
+  const std::string range = dir.write("range.csv", "g,v\na,1\na,2\nb,1e-400\nb,4\n");
+  CHECK(oneWayErrorOf(range) == range + ":4: column 'v': '1e-400' is out of double range (nonzero "
+                                        "magnitudes from 4.9e-324 to 1.8e308)\n");
+}
+
+TEST_CASE("files with CR line endings and numbers with blanks around them are read") {
+  TempDir dir;
+  // The same data three ways: LF, CR only (old Mac), and with blanks around the numbers.
+  const std::string lf = dir.write("lf.csv", "g,v\na,1\na,2\nb,3\nb,5\n");
+  const std::string cr = dir.write("cr.csv", "g,v\ra,1\ra,2\rb,3\rb,5\r");
+  const std::string blanks = dir.write("blank.csv", "g,v\na, 1\na,2 \nb,\t3\nb, 5 \n");
+  const auto reference = runDepthcue({"analyze", lf, "--dv", "v", "--factor", "g"});
+  REQUIRE(reference.exitCode == 0);
+  for (const std::string& file : {cr, blanks}) {
+    const auto result = runDepthcue({"analyze", file, "--dv", "v", "--factor", "g"});
+    INFO(file << ": " << result.err);
+    REQUIRE(result.exitCode == 0);
+    CHECK(result.out.substr(result.out.find('\n')) ==
+          reference.out.substr(reference.out.find('\n')));
+  }
 }
 
 TEST_CASE("bad option values are usage errors naming the option") {

@@ -70,7 +70,7 @@ TEST_CASE("stats power gives the n per group for a wanted power (pwr.anova.test 
 TEST_CASE("stats power gives the power for an n per group") {
   // R: pwr.anova.test(f = 0.28, k = 4, n = 20, sig.level = 0.05) gives power = 0.5149793.
   checkOutput({"stats", "power", "--f=0.28", "--groups=4", "--n=20"},
-              {"design: one-way ANOVA, 4 groups of 20, alpha = 0.05\n", "power: 0.5150\n"});
+              {"design: one-way ANOVA, 4 groups of 20, alpha = 0.05\n", "power: 0.5149793\n"});
 }
 
 TEST_CASE("stats power --from-anova answers how many subjects the seed time effect needed") {
@@ -118,7 +118,7 @@ TEST_CASE("stats power of a huge effect is 1, not a Boost error") {
   const auto r = runDepthcue({"stats", "power", "--f", "1e6", "--groups", "2", "--n", "1000"});
   CHECK(r.exitCode == 0);
   CHECK(r.err.empty());
-  CHECK_THAT(r.out, Catch::EndsWith("power: 1.0000\n"));
+  CHECK_THAT(r.out, Catch::EndsWith("power: 1\n"));
 }
 
 TEST_CASE("stats power bounds DF1 and --groups and prints nothing before an error") {
@@ -143,7 +143,26 @@ TEST_CASE("stats binomial prints p and the Clopper-Pearson interval") {
   checkOutput({"stats", "binomial", "682", "925", "--p0", "0.75"},
               {"binomial test: 682 of 925 (estimate 0.737297) against p0 = "
                "0.75, two-sided\n",
-               "p = 0.3824", "95% Clopper-Pearson interval: [0.707668, 0.765407]\n"});
+               "p = 0.3824", "95% Clopper-Pearson interval: [0.7076683, 0.7654066]\n"});
+}
+
+TEST_CASE("stats --format json holds every number at full precision") {
+  const auto binomial =
+      runDepthcue({"stats", "binomial", "682", "925", "--p0", "0.75", "--format", "json"});
+  REQUIRE(binomial.exitCode == 0);
+  CHECK_THAT(binomial.out, Catch::StartsWith("{\n  \"computation\": \"binomial\",\n  \"k\": 682,\n"
+                                             "  \"n\": 925,\n  \"p0\": 0.75,\n"));
+  CHECK_THAT(binomial.out, Catch::Contains("\n  \"ci\": [0.70766"));
+  const auto power = runDepthcue(
+      {"stats", "power", "--f", "0.28", "--groups", "4", "--n", "20", "--format", "json"});
+  REQUIRE(power.exitCode == 0);
+  CHECK_THAT(power.out, Catch::Contains("\n  \"n_total\": 80,\n  \"power\": 0.514979"));
+  const auto f = runDepthcue({"stats", "f-pvalue", "4", "1", "17", "--format", "json"});
+  REQUIRE(f.exitCode == 0);
+  CHECK(f.out == "{\n  \"computation\": \"f-pvalue\",\n  \"f\": 4,\n  \"df1\": 1,\n  "
+                 "\"df2\": 17,\n  \"p\": 0.061738606530119172\n}\n");
+  checkError({"stats", "f-pvalue", "4", "1", "17", "--format", "csv"},
+             "depthcue stats: --format 'csv': expected text or json");
 }
 
 TEST_CASE("stats binomial one-sided against chance") {

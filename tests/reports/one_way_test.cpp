@@ -1,6 +1,7 @@
 // The one-way report against values worked out by hand and by independent routes, and its
 // renderers; the command's flags and messages are tested in tests/app.
 
+#include "depthcue/reports/format.hpp"
 #include "depthcue/reports/one_way.hpp"
 #include "depthcue/results/csv_reader.hpp"
 
@@ -188,6 +189,21 @@ TEST_CASE("zero within-group variance gives F = inf, written as the JSON string 
   CHECK_THAT(reports::render(r, Format::Text), Catch::Contains(" Inf "));
 }
 
+TEST_CASE("text output prints group means with the digits that tell them apart") {
+  // Means 1e12 + 0.15 and 1e12 + 0.35: at 6 digits both would read 1e+12.
+  const OneWayReport offset =
+      reportOf("g,v\na,1000000000000.1\na,1000000000000.2\nb,1000000000000.3\nb,1000000000000.4\n",
+               "v", "g");
+  const std::string text = reports::render(offset, Format::Text);
+  CHECK_THAT(text, Catch::Contains("\na  2  1000000000000.1  0.0706934"));
+  CHECK_THAT(text, Catch::Contains("\nb  2  1000000000000.4  0.0706934"));
+  CHECK(reports::distinguishingDigits(std::vector<double>{1e12 + 0.15, 1e12 + 0.35}) == 14);
+  // Ordinary data keep 6; equal values need no more.
+  CHECK(reports::distinguishingDigits(std::vector<double>{87.0, 56.25}) == 6);
+  CHECK(reports::distinguishingDigits(std::vector<double>{1e12, 1e12}) == 6);
+  CHECK(reports::distinguishingDigits(std::vector<double>{1.0, std::nextafter(1.0, 2.0)}) == 17);
+}
+
 TEST_CASE("CSV output is one table that the reader's own rules accept") {
   reports::TestChoice welch;
   welch.welch = true;
@@ -241,9 +257,15 @@ TEST_CASE("the one-way JSON keeps the documented keys, order, layout and number 
         "\"eta2\": 0.41860465116279072, \"omega2\": -0.12612612612612611, \"resid_sd\": "
         "2.2360679774997898},\n"
         "  \"welch\": null,\n"
-        "  \"levene\": {\"f\": \"inf\", \"df1\": 2, \"df2\": 2, \"p\": 0},\n"
-        "  \"brown_forsythe\": {\"f\": \"inf\", \"df1\": 2, \"df2\": 2, \"p\": 0},\n"
+        // No group has three values: Levene and Brown-Forsythe are undefined (issue 15), so
+        // null with the reason in the notes, not F = inf.
+        "  \"levene\": null,\n"
+        "  \"brown_forsythe\": null,\n"
         "  \"notes\": [\"not computed: Welch's ANOVA: group 'c' has a single value; every group "
-        "needs at least two to estimate its variance\"]\n"
+        "needs at least two to estimate its variance\", \"not computed: Levene's test: undefined "
+        "when no group has more than two values (the absolute deviations from a group's mean "
+        "are then equal by construction)\", \"not computed: Brown-Forsythe test: undefined when "
+        "no group has more than two values (the absolute deviations from a group's median are "
+        "then equal by construction)\"]\n"
         "}\n");
 }

@@ -12,12 +12,12 @@ TEST_CASE("a power report says the effect, the design and the answer") {
   CHECK(reports::powerText(reports::powerAtN(0.28, 0.05, 4, 20)) ==
         "effect: Cohen's f = 0.28\n"
         "design: one-way ANOVA, 4 groups of 20, alpha = 0.05\n"
-        "power: 0.5150\n");
+        "power: 0.5149793\n");
   const reports::AnovaEffect effect = reports::effectFromAnova(2.485, 1, 17);
   reports::PowerReport fromAnova = reports::nForPower(effect.cohenF, 0.05, 2, 0.8);
   fromAnova.from = effect;
   CHECK(reports::powerText(fromAnova) ==
         "effect: Cohen's f = 0.38233 (from F(1, 17) = 2.485: partial eta^2 = 0.127534)\n"
         "design: one-way ANOVA, 2 groups, alpha = 0.05\n"
-        "n per group for 80% power: 28 (56 in total; power 0.8023)\n");
+        "n per group for 80% power: 28 (56 in total; power 0.8023135)\n");
 }

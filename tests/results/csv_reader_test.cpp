@@ -76,8 +76,22 @@ TEST_CASE("a CR that ends the file ends the last record") {
   REQUIRE(t.rowCount() == 1);
   CHECK(row(t, 0) == Row{"1", "2"});
   CHECK(row(readText(dir, "a,b\r\n1,\"2\"\r"), 0) == Row{"1", "2"});
-  // Elsewhere a lone CR is field content.
-  CHECK(row(readText(dir, "a,b\n1\r2,3\n"), 0) == Row{"1\r2", "3"});
+}
+
+TEST_CASE("a lone CR ends a record, as in old Mac files and as R and pandas read them") {
+  TempDir dir;
+  const Table t = readText(dir, "g,v\ra,1\rb,2\r\"c\rd\",3\r");
+  CHECK(t.columns() == Row{"g", "v"});
+  REQUIRE(t.rowCount() == 3);
+  CHECK(row(t, 1) == Row{"b", "2"});
+  CHECK(row(t, 2) == Row{"c\rd", "3"}); // quoted, a CR is the field's
+  CHECK(t.origin(1).line == 3);
+  CHECK(t.origin(2).line == 4);
+  // Mixed with LF and CRLF, each break counts once.
+  const Table mixed = readText(dir, "g,v\ra,1\nb,2\r\nc,3\r");
+  REQUIRE(mixed.rowCount() == 3);
+  CHECK(row(mixed, 2) == Row{"c", "3"});
+  CHECK(mixed.origin(2).line == 4);
 }
 
 TEST_CASE("a file may mix LF and CRLF records") {
@@ -213,10 +227,11 @@ TEST_CASE("blank lines at the end of a file are not rows") {
 TEST_CASE("a quoted field with a line break is escaped in messages, so they stay one line") {
   CHECK(errorOf("\"r\nt\",x,\"r\nt\"\n1,2,3\n") ==
         "bad.csv:1: header field 3: duplicate column name 'r\\nt' (also field 1)");
+  // A lone CR is a line break, in a quoted field too: the header spans lines 1-2.
   CHECK(errorOf("\"a\rb\",c\n1,\"x\"y\n") ==
-        "bad.csv:2: field 2 ('c'): text after the closing quote");
+        "bad.csv:3: field 2 ('c'): text after the closing quote");
   CHECK(errorOf("\"a\rb\",c\n\"x\"y,1\n") ==
-        "bad.csv:2: field 1 ('a\\rb'): text after the closing quote");
+        "bad.csv:3: field 1 ('a\\rb'): text after the closing quote");
 }
 
 TEST_CASE("a file read in one go keeps its last byte and the exact content") {

@@ -56,9 +56,40 @@ TEST_CASE("a non-numeric value is an error naming file, line and column") {
         }) == "n.csv:5: column 'rt': 'abc' is not a number");
   CHECK(inputErrorOf(dir, [&] { t.number(3, rt); }) ==
         "n.csv:6: column 'rt': 'nan' is not a number");
-  CHECK(inputErrorOf(dir, [&] { t.number(4, rt); }) ==
-        "n.csv:7: column 'rt': ' 3' is not a number");
   CHECK(*t.number(1, rt) == 2.0);
+}
+
+TEST_CASE("blanks around a number are read past, as R and pandas read them") {
+  TempDir dir;
+  const Table t = readCsvFile(dir.write("b.csv", "rt\n 3\n4\t\n \t \n NA \n5 5\n"));
+  CHECK(*t.number(0, 0) == 3.0);
+  CHECK(*t.number(1, 0) == 4.0);
+  CHECK_FALSE(t.number(2, 0).has_value()); // blanks alone: empty
+  CHECK_FALSE(t.number(3, 0).has_value());
+  CHECK(inputErrorOf(dir, [&] { t.number(4, 0); }) ==
+        "b.csv:6: column 'rt': '5 5' is not a number");
+}
+
+TEST_CASE("a number beyond a double's range is named so, not called 'not a number'") {
+  TempDir dir;
+  const Table t = readCsvFile(dir.write("r.csv", "rt\n1e400\n-1e-400\n1e-320\n"));
+  CHECK(inputErrorOf(dir, [&] { t.number(0, 0); }) ==
+        "r.csv:2: column 'rt': '1e400' is out of double range (nonzero magnitudes from 4.9e-324 "
+        "to 1.8e308)");
+  CHECK(inputErrorOf(dir, [&] { t.number(1, 0); }) ==
+        "r.csv:3: column 'rt': '-1e-400' is out of double range (nonzero magnitudes from "
+        "4.9e-324 to 1.8e308)");
+  CHECK(*t.number(2, 0) == 1e-320); // subnormal, but a double
+}
+
+TEST_CASE("a huge bad cell is cut short in its message") {
+  TempDir dir;
+  const std::string cell = "1" + std::string(20'000'000, 'x');
+  const Table t = readCsvFile(dir.write("h.csv", "rt\n" + cell + "\n"));
+  const std::string message = inputErrorOf(dir, [&] { t.number(0, 0); });
+  CHECK(message.size() < 200);
+  CHECK(message == "h.csv:2: column 'rt': '1" + std::string(39, 'x') +
+                       "...' (20000001 bytes) is not a number");
 }
 
 TEST_CASE("a sign after a '+' is not a number") {

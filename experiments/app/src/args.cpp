@@ -151,7 +151,7 @@ std::optional<long long> Args::parseInteger(std::string_view text) {
 double Args::toReal(std::string_view text, std::string_view what) const {
   auto value = parseDouble(text);
   if (!value) {
-    fail(fmt::format("{}: {} is not a number", what, quotedText(text)));
+    fail(fmt::format("{}: {} {}", what, quotedText(text), notADoubleReason(text)));
   }
   return *value;
 }

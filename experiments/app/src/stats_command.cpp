@@ -2,6 +2,8 @@
 
 #include "depthcue/analysis/distributions.hpp"
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/quoted_text.hpp"
+#include "depthcue/reports/json_layout.hpp"
 #include "depthcue/reports/power.hpp"
 
 #include <cmath>
@@ -24,6 +26,15 @@ namespace an = depthcue::analysis;
   throw;
 }
 
+// --format text (the default) or json: the same numbers, JSON at full precision.
+bool wantsJson(Args& args) {
+  const std::string format = args.option("format").value_or("text");
+  if (format != "text" && format != "json") {
+    args.fail(fmt::format("--format {}: expected text or json", quotedText(format)));
+  }
+  return format == "json";
+}
+
 std::size_t toCount(Args& args, const std::string& text, std::string_view what) {
   const long long value = args.toInteger(text, what);
   if (value < 0) {
@@ -33,6 +44,7 @@ std::size_t toCount(Args& args, const std::string& text, std::string_view what) 
 }
 
 int fPValue(Args& args, Streams& io) {
+  const bool json = wantsJson(args);
   const std::string fText = args.positional("F (usage: depthcue stats f-pvalue F DF1 DF2)");
   const std::string df1Text = args.positional("DF1 (usage: depthcue stats f-pvalue F DF1 DF2)");
   const std::string df2Text = args.positional("DF2 (usage: depthcue stats f-pvalue F DF1 DF2)");
@@ -41,7 +53,15 @@ int fPValue(Args& args, Streams& io) {
   const double df1 = args.toReal(df1Text, "DF1");
   const double df2 = args.toReal(df2Text, "DF2");
   try {
-    io.out << fmt::format("{:.17g}\n", an::fUpperTailP(f, df1, df2));
+    const double p = an::fUpperTailP(f, df1, df2);
+    if (json) {
+      io.out << reports::jsonText(
+          reports::Json{
+              {"computation", "f-pvalue"}, {"f", f}, {"df1", df1}, {"df2", df2}, {"p", p}},
+          {});
+    } else {
+      io.out << fmt::format("{:.17g}\n", p);
+    }
   } catch (DomainError& e) {
     rethrow("f-pvalue", e);
   }
@@ -53,6 +73,7 @@ int fPValue(Args& args, Streams& io) {
 constexpr long long kMaxGroups = 1'000'000;
 
 int power(Args& args, Streams& io) {
+  const bool json = wantsJson(args);
   const auto cohenF = args.number("f");
   const auto fromAnova = args.option("from-anova");
   auto groups = args.integer("groups");
@@ -122,7 +143,7 @@ int power(Args& args, Streams& io) {
     reports::PowerReport report = n ? reports::powerAtN(f, alpha, k, static_cast<std::size_t>(*n))
                                     : reports::nForPower(f, alpha, k, *wanted);
     report.from = effect;
-    io.out << reports::powerText(report);
+    io.out << (json ? reports::jsonText(reports::toJson(report), {}) : reports::powerText(report));
   } catch (DomainError& e) {
     rethrow("power", e);
   }
@@ -130,6 +151,7 @@ int power(Args& args, Streams& io) {
 }
 
 int binomial(Args& args, Streams& io) {
+  const bool json = wantsJson(args);
   const auto p0 = args.number("p0");
   const std::string alternative = args.option("alternative").value_or("two-sided");
   const double confidence = args.number("confidence").value_or(0.95);
@@ -151,8 +173,10 @@ int binomial(Args& args, Streams& io) {
         fmt::format("--alternative: '{}' is not one of two-sided, greater, less", alternative));
   }
   try {
-    io.out << reports::binomialText(
-        {alternative, confidence, an::binomialTest(k, n, *p0, alt, confidence)});
+    const reports::BinomialReport report{alternative, confidence,
+                                         an::binomialTest(k, n, *p0, alt, confidence)};
+    io.out << (json ? reports::jsonText(reports::toJson(report), {})
+                    : reports::binomialText(report));
   } catch (DomainError& e) {
     rethrow("binomial", e);
   }
@@ -182,14 +206,17 @@ const Command& statsCommand() {
       "       depthcue stats power (--f COHEN_F --groups K | --from-anova F,DF1,DF2)\n"
       "                            [--n N | --power P] [--alpha A]\n"
       "       depthcue stats binomial K N --p0 P [--alternative two-sided|greater|less]\n"
-      "                            [--confidence C]\n\n"
+      "                            [--confidence C]\n"
+      "       (each takes --format text|json: JSON holds every number at 17 digits)\n\n"
       "f-pvalue  upper-tail p of F(DF1, DF2) at F, 17 significant digits (non-integer df ok).\n"
       "power     power of a balanced one-way ANOVA with N per group (--n), or the smallest N\n"
       "          per group reaching power P (--power). --from-anova takes Cohen's f from an\n"
       "          observed result (partial eta^2 = F DF1 / (F DF1 + DF2)) with K = DF1 + 1 and,\n"
       "          unless --n or --power is given, answers for 80 % power. alpha defaults to 0.05.\n"
       "binomial  exact test of K successes in N trials against the rate P (as R's binom.test),\n"
-      "          with the Clopper-Pearson interval (confidence 0.95 unless --confidence).\n",
+      "          with the Clopper-Pearson interval (confidence 0.95 unless --confidence).\n"
+      "Text prints power and the interval to 7 significant digits, as R does. JSON keys:\n"
+      "docs/analyze-json.md.\n",
       runStats};
   return command;
 }

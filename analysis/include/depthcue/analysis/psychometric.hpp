@@ -99,7 +99,8 @@ struct PsychometricFit {
   int iterations = 0;     // Nelder-Mead plus Newton iterations
   std::string note;       // empty when converged and the threshold exists, otherwise why not
   // Parametric-bootstrap percentile intervals (type 7 quantiles), set when
-  // bootstrapSamples > 0. Each sample redraws every level's count from the fitted psi by
+  // bootstrapSamples > 0 and the fit converged (otherwise `note` says why there are none).
+  // Each sample redraws every level's count from the fitted psi by
   // summing Bernoulli trials with depthcue::Random(bootstrapSeed).chance(psi) and refits.
   std::optional<Interval> muCi, sigmaCi, thresholdCi;
   // Bootstrap samples whose fitted guess/lapse made the threshold unreachable; they are left

@@ -12,6 +12,9 @@ struct VarianceTest {
                                                  // constant within every group but not across
 };
 
+// Both throw DomainError for fewer than two groups, an empty group, no group with more than
+// two values (its deviations are then equal by construction) and all deviations equal (0/0).
+
 // Levene's test, deviations from the group means (car::leveneTest(center = mean)).
 VarianceTest leveneTest(std::span<const Group> groups);
 // Brown-Forsythe test, deviations from the group medians (car::leveneTest default).

@@ -44,6 +44,28 @@ inline std::optional<double> parseDouble(std::string_view text) {
   return value;
 }
 
+// Whether `text` is a well-formed decimal number whose magnitude a double cannot hold: above
+// about 1.8e308, or nonzero below the smallest subnormal 4.9e-324 ("1e400", "-1e-400"), so a
+// message can say "out of double range" rather than "not a number".
+inline bool outOfDoubleRange(std::string_view text) {
+  const char* begin = text.data();
+  const char* end = text.data() + text.size();
+  if (!detail::skipPlus(begin, end)) {
+    return false;
+  }
+  double value = 0.0;
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  return ec == std::errc::result_out_of_range && ptr == end;
+}
+
+// The message part for a double that `text` is not: "is out of double range (...)" or "is
+// not a number".
+inline const char* notADoubleReason(std::string_view text) {
+  return outOfDoubleRange(text) ? "is out of double range (nonzero magnitudes from 4.9e-324 to "
+                                  "1.8e308)"
+                                : "is not a number";
+}
+
 // A decimal integer that fits a long long, optional sign; nullopt otherwise.
 inline std::optional<long long> parseInteger(std::string_view text) {
   const char* begin = text.data();

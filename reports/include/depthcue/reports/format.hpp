@@ -3,6 +3,7 @@
 // The four forms a report is rendered in, and the number spellings they share.
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,6 +19,13 @@ std::optional<Format> parseFormat(std::string_view name);
 // infinity and "NA" for an undefined quantity.
 std::string human(double x);
 std::string human(const std::optional<double>& x);
+// The same with `digits` significant digits.
+std::string human(double x, int digits);
+std::string human(const std::optional<double>& x, int digits);
+// The fewest significant digits, at least `least` and at most 17, at which the values that
+// differ also print differently: group means of 1e12 + 0.1 and 1e12 + 0.3 need 14, where 6
+// would print both as 1e+12.
+int distinguishingDigits(std::span<const double> values, int least = 6);
 // A p-value: 5 significant digits, "< 2.2e-16" below the double resolution R reports.
 std::string humanP(double p);
 

@@ -4,6 +4,7 @@
 // ANOVA or the n per group it needs, and the exact binomial test, with their text.
 
 #include "depthcue/analysis/tests.hpp"
+#include "depthcue/reports/json_layout.hpp"
 
 #include <cstddef>
 #include <optional>
@@ -35,14 +36,20 @@ struct PowerReport {
 PowerReport powerAtN(double cohenF, double alpha, std::size_t groups, std::size_t perGroup);
 PowerReport nForPower(double cohenF, double alpha, std::size_t groups, double wantedPower);
 
-// "effect: ...", "design: ..." and the answer, one line each.
+// "effect: ...", "design: ..." and the answer, one line each; power to 7 significant digits
+// (as R prints it).
 std::string powerText(const PowerReport& report);
+// The same numbers at full precision (`depthcue stats power --format json`; keys in
+// docs/analyze-json.md).
+Json toJson(const PowerReport& report);
 
 struct BinomialReport {
   std::string alternative; // as the user named it: two-sided, greater, less
   double confidence = 0.95;
   analysis::BinomialTest test;
 };
+// The test, the p-value (17 digits) and the interval (7 significant digits, as R prints it).
 std::string binomialText(const BinomialReport& report);
+Json toJson(const BinomialReport& report);
 
 } // namespace depthcue::reports

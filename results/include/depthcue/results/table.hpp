@@ -43,8 +43,9 @@ public:
   // The same place for an Error, with the field (e.g. "column 'rt'") the message is about.
   SourceLocation sourceLocation(std::size_t row, std::string field = {}) const;
 
-  // The cell as a number; nullopt when missing (empty or NA). Throws InputError
-  // "a.csv:12: column 'rt': 'abc' is not a number" for anything else.
+  // The cell as a number, blanks (spaces, tabs) around it read past; nullopt when missing
+  // (empty, blanks only, or NA). Throws InputError "a.csv:12: column 'rt': 'abc' is not a
+  // number" (the cell cut to 60 bytes) or "... '1e400' is out of double range (...)".
   std::optional<double> number(std::size_t row, std::size_t column) const;
 
   // The buffers the cells point into (pooling shares them).
@@ -79,6 +80,9 @@ struct Table::Builder {
 
 // True for the spellings of a missing value: an empty cell or NA.
 bool isMissing(std::string_view cell);
+
+// The cell without the spaces and tabs around it.
+std::string_view trimBlanks(std::string_view cell);
 
 // Parses a whole cell as a finite number (std::from_chars; a leading '+' is accepted).
 std::optional<double> parseNumber(std::string_view cell);
