@@ -188,7 +188,42 @@ TEST_CASE("stats binomial reports bad arguments in one line") {
 }
 
 TEST_CASE("stats without a known computation reports it in one line") {
-  checkError({"stats", "anova"},
-             "depthcue stats: unknown computation 'anova' (known: f-pvalue, power, binomial)");
-  checkError({"stats"}, "depthcue stats: missing computation (f-pvalue, power or binomial)");
+  checkError({"stats", "anova"}, "depthcue stats: unknown computation 'anova' (known: f-pvalue, "
+                                 "power, binomial, dprime, dprime-2afc)");
+  checkError({"stats"}, "depthcue stats: missing computation (f-pvalue, power, binomial, dprime "
+                        "or dprime-2afc)");
+}
+
+TEST_CASE("stats dprime prints d' and c with their SEs and intervals") {
+  // H = 0.8, F = 0.2 without correction: d' = 2 z(0.8) = 1.683242 (Macmillan & Creelman).
+  checkOutput({"stats", "dprime", "40", "10", "10", "40", "--correction", "none"},
+              {"yes/no: 40 hits, 10 misses, 10 false alarms, 40 correct rejections; correction "
+               "none: hit rate 0.8, false-alarm rate 0.2\n",
+               "d' = 1.683242 (SE 0.2857531; 95% CI [1.123177, 2.243308])\n", "\nc = "});
+  // A perfect hit rate needs the correction, the default.
+  checkOutput({"stats", "dprime", "20", "0", "3", "17"},
+              {"correction log-linear: hit rate 0.9761905, false-alarm rate 0.1666667\n"});
+  checkError({"stats", "dprime", "20", "0", "3", "17", "--correction", "none"},
+             "depthcue stats dprime: signal detection: hit rate 1 makes z infinite (so d' is); "
+             "the log-linear correction avoids it");
+  checkError({"stats", "dprime", "20", "0", "3", "17", "--correction", "hautus"},
+             "depthcue stats: --correction 'hautus': expected log-linear or none");
+  checkError({"stats", "dprime", "1", "2", "3"},
+             "depthcue stats: missing CORRECT_REJECTIONS (usage: depthcue stats dprime HITS "
+             "MISSES FALSE_ALARMS CORRECT_REJECTIONS)");
+  checkError({"stats", "dprime", "1", "-2", "3", "4"},
+             "depthcue stats: MISSES must be >= 0, got -2");
+  const auto json = runDepthcue(
+      {"stats", "dprime", "40", "10", "10", "40", "--correction", "none", "--format", "json"});
+  REQUIRE(json.exitCode == 0);
+  CHECK_THAT(json.out, Catch::Contains("\n  \"dprime\": {\"value\": 1.683242467145828"));
+}
+
+TEST_CASE("stats dprime-2afc is sqrt(2) z(PC)") {
+  checkOutput({"stats", "dprime-2afc", "76", "100", "--correction", "none"},
+              {"2AFC: 76 correct of 100; correction none: proportion correct 0.76\n",
+               "d' = 0.9988627 (SE 0.1942872; 95% CI [0.6180668, 1.379659])\n"});
+  checkError({"stats", "dprime-2afc", "11", "10"},
+             "depthcue stats dprime-2afc: signal detection: 11 correct of 10 trials is more than "
+             "there were");
 }

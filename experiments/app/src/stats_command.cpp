@@ -5,6 +5,7 @@
 #include "depthcue/core/quoted_text.hpp"
 #include "depthcue/reports/json_layout.hpp"
 #include "depthcue/reports/power.hpp"
+#include "depthcue/reports/signal_detection.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
@@ -183,8 +184,69 @@ int binomial(Args& args, Streams& io) {
   return 0;
 }
 
+an::RateCorrection parseCorrection(Args& args) {
+  const std::string text = args.option("correction").value_or("log-linear");
+  if (text == "log-linear") {
+    return an::RateCorrection::LogLinear;
+  }
+  if (text != "none") {
+    args.fail(fmt::format("--correction {}: expected log-linear or none", quotedText(text)));
+  }
+  return an::RateCorrection::None;
+}
+
+int dPrime(Args& args, Streams& io) {
+  const bool json = wantsJson(args);
+  const an::RateCorrection correction = parseCorrection(args);
+  const double confidence = args.number("confidence").value_or(0.95);
+  const char* usage = " (usage: depthcue stats dprime HITS MISSES FALSE_ALARMS "
+                      "CORRECT_REJECTIONS)";
+  const std::string h = args.positional(std::string("HITS") + usage);
+  const std::string m = args.positional(std::string("MISSES") + usage);
+  const std::string f = args.positional(std::string("FALSE_ALARMS") + usage);
+  const std::string c = args.positional(std::string("CORRECT_REJECTIONS") + usage);
+  args.finish();
+  reports::YesNoReport report;
+  report.hits = toCount(args, h, "HITS");
+  report.misses = toCount(args, m, "MISSES");
+  report.falseAlarms = toCount(args, f, "FALSE_ALARMS");
+  report.correctRejections = toCount(args, c, "CORRECT_REJECTIONS");
+  report.correction = correction;
+  report.confidence = confidence;
+  try {
+    report.result = an::yesNoDPrime(report.hits, report.misses, report.falseAlarms,
+                                    report.correctRejections, correction, confidence);
+  } catch (DomainError& e) {
+    rethrow("dprime", e);
+  }
+  io.out << (json ? reports::jsonText(reports::toJson(report), {}) : reports::yesNoText(report));
+  return 0;
+}
+
+int dPrime2afc(Args& args, Streams& io) {
+  const bool json = wantsJson(args);
+  const an::RateCorrection correction = parseCorrection(args);
+  const double confidence = args.number("confidence").value_or(0.95);
+  const std::string k = args.positional("K (usage: depthcue stats dprime-2afc K N)");
+  const std::string n = args.positional("N (usage: depthcue stats dprime-2afc K N)");
+  args.finish();
+  reports::TwoAfcReport report;
+  report.correct = toCount(args, k, "K");
+  report.trials = toCount(args, n, "N");
+  report.correction = correction;
+  report.confidence = confidence;
+  try {
+    report.result = an::twoAfcDPrime(report.correct, report.trials, correction, confidence);
+  } catch (DomainError& e) {
+    rethrow("dprime-2afc", e);
+  }
+  io.out << (json ? reports::jsonText(reports::toJson(report), {}) : reports::twoAfcText(report));
+  return 0;
+}
+
 int runStats(Args& args, Streams& io) {
-  const std::string what = args.positional("computation (f-pvalue, power or binomial)");
+  const std::string what =
+      args.positional("computation (f-pvalue, power, binomial, dprime or dprime-2afc)");
   if (what == "f-pvalue") {
     return fPValue(args, io);
   }
@@ -194,19 +256,30 @@ int runStats(Args& args, Streams& io) {
   if (what == "binomial") {
     return binomial(args, io);
   }
-  args.fail(fmt::format("unknown computation '{}' (known: f-pvalue, power, binomial)", what));
+  if (what == "dprime") {
+    return dPrime(args, io);
+  }
+  if (what == "dprime-2afc") {
+    return dPrime2afc(args, io);
+  }
+  args.fail(fmt::format("unknown computation '{}' (known: f-pvalue, power, binomial, dprime, "
+                        "dprime-2afc)",
+                        what));
 }
 
 } // namespace
 
 const Command& statsCommand() {
   static const Command command{
-      "stats", "p-values, power and sample size, exact binomial tests",
+      "stats", "p-values, power and sample size, exact binomial tests, d'",
       "usage: depthcue stats f-pvalue F DF1 DF2\n"
       "       depthcue stats power (--f COHEN_F --groups K | --from-anova F,DF1,DF2)\n"
       "                            [--n N | --power P] [--alpha A]\n"
       "       depthcue stats binomial K N --p0 P [--alternative two-sided|greater|less]\n"
       "                            [--confidence C]\n"
+      "       depthcue stats dprime HITS MISSES FALSE_ALARMS CORRECT_REJECTIONS\n"
+      "                            [--correction log-linear|none] [--confidence C]\n"
+      "       depthcue stats dprime-2afc K N [--correction log-linear|none] [--confidence C]\n"
       "       (each takes --format text|json: JSON holds every number at 17 digits)\n\n"
       "f-pvalue  upper-tail p of F(DF1, DF2) at F, 17 significant digits (non-integer df ok).\n"
       "power     power of a balanced one-way ANOVA with N per group (--n), or the smallest N\n"
@@ -215,6 +288,10 @@ const Command& statsCommand() {
       "          unless --n or --power is given, answers for 80 % power. alpha defaults to 0.05.\n"
       "binomial  exact test of K successes in N trials against the rate P (as R's binom.test),\n"
       "          with the Clopper-Pearson interval (confidence 0.95 unless --confidence).\n"
+      "dprime    yes/no d' = z(H) - z(F) and criterion c = -(z(H) + z(F))/2 with SEs and\n"
+      "          intervals (Macmillan & Creelman); the log-linear correction (the default)\n"
+      "          adds 0.5 to each count and 1 to each total, so no rate is 0 or 1.\n"
+      "dprime-2afc  two-alternative forced choice d' = sqrt(2) z(K/N), same options.\n"
       "Text prints power and the interval to 7 significant digits, as R does. JSON keys:\n"
       "docs/analyze-json.md.\n",
       runStats};
