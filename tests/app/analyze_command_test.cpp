@@ -398,3 +398,88 @@ TEST_CASE("analyze --fit's options reach the fit: --by, --function, --guess free
   CHECK_THAT(freeGuess.out, Catch::Contains("\"guess_free\": true"));
   CHECK_THAT(first.out, Catch::Contains("\"guess_free\": false"));
 }
+
+namespace {
+
+// Student's sleep data (R's `sleep`): extra hours of sleep of 10 patients under two drugs.
+std::string writeSleep(TempDir& dir) {
+  const std::vector<double> a = {0.7, -1.6, -0.2, -1.2, -0.1, 3.4, 3.7, 0.8, 0.0, 2.0};
+  const std::vector<double> b = {1.9, 0.8, 1.1, 0.1, -0.1, 4.4, 5.5, 1.6, 4.6, 3.4};
+  std::string text = "extra,group,ID\n";
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    text += fmt::format("{},1,{}\n", a[i], i + 1);
+  }
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    text += fmt::format("{},2,{}\n", b[i], i + 1);
+  }
+  return dir.write("sleep.csv", text);
+}
+
+} // namespace
+
+TEST_CASE("analyze --t-test gives R's t.test numbers with d, g and an APA line") {
+  TempDir dir;
+  const std::string sleep = writeSleep(dir);
+  // R: t.test(extra ~ group, data = sleep): t = -1.8608, df = 17.776, p-value = 0.07939.
+  const auto welch =
+      runDepthcue({"analyze", sleep, "--t-test", "welch", "--dv", "extra", "--factor", "group"});
+  REQUIRE(welch.exitCode == 0);
+  CHECK_THAT(welch.out, Catch::StartsWith("Welch's t-test: extra by group (1 - 2): 20 rows from 1 "
+                                          "file\n\nt = -1.86081, df = 17.7765, p = 0.079394\n"));
+  CHECK_THAT(welch.out, Catch::Contains("\nt(17.78) = -1.86, p = .079, d = -0.83 [-1.74, 0.10]\n"));
+  // R: t.test(extra ~ group, data = sleep, paired = TRUE): t = -4.0621, df = 9, p = 0.002833.
+  const auto paired = runDepthcue({"analyze", sleep, "--t-test", "paired", "--dv", "extra",
+                                   "--factor", "group", "--subject", "ID", "--format", "json"});
+  REQUIRE(paired.exitCode == 0);
+  CHECK(jsonNumber(paired.out, "t") == Approx(-4.0621).margin(5e-5));
+  CHECK(jsonNumber(paired.out, "p") == Approx(0.002833).margin(5e-7));
+  CHECK_THAT(paired.out, Catch::Contains("\"apa\": \"t(9) = -4.06, p = .003, d = -1.28 [-2.12, "
+                                         "-0.41]\""));
+  const auto one = runDepthcue({"analyze", sleep, "--t-test", "one-sample", "--dv", "extra",
+                                "--where", "group=1", "--format", "csv"});
+  REQUIRE(one.exitCode == 0);
+  CHECK_THAT(one.out, Catch::StartsWith("test,n1,n2,t,df,p,"));
+  CHECK_THAT(one.out, Catch::Contains("\none-sample,10,0,1.32571"));
+}
+
+TEST_CASE("analyze --t-test paired averages a subject's trials per level and says so") {
+  TempDir dir;
+  // Two trials per subject and level; the cell means are those of the sleep-like pairs
+  // (1, 2), (2, 4), (3, 3.5).
+  const std::string file =
+      dir.write("trials.csv", "s,c,v\na,x,0\na,x,2\na,y,1\na,y,3\nb,x,1\nb,x,3\nb,y,4\nb,y,4\n"
+                              "c,x,3\nc,x,3\nc,y,3\nc,y,4\n");
+  const auto r = runDepthcue(
+      {"analyze", file, "--t-test", "paired", "--dv", "v", "--factor", "c", "--subject", "s"});
+  REQUIRE(r.exitCode == 0);
+  CHECK_THAT(r.out, Catch::Contains("(12 rows averaged to one value per subject and level: 3 "
+                                    "subjects)\n"));
+  // Differences -1, -2, -0.5: mean -7/6.
+  CHECK_THAT(r.out, Catch::Matches(R"([\s\S]*\nmean difference +-1.16667 [\s\S]*)"));
+}
+
+TEST_CASE("analyze --t-test names what is missing or does not fit") {
+  TempDir dir;
+  const std::string sleep = writeSleep(dir);
+  CHECK(errorOf({"analyze", sleep, "--t-test", "z", "--dv", "extra"}) ==
+        "depthcue analyze: --t-test 'z': expected one-sample, paired, student or welch\n");
+  CHECK(errorOf({"analyze", sleep, "--t-test", "welch", "--factor", "group"}) ==
+        "depthcue analyze: missing --dv COLUMN (the values to test)\n");
+  CHECK(errorOf({"analyze", sleep, "--t-test", "welch", "--dv", "extra"}) ==
+        "depthcue analyze: --t-test welch needs --factor COLUMN (its two levels are compared)\n");
+  CHECK(errorOf({"analyze", sleep, "--t-test", "paired", "--dv", "extra", "--factor", "group"}) ==
+        "depthcue analyze: --t-test paired needs --subject COLUMN (whose values pair the "
+        "levels)\n");
+  CHECK(errorOf({"analyze", sleep, "--t-test", "one-sample", "--dv", "extra", "--factor",
+                 "group"}) == "depthcue analyze: --t-test one-sample takes no --factor (it tests "
+                              "every kept value against --mu)\n");
+  CHECK(errorOf({"analyze", sleep, "--t-test", "welch", "--dv", "extra", "--factor", "ID"}) ==
+        "depthcue analyze: --factor 'ID' has 10 levels in the selected rows ('1', '2', '3', '4', "
+        "'5'); a t-test compares exactly two (--where can keep two)\n");
+  const std::string unpaired =
+      dir.write("unpaired.csv", "s,c,v\na,x,1\na,y,2\nb,x,3\nc,x,1\nc,y,5\n");
+  CHECK(errorOf({"analyze", unpaired, "--t-test", "paired", "--dv", "v", "--factor", "c",
+                 "--subject", "s"}) ==
+        "depthcue analyze: --subject 's': subject 'b' has no value of 'v' at 'c' 'y'; a paired "
+        "test needs every subject at both levels (--where can leave the subject out)\n");
+}

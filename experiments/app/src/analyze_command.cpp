@@ -7,6 +7,7 @@
 #include "depthcue/experiments/adaptive_report.hpp"
 #include "depthcue/reports/one_way.hpp"
 #include "depthcue/reports/psychometric_fits.hpp"
+#include "depthcue/reports/t_test.hpp"
 #include "depthcue/results/pooling.hpp"
 
 #include <fmt/format.h>
@@ -199,11 +200,62 @@ int runAdaptive(Args& args, Streams& io, reports::Format format,
   return 0;
 }
 
+int runTTest(Args& args, Streams& io, reports::Format format,
+             const std::vector<results::RowFilter>& filters, const std::string& kindText) {
+  const auto kind = reports::tTestKindNamed(kindText);
+  if (!kind) {
+    args.fail(fmt::format("--t-test {}: expected one-sample, paired, student or welch",
+                          quotedText(kindText)));
+  }
+  reports::TTestRequest request;
+  request.kind = *kind;
+  const auto dv = args.option("dv");
+  request.factor = args.option("factor");
+  request.subject = args.option("subject");
+  const auto mu = args.number("mu");
+  request.confidence = args.number("confidence").value_or(0.95);
+  const std::vector<std::string> files = args.positionals();
+  args.finish();
+  if (!dv) {
+    args.fail("missing --dv COLUMN (the values to test)");
+  }
+  request.dv = *dv;
+  const bool oneSample = *kind == analysis::TTestKind::OneSample;
+  if (oneSample && request.factor) {
+    args.fail("--t-test one-sample takes no --factor (it tests every kept value against --mu)");
+  }
+  if (!oneSample && !request.factor) {
+    args.fail(
+        fmt::format("--t-test {} needs --factor COLUMN (its two levels are compared)", kindText));
+  }
+  if (!oneSample && mu) {
+    args.fail("--mu is the one-sample test's reference value; two-level tests take none");
+  }
+  if (*kind == analysis::TTestKind::Paired && !request.subject) {
+    args.fail("--t-test paired needs --subject COLUMN (whose values pair the levels)");
+  }
+  if (*kind != analysis::TTestKind::Paired && request.subject) {
+    args.fail("--subject pairs the levels of --t-test paired; other tests take none");
+  }
+  request.mu = mu.value_or(0.0);
+  if (files.empty()) {
+    args.fail("missing result FILE (one or more CSV files)");
+  }
+  io.out << withCommandPrefix([&] {
+    return reports::render(reports::tTestReport(results::poolCsvFiles(files), request, filters),
+                           format);
+  });
+  return 0;
+}
+
 int runAnalyze(Args& args, Streams& io) {
   const reports::Format format = parseFormat(args);
   const std::vector<results::RowFilter> filters = parseFilters(args);
   if (args.flag("adaptive")) {
     return runAdaptive(args, io, format, filters);
+  }
+  if (const auto kind = args.option("t-test")) {
+    return runTTest(args, io, format, filters, *kind);
   }
   if (const std::optional<std::string> fit = args.option("fit")) {
     if (*fit != "psychometric") {
@@ -257,6 +309,9 @@ const Command& analyzeCommand() {
       "                        [--total COLUMN] [--guess G|free] [--lapse L|free]\n"
       "                        [--lapse-max L] [--bootstrap N] [--seed S]\n"
       "                        [--threshold P] [--where COLUMN=VALUE ...] [--format ...]\n"
+      "       depthcue analyze FILE... --t-test one-sample|paired|student|welch --dv COLUMN\n"
+      "                        [--factor COLUMN] [--subject COLUMN] [--mu M]\n"
+      "                        [--confidence C] [--where COLUMN=VALUE ...] [--format ...]\n"
       "       depthcue analyze FILE... --adaptive [--by COLUMN,...] [--protocol FILE ...]\n"
       "                        [--plot DIR] [--where COLUMN=VALUE ...] [--format ...]\n\n"
       "Pools the rows of every FILE (their headers must hold the same columns) and keeps those\n"
@@ -273,7 +328,10 @@ const Command& analyzeCommand() {
       "uncertainty, then the thresholds' mean, SD and 95% CI per --by group and track; the\n"
       "protocols are found by SHA-256 among the --protocol files or at the path the file's\n"
       "sidecar records; --plot writes each track's levels (and QUEST posterior) as PNG and\n"
-      "SVG into DIR. Empty cells and NA are\n"
+      "SVG into DIR. --t-test tests --dv against --mu (one-sample, default 0), or between the\n"
+      "two levels of --factor (student, welch; first level minus second), or within\n"
+      "--subject (paired: each subject's trials at a level averaged first), with Cohen's d,\n"
+      "Hedges' g and their noncentral-t intervals and an APA line. Empty cells and NA are\n"
       "missing: excluded and counted, never read as 0. Messages about a place in a FILE start\n"
       "with it; the others with 'depthcue analyze:'. JSON keys: docs/analyze-json.md.\n",
       runAnalyze};
