@@ -516,8 +516,10 @@ Json toJson(const AdaptiveReport& r) {
                           {"sd", reports::orNull(g.sd)},
                           {"ci95", g.ciLow ? Json::array({*g.ciLow, *g.ciHigh}) : Json(nullptr)}});
   }
-  return Json{{"analysis", "adaptive"}, {"by", r.request.by}, {"files", r.source.files},
-              {"rows", r.source.rows},  {"tracks", tracks},   {"groups", groups}};
+  return Json{{"analysis", "adaptive"},  {"by", r.request.by},
+              {"files", r.source.files}, {"where", reports::whereJson(r.source.filters)},
+              {"rows", r.source.rows},   {"tracks", tracks},
+              {"groups", groups}};
 }
 
 std::string render(const AdaptiveReport& report, reports::Format format) {

@@ -157,10 +157,7 @@ Json testJson(const std::optional<analysis::VarianceTest>& t) {
 } // namespace
 
 Json toJson(const OneWayReport& r) {
-  Json where = Json::array();
-  for (const results::RowFilter& f : r.source.filters) {
-    where.push_back(Json{{"column", f.column}, {"value", f.value}});
-  }
+  const Json where = whereJson(r.source.filters);
   Json groups = Json::array();
   for (const GroupDescriptives& g : r.groups) {
     groups.push_back(Json{{"name", g.name},

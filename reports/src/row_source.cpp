@@ -43,4 +43,12 @@ std::string excludedLine(std::size_t excludedMissing) {
                      counted(excludedMissing, "row"));
 }
 
+Json whereJson(const std::vector<results::RowFilter>& filters) {
+  Json where = Json::array();
+  for (const results::RowFilter& f : filters) {
+    where.push_back(Json{{"column", f.column}, {"value", f.value}});
+  }
+  return where;
+}
+
 } // namespace depthcue::reports

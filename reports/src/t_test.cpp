@@ -4,11 +4,10 @@
 #include "depthcue/core/quoted_text.hpp"
 #include "depthcue/results/csv_field.hpp"
 #include "depthcue/results/row_selection.hpp"
+#include "level_cells.hpp"
 
-#include <array>
 #include <cmath>
 #include <fmt/format.h>
-#include <map>
 
 namespace depthcue::reports {
 
@@ -54,26 +53,6 @@ std::string title(TTestKind kind) {
   return "t-test";
 }
 
-// The two levels of the factor among `rows`, in order of first appearance.
-std::vector<results::RowGroup> twoLevels(const results::Table& t,
-                                         const std::vector<std::size_t>& rows,
-                                         const std::string& factor, std::size_t& missing) {
-  results::Grouping g = results::groupRows(t, rows, t.columnIndex(factor));
-  missing += g.missing.size();
-  if (g.groups.size() != 2) {
-    std::string levels;
-    for (std::size_t i = 0; i < g.groups.size() && i < 5; ++i) {
-      levels += (i == 0 ? "" : ", ") + quotedShortText(g.groups[i].level);
-    }
-    throw InputError(fmt::format("--factor {} has {} level{} in the selected rows{}; a t-test "
-                                 "compares exactly two (--where can keep two)",
-                                 quotedText(factor), g.groups.size(),
-                                 g.groups.size() == 1 ? "" : "s",
-                                 levels.empty() ? "" : " (" + levels + ")"));
-  }
-  return std::move(g.groups);
-}
-
 } // namespace
 
 TTestReport tTestReport(const results::Table& table, const TTestRequest& request,
@@ -90,7 +69,7 @@ TTestReport tTestReport(const results::Table& table, const TTestRequest& request
     return report;
   }
   const std::vector<results::RowGroup> levels =
-      twoLevels(table, rows, *request.factor, report.excludedMissing);
+      detail::factorLevels(table, rows, *request.factor, 2, 2, "a t-test", report.excludedMissing);
   report.levels = {levels[0].level, levels[1].level};
   if (request.kind != TTestKind::Paired) {
     const results::NumericColumn a = results::numericColumn(table, levels[0].rows, dv);
@@ -101,45 +80,15 @@ TTestReport tTestReport(const results::Table& table, const TTestRequest& request
     return report;
   }
   // Paired: each subject's mean at each level, subjects in order of first appearance.
-  const std::size_t subject = table.columnIndex(*request.subject);
-  std::vector<std::string> subjects;
-  std::map<std::string, std::array<std::pair<double, std::size_t>, 2>> cells;
-  for (std::size_t level = 0; level < 2; ++level) {
-    const results::NumericColumn values = results::numericColumn(table, levels[level].rows, dv);
-    report.excludedMissing += values.missing;
-    for (std::size_t i = 0; i < values.values.size(); ++i) {
-      const std::string_view id = table.cell(values.rows[i], subject);
-      if (results::isMissing(id)) {
-        ++report.excludedMissing;
-        continue;
-      }
-      auto [it, added] = cells.try_emplace(std::string(id));
-      if (added) {
-        subjects.emplace_back(id);
-      }
-      it->second[level].first += values.values[i];
-      ++it->second[level].second;
-    }
-  }
+  const detail::SubjectCells cells =
+      detail::subjectCells(table, levels, request.dv, *request.factor, *request.subject,
+                           "a paired test", report.excludedMissing);
   std::vector<double> a, b;
-  std::size_t used = 0;
-  for (const std::string& s : subjects) {
-    const auto& cell = cells.at(s);
-    for (std::size_t level = 0; level < 2; ++level) {
-      if (cell[level].second == 0) {
-        throw InputError(fmt::format("--subject {}: subject {} has no value of {} at {} {}; a "
-                                     "paired test needs every subject at both levels (--where "
-                                     "can leave the subject out)",
-                                     quotedText(*request.subject), quotedShortText(s),
-                                     quotedText(request.dv), quotedText(*request.factor),
-                                     quotedShortText(report.levels[level])));
-      }
-      used += cell[level].second;
-    }
-    a.push_back(cell[0].first / static_cast<double>(cell[0].second));
-    b.push_back(cell[1].first / static_cast<double>(cell[1].second));
+  for (const std::vector<double>& m : cells.means) {
+    a.push_back(m[0]);
+    b.push_back(m[1]);
   }
-  report.aggregatedRows = used > 2 * subjects.size() ? used : 0;
+  report.aggregatedRows = cells.rowsUsed > 2 * cells.subjects.size() ? cells.rowsUsed : 0;
   r = analysis::pairedTTest(a, b, request.confidence);
   return report;
 }
@@ -217,10 +166,7 @@ std::string render(const TTestReport& r, Format format) {
 
 Json toJson(const TTestReport& r) {
   const analysis::TTestResult& t = r.result;
-  Json where = Json::array();
-  for (const results::RowFilter& f : r.source.filters) {
-    where.push_back(Json{{"column", f.column}, {"value", f.value}});
-  }
+  const Json where = whereJson(r.source.filters);
   const auto interval = [](double low, double high) { return Json::array({low, high}); };
   return Json{{"test", tTestKindName(r.request.kind)},
               {"dv", r.request.dv},

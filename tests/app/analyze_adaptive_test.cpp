@@ -103,7 +103,8 @@ TEST_CASE("analyze --adaptive reports every track and the thresholds per group i
 
   // --where keeps whole sessions.
   const auto one = runDepthcueOk(runs.analyze({"--where", "subject=S02", "--format", "json"}));
-  CHECK_THAT(one.out, Catch::Contains("\"rows\": 24,"));
+  CHECK_THAT(one.out, Catch::Contains("\n  \"where\": [{\"column\": \"subject\", \"value\": "
+                                      "\"S02\"}],\n  \"rows\": 24,\n"));
   CHECK(one.out.find("\"session\": \"adaptive_S01\"") == std::string::npos);
   CHECK_THAT(one.out, Catch::Contains("\"session\": \"adaptive_S02\""));
 }

@@ -481,5 +481,42 @@ TEST_CASE("analyze --t-test names what is missing or does not fit") {
   CHECK(errorOf({"analyze", unpaired, "--t-test", "paired", "--dv", "v", "--factor", "c",
                  "--subject", "s"}) ==
         "depthcue analyze: --subject 's': subject 'b' has no value of 'v' at 'c' 'y'; a paired "
-        "test needs every subject at both levels (--where can leave the subject out)\n");
+        "test needs every subject at every level (--where can leave the subject out)\n");
+}
+
+TEST_CASE("analyze --rank-test gives R's wilcox.test, kruskal.test and friedman.test") {
+  TempDir dir;
+  const std::string sleep = writeSleep(dir);
+  // R: wilcox.test(extra ~ group, data = sleep): W = 25.5, p-value = 0.06933 (ties: normal).
+  const auto sum = runDepthcue(
+      {"analyze", sleep, "--rank-test", "rank-sum", "--dv", "extra", "--factor", "group"});
+  REQUIRE(sum.exitCode == 0);
+  CHECK_THAT(sum.out, Catch::StartsWith("Wilcoxon rank-sum test (Mann-Whitney): extra by group "
+                                        "(1, 2): 20 rows from 1 file\n\nW = 25.5, p = 0.069328 "
+                                        "(normal approximation with continuity correction: ties "
+                                        "or zero differences rule out the exact p)\n"));
+  // R: wilcox.test(a, b, paired = TRUE): V = 0, p-value = 0.009091.
+  const auto signedRank =
+      runDepthcue({"analyze", sleep, "--rank-test", "signed-rank", "--dv", "extra", "--factor",
+                   "group", "--subject", "ID", "--format", "json"});
+  REQUIRE(signedRank.exitCode == 0);
+  CHECK(jsonNumber(signedRank.out, "p") == Approx(0.0090906980159250559).epsilon(1e-12));
+  CHECK(jsonNumber(signedRank.out, "n") == 9); // one zero difference dropped
+  // R: friedman.test(extra ~ group | ID, data = sleep): chi-squared = 9, df = 1, p = 0.0027
+  // (= P(|Z| > 3) = 0.0026997960632602).
+  const auto f = runDepthcue({"analyze", sleep, "--rank-test", "friedman", "--dv", "extra",
+                              "--factor", "group", "--subject", "ID", "--format", "csv"});
+  REQUIRE(f.exitCode == 0);
+  CHECK_THAT(f.out, Catch::StartsWith("test,n,statistic_name,statistic,df,p,exact,ties\n"
+                                      "friedman,10,chi-squared,9,1,0.00269979606326"));
+  CHECK(errorOf({"analyze", sleep, "--rank-test", "sign", "--dv", "extra", "--factor", "group"}) ==
+        "depthcue analyze: --rank-test 'sign': expected rank-sum, "
+        "signed-rank, kruskal-wallis or friedman\n");
+  CHECK(errorOf({"analyze", sleep, "--rank-test", "friedman", "--dv", "extra", "--factor",
+                 "group"}) == "depthcue analyze: --rank-test friedman needs --subject COLUMN "
+                              "(whose values pair the levels)\n");
+  CHECK(errorOf({"analyze", sleep, "--rank-test", "kruskal-wallis", "--dv", "extra", "--factor",
+                 "group", "--where", "group=1"}) ==
+        "depthcue analyze: --factor 'group' has 1 level in the selected rows ('1'); the "
+        "Kruskal-Wallis test compares at least two\n");
 }

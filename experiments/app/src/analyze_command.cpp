@@ -7,6 +7,7 @@
 #include "depthcue/experiments/adaptive_report.hpp"
 #include "depthcue/reports/one_way.hpp"
 #include "depthcue/reports/psychometric_fits.hpp"
+#include "depthcue/reports/rank_test.hpp"
 #include "depthcue/reports/t_test.hpp"
 #include "depthcue/results/pooling.hpp"
 
@@ -248,6 +249,48 @@ int runTTest(Args& args, Streams& io, reports::Format format,
   return 0;
 }
 
+int runRankTest(Args& args, Streams& io, reports::Format format,
+                const std::vector<results::RowFilter>& filters, const std::string& kindText) {
+  const auto kind = reports::rankTestKindNamed(kindText);
+  if (!kind) {
+    args.fail(fmt::format("--rank-test {}: expected rank-sum, signed-rank, kruskal-wallis or "
+                          "friedman",
+                          quotedText(kindText)));
+  }
+  reports::RankTestRequest request;
+  request.kind = *kind;
+  const auto dv = args.option("dv");
+  const auto factor = args.option("factor");
+  request.subject = args.option("subject");
+  const std::vector<std::string> files = args.positionals();
+  args.finish();
+  if (!dv) {
+    args.fail("missing --dv COLUMN (the values to rank)");
+  }
+  if (!factor) {
+    args.fail(
+        fmt::format("--rank-test {} needs --factor COLUMN (its levels are compared)", kindText));
+  }
+  if (reports::withinSubjects(*kind) && !request.subject) {
+    args.fail(fmt::format("--rank-test {} needs --subject COLUMN (whose values pair the levels)",
+                          kindText));
+  }
+  if (!reports::withinSubjects(*kind) && request.subject) {
+    args.fail("--subject pairs the levels of --rank-test signed-rank and friedman; rank-sum and "
+              "kruskal-wallis take none");
+  }
+  if (files.empty()) {
+    args.fail("missing result FILE (one or more CSV files)");
+  }
+  request.dv = *dv;
+  request.factor = *factor;
+  io.out << withCommandPrefix([&] {
+    return reports::render(reports::rankTestReport(results::poolCsvFiles(files), request, filters),
+                           format);
+  });
+  return 0;
+}
+
 int runAnalyze(Args& args, Streams& io) {
   const reports::Format format = parseFormat(args);
   const std::vector<results::RowFilter> filters = parseFilters(args);
@@ -256,6 +299,9 @@ int runAnalyze(Args& args, Streams& io) {
   }
   if (const auto kind = args.option("t-test")) {
     return runTTest(args, io, format, filters, *kind);
+  }
+  if (const auto kind = args.option("rank-test")) {
+    return runRankTest(args, io, format, filters, *kind);
   }
   if (const std::optional<std::string> fit = args.option("fit")) {
     if (*fit != "psychometric") {
@@ -312,6 +358,9 @@ const Command& analyzeCommand() {
       "       depthcue analyze FILE... --t-test one-sample|paired|student|welch --dv COLUMN\n"
       "                        [--factor COLUMN] [--subject COLUMN] [--mu M]\n"
       "                        [--confidence C] [--where COLUMN=VALUE ...] [--format ...]\n"
+      "       depthcue analyze FILE... --rank-test rank-sum|signed-rank|kruskal-wallis|friedman\n"
+      "                        --dv COLUMN --factor COLUMN [--subject COLUMN] [--where ...]\n"
+      "                        [--format ...]\n"
       "       depthcue analyze FILE... --adaptive [--by COLUMN,...] [--protocol FILE ...]\n"
       "                        [--plot DIR] [--where COLUMN=VALUE ...] [--format ...]\n\n"
       "Pools the rows of every FILE (their headers must hold the same columns) and keeps those\n"
@@ -322,7 +371,7 @@ const Command& analyzeCommand() {
       "0/1 correct) or, with --total, to count rows (level, correct trials, trials), one fit\n"
       "per --by group; defaults: gauss, guess 0.5, lapse 0 (free: in [0, --lapse-max], 0.1\n"
       "unless given), threshold 0.75, no bootstrap, seed 1. A group whose fitted free\n"
-      "asymptotes exclude the threshold proportion reports it as NA. The third form replays\n"
+      "asymptotes exclude the threshold proportion reports it as NA. --adaptive replays\n"
       "every adaptive track (staircase, QUEST) from its rows' levels and answers, checks each\n"
       "row's adaptive_state against the replay, and prints each track's threshold and its\n"
       "uncertainty, then the thresholds' mean, SD and 95% CI per --by group and track; the\n"
@@ -331,7 +380,9 @@ const Command& analyzeCommand() {
       "SVG into DIR. --t-test tests --dv against --mu (one-sample, default 0), or between the\n"
       "two levels of --factor (student, welch; first level minus second), or within\n"
       "--subject (paired: each subject's trials at a level averaged first), with Cohen's d,\n"
-      "Hedges' g and their noncentral-t intervals and an APA line. Empty cells and NA are\n"
+      "Hedges' g and their noncentral-t intervals and an APA line. --rank-test runs R's\n"
+      "wilcox.test (exact below 50 values without ties), kruskal.test or friedman.test\n"
+      "(signed-rank and friedman within --subject). Empty cells and NA are\n"
       "missing: excluded and counted, never read as 0. Messages about a place in a FILE start\n"
       "with it; the others with 'depthcue analyze:'. JSON keys: docs/analyze-json.md.\n",
       runAnalyze};

@@ -3,6 +3,10 @@
 // What every report over result files says about its input: the files pooled, the --where
 // filters and how many rows they kept.
 
+// format.hpp before json_layout.hpp: Format::Json is declared before the type Json, so the
+// enumerator does not shadow it (-Wshadow).
+#include "depthcue/reports/format.hpp"
+#include "depthcue/reports/json_layout.hpp"
 #include "depthcue/results/row_selection.hpp"
 #include "depthcue/results/table.hpp"
 
@@ -27,6 +31,9 @@ std::vector<std::size_t> selectRows(const results::Table& table,
 
 // "g=z, method=xray" (both sides escaped, so the text stays one line).
 std::string filterText(const std::vector<results::RowFilter>& filters);
+
+// The filters as JSON, [{"column": "g", "value": "z"}, ...]: every report's "where" key.
+Json whereJson(const std::vector<results::RowFilter>& filters);
 
 // "22 rows from 1 file".
 std::string rowsFromFiles(const RowSource& source);

@@ -1,0 +1,83 @@
+#include "level_cells.hpp"
+
+#include "depthcue/core/error.hpp"
+#include "depthcue/core/quoted_text.hpp"
+
+#include <fmt/format.h>
+#include <map>
+
+namespace depthcue::reports::detail {
+
+std::vector<results::RowGroup> factorLevels(const results::Table& table,
+                                            const std::vector<std::size_t>& rows,
+                                            const std::string& factor, std::size_t least,
+                                            std::size_t most, const std::string& test,
+                                            std::size_t& missing) {
+  results::Grouping g = results::groupRows(table, rows, table.columnIndex(factor));
+  missing += g.missing.size();
+  const std::size_t count = g.groups.size();
+  if (count < least || count > most) {
+    std::string levels;
+    for (std::size_t i = 0; i < count && i < 5; ++i) {
+      levels += (i == 0 ? "" : ", ") + quotedShortText(g.groups[i].level);
+    }
+    const std::string number = least == 2 ? "two" : std::to_string(least);
+    const std::string wanted =
+        least == most ? "exactly " + number + " (--where can keep two)" : "at least " + number;
+    throw InputError(fmt::format("--factor {} has {} level{} in the selected rows{}; {} "
+                                 "compares {}",
+                                 quotedText(factor), count, count == 1 ? "" : "s",
+                                 levels.empty() ? "" : " (" + levels + ")", test, wanted));
+  }
+  return std::move(g.groups);
+}
+
+SubjectCells subjectCells(const results::Table& table, const std::vector<results::RowGroup>& levels,
+                          const std::string& dv, const std::string& factor,
+                          const std::string& subject, const std::string& test,
+                          std::size_t& missing) {
+  const std::size_t dvColumn = table.columnIndex(dv);
+  const std::size_t subjectColumn = table.columnIndex(subject);
+  SubjectCells cells;
+  std::map<std::string, std::size_t> index;
+  std::vector<std::vector<std::pair<double, std::size_t>>> sums;
+  for (std::size_t level = 0; level < levels.size(); ++level) {
+    const results::NumericColumn values =
+        results::numericColumn(table, levels[level].rows, dvColumn);
+    missing += values.missing;
+    for (std::size_t i = 0; i < values.values.size(); ++i) {
+      const std::string_view id = table.cell(values.rows[i], subjectColumn);
+      if (results::isMissing(id)) {
+        ++missing;
+        continue;
+      }
+      auto [it, added] = index.try_emplace(std::string(id), cells.subjects.size());
+      if (added) {
+        cells.subjects.emplace_back(id);
+        sums.emplace_back(levels.size(), std::pair<double, std::size_t>{0.0, 0});
+      }
+      sums[it->second][level].first += values.values[i];
+      ++sums[it->second][level].second;
+    }
+  }
+  for (std::size_t s = 0; s < cells.subjects.size(); ++s) {
+    std::vector<double> means;
+    for (std::size_t level = 0; level < levels.size(); ++level) {
+      const auto& [sum, n] = sums[s][level];
+      if (n == 0) {
+        throw InputError(fmt::format("--subject {}: subject {} has no value of {} at {} {}; {} "
+                                     "needs every subject at every level (--where can leave "
+                                     "the subject out)",
+                                     quotedText(subject), quotedShortText(cells.subjects[s]),
+                                     quotedText(dv), quotedText(factor),
+                                     quotedShortText(levels[level].level), test));
+      }
+      means.push_back(sum / static_cast<double>(n));
+      cells.rowsUsed += n;
+    }
+    cells.means.push_back(std::move(means));
+  }
+  return cells;
+}
+
+} // namespace depthcue::reports::detail
