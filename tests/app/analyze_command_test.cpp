@@ -520,3 +520,41 @@ TEST_CASE("analyze --rank-test gives R's wilcox.test, kruskal.test and friedman.
         "depthcue analyze: --factor 'group' has 1 level in the selected rows ('1'); the "
         "Kruskal-Wallis test compares at least two\n");
 }
+
+TEST_CASE("analyze --within runs the repeated-measures ANOVA with R's sphericity corrections") {
+  TempDir dir;
+  // Six subjects at three levels; R (tests/analysis/data/rm_anova.R): F = 12.534, G-G
+  // epsilon 0.63838 (p 0.0089852), H-F epsilon 0.76016 (p 0.0052845), Mauchly W 0.43353.
+  const std::vector<std::vector<int>> y = {{45, 50, 55}, {42, 42, 45}, {36, 41, 43},
+                                           {39, 35, 40}, {51, 55, 59}, {44, 49, 56}};
+  std::string text = "subject,cond,v\n";
+  for (std::size_t s = 0; s < y.size(); ++s) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      // Two trials per cell, v ± 1, so the cell means are y and the averaging is said.
+      text += fmt::format("s{},c{},{}\ns{},c{},{}\n", s + 1, c + 1, y[s][c] - 1, s + 1, c + 1,
+                          y[s][c] + 1);
+    }
+  }
+  const std::string file = dir.write("rm.csv", text);
+  const auto r =
+      runDepthcue({"analyze", file, "--dv", "v", "--within", "cond", "--subject", "subject"});
+  REQUIRE(r.exitCode == 0);
+  CHECK_THAT(r.out, Catch::StartsWith("Repeated-measures ANOVA: v ~ cond within subject: 6 "
+                                      "subjects at 3 levels, 36 rows from 1 file\n(36 rows "
+                                      "averaged to one value per subject and level)\n"));
+  CHECK_THAT(r.out, Catch::Contains("\nGreenhouse-Geisser epsilon 0.63838: p = 0.0089852\n"
+                                    "Huynh-Feldt epsilon 0.760165: p = 0.0052845\n"));
+  CHECK_THAT(r.out, Catch::Contains("\nF(2, 10) = 12.53, p = .002, generalized eta^2 = .17\n"));
+  const auto json = runDepthcue({"analyze", file, "--dv", "v", "--within", "cond", "--subject",
+                                 "subject", "--format", "json"});
+  REQUIRE(json.exitCode == 0);
+  CHECK(jsonNumber(json.out, "f") == Approx(12.533980582524261).epsilon(1e-12));
+  CHECK(jsonNumber(json.out, "mauchly_w") == Approx(0.43353379206345399).epsilon(1e-11));
+  CHECK(errorOf({"analyze", file, "--dv", "v", "--within", "cond"}) ==
+        "depthcue analyze: --within needs --subject COLUMN (whose rows are one subject's)\n");
+  const std::string gap = dir.write("gap.csv", "subject,cond,v\na,x,1\na,y,2\nb,x,3\n");
+  CHECK(errorOf({"analyze", gap, "--dv", "v", "--within", "cond", "--subject", "subject"}) ==
+        "depthcue analyze: --subject 'subject': subject 'b' has no value of 'v' at 'cond' 'y'; a "
+        "repeated-measures ANOVA needs every subject at every level (--where can leave the "
+        "subject out)\n");
+}

@@ -8,6 +8,7 @@
 #include "depthcue/reports/one_way.hpp"
 #include "depthcue/reports/psychometric_fits.hpp"
 #include "depthcue/reports/rank_test.hpp"
+#include "depthcue/reports/rm_anova.hpp"
 #include "depthcue/reports/t_test.hpp"
 #include "depthcue/results/pooling.hpp"
 
@@ -320,6 +321,30 @@ int runAnalyze(Args& args, Streams& io) {
     return 0;
   }
 
+  if (const auto within = args.option("within")) {
+    reports::RmAnovaRequest request;
+    request.within = *within;
+    const auto dv = args.option("dv");
+    const auto subject = args.option("subject");
+    const std::vector<std::string> files = args.positionals();
+    args.finish();
+    if (!dv) {
+      args.fail("missing --dv COLUMN (the dependent variable)");
+    }
+    if (!subject) {
+      args.fail("--within needs --subject COLUMN (whose rows are one subject's)");
+    }
+    if (files.empty()) {
+      args.fail("missing result FILE (one or more CSV files)");
+    }
+    request.dv = *dv;
+    request.subject = *subject;
+    io.out << withCommandPrefix([&] {
+      return reports::render(reports::rmAnovaReport(results::poolCsvFiles(files), request, filters),
+                             format);
+    });
+    return 0;
+  }
   const reports::TestChoice choice = parseTest(args);
   const auto dv = args.option("dv");
   const auto factor = args.option("factor");
@@ -350,6 +375,8 @@ const Command& analyzeCommand() {
       "usage: depthcue analyze FILE... --dv COLUMN --factor COLUMN [--where COLUMN=VALUE ...]\n"
       "                        [--test anova|welch|levene|brown-forsythe|all]\n"
       "                        [--format text|json|csv|markdown]\n"
+      "       depthcue analyze FILE... --dv COLUMN --within COLUMN --subject COLUMN\n"
+      "                        [--where COLUMN=VALUE ...] [--format ...]\n"
       "       depthcue analyze FILE... --fit psychometric --level COLUMN --correct COLUMN\n"
       "                        [--by COLUMN] [--function gauss|logistic|weibull]\n"
       "                        [--total COLUMN] [--guess G|free] [--lapse L|free]\n"
@@ -366,7 +393,10 @@ const Command& analyzeCommand() {
       "Pools the rows of every FILE (their headers must hold the same columns) and keeps those\n"
       "matching every --where. The first form groups the --dv values by the --factor column\n"
       "and prints group descriptives and the one-way ANOVA table; --test adds Welch's ANOVA,\n"
-      "Levene's or the Brown-Forsythe test (all: every one). The second form fits\n"
+      "Levene's or the Brown-Forsythe test (all: every one). --within runs the one-way\n"
+      "repeated-measures ANOVA on each --subject's mean per level (as R's aov with Error()),\n"
+      "with Mauchly's test, the Greenhouse-Geisser and Huynh-Feldt corrections and\n"
+      "generalized eta^2. The --fit form fits\n"
       "psi(x) = guess + (1 - guess - lapse) F(x) by maximum likelihood to trial rows (level,\n"
       "0/1 correct) or, with --total, to count rows (level, correct trials, trials), one fit\n"
       "per --by group; defaults: gauss, guess 0.5, lapse 0 (free: in [0, --lapse-max], 0.1\n"
