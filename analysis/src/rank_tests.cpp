@@ -45,9 +45,16 @@ double tieSum(std::vector<double> values) {
 double normalP(double x, double mean, double sd) {
   double z = x - mean;
   z = (z - (z > 0 ? 0.5 : z < 0 ? -0.5 : 0.0)) / sd;
-  const boost::math::normal_distribution<double> n;
-  return std::min(
-      1.0, 2.0 * std::min(boost::math::cdf(n, z), boost::math::cdf(boost::math::complement(n, z))));
+  return detail::boostCall(fmt::format("normal tail at z = {}", z), [&] {
+    const boost::math::normal_distribution<double> n;
+    return std::min(1.0, 2.0 * std::min(boost::math::cdf(n, z),
+                                        boost::math::cdf(boost::math::complement(n, z))));
+  });
+}
+
+bool allTied(const std::vector<double>& values) {
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  return *lo == *hi;
 }
 
 // Counts of each rank sum of m ranks chosen from 1..n (rank-sum null), as doubles.
@@ -142,7 +149,7 @@ RankTest wilcoxonRankSum(std::span<const double> a, std::span<const double> b) {
   } else {
     const double n = n1 + n2;
     const double sd = std::sqrt(n1 * n2 / 12.0 * ((n + 1.0) - ties / (n * (n - 1.0))));
-    if (sd == 0.0) {
+    if (allTied(all) || !(sd > 0.0)) {
       throw DomainError(fmt::format("{}: every value is tied, so the test is undefined", test));
     }
     r.p = normalP(r.statistic, n1 * n2 / 2.0, sd);
@@ -229,13 +236,16 @@ RankTest kruskalWallis(const std::vector<std::vector<double>>& groups) {
   }
   const double ties = tieSum(all);
   const double correction = 1.0 - ties / (n * n * n - n);
-  if (correction == 0.0) {
+  // All tied, judged on the values: at large n, n³ − n and the tie sum round differently.
+  if (allTied(all) || !(correction > 0.0)) {
     throw DomainError(fmt::format("{}: every value is tied, so the test is undefined", test));
   }
   RankTest r;
   r.n = all.size();
   r.ties = ties > 0.0;
-  r.statistic = (12.0 / (n * (n + 1.0)) * sum - 3.0 * (n + 1.0)) / correction;
+  // Equal rank means give H = 0 exactly in theory and -1e-14 in rounding; the chi-squared
+  // tail needs x >= 0 (R: p = 1).
+  r.statistic = std::max(0.0, (12.0 / (n * (n + 1.0)) * sum - 3.0 * (n + 1.0)) / correction);
   r.df = static_cast<double>(groups.size() - 1);
   r.p = chiSquaredUpper(r.statistic, r.df);
   return r;
@@ -278,7 +288,7 @@ RankTest friedman(const std::vector<std::vector<double>>& blocks) {
   RankTest r;
   r.n = blocks.size();
   r.ties = ties > 0.0;
-  r.statistic = 12.0 * squares / denominator;
+  r.statistic = std::max(0.0, 12.0 * squares / denominator);
   r.df = kk - 1.0;
   r.p = chiSquaredUpper(r.statistic, r.df);
   return r;

@@ -119,7 +119,9 @@ RmAnova rmAnova(const std::vector<std::vector<double>>& y) {
   }
   r.df1 = kd - 1.0;
   r.df2 = (kd - 1.0) * (nd - 1.0);
-  if (r.ssError == 0.0) {
+  // Zero up to rounding (exactly additive data leave 1e-29 where 0 is meant): F would be
+  // noise over noise.
+  if (r.ssError <= 1e-12 * (r.ssCondition + r.ssSubjects + r.ssError)) {
     throw DomainError(fmt::format("{}: the error term is zero (every subject differs between "
                                   "levels by the same amounts), so F is undefined",
                                   test));
@@ -164,14 +166,19 @@ RmAnova rmAnova(const std::vector<std::vector<double>>& y) {
   const double residualDf = nd - 1.0;
   const double hf = ((residualDf + 1.0) * pd * gg - 2.0) / (pd * (residualDf - pd * gg));
   r.ggEpsilon = gg;
-  r.hfEpsilon = hf;
   r.ggP = fUpperTailP(r.f, gg * r.df1, gg * r.df2);
-  const double hfUsed = std::min(1.0, hf);
-  r.hfP = fUpperTailP(r.f, hfUsed * r.df1, hfUsed * r.df2);
+  // With two subjects the denominator vanishes (Σ has rank 1): ε_HF is then undefined, as
+  // R's NaN, rather than a negative or 0/0 number.
+  if (std::isfinite(hf) && hf > 0.0) {
+    r.hfEpsilon = hf;
+    const double hfUsed = std::min(1.0, hf);
+    r.hfP = fUpperTailP(r.f, hfUsed * r.df1, hfUsed * r.df2);
+  }
   // Mauchly: W from Σ; its p as mauchly.test, on the residual df n − 1.
-  const double w = determinant(sigma) / std::pow(trace / pd, pd);
+  // A singular Σ (fewer subjects than contrasts) can round to a tiny negative determinant.
+  const double w = std::max(0.0, determinant(sigma) / std::pow(trace / pd, pd));
   r.mauchlyW = w;
-  if (w > 0.0 && residualDf > pd) {
+  if (w > 0.0 && residualDf >= pd) {
     const double rho = 1.0 - (2.0 * pd * pd + pd + 2.0) / (6.0 * pd * residualDf);
     const double w2 = (pd + 2.0) * (pd - 1.0) * (pd - 2.0) *
                       (2.0 * pd * pd * pd + 6.0 * pd * pd + 3.0 * pd + 2.0) /

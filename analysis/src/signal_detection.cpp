@@ -6,6 +6,7 @@
 #include <boost/math/distributions/normal.hpp>
 #include <cmath>
 #include <fmt/format.h>
+#include <numbers>
 
 namespace depthcue::analysis {
 
@@ -18,7 +19,7 @@ double z(double p) {
 }
 
 double density(double x) {
-  return std::exp(-0.5 * x * x) / std::sqrt(2.0 * M_PI);
+  return std::exp(-0.5 * x * x) / std::sqrt(2.0 * std::numbers::pi);
 }
 
 void checkConfidence(double confidence) {

@@ -9,6 +9,7 @@
 #include <boost/math/special_functions/gamma.hpp>
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
 #include <vector>
 
 namespace depthcue::analysis {
@@ -71,7 +72,10 @@ TTestResult oneSample(std::span<const double> x, double mu, double confidence, T
   const detail::ShiftedMoments m = detail::shiftedMoments(x, x.front());
   const double n = static_cast<double>(m.n);
   const double sd = std::sqrt(m.ss / (n - 1.0));
-  if (sd == 0.0) {
+  // R's rule: a standard error below 10 ulps of the mean is rounding, not variation.
+  const double meanValue = x.front() + m.mean;
+  if (sd == 0.0 ||
+      sd / std::sqrt(n) < 10.0 * std::numeric_limits<double>::epsilon() * std::abs(meanValue)) {
     throw DomainError(fmt::format("{}: the values do not vary, so t is undefined", kindName(kind)));
   }
   TTestResult r;
@@ -170,7 +174,10 @@ TTestResult twoSampleTTest(std::span<const double> a, std::span<const double> b,
   const double nb = static_cast<double>(mb.n);
   const double pooledDf = na + nb - 2.0;
   const double pooledVar = (ma.ss + mb.ss) / pooledDf;
-  if (pooledVar == 0.0) {
+  // Zero, or rounding only (R: "data are essentially constant").
+  const double scale = std::max(std::abs(shift + ma.mean), std::abs(shift + mb.mean));
+  if (pooledVar == 0.0 || std::sqrt(pooledVar * (1.0 / na + 1.0 / nb)) <
+                              10.0 * std::numeric_limits<double>::epsilon() * scale) {
     throw DomainError(
         fmt::format("{}: both groups have zero variance, so t is undefined", kindName(kind)));
   }

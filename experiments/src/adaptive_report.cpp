@@ -169,7 +169,12 @@ std::vector<ReplayedTrack> replaySession(const results::Table& t, const Columns&
     }
     ReplayedTrack& r = replayed[k];
     const std::optional<double> trial = t.number(row, c.trial);
-    r.trialIndex.push_back(trial ? static_cast<std::size_t>(*trial) : 0);
+    if (!trial || *trial < 0.0 || *trial != std::floor(*trial) || *trial > 1e15) {
+      throw InputError(fmt::format("{} is not a trial number (a whole number >= 0)",
+                                   quotedShortText(t.cell(row, c.trial))),
+                       t.sourceLocation(row, "column 'trial'"));
+    }
+    r.trialIndex.push_back(static_cast<std::size_t>(*trial));
     r.levels.push_back(*level);
     r.correct.push_back(answer == "1");
     r.reversal.push_back(tracks.staircase(k) != nullptr &&
@@ -287,7 +292,11 @@ AdaptiveReport adaptiveReport(const results::Table& table, const AdaptiveRequest
     const bool adaptive = std::any_of(session.rows.begin(), session.rows.end(), [&](std::size_t r) {
       return !table.cell(r, c.adaptive).empty();
     });
-    if (!adaptive) {
+    // A session --where leaves out entirely is not replayed: its protocol need not be found
+    // nor its rows be sound.
+    const bool anyKept = std::any_of(session.rows.begin(), session.rows.end(),
+                                     [&](std::size_t r) { return keptRows.count(r) > 0; });
+    if (!adaptive || !anyKept) {
       continue;
     }
     const std::size_t first = session.rows.front();

@@ -23,7 +23,8 @@ std::vector<results::RowGroup> factorLevels(const results::Table& table,
     }
     const std::string number = least == 2 ? "two" : std::to_string(least);
     const std::string wanted =
-        least == most ? "exactly " + number + " (--where can keep two)" : "at least " + number;
+        least == most ? "exactly " + number + (least == 2 ? " (--where can keep two)" : "")
+                      : "at least " + number;
     throw InputError(fmt::format("--factor {} has {} level{} in the selected rows{}; {} "
                                  "compares {}",
                                  quotedText(factor), count, count == 1 ? "" : "s",

@@ -112,6 +112,7 @@ RankTestReport rankTestReport(const results::Table& table, const RankTestRequest
       table, levels, request.dv, request.factor, *request.subject, test, report.excludedMissing);
   report.aggregatedRows =
       cells.rowsUsed > levels.size() * cells.subjects.size() ? cells.rowsUsed : 0;
+  report.subjects = cells.subjects.size();
   if (request.kind == RankTestKind::Friedman) {
     report.result = analysis::friedman(cells.means);
   } else {
@@ -170,7 +171,7 @@ std::string render(const RankTestReport& r, Format format) {
       r.request.subject ? " within " + *r.request.subject : "", rowsFromFiles(r.source));
   if (r.aggregatedRows > 0) {
     out += fmt::format("({} rows averaged to one value per subject and level: {} subjects)\n",
-                       r.aggregatedRows, t.n);
+                       r.aggregatedRows, r.subjects);
   }
   const std::string df = t.df > 0.0 ? fmt::format(", df = {}", human(t.df)) : "";
   out += fmt::format("\n{} = {}{}, p = {} ({})\n", statisticName(r.request.kind),

@@ -124,8 +124,12 @@ std::string render(const RmAnovaReport& r, Format format) {
                        a.mauchlyP ? humanP(*a.mauchlyP) : "NA");
     out +=
         fmt::format("Greenhouse-Geisser epsilon {}: p = {}\n", human(*a.ggEpsilon), humanP(*a.ggP));
-    out += fmt::format("Huynh-Feldt epsilon {}{}: p = {}\n", human(*a.hfEpsilon),
-                       *a.hfEpsilon > 1.0 ? " (above 1: its p uses 1)" : "", humanP(*a.hfP));
+    if (a.hfEpsilon) {
+      out += fmt::format("Huynh-Feldt epsilon {}{}: p = {}\n", human(*a.hfEpsilon),
+                         *a.hfEpsilon > 1.0 ? " (above 1: its p uses 1)" : "", humanP(*a.hfP));
+    } else {
+      out += "Huynh-Feldt epsilon: undefined with two subjects\n";
+    }
   } else {
     out += "\nSphericity: two levels, one contrast: nothing to correct\n";
   }

@@ -128,3 +128,21 @@ TEST_CASE("midranks share tied ranks and rank tests refuse what they cannot test
                        Catch::Message("Friedman test: a block has 2 values where the first has "
                                       "3"));
 }
+
+TEST_CASE("rank tests at their edges: equal rank means, and all values tied at large n") {
+  // Six identical groups: H is 0 (not -1e-14), p = 1 as R gives.
+  std::vector<std::vector<double>> same(6);
+  for (auto& g : same) {
+    for (int v = 1; v <= 11; ++v) {
+      g.push_back(v);
+    }
+  }
+  const RankTest kw = kruskalWallis(same);
+  CHECK(kw.statistic == 0.0);
+  CHECK(kw.p == 1.0);
+  // 200 000 tied values: n³ − n rounds, so "all tied" is judged on the values.
+  const std::vector<double> tied(100000, 1.0);
+  CHECK_THROWS_MATCHES(wilcoxonRankSum(tied, tied), DomainError,
+                       Catch::Message("Wilcoxon rank-sum test: every value is tied, so the test "
+                                      "is undefined"));
+}

@@ -130,3 +130,16 @@ TEST_CASE("two levels need no sphericity correction; degenerate data are refused
                                       "subject differs between levels by the same amounts), so F "
                                       "is undefined"));
 }
+
+TEST_CASE("repeated-measures edge cases: two subjects, as many subjects as levels, rounding") {
+  // Two subjects: Σ has rank 1 and Huynh-Feldt's epsilon is undefined (R: NaN), not negative.
+  const RmAnova two = rmAnova({{1, 2, 4}, {3, 3, 7}});
+  CHECK(two.ggEpsilon);
+  CHECK_FALSE(two.hfEpsilon);
+  CHECK_FALSE(two.hfP);
+  // Three subjects at three levels: n − 1 = k − 1 still gives Mauchly's p, as mauchly.test.
+  const RmAnova square = rmAnova({{1, 2, 4}, {3, 3, 7}, {2, 5, 5}});
+  CHECK(square.mauchlyP);
+  // Exactly additive data leave an error term of rounding only: refused, not F = 1e29.
+  CHECK_THROWS_AS(rmAnova({{10, 20, 35}, {11, 21, 36}, {12.5, 22.5, 37.5}}), DomainError);
+}

@@ -113,3 +113,10 @@ TEST_CASE("t-tests refuse what they cannot compute, naming the test") {
       twoSampleTTest(std::vector<double>{1, 2}, std::vector<double>{3, 4}, true, 1.5), DomainError,
       Catch::Message("Welch's t-test: confidence must be in (0, 1), got 1.5"));
 }
+
+TEST_CASE("data constant up to rounding are refused as R's 'essentially constant'") {
+  // Differences 1, 1.0000000000000002, 1: an SD of 1e-16 is rounding, not a t of 1e16.
+  CHECK_THROWS_MATCHES(
+      pairedTTest(std::vector<double>{1.1, 2.2, 3.3}, std::vector<double>{0.1, 1.2, 2.3}),
+      DomainError, Catch::Message("paired t-test: the values do not vary, so t is undefined"));
+}

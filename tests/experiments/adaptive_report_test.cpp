@@ -209,6 +209,13 @@ TEST_CASE("a replay refuses rows its tracks contradict, naming the row and colum
                               R"(of session 'p_S01' but not this one; a track is kept or left )"
                               R"(out whole)"));
   }
+  SECTION("a trial number that is not one") {
+    const fs::path f = a.edited("trial.csv", [](auto& rows, const auto& header) {
+      rows[2][column(header, "trial")] = "-1";
+    });
+    CHECK(messageOf([&] { a.report(f); }) ==
+          at(f, 4, "column 'trial': '-1' is not a trial number (a whole number >= 0)"));
+  }
   SECTION("rows without adaptive trials") {
     const fs::path f = a.edited("fixed.csv", [](auto& rows, const auto& header) {
       for (auto& row : rows) {
@@ -218,4 +225,23 @@ TEST_CASE("a replay refuses rows its tracks contradict, naming the row and colum
     CHECK(messageOf([&] { a.report(f); }) ==
           "no adaptive trials in the selected rows (column 'adaptive' is empty throughout)");
   }
+}
+
+TEST_CASE("a session --where leaves out is not replayed, so its faults do not stop the report",
+          "[gl]") {
+  AdaptiveSession a("where-skip");
+  // Another subject's copy with a broken state row, in the same pool.
+  const fs::path broken = a.edited("broken.csv", [](auto& rows, const auto& header) {
+    for (auto& row : rows) {
+      row[column(header, "subject")] = "S99";
+      row[column(header, "session")] = "p_S99";
+    }
+    rows[1][column(header, "adaptive_state")] = "s=staircase/1;|q=quest/1;";
+  });
+  const results::Table t =
+      results::poolCsvFiles(std::vector<std::string>{a.resultsFile.string(), broken.string()});
+  const AdaptiveReport kept =
+      adaptiveReport(t, {{}, {a.protocolFile}}, {results::RowFilter{"subject", "S01"}});
+  CHECK(kept.tracks.size() == 2);
+  CHECK_THROWS_AS(adaptiveReport(t, {{}, {a.protocolFile}}, {}), InputError);
 }

@@ -6,7 +6,7 @@
 // (the null distribution counted) when both groups have fewer than 50 values and there are
 // no ties; otherwise normal, with the tie correction of the variance and a continuity
 // correction of 0.5, as R's default.
-// Wilcoxon signed-rank: differences a − b (or x − mu), zeros dropped, V = the ranks of the
+// Wilcoxon signed-rank: differences a − b, zeros dropped, V = the ranks of the
 // positive ones summed; exact when fewer than 50 remain without ties or zeros, else normal
 // with the same corrections.
 // Kruskal–Wallis H and Friedman's chi-squared, corrected for ties, against chi-squared with
@@ -35,7 +35,8 @@ RankTest kruskalWallis(const std::vector<std::vector<double>>& groups);
 // blocks[i][j]: block (subject) i, treatment j; every block the same length >= 2.
 RankTest friedman(const std::vector<std::vector<double>>& blocks);
 
-// Midranks (1-based; ties share their mean rank) of `values`, in their order.
+// Midranks (1-based; ties share their mean rank) of `values`, in their order; no NaN (the
+// tests check their input for finite values first).
 std::vector<double> midranks(std::span<const double> values);
 
 } // namespace depthcue::analysis

@@ -27,12 +27,13 @@ struct RmAnova {
   double df1 = 0.0, df2 = 0.0; // k − 1, (k − 1)(n − 1)
   double f = 0.0, p = 1.0;
   double partialEta2 = 0.0, generalizedEta2 = 0.0;
-  // Sphericity: none with two levels (one contrast is always spherical).
+  // Sphericity: none with two levels (one contrast is always spherical); hfEpsilon and hfP
+  // also none where ε_HF is undefined (two subjects), mauchlyP where W is 0.
   std::optional<double> ggEpsilon, hfEpsilon, ggP, hfP, mauchlyW, mauchlyP;
 };
 
 // Throws DomainError for fewer than two subjects or levels, ragged rows, non-finite values,
-// or an error term of zero (F undefined).
+// or an error term of zero up to rounding (at most 1e-12 of the total: F undefined).
 RmAnova rmAnova(const std::vector<std::vector<double>>& y);
 
 } // namespace depthcue::analysis

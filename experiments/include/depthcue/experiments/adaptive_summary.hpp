@@ -57,8 +57,9 @@ TrackSummary summarizeTrack(const AdaptiveTracks& tracks, std::size_t track);
 std::vector<TrackSummary> summarizeTracks(const AdaptiveTracks& tracks);
 
 // One line per track, for the command line and the console, e.g.
-//   track q (QUEST, depthMm): threshold 31.2, 95 % credible interval [25.1, 38.8]; log10 1.494,
-//   SD 0.047, mode 1.49; finished: 60 of 60 trials
+//   track q (QUEST, depthMm): threshold 24.3568, 95 % credible interval [19.602, 30.0589];
+//   log10 1.38662 (SD 0.0471073, interval [1.2923, 1.47797]), mode 24.3272; finished: 40 of
+//   40 trials
 std::string trackSummaryLine(const TrackSummary& summary);
 // The summary as one JSON object on one line (keys snake_case, numbers {:.17g}, null where
 // undefined), for the session's sidecar; the keys are those of docs/results-format.md.

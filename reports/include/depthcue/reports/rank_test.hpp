@@ -34,6 +34,8 @@ struct RankTestReport {
   std::size_t excludedMissing = 0;
   std::vector<std::string> levels;
   std::size_t aggregatedRows = 0; // within subjects: rows averaged into subject means (0: none)
+  std::size_t subjects = 0;       // within subjects: subjects (signed-rank's n counts nonzero
+                                  // differences only)
   analysis::RankTest result;
 };
 
