@@ -1,6 +1,6 @@
 #include "depthcue/experiments/adaptive_report.hpp"
 
-#include "depthcue/analysis/distributions.hpp"
+#include "depthcue/analysis/descriptives.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/quoted_text.hpp"
 #include "depthcue/protocols/protocol.hpp"
@@ -223,24 +223,14 @@ GroupThresholds groupStatistics(std::vector<double> estimates, bool logScale) {
   for (double& e : estimates) {
     e = logScale ? std::log10(e) : e;
   }
-  const auto n = static_cast<double>(estimates.size());
-  double sum = 0.0;
-  for (const double e : estimates) {
-    sum += e;
-  }
-  const double mean = sum / n;
+  // The one-way report's descriptives: mean, SD and the Student-t interval of the mean.
+  const analysis::GroupDescriptives d = analysis::describe({"", std::move(estimates)});
   const auto back = [logScale](double x) { return logScale ? std::pow(10.0, x) : x; };
-  g.mean = back(mean);
-  if (estimates.size() >= 2) {
-    double squares = 0.0;
-    for (const double e : estimates) {
-      squares += (e - mean) * (e - mean);
-    }
-    const double sd = std::sqrt(squares / (n - 1.0));
-    g.sd = sd;
-    const double half = analysis::studentTQuantile(0.975, n - 1.0) * sd / std::sqrt(n);
-    g.ciLow = back(mean - half);
-    g.ciHigh = back(mean + half);
+  g.mean = back(d.mean);
+  g.sd = d.sd;
+  if (d.ciLow) {
+    g.ciLow = back(*d.ciLow);
+    g.ciHigh = back(*d.ciHigh);
   }
   return g;
 }

@@ -1,5 +1,6 @@
 #include "depthcue/experiments/adaptive_summary.hpp"
 
+#include "depthcue/analysis/descriptives.hpp"
 #include "depthcue/core/json_text.hpp"
 #include "depthcue/reports/format.hpp"
 
@@ -19,28 +20,18 @@ StaircaseEstimate staircaseEstimate(const Staircase& s) {
   e.logScale = d.scale == protocols::StepScale::Log10;
   e.reversalLevels = s.reversalLevels();
   e.convergenceLevel = s.level();
+  // The staircase's own threshold (nullopt before k reversals); the SD is of the same k
+  // levels on the same scale, from the one-way report's descriptives.
+  e.mean = s.threshold();
   const auto k = static_cast<std::size_t>(e.k);
-  if (k == 0 || e.reversalLevels.size() < k) {
+  if (!e.mean || k < 2) {
     return e;
   }
-  // On the staircase's own scale: its steps are equal there, so its reversals are too.
   std::vector<double> last;
   for (std::size_t i = e.reversalLevels.size() - k; i < e.reversalLevels.size(); ++i) {
     last.push_back(e.logScale ? std::log10(e.reversalLevels[i]) : e.reversalLevels[i]);
   }
-  double sum = 0.0;
-  for (const double v : last) {
-    sum += v;
-  }
-  const double mean = sum / static_cast<double>(k);
-  e.mean = e.logScale ? std::pow(10.0, mean) : mean;
-  if (k >= 2) {
-    double squares = 0.0;
-    for (const double v : last) {
-      squares += (v - mean) * (v - mean);
-    }
-    e.sd = std::sqrt(squares / static_cast<double>(k - 1));
-  }
+  e.sd = analysis::describe({"", std::move(last)}).sd;
   return e;
 }
 

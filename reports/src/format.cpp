@@ -63,6 +63,21 @@ int distinguishingDigits(std::span<const double> values, int least) {
   return 17;
 }
 
+std::string apaNumber(double x, int decimals) {
+  const std::string text = fmt::format("{:.{}f}", x, decimals);
+  if (text.rfind("0.", 0) == 0) {
+    return text.substr(1);
+  }
+  if (text.rfind("-0.", 0) == 0) {
+    return fmt::format("-{}", text.substr(2));
+  }
+  return text;
+}
+
+std::string apaP(double p) {
+  return p < 0.001 ? std::string("p < .001") : fmt::format("p = {}", apaNumber(p, 3));
+}
+
 std::string humanP(double p) {
   return p < 2.2e-16 ? "< 2.2e-16" : fmt::format("{:.5g}", p);
 }

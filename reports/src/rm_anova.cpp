@@ -8,21 +8,7 @@
 
 namespace depthcue::reports {
 
-namespace {
-
-// APA numbers: no leading zero for values bounded by 1, three decimals for p.
-std::string apaUnit(double x, int decimals) {
-  std::string text = fmt::format("{:.{}f}", x, decimals);
-  if (text.rfind("0.", 0) == 0) {
-    return text.substr(1);
-  }
-  if (text.rfind("-0.", 0) == 0) {
-    return fmt::format("-{}", text.substr(2));
-  }
-  return text;
-}
-
-} // namespace
+namespace {} // namespace
 
 RmAnovaReport rmAnovaReport(const results::Table& table, const RmAnovaRequest& request,
                             const std::vector<results::RowFilter>& filters) {
@@ -47,10 +33,8 @@ RmAnovaReport rmAnovaReport(const results::Table& table, const RmAnovaRequest& r
 
 std::string apaLine(const RmAnovaReport& r) {
   const analysis::RmAnova& a = r.anova;
-  const std::string p =
-      a.p < 0.001 ? std::string("p < .001") : fmt::format("p = {}", apaUnit(a.p, 3));
   return fmt::format("F({}, {}) = {:.2f}, {}, generalized eta^2 = {}", human(a.df1), human(a.df2),
-                     a.f, p, apaUnit(a.generalizedEta2, 2));
+                     a.f, apaP(a.p), apaNumber(a.generalizedEta2, 2));
 }
 
 Json toJson(const RmAnovaReport& r) {

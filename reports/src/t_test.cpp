@@ -95,15 +95,6 @@ TTestReport tTestReport(const results::Table& table, const TTestRequest& request
 
 namespace {
 
-std::string pText(double p) {
-  // APA: no leading zero, three decimals, "< .001" below.
-  if (p < 0.001) {
-    return "p < .001";
-  }
-  std::string text = fmt::format("{:.3f}", p);
-  return "p = " + (text.rfind("0.", 0) == 0 ? text.substr(1) : text);
-}
-
 std::string what(const TTestReport& r) {
   const TTestRequest& q = r.request;
   if (q.kind == TTestKind::OneSample) {
@@ -121,7 +112,7 @@ std::string what(const TTestReport& r) {
 std::string apaLine(const TTestReport& r) {
   const analysis::TTestResult& t = r.result;
   std::string line = fmt::format("t({:.4g}) = {:.2f}, {}, d = {:.2f} [{:.2f}, {:.2f}]", t.df, t.t,
-                                 pText(t.p), t.cohenD, t.dCiLow, t.dCiHigh);
+                                 apaP(t.p), t.cohenD, t.dCiLow, t.dCiHigh);
   return line;
 }
 

@@ -26,6 +26,11 @@ std::string human(const std::optional<double>& x, int digits);
 // differ also print differently: group means of 1e12 + 0.1 and 1e12 + 0.3 need 14, where 6
 // would print both as 1e+12.
 int distinguishingDigits(std::span<const double> values, int least = 6);
+// APA style: `decimals` decimals without the leading zero of a value bounded by 1 (".17",
+// "-.83"); a p-value as "p = .002" or "p < .001".
+std::string apaNumber(double x, int decimals);
+std::string apaP(double p);
+
 // A p-value: 5 significant digits, "< 2.2e-16" below the double resolution R reports.
 std::string humanP(double p);
 
