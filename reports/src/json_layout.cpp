@@ -78,7 +78,8 @@ std::string jsonText(const Json& report, std::initializer_list<std::string_view>
   std::size_t left = report.size();
   for (const auto& [key, value] : report.items()) {
     out += "  " + jsonString(key) + ": ";
-    if (value.is_array() && std::find(listKeys.begin(), listKeys.end(), key) != listKeys.end()) {
+    if (value.is_array() && !value.empty() &&
+        std::find(listKeys.begin(), listKeys.end(), key) != listKeys.end()) {
       out += "[\n";
       for (std::size_t i = 0; i < value.size(); ++i) {
         out += "    ";

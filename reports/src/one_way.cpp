@@ -3,6 +3,7 @@
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/quoted_text.hpp"
 
+#include <cmath>
 #include <fmt/format.h>
 
 namespace depthcue::reports {
@@ -38,7 +39,7 @@ std::optional<TestChoice> testChoiceNamed(std::string_view name) {
   } else if (name == "brown-forsythe") {
     choice.brownForsythe = true;
   } else if (name == "all") {
-    choice = TestChoice{true, true, true, true};
+    choice.welch = choice.levene = choice.brownForsythe = choice.all = true;
   } else if (name != "anova") {
     return std::nullopt;
   }
@@ -78,6 +79,14 @@ OneWayReport oneWayReport(const results::Table& table, const std::string& dv,
     report.groups.push_back(analysis::describe(g));
   }
   report.anova = analysis::oneWayAnova(groups);
+  if (std::isfinite(report.anova.f)) {
+    report.eta2Interval =
+        analysis::etaSquaredInterval(report.anova.f, report.anova.dfBetween, report.anova.dfWithin);
+  }
+  if (choice.postHoc) {
+    report.marginalMeans = analysis::marginalMeans(groups);
+    report.comparisons = analysis::pairwiseComparisons(groups, *choice.postHoc, choice.adjust);
+  }
   report.welch = optionalTest<analysis::WelchAnova>(
       choice.welch, choice.all, [&] { return analysis::welchAnova(groups); }, report.notes);
   report.levene = optionalTest<analysis::VarianceTest>(

@@ -558,3 +558,46 @@ TEST_CASE("analyze --within runs the repeated-measures ANOVA with R's sphericity
         "repeated-measures ANOVA needs every subject at every level (--where can leave the "
         "subject out)\n");
 }
+
+TEST_CASE("analyze --post-hoc compares every pair after the one-way ANOVA") {
+  TempDir dir;
+  const std::string sleep = writeSleep(dir);
+  // With two groups Tukey's range statistic is sqrt 2 |t|: its p is Student's, R's
+  // t.test(extra ~ group, data = sleep, var.equal = TRUE)$p.value = 0.079186714215938.
+  const auto tukey = runDepthcue({"analyze", sleep, "--dv", "extra", "--factor", "group",
+                                  "--post-hoc", "tukey", "--format", "json"});
+  REQUIRE(tukey.exitCode == 0);
+  CHECK(jsonNumber(tukey.out, "p_adjusted") == Approx(0.079186714215938).epsilon(1e-11));
+  CHECK(jsonNumber(tukey.out, "difference") == Approx(1.58).epsilon(1e-13));
+  const auto text = runDepthcue({"analyze", sleep, "--dv", "extra", "--factor", "group",
+                                 "--post-hoc", "pooled-t", "--adjust", "bonferroni"});
+  REQUIRE(text.exitCode == 0);
+  CHECK_THAT(text.out, Catch::Contains("pairwise t-tests with the pooled SD; Bonferroni-adjusted p "
+                                       "over 1 pair; 95% intervals per pair, unadjusted\n"));
+  CHECK_THAT(text.out, Catch::Contains("\n2 - 1     1.58  0.849091  1.86081  18"));
+  CHECK(errorOf({"analyze", sleep, "--dv", "extra", "--factor", "group", "--post-hoc",
+                 "scheffe"}) == "depthcue analyze: --post-hoc 'scheffe': expected tukey, "
+                                "games-howell, pooled-t or welch-t\n");
+  CHECK(errorOf({"analyze", sleep, "--dv", "extra", "--factor", "group", "--post-hoc", "tukey",
+                 "--adjust", "holm"}) ==
+        "depthcue analyze: --adjust holm: only with --post-hoc pooled-t or welch-t (tukey and "
+        "games-howell control the family-wise error by the studentized range)\n");
+  CHECK(errorOf({"analyze", sleep, "--dv", "extra", "--factor", "group", "--post-hoc", "welch-t",
+                 "--adjust", "fdr"}) ==
+        "depthcue analyze: --adjust 'fdr': expected holm, bonferroni, bh or none\n");
+}
+
+TEST_CASE("analyze --crosstab counts two columns and tests them") {
+  TempDir dir;
+  const std::string sleep = writeSleep(dir);
+  const auto counts = runDepthcue({"analyze", sleep, "--crosstab", "group,ID", "--format", "json"});
+  REQUIRE(counts.exitCode == 0);
+  // Every subject once in each group: independence holds exactly, X-squared = 0.
+  CHECK(jsonNumber(counts.out, "statistic") == 0.0);
+  CHECK(errorOf({"analyze", sleep, "--crosstab", "group"}) ==
+        "depthcue analyze: --crosstab 'group': expected two columns, ROWS,COLUMNS\n");
+  CHECK(errorOf({"analyze", sleep, "--crosstab", "group,"}) ==
+        "depthcue analyze: --crosstab 'group,': expected column names separated by commas\n");
+  CHECK(errorOf({"analyze", sleep, "--crosstab", "group,nope"}) ==
+        "depthcue analyze: unknown column 'nope' in " + sleep + " (columns: extra, group, ID)\n");
+}

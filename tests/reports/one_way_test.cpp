@@ -209,14 +209,15 @@ TEST_CASE("CSV output is one table that the reader's own rules accept") {
   welch.welch = true;
   const std::string out = reports::render(exampleReport(welch), Format::Csv);
   CHECK_THAT(out, Catch::StartsWith("section,term,n,mean,sd,sem,ci_low,ci_high,df1,df2,sum_sq,"
-                                    "mean_sq,f,p\ngroup,light_field,10,87,"));
+                                    "mean_sq,f,p,statistic,p_adjusted\ngroup,light_field,10,87,"));
   CHECK_THAT(out, Catch::Contains("\nanova,display,,,,,,,1,20,"));
-  CHECK_THAT(out, Catch::Contains("\nanova,Residuals,,,,,,,20,,2416.25,120.8125,,\n"));
+  CHECK_THAT(out, Catch::Contains("\nanova,Residuals,,,,,,,20,,2416.25,120.8125,,,,\n"));
   CHECK_THAT(out, Catch::Contains("\nwelch,display,"));
-  CHECK_THAT(out, Catch::EndsWith("\nexcluded_missing,,0,,,,,,,,,,,\n"));
+  CHECK_THAT(out, Catch::Contains("\neta2_interval,display,,,,,0."));
+  CHECK_THAT(out, Catch::EndsWith("\nexcluded_missing,,0,,,,,,,,,,,,,\n"));
   // The output is a well-formed CSV table for depthcue's own reader, numbers at 17 digits.
   const results::Table table = results::parseCsv(out, "out.csv");
-  REQUIRE(table.rowCount() == 6);
+  REQUIRE(table.rowCount() == 7);
   CHECK(table.cell(1, 1) == "monitor_2d");
   CHECK(*table.number(1, table.columnIndex("mean")) == 56.25);
   CHECK(*table.number(3, table.columnIndex("sum_sq")) == Approx(2416.25).epsilon(1e-15));
@@ -266,6 +267,67 @@ TEST_CASE("the one-way JSON keeps the documented keys, order, layout and number 
         "when no group has more than two values (the absolute deviations from a group's mean "
         "are then equal by construction)\", \"not computed: Brown-Forsythe test: undefined when "
         "no group has more than two values (the absolute deviations from a group's median are "
-        "then equal by construction)\"]\n"
+        "then equal by construction)\"],\n"
+        // The interval of the population eta^2 from the noncentral F: F(2, 2) = 0.72 leaves
+        // its lower end at 0.
+        "  \"eta2_interval\": {\"confidence\": 0.94999999999999996, \"ncp_low\": 0, "
+        "\"ncp_high\": 9.6940957713288878, \"low\": 0, \"high\": 0.65972727564795119},\n"
+        "  \"apa\": \"F(2, 2) = 0.72, p = .581, eta^2 = .42, 95% CI [.00, .66]\",\n"
+        "  \"marginal_means\": [],\n"
+        "  \"post_hoc\": null,\n"
+        "  \"pairs\": []\n"
         "}\n");
+}
+
+TEST_CASE("a post-hoc choice adds the marginal means and every pair in all four formats") {
+  const std::string csv = "display,score\nlf,10\nlf,12\nlf,11\nlf,14\nmon,8\nmon,9\nmon,7\n"
+                          "stereo,12\nstereo,15\nstereo,13\nstereo,16\nstereo,14\n";
+  reports::TestChoice tukey;
+  tukey.postHoc = analysis::PairwiseMethod::Tukey;
+  const OneWayReport r =
+      reports::oneWayReport(results::parseCsv(csv, "t.csv"), "score", "display", {}, tukey);
+  REQUIRE(r.comparisons);
+  REQUIRE(r.comparisons->pairs.size() == 3);
+  REQUIRE(r.marginalMeans.size() == 3);
+  // The report carries the analysis's numbers unchanged.
+  const std::vector<analysis::Group> groups = {
+      {"lf", {10, 12, 11, 14}}, {"mon", {8, 9, 7}}, {"stereo", {12, 15, 13, 16, 14}}};
+  const analysis::PairwiseComparisons direct =
+      analysis::pairwiseComparisons(groups, analysis::PairwiseMethod::Tukey);
+  for (std::size_t i = 0; i < 3; ++i) {
+    CHECK(r.comparisons->pairs[i].pAdjusted == direct.pairs[i].pAdjusted);
+    CHECK(*r.comparisons->pairs[i].ciLow == *direct.pairs[i].ciLow);
+  }
+  const std::string text = reports::render(r, Format::Text);
+  CHECK_THAT(text, Catch::Contains("Estimated marginal means (pooled SE, df 9)\ndisplay"));
+  CHECK_THAT(text, Catch::Contains("Tukey HSD (Tukey-Kramer for unequal n); 95% simultaneous "
+                                   "intervals, q(95%; 3, 9) = 3.94"));
+  CHECK_THAT(text, Catch::Contains("\nmon - lf "));
+  CHECK_THAT(text, Catch::Contains("\nstereo - mon "));
+  CHECK_THAT(text, Catch::Contains("APA: F(2, 9) = "));
+  const std::string json = reports::render(r, Format::Json);
+  CHECK_THAT(json, Catch::Contains("\"post_hoc\": {\"method\": \"tukey\", \"adjust\": \"none\", "
+                                   "\"confidence\": 0.94999999999999996, \"critical_q\": 3.9"));
+  CHECK_THAT(json, Catch::Contains("\"pairs\": [\n    {\"first\": \"lf\", \"second\": \"mon\", "
+                                   "\"difference\": -3.75, "));
+  const results::Table table = results::parseCsv(reports::render(r, Format::Csv), "out.csv");
+  std::size_t pairRows = 0, emmeanRows = 0;
+  for (std::size_t row = 0; row < table.rowCount(); ++row) {
+    pairRows += table.cell(row, 0) == "pair_tukey";
+    emmeanRows += table.cell(row, 0) == "emmean";
+  }
+  CHECK(pairRows == 3);
+  CHECK(emmeanRows == 3);
+  CHECK_THAT(reports::render(r, Format::Markdown),
+             Catch::Contains("| contrast | diff | SE | q | df | lwr | upr | p adj |"));
+
+  reports::TestChoice holm;
+  holm.postHoc = analysis::PairwiseMethod::WelchT;
+  holm.adjust = analysis::PAdjust::Bonferroni;
+  const std::string welch = reports::render(
+      reports::oneWayReport(results::parseCsv(csv, "t.csv"), "score", "display", {}, holm),
+      Format::Text);
+  CHECK_THAT(welch, Catch::Contains("pairwise Welch t-tests; Bonferroni-adjusted p over 3 pairs; "
+                                    "95% intervals per pair, unadjusted"));
+  CHECK_THAT(welch, Catch::Contains("contrast       diff        SE         t       df"));
 }

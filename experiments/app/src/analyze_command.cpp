@@ -1,10 +1,12 @@
 #include "command_list.hpp"
 
+#include "depthcue/analysis/comparisons.hpp"
 #include "depthcue/app/adaptive_charts.hpp"
 #include "depthcue/app/front_ends.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/quoted_text.hpp"
 #include "depthcue/experiments/adaptive_report.hpp"
+#include "depthcue/reports/crosstab.hpp"
 #include "depthcue/reports/one_way.hpp"
 #include "depthcue/reports/psychometric_fits.hpp"
 #include "depthcue/reports/rank_test.hpp"
@@ -51,6 +53,34 @@ reports::TestChoice parseTest(Args& args) {
   }
   args.fail(fmt::format("--test {}: expected anova, welch, levene, brown-forsythe or all",
                         quotedText(text)));
+}
+
+// --post-hoc METHOD [--adjust METHOD]: pairwise comparisons after the one-way ANOVA.
+void parsePostHoc(Args& args, reports::TestChoice& choice) {
+  const auto method = args.option("post-hoc");
+  const auto adjust = args.option("adjust");
+  if (method) {
+    choice.postHoc = analysis::pairwiseMethodNamed(*method);
+    if (!choice.postHoc) {
+      args.fail(fmt::format("--post-hoc {}: expected tukey, games-howell, pooled-t or welch-t",
+                            quotedText(*method)));
+    }
+  }
+  if (!adjust) {
+    return;
+  }
+  if (!choice.postHoc || *choice.postHoc == analysis::PairwiseMethod::Tukey ||
+      *choice.postHoc == analysis::PairwiseMethod::GamesHowell) {
+    args.fail(fmt::format("--adjust {}: only with --post-hoc pooled-t or welch-t (tukey and "
+                          "games-howell control the family-wise error by the studentized range)",
+                          *adjust));
+  }
+  if (const auto named = analysis::pAdjustNamed(*adjust)) {
+    choice.adjust = *named;
+  } else {
+    args.fail(
+        fmt::format("--adjust {}: expected holm, bonferroni, bh or none", quotedText(*adjust)));
+  }
 }
 
 FitRequest parseFitRequest(Args& args) {
@@ -142,15 +172,16 @@ constexpr int kChartWidthPx = 900;
 constexpr int kChartHeightPx = 600;
 
 // "subject,display" -> {"subject", "display"}; an empty name is an error.
-std::vector<std::string> parseByList(Args& args, const std::string& text) {
+std::vector<std::string> parseByList(Args& args, const std::string& text,
+                                     std::string_view option = "--by") {
   std::vector<std::string> names;
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = text.find(',', start);
     std::string name = text.substr(start, comma == std::string::npos ? comma : comma - start);
     if (name.empty()) {
-      args.fail(
-          fmt::format("--by {}: expected column names separated by commas", quotedText(text)));
+      args.fail(fmt::format("{} {}: expected column names separated by commas", option,
+                            quotedText(text)));
     }
     names.push_back(std::move(name));
     if (comma == std::string::npos) {
@@ -321,6 +352,27 @@ int runAnalyze(Args& args, Streams& io) {
     return 0;
   }
 
+  if (const auto crosstab = args.option("crosstab")) {
+    const std::vector<std::string> names = parseByList(args, *crosstab, "--crosstab");
+    if (names.size() != 2) {
+      args.fail(
+          fmt::format("--crosstab {}: expected two columns, ROWS,COLUMNS", quotedText(*crosstab)));
+    }
+    reports::CrosstabRequest request;
+    request.rows = names[0];
+    request.columns = names[1];
+    request.yates = !args.flag("no-correction");
+    const std::vector<std::string> files = args.positionals();
+    args.finish();
+    if (files.empty()) {
+      args.fail("missing result FILE (one or more CSV files)");
+    }
+    io.out << withCommandPrefix([&] {
+      return reports::render(
+          reports::crosstabReport(results::poolCsvFiles(files), request, filters), format);
+    });
+    return 0;
+  }
   if (const auto within = args.option("within")) {
     reports::RmAnovaRequest request;
     request.within = *within;
@@ -345,7 +397,8 @@ int runAnalyze(Args& args, Streams& io) {
     });
     return 0;
   }
-  const reports::TestChoice choice = parseTest(args);
+  reports::TestChoice choice = parseTest(args);
+  parsePostHoc(args, choice);
   const auto dv = args.option("dv");
   const auto factor = args.option("factor");
   const std::vector<std::string> files = args.positionals();
@@ -371,9 +424,11 @@ int runAnalyze(Args& args, Streams& io) {
 const Command& analyzeCommand() {
   static const Command command{
       "analyze",
-      "pool result CSV files: one-way ANOVA, psychometric fits, adaptive-track thresholds",
+      "pool result CSV files: ANOVAs, comparisons, t, rank and count tests, fits, thresholds",
       "usage: depthcue analyze FILE... --dv COLUMN --factor COLUMN [--where COLUMN=VALUE ...]\n"
       "                        [--test anova|welch|levene|brown-forsythe|all]\n"
+      "                        [--post-hoc tukey|games-howell|pooled-t|welch-t]\n"
+      "                        [--adjust holm|bonferroni|bh|none]\n"
       "                        [--format text|json|csv|markdown]\n"
       "       depthcue analyze FILE... --dv COLUMN --within COLUMN --subject COLUMN\n"
       "                        [--where COLUMN=VALUE ...] [--format ...]\n"
@@ -388,12 +443,17 @@ const Command& analyzeCommand() {
       "       depthcue analyze FILE... --rank-test rank-sum|signed-rank|kruskal-wallis|friedman\n"
       "                        --dv COLUMN --factor COLUMN [--subject COLUMN] [--where ...]\n"
       "                        [--format ...]\n"
+      "       depthcue analyze FILE... --crosstab ROWS,COLUMNS [--no-correction]\n"
+      "                        [--where COLUMN=VALUE ...] [--format ...]\n"
       "       depthcue analyze FILE... --adaptive [--by COLUMN,...] [--protocol FILE ...]\n"
       "                        [--plot DIR] [--where COLUMN=VALUE ...] [--format ...]\n\n"
       "Pools the rows of every FILE (their headers must hold the same columns) and keeps those\n"
       "matching every --where. The first form groups the --dv values by the --factor column\n"
       "and prints group descriptives and the one-way ANOVA table; --test adds Welch's ANOVA,\n"
-      "Levene's or the Brown-Forsythe test (all: every one). --within runs the one-way\n"
+      "Levene's or the Brown-Forsythe test (all: every one); --post-hoc adds the estimated\n"
+      "marginal means and every pair of levels compared: Tukey HSD or Games-Howell with\n"
+      "simultaneous intervals, or t-tests (pooled SD or Welch) with --adjust'ed p (default\n"
+      "holm), as R's TukeyHSD and pairwise.t.test. --within runs the one-way\n"
       "repeated-measures ANOVA on each --subject's mean per level (as R's aov with Error()),\n"
       "with Mauchly's test, the Greenhouse-Geisser and Huynh-Feldt corrections and\n"
       "generalized eta^2. The --fit form fits\n"
@@ -412,7 +472,10 @@ const Command& analyzeCommand() {
       "--subject (paired: each subject's trials at a level averaged first), with Cohen's d,\n"
       "Hedges' g and their noncentral-t intervals and an APA line. --rank-test runs R's\n"
       "wilcox.test (exact below 50 values without ties), kruskal.test or friedman.test\n"
-      "(signed-rank and friedman within --subject). Empty cells and NA are\n"
+      "(signed-rank and friedman within --subject). --crosstab counts the rows by the\n"
+      "levels of two columns and runs R's chisq.test (Yates's correction for 2 x 2 unless\n"
+      "--no-correction) and fisher.test, and for 2 x 2 prop.test's interval of the\n"
+      "difference in the proportion of the last column level. Empty cells and NA are\n"
       "missing: excluded and counted, never read as 0. Messages about a place in a FILE start\n"
       "with it; the others with 'depthcue analyze:'. JSON keys: docs/analyze-json.md.\n",
       runAnalyze};

@@ -26,6 +26,21 @@ struct OneWayAnova {
 // Groups of size 1 are allowed otherwise.
 OneWayAnova oneWayAnova(std::span<const Group> groups);
 
+// A confidence interval for the population eta^2 of an effect tested by F(df1, df2), by
+// inverting the noncentral F in its noncentrality (Steiger 2004): ncpLow is the lambda at
+// which the observed F is the upper (1 + confidence) / 2 quantile, ncpHigh where it is the
+// lower (1 - confidence) / 2 one, each clamped at 0, and eta^2 = lambda / (lambda + df1 +
+// df2 + 1), the population proportion of variance with N = df1 + df2 + 1 observations. In
+// the population eta^2 and omega^2 are one parameter; this interval is for it (the sample
+// eta^2 is biased upward, omega^2 less so).
+struct EtaSquaredInterval {
+  double confidence = 0.95;
+  double ncpLow = 0.0, ncpHigh = 0.0;
+  double low = 0.0, high = 0.0;
+};
+// Throws DomainError for f < 0 or not finite, df not finite and > 0, confidence not in (0, 1).
+EtaSquaredInterval etaSquaredInterval(double f, double df1, double df2, double confidence = 0.95);
+
 // Welch's heteroscedastic one-way ANOVA (R's oneway.test(var.equal = FALSE)).
 struct WelchAnova {
   double f = 0.0, df1 = 0.0, df2 = 0.0, p = 1.0;

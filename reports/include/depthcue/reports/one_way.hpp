@@ -4,6 +4,7 @@
 // the ANOVA table and, when asked, Welch's ANOVA and the Levene and Brown-Forsythe tests.
 
 #include "depthcue/analysis/anova.hpp"
+#include "depthcue/analysis/comparisons.hpp"
 #include "depthcue/analysis/descriptives.hpp"
 #include "depthcue/analysis/variance_tests.hpp"
 #include "depthcue/reports/format.hpp"
@@ -21,6 +22,10 @@ namespace depthcue::reports {
 struct TestChoice {
   bool welch = false, levene = false, brownForsythe = false;
   bool all = false; // with 'all', a test the data do not admit is noted instead of failing
+  // Comparisons of every pair of levels (with the estimated marginal means), when asked; the
+  // adjustment applies to the t methods.
+  std::optional<analysis::PairwiseMethod> postHoc;
+  analysis::PAdjust adjust = analysis::PAdjust::Holm;
 };
 
 // "anova", "welch", "levene", "brown-forsythe" or "all"; nullopt for anything else.
@@ -34,6 +39,10 @@ struct OneWayReport {
   analysis::OneWayAnova anova;
   std::optional<analysis::WelchAnova> welch;
   std::optional<analysis::VarianceTest> levene, brownForsythe;
+  // The 95 % interval of the population eta^2; empty when F is infinite (no residual spread).
+  std::optional<analysis::EtaSquaredInterval> eta2Interval;
+  std::vector<analysis::MarginalMean> marginalMeans; // with a post-hoc choice
+  std::optional<analysis::PairwiseComparisons> comparisons;
   std::vector<std::string> notes; // why a test of 'all' was not computed
 };
 

@@ -1,0 +1,47 @@
+#pragma once
+
+// `depthcue analyze FILE... --crosstab ROWS,COLUMNS`: the counts of the selected rows by the
+// levels of two columns, Pearson's chi-squared test of independence, Fisher's exact test
+// and, for a 2 x 2 table, the difference of the two rows' proportions of the last column
+// level (prop.test's interval) - e.g. correct (0, 1) by display.
+
+#include "depthcue/analysis/categorical.hpp"
+#include "depthcue/reports/format.hpp"
+#include "depthcue/reports/json_layout.hpp"
+#include "depthcue/reports/row_source.hpp"
+#include "depthcue/results/table.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace depthcue::reports {
+
+struct CrosstabRequest {
+  std::string rows, columns; // the two columns whose levels index the table
+  bool yates = true;         // Yates's continuity correction of 2 x 2 tables
+};
+
+struct CrosstabReport {
+  CrosstabRequest request;
+  RowSource source;
+  std::size_t excludedMissing = 0;
+  // Levels sorted as R's table() sorts them: numerically when every level is a number,
+  // otherwise as text.
+  std::vector<std::string> rowLevels, columnLevels;
+  analysis::CountTable counts;
+  analysis::ChiSquareTest chiSquare;
+  std::optional<analysis::FisherExactTest> fisher;
+  std::string fisherNote; // why Fisher's test was not computed (too many tables to enumerate)
+  std::optional<analysis::TwoProportionTest> proportions; // 2 x 2 only
+};
+
+// Throws InputError for unknown columns, fewer than two levels of either column, and the
+// analysis's DomainErrors (a level left without counts cannot happen: every level has a row).
+CrosstabReport crosstabReport(const results::Table& table, const CrosstabRequest& request,
+                              const std::vector<results::RowFilter>& filters);
+
+Json toJson(const CrosstabReport& report);
+std::string render(const CrosstabReport& report, Format format);
+
+} // namespace depthcue::reports
