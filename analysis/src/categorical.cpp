@@ -183,7 +183,6 @@ ChiSquareTest chiSquareIndependence(const CountTable& counts, bool yates) {
   // overshoots a table that already fits its expectation.
   double correction = 0.0;
   if (yates && out.df == 1.0) {
-    out.yates = true;
     correction = 0.5;
     for (std::size_t r = 0; r < 2; ++r) {
       for (std::size_t c = 0; c < 2; ++c) {
@@ -192,6 +191,7 @@ ChiSquareTest chiSquareIndependence(const CountTable& counts, bool yates) {
       }
     }
   }
+  out.yates = correction > 0.0; // a table exactly at its expectation is not corrected (R)
   detail::CompensatedSum sum;
   for (std::size_t r = 0; r < m.rows.size(); ++r) {
     for (std::size_t c = 0; c < m.columns.size(); ++c) {
@@ -290,7 +290,9 @@ FisherExactTest fisherExact(const CountTable& counts, double confidence) {
       observedL -= logFactorial(static_cast<double>(x));
     }
   }
-  const double threshold = observedL + std::log(relErr);
+  // R's FEXACT counts a table as tied with the observed one within 3.45254e-7 in log
+  // probability (its own tolerance, not the 2 x 2 rule's factor 1 + 1e-7).
+  const double threshold = observedL + 3.45254e-7;
   std::size_t steps = 0;
   auto countSteps = [&](std::size_t n) {
     steps += n;

@@ -156,12 +156,10 @@ PairwiseComparisons pairwiseComparisons(std::span<const Group> groups, PairwiseM
     dfWithin = anova.dfWithin;
   } else {
     for (std::size_t i = 0; i < groups.size(); ++i) {
-      if (moments[i].n < 2 || !(moments[i].ss > 0.0)) {
-        throw DomainError(fmt::format(
-            "{}: {} has {}; each group needs at least two values that differ for its own "
-            "variance",
-            test, detail::groupLabel(groups[i], i),
-            moments[i].n < 2 ? "a single value" : "no spread (every value the same)"));
+      if (moments[i].n < 2) {
+        throw DomainError(fmt::format("{}: {} has a single value; each group needs at least two "
+                                      "for its own variance",
+                                      test, detail::groupLabel(groups[i], i)));
       }
     }
   }
@@ -184,6 +182,13 @@ PairwiseComparisons pairwiseComparisons(std::span<const Group> groups, PairwiseM
         c.df = dfWithin;
       } else {
         const double va = sampleVariance(a) / na, vb = sampleVariance(b) / nb;
+        if (!(va + vb > 0.0)) {
+          // One constant group is fine (the df is then the other's n - 1); two are not.
+          throw DomainError(fmt::format("{}: {} and {} both have no spread, so their difference "
+                                        "has no standard error",
+                                        test, detail::groupLabel(groups[i], i),
+                                        detail::groupLabel(groups[j], j)));
+        }
         c.se = std::sqrt(va + vb);
         c.df = (va + vb) * (va + vb) / (va * va / (na - 1.0) + vb * vb / (nb - 1.0));
       }

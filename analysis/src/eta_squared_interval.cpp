@@ -14,7 +14,7 @@ namespace {
 
 // The noncentrality at which P(F' <= f) = target, where that probability falls from its
 // central value at 0 towards 0 as lambda grows; 0 when already at or below it at lambda 0.
-double ncpWhereCdfIs(double target, double f, double df1, double df2) {
+double ncpWhereCdfIs(double target, double f, double df1, double df2, const std::string& what) {
   auto cdfAt = [&](double ncp) {
     return boost::math::cdf(boost::math::non_central_f_distribution<double>(df1, df2, ncp), f);
   };
@@ -23,13 +23,16 @@ double ncpWhereCdfIs(double target, double f, double df1, double df2) {
   if (atZero <= 0.0) {
     return 0.0;
   }
-  double low = 0.0, high = std::max(1.0, f * df1);
+  // The noncentrality that moves F' to f is of the order of f df1; search up from there.
+  const double scale = std::max(1.0, f * df1);
+  double low = 0.0, high = scale;
   double gHigh = g(high);
   while (gHigh > 0.0) {
     low = high;
     high *= 2.0;
-    if (high > 1e9) {
-      throw DomainError("the noncentrality exceeds 1e9");
+    if (high > 1e6 * scale) {
+      throw DomainError(
+          fmt::format("{}: no noncentrality up to {} reaches the {} quantile", what, high, target));
     }
     gHigh = g(high);
   }
@@ -57,8 +60,8 @@ EtaSquaredInterval etaSquaredInterval(double f, double df1, double df2, double c
   out.confidence = confidence;
   const double tail = (1.0 - confidence) / 2.0;
   detail::boostCall(what, [&] {
-    out.ncpLow = ncpWhereCdfIs(1.0 - tail, f, df1, df2);
-    out.ncpHigh = ncpWhereCdfIs(tail, f, df1, df2);
+    out.ncpLow = ncpWhereCdfIs(1.0 - tail, f, df1, df2, what);
+    out.ncpHigh = ncpWhereCdfIs(tail, f, df1, df2, what);
     return 0;
   });
   const double n = df1 + df2 + 1.0;

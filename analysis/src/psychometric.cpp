@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/special_functions/erf.hpp>
 #include <cmath>
 #include <fmt/format.h>
@@ -659,16 +660,32 @@ PsychometricFit fitPsychometric(std::span<const LevelCount> data,
         psychometricSlope(shape, *fit.threshold, fit.mu, fit.sigma, fit.guess, fit.lapse);
   }
   fit.logLikelihood = -core.negLogLik;
-  double saturated = 0.0;
-  for (const Row& row : problem.rows) {
-    if (row.k > 0) {
-      saturated += row.k * std::log(row.k / row.n);
+  // The saturated model's log-likelihood: each level's own proportion.
+  const auto saturatedLogLik = [](const std::vector<Row>& rows) {
+    double saturated = 0.0;
+    for (const Row& row : rows) {
+      if (row.k > 0) {
+        saturated += row.k * std::log(row.k / row.n);
+      }
+      if (row.n - row.k > 0) {
+        saturated += (row.n - row.k) * std::log((row.n - row.k) / row.n);
+      }
     }
-    if (row.n - row.k > 0) {
-      saturated += (row.n - row.k) * std::log((row.n - row.k) / row.n);
-    }
+    return saturated;
+  };
+  fit.deviance = std::max(0.0, 2.0 * (saturatedLogLik(problem.rows) - fit.logLikelihood));
+  const double freeParameters =
+      2.0 + (options.guessFree ? 1.0 : 0.0) + (options.lapseFree ? 1.0 : 0.0);
+  fit.devianceDf = static_cast<double>(problem.rows.size()) - freeParameters;
+  if (fit.devianceDf >= 1.0) {
+    fit.devianceChiSquareP = detail::boostCall(
+        fmt::format("psychometric fit: chi-squared p of the deviance {} with df = {}", fit.deviance,
+                    fit.devianceDf),
+        [&] {
+          return boost::math::cdf(boost::math::complement(
+              boost::math::chi_squared_distribution<double>(fit.devianceDf), fit.deviance));
+        });
   }
-  fit.deviance = std::max(0.0, 2.0 * (saturated - fit.logLikelihood));
   fit.trials = trials;
   fit.converged = core.converged;
   fit.iterations = core.iterations;
@@ -695,6 +712,7 @@ PsychometricFit fitPsychometric(std::span<const LevelCount> data,
     }
     Random random(options.bootstrapSeed);
     std::vector<double> mus, sigmas, thresholds;
+    std::size_t worseFits = 0; // samples whose deviance is at least the observed one
     Problem resample = problem;
     for (std::size_t b = 0; b < options.bootstrapSamples; ++b) {
       for (std::size_t i = 0; i < resample.rows.size(); ++i) {
@@ -706,6 +724,8 @@ PsychometricFit fitPsychometric(std::span<const LevelCount> data,
         resample.rows[i].k = static_cast<double>(k);
       }
       const CoreResult r = optimise(resample, core.p);
+      const double deviance = std::max(0.0, 2.0 * (saturatedLogLik(resample.rows) + r.negLogLik));
+      worseFits += deviance >= fit.deviance ? 1 : 0;
       double mu = 0.0, sigma = 0.0;
       publish(r.p, mu, sigma);
       mus.push_back(mu);
@@ -717,6 +737,8 @@ PsychometricFit fitPsychometric(std::span<const LevelCount> data,
         ++fit.bootstrapDropped;
       }
     }
+    fit.devianceBootstrapP =
+        static_cast<double>(worseFits + 1) / static_cast<double>(options.bootstrapSamples + 1);
     const double tail = 0.5 * (1.0 - options.ciLevel);
     fit.muCi = Interval{quantileType7(mus, tail), quantileType7(mus, 1.0 - tail)};
     fit.sigmaCi = Interval{quantileType7(sigmas, tail), quantileType7(sigmas, 1.0 - tail)};

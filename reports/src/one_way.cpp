@@ -80,8 +80,14 @@ OneWayReport oneWayReport(const results::Table& table, const std::string& dv,
   }
   report.anova = analysis::oneWayAnova(groups);
   if (std::isfinite(report.anova.f)) {
-    report.eta2Interval =
-        analysis::etaSquaredInterval(report.anova.f, report.anova.dfBetween, report.anova.dfWithin);
+    // An extra of the ANOVA: where the noncentral F cannot be inverted (F of 1e12 from
+    // nearly noise-free data) the table still stands, with a note.
+    try {
+      report.eta2Interval = analysis::etaSquaredInterval(report.anova.f, report.anova.dfBetween,
+                                                         report.anova.dfWithin);
+    } catch (const DomainError& e) {
+      report.notes.push_back(fmt::format("not computed: {}", e.what()));
+    }
   }
   if (choice.postHoc) {
     report.marginalMeans = analysis::marginalMeans(groups);

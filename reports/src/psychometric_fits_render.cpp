@@ -14,12 +14,15 @@ using analysis::PsychometricFit;
 
 Rows fitRows(const FitReport& r) {
   Rows rows = {{"group", "n", "mu", "sigma", "guess", "lapse", "threshold", "slope", "loglik",
-                "deviance", "converged"}};
+                "deviance", "df", "p chisq", "p boot", "converged"}};
   for (const GroupFit& g : r.fits) {
     const PsychometricFit& f = g.fit;
     rows.push_back({g.group, std::to_string(f.trials), human(f.mu), human(f.sigma), human(f.guess),
                     human(f.lapse), human(f.threshold), human(f.slopeAtThreshold),
-                    human(f.logLikelihood), human(f.deviance), f.converged ? "yes" : "no"});
+                    human(f.logLikelihood), human(f.deviance), human(f.devianceDf),
+                    f.devianceChiSquareP ? humanP(*f.devianceChiSquareP) : "NA",
+                    f.devianceBootstrapP ? human(*f.devianceBootstrapP) : "NA",
+                    f.converged ? "yes" : "no"});
   }
   return rows;
 }
@@ -100,7 +103,10 @@ std::string csv(const FitReport& r) {
                                            "sigma_ci_low",
                                            "sigma_ci_high",
                                            "threshold_ci_low",
-                                           "threshold_ci_high"};
+                                           "threshold_ci_high",
+                                           "deviance_df",
+                                           "deviance_p_chisq",
+                                           "deviance_p_bootstrap"};
   std::string out = results::csvRecord(header);
   auto low = [](const std::optional<Interval>& i) { return i ? exactCsv(i->low) : std::string(); };
   auto high = [](const std::optional<Interval>& i) {
@@ -124,7 +130,10 @@ std::string csv(const FitReport& r) {
                                              low(p.sigmaCi),
                                              high(p.sigmaCi),
                                              low(p.thresholdCi),
-                                             high(p.thresholdCi)};
+                                             high(p.thresholdCi),
+                                             exactCsv(p.devianceDf),
+                                             exactCsv(p.devianceChiSquareP),
+                                             exactCsv(p.devianceBootstrapP)};
     out += results::csvRecord(fields);
   }
   return out;
@@ -155,6 +164,9 @@ Json toJson(const FitReport& r) {
                         {"slope", reports::orNull(p.slopeAtThreshold)},
                         {"loglik", p.logLikelihood},
                         {"deviance", p.deviance},
+                        {"deviance_df", p.devianceDf},
+                        {"deviance_p_chisq", reports::orNull(p.devianceChiSquareP)},
+                        {"deviance_p_bootstrap", reports::orNull(p.devianceBootstrapP)},
                         {"converged", p.converged},
                         {"note", p.note},
                         {"ci", Json{{"mu", intervalJson(p.muCi)},

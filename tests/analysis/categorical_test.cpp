@@ -82,6 +82,11 @@ TEST_CASE("chi-squared test of independence matches R's chisq.test", "[analysis]
   CHECK(convictions.yates);
   CHECK(convictions.expected[0][0] == Approx(17.0 * 12.0 / 30.0).epsilon(1e-15));
   CHECK(!chiSquareIndependence(kJob).yates); // only 2 x 2 tables are corrected
+  // A table at its expectation needs no correction, and R does not name one.
+  const ChiSquareTest even = chiSquareIndependence({{5, 5}, {5, 5}});
+  CHECK(!even.yates);
+  CHECK(even.statistic == 0.0);
+  CHECK(even.p == 1.0);
   CHECK(chiSquareIndependence(kJob).smallestExpected == Approx(20.0 * 4.0 / 96.0));
 }
 
@@ -159,6 +164,6 @@ TEST_CASE("count tables the tests cannot take are refused by name", "[analysis][
   CountTable big(7, std::vector<std::size_t>(7, 20));
   big[0][0] = 60;
   CHECK_THROWS_WITH(fisherExact(big),
-                    Catch::Contains("needs more than 20000000 steps to enumerate; use the "
+                    Catch::Contains("needs more than 5000000 steps to enumerate; use the "
                                     "chi-squared test"));
 }

@@ -242,7 +242,16 @@ TEST_CASE("comparisons refuse data without a standard error", "[analysis][compar
   const std::vector<Group> single = {{"a", {1, 2, 3}}, {"b", {5}}};
   CHECK_THROWS_WITH(pairwiseComparisons(single, PairwiseMethod::GamesHowell),
                     "pairwise comparisons (games-howell): group 'b' has a single value; each "
-                    "group needs at least two values that differ for its own variance");
+                    "group needs at least two for its own variance");
+  // One constant group is a ceiling effect, not an error: the Welch df is the other's n - 1.
+  const std::vector<Group> ceiling = {{"a", {1, 2, 4}}, {"b", {5, 5, 5, 5}}};
+  const PairwiseComparisons gh = pairwiseComparisons(ceiling, PairwiseMethod::GamesHowell);
+  CHECK(gh.pairs[0].df == Approx(2.0).epsilon(1e-14));
+  CHECK(gh.pairs[0].se == Approx(std::sqrt(7.0 / 3.0 / 3.0)).epsilon(1e-14));
+  const std::vector<Group> bothFlat = {{"a", {1, 1}}, {"b", {5, 5}}, {"c", {1, 2}}};
+  CHECK_THROWS_WITH(pairwiseComparisons(bothFlat, PairwiseMethod::WelchT),
+                    "pairwise comparisons (welch-t): group 'a' and group 'b' both have no "
+                    "spread, so their difference has no standard error");
   CHECK_THROWS_WITH(pairwiseComparisons(single, PairwiseMethod::PooledT, PAdjust::Holm, 1.0),
                     "pairwise comparisons (pooled-t): confidence must be in (0, 1), got 1");
   CHECK(pairwiseMethodNamed("games-howell") == PairwiseMethod::GamesHowell);

@@ -602,3 +602,60 @@ TEST_CASE("Every degenerate input gets a clear error") {
       [] { psychometricValue(PsychometricShape::Weibull, 1.0, -1.0, 2.0, 0.5, 0.0); },
       "Weibull parameters must be positive and finite, got alpha -1 and beta 2");
 }
+
+TEST_CASE("The deviance's goodness of fit: chi-squared and parametric-bootstrap p") {
+  using namespace depthcue::analysis;
+  // Counts drawn from a Gauss (mu 3, sigma 1, guess 0.5) at 7 levels, 40 trials each: the
+  // model is true, so the fit is good.
+  depthcue::Random random(11);
+  std::vector<LevelCount> good;
+  for (int i = 0; i < 7; ++i) {
+    const double x = 1.0 + i * 0.7;
+    const double psi = psychometricValue(PsychometricShape::Gauss, x, 3.0, 1.0, 0.5, 0.0);
+    std::size_t k = 0;
+    for (int t = 0; t < 40; ++t) {
+      k += random.chance(psi) ? 1 : 0;
+    }
+    good.push_back({x, k, 40});
+  }
+  PsychometricOptions options;
+  options.bootstrapSamples = 200;
+  options.bootstrapSeed = 5;
+  const PsychometricFit fit = fitPsychometric(good, options);
+  CHECK(fit.devianceDf == 5.0); // 7 levels - mu - sigma
+  REQUIRE(fit.devianceChiSquareP);
+  REQUIRE(fit.devianceBootstrapP);
+  // The chi-squared p is the upper tail at the deviance, for df = 5 in closed form:
+  // P(chi2(5) > D) = erfc(sqrt(D/2)) + exp(-D/2) sqrt(2D/pi) (1 + D/3), independent of
+  // Boost's incomplete gamma.
+  const double d = fit.deviance;
+  CHECK(*fit.devianceChiSquareP ==
+        Approx(std::erfc(std::sqrt(d / 2.0)) +
+               std::exp(-d / 2.0) * std::sqrt(2.0 * d / std::numbers::pi) * (1.0 + d / 3.0))
+            .epsilon(1e-12));
+  CHECK(*fit.devianceChiSquareP > 0.05);
+  CHECK(*fit.devianceBootstrapP > 0.05);
+  CHECK(*fit.devianceBootstrapP <= 1.0);
+  // The same seed gives the same p.
+  CHECK(*fitPsychometric(good, options).devianceBootstrapP == *fit.devianceBootstrapP);
+
+  // A level far off the curve (its middle level at chance) is a bad fit by both measures;
+  // the bootstrap p cannot go below 1 / (N + 1).
+  std::vector<LevelCount> bad = good;
+  bad[3].correct = 16; // 40 % where the curve says 75 %
+  bad[4].correct = 40;
+  const PsychometricFit poor = fitPsychometric(bad, options);
+  CHECK(*poor.devianceChiSquareP < 0.01);
+  CHECK(*poor.devianceBootstrapP < 0.05);
+  CHECK(*poor.devianceBootstrapP >= 1.0 / 201.0);
+
+  // A free lapse is one more parameter; no bootstrap, no bootstrap p.
+  PsychometricOptions lapse;
+  lapse.lapseFree = true;
+  const PsychometricFit free = fitPsychometric(good, lapse);
+  CHECK(free.devianceDf == 4.0);
+  CHECK(!free.devianceBootstrapP);
+  // Two levels and two parameters leave no degree of freedom.
+  const std::vector<LevelCount> two = {{1.0, 22, 40}, {3.0, 35, 40}};
+  CHECK(!fitPsychometric(two, PsychometricOptions{}).devianceChiSquareP);
+}

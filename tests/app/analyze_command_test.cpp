@@ -580,7 +580,7 @@ TEST_CASE("analyze --post-hoc compares every pair after the one-way ANOVA") {
                                 "games-howell, pooled-t or welch-t\n");
   CHECK(errorOf({"analyze", sleep, "--dv", "extra", "--factor", "group", "--post-hoc", "tukey",
                  "--adjust", "holm"}) ==
-        "depthcue analyze: --adjust holm: only with --post-hoc pooled-t or welch-t (tukey and "
+        "depthcue analyze: --adjust 'holm': only with --post-hoc pooled-t or welch-t (tukey and "
         "games-howell control the family-wise error by the studentized range)\n");
   CHECK(errorOf({"analyze", sleep, "--dv", "extra", "--factor", "group", "--post-hoc", "welch-t",
                  "--adjust", "fdr"}) ==

@@ -86,6 +86,13 @@ TEST_CASE("crosstab without the correction and with more than two levels") {
                              "approximation may be poor (Fisher's test is exact)\n"));
 }
 
+TEST_CASE("crosstab sorts numbers as numbers and anything else, nan included, as text") {
+  const CrosstabReport numbers = reportOf("display,correct\n10,1\n9,0\n10,0\n9,1\n");
+  CHECK(numbers.rowLevels == std::vector<std::string>{"9", "10"});
+  const CrosstabReport text = reportOf("display,correct\nnan,1\n9,0\nnan,0\n9,1\n");
+  CHECK(text.rowLevels == std::vector<std::string>{"9", "nan"});
+}
+
 TEST_CASE("crosstab names a column with one level") {
   CHECK_THROWS_WITH(reportOf("display,correct\nlf,1\nmon,1\n"),
                     "--crosstab: 'correct' has 1 level in the selected rows ('1'); a table of "

@@ -279,6 +279,22 @@ TEST_CASE("the one-way JSON keeps the documented keys, order, layout and number 
         "}\n");
 }
 
+TEST_CASE("an F too large for the noncentral F keeps its ANOVA table and notes the interval") {
+  // Means 100 apart, noise 1e-4: F of about 1e12.
+  const OneWayReport r = reportOf("g,v\na,100\na,100.0001\nb,200\nb,200.0001\nc,300\n"
+                                  "c,300.0001\n",
+                                  "v", "g");
+  CHECK(r.anova.f > 1e11);
+  if (!r.eta2Interval) {
+    REQUIRE(r.notes.size() == 1);
+    CHECK_THAT(r.notes.front(), Catch::StartsWith("not computed: eta^2 interval at F(2, 3) = "));
+  } else {
+    CHECK(r.eta2Interval->high <= 1.0);
+    CHECK(r.eta2Interval->low > 0.99);
+  }
+  CHECK_THAT(reports::render(r, Format::Text), Catch::Contains("Residuals"));
+}
+
 TEST_CASE("a post-hoc choice adds the marginal means and every pair in all four formats") {
   const std::string csv = "display,score\nlf,10\nlf,12\nlf,11\nlf,14\nmon,8\nmon,9\nmon,7\n"
                           "stereo,12\nstereo,15\nstereo,13\nstereo,16\nstereo,14\n";
@@ -321,11 +337,11 @@ TEST_CASE("a post-hoc choice adds the marginal means and every pair in all four 
   CHECK_THAT(reports::render(r, Format::Markdown),
              Catch::Contains("| contrast | diff | SE | q | df | lwr | upr | p adj |"));
 
-  reports::TestChoice holm;
-  holm.postHoc = analysis::PairwiseMethod::WelchT;
-  holm.adjust = analysis::PAdjust::Bonferroni;
+  reports::TestChoice bonferroni;
+  bonferroni.postHoc = analysis::PairwiseMethod::WelchT;
+  bonferroni.adjust = analysis::PAdjust::Bonferroni;
   const std::string welch = reports::render(
-      reports::oneWayReport(results::parseCsv(csv, "t.csv"), "score", "display", {}, holm),
+      reports::oneWayReport(results::parseCsv(csv, "t.csv"), "score", "display", {}, bonferroni),
       Format::Text);
   CHECK_THAT(welch, Catch::Contains("pairwise Welch t-tests; Bonferroni-adjusted p over 3 pairs; "
                                     "95% intervals per pair, unadjusted"));

@@ -73,7 +73,7 @@ void parsePostHoc(Args& args, reports::TestChoice& choice) {
       *choice.postHoc == analysis::PairwiseMethod::GamesHowell) {
     args.fail(fmt::format("--adjust {}: only with --post-hoc pooled-t or welch-t (tukey and "
                           "games-howell control the family-wise error by the studentized range)",
-                          *adjust));
+                          quotedText(*adjust)));
   }
   if (const auto named = analysis::pAdjustNamed(*adjust)) {
     choice.adjust = *named;

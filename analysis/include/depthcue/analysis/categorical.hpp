@@ -16,7 +16,7 @@ using CountTable = std::vector<std::vector<std::size_t>>;
 
 struct ChiSquareTest {
   double statistic = 0.0, df = 0.0, p = 1.0;
-  bool yates = false;                        // the 2 x 2 continuity correction was applied
+  bool yates = false; // a 2 x 2 continuity correction above 0 was applied (as R names it)
   std::vector<std::vector<double>> expected; // row total x column total / N
   double smallestExpected = 0.0;             // R warns below 5: the approximation may be poor
 };
@@ -26,8 +26,8 @@ struct ChiSquareTest {
 ChiSquareTest chiSquareIndependence(const CountTable& counts, bool yates = true);
 
 struct FisherExactTest {
-  double p = 1.0; // two-sided: the tables as or less probable than the observed one (R's rule,
-                  // with its relative tolerance of 1e-7 for ties in probability)
+  double p = 1.0; // two-sided: the tables as or less probable than the observed one (R's rule:
+                  // ties within a factor 1 + 1e-7 for 2 x 2, 3.45254e-7 in log for r x c)
   // 2 x 2 only: the conditional MLE of the odds ratio and its interval, from the
   // noncentral hypergeometric distribution (R's estimate and conf.int); +inf where the
   // data put no bound.
@@ -39,7 +39,7 @@ struct FisherExactTest {
 // r x c tables are enumerated with the network algorithm's bounds; throws DomainError beyond
 // kFisherMaxSteps steps of the search (use the chi-squared test), and as
 // chiSquareIndependence for the shape.
-inline constexpr std::size_t kFisherMaxSteps = 20'000'000;
+inline constexpr std::size_t kFisherMaxSteps = 5'000'000;
 FisherExactTest fisherExact(const CountTable& counts, double confidence = 0.95);
 
 // prop.test(c(k1, k2), c(n1, n2)): the chi-squared test of equal proportions (Yates's

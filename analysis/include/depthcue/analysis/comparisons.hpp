@@ -54,7 +54,8 @@ struct PairwiseComparisons {
 
 // Throws DomainError for fewer than two groups, an empty group, a non-finite value, no
 // residual degrees of freedom or zero pooled variance (Tukey, pooled t), a group of fewer than
-// two values or zero variance in a pair (Games-Howell, Welch t), or a confidence outside (0, 1).
+// two values or a pair whose groups both have zero variance (Games-Howell, Welch t), or a
+// confidence outside (0, 1).
 PairwiseComparisons pairwiseComparisons(std::span<const Group> groups, PairwiseMethod method,
                                         PAdjust adjust = PAdjust::Holm, double confidence = 0.95);
 

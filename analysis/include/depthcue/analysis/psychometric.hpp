@@ -94,6 +94,12 @@ struct PsychometricFit {
   std::optional<double> slopeAtThreshold;
   double logLikelihood = 0.0; // without binomial coefficients (see above)
   double deviance = 0.0;      // 2 (logLikelihood of the saturated model - logLikelihood)
+  // Goodness of fit. devianceDf: levels minus free parameters (the chi-squared reference,
+  // which holds only with many trials per level); devianceChiSquareP its upper tail, empty
+  // for df < 1. devianceBootstrapP: (1 + samples whose deviance >= the observed) /
+  // (1 + samples), the parametric-bootstrap p of Wichmann & Hill (2001), with the bootstrap.
+  double devianceDf = 0.0;
+  std::optional<double> devianceChiSquareP, devianceBootstrapP;
   std::size_t trials = 0;
   bool converged = false; // false when sigma sits at a bound (see `note`)
   int iterations = 0;     // Nelder-Mead plus Newton iterations

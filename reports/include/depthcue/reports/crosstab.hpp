@@ -26,8 +26,8 @@ struct CrosstabReport {
   CrosstabRequest request;
   RowSource source;
   std::size_t excludedMissing = 0;
-  // Levels sorted as R's table() sorts them: numerically when every level is a number,
-  // otherwise as text.
+  // Levels sorted numerically when every level is a finite number (as R's table() sorts a
+  // numeric column), otherwise by their bytes (R's table() uses the locale's collation).
   std::vector<std::string> rowLevels, columnLevels;
   analysis::CountTable counts;
   analysis::ChiSquareTest chiSquare;
