@@ -150,7 +150,7 @@ double rootInOddsRatio(G&& g, bool belowOne) {
       return low;
     }
     if ((fLow > 0.0) == (fHigh > 0.0)) {
-      return fabs(fLow) < fabs(fHigh) ? low : high;
+      return std::abs(fLow) < std::abs(fHigh) ? low : high;
     }
     std::uintmax_t iterations = 300;
     const auto r = boost::math::tools::toms748_solve(

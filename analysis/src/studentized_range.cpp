@@ -99,24 +99,9 @@ double integratePieces(const F& f, std::span<const double> points) {
   return sum;
 }
 
-// Upper tail Q(x) = P(Z > x) and lower tail P(Z < x) of the standard normal, from erfc, so
-// neither tail loses digits to 1 - x.
-double normalUpper(double x) {
-  return 0.5 * std::erfc(x / std::numbers::sqrt2);
-}
+// The standard normal's P(Z < x) from erfc, so its lower tail keeps its digits.
 double normalLower(double x) {
   return 0.5 * std::erfc(-x / std::numbers::sqrt2);
-}
-
-// P(z - w < Z < z) for w >= 0, from whichever tails keep the digits.
-double normalBetween(double z, double w) {
-  if (z - w >= 0.0) {
-    return normalUpper(z - w) - normalUpper(z);
-  }
-  if (z <= 0.0) {
-    return normalLower(z) - normalLower(z - w);
-  }
-  return 1.0 - normalUpper(z) - normalLower(z - w);
 }
 
 // P(range of k standard normals > w). With z the largest value, P(range <= w) is
@@ -134,8 +119,7 @@ double rangeUpperP(double w, double k) {
     if (a <= 0.0) {
       return 0.0;
     }
-    const double d = a - normalBetween(z, w); // Phi(z - w), from its own tail when it is small
-    const double dRatio = std::min(1.0, (z - w < 0.0 ? normalLower(z - w) : d) / a);
+    const double dRatio = std::min(1.0, normalLower(z - w) / a); // Phi(z - w) from erfc
     const double bracket = std::pow(a, m) * -std::expm1(m * std::log1p(-dRatio));
     const double phi = std::exp(-0.5 * z * z) / std::sqrt(2.0 * std::numbers::pi);
     return phi * bracket;

@@ -5,35 +5,27 @@
 #include "depthcue/results/csv_field.hpp"
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <fmt/format.h>
 #include <map>
+#include <set>
 
 namespace depthcue::reports {
 
 namespace {
 
-std::optional<double> asNumber(const std::string& text) {
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  // "nan" and "inf" are text here: a NaN would break the ordering.
-  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
-    return std::nullopt;
-  }
-  return value;
-}
-
-void sortLevels(std::vector<std::string>& levels) {
-  const bool numeric = std::all_of(levels.begin(), levels.end(),
-                                   [](const std::string& l) { return asNumber(l).has_value(); });
+// The levels in table order: the set's byte order, or numeric order when every level is a
+// finite number (the reader's own parseNumber, so "nan" and "inf" stay text).
+std::vector<std::string> orderedLevels(const std::set<std::string>& distinct) {
+  std::vector<std::string> levels(distinct.begin(), distinct.end());
+  const bool numeric = std::all_of(levels.begin(), levels.end(), [](const std::string& l) {
+    return results::parseNumber(l).has_value();
+  });
   if (numeric) {
     std::stable_sort(levels.begin(), levels.end(), [](const std::string& a, const std::string& b) {
-      return *asNumber(a) < *asNumber(b);
+      return *results::parseNumber(a) < *results::parseNumber(b);
     });
-  } else {
-    std::sort(levels.begin(), levels.end());
   }
+  return levels;
 }
 
 std::string chiTitle(const CrosstabReport& r) {
@@ -132,7 +124,7 @@ CrosstabReport crosstabReport(const results::Table& table, const CrosstabRequest
   const std::size_t columnColumn = table.columnIndex(request.columns);
   const std::vector<std::size_t> rows = selectRows(table, filters, report.source);
   std::map<std::pair<std::string, std::string>, std::size_t> cells;
-  std::map<std::string, bool> rowSeen, columnSeen;
+  std::set<std::string> rowLevels, columnLevels;
   for (const std::size_t row : rows) {
     const std::string_view a = table.cell(row, rowColumn);
     const std::string_view b = table.cell(row, columnColumn);
@@ -141,13 +133,11 @@ CrosstabReport crosstabReport(const results::Table& table, const CrosstabRequest
       continue;
     }
     ++cells[{std::string(a), std::string(b)}];
-    if (rowSeen.emplace(std::string(a), true).second) {
-      report.rowLevels.emplace_back(a);
-    }
-    if (columnSeen.emplace(std::string(b), true).second) {
-      report.columnLevels.emplace_back(b);
-    }
+    rowLevels.emplace(a);
+    columnLevels.emplace(b);
   }
+  report.rowLevels = orderedLevels(rowLevels);
+  report.columnLevels = orderedLevels(columnLevels);
   for (const auto& [name, levels] : {std::pair<const std::string&, const std::vector<std::string>&>{
                                          request.rows, report.rowLevels},
                                      {request.columns, report.columnLevels}}) {
@@ -158,8 +148,6 @@ CrosstabReport crosstabReport(const results::Table& table, const CrosstabRequest
           levels.size() == 1 ? " (" + quotedShortText(levels.front()) + ")" : ""));
     }
   }
-  sortLevels(report.rowLevels);
-  sortLevels(report.columnLevels);
   for (const std::string& a : report.rowLevels) {
     std::vector<std::size_t> counts;
     for (const std::string& b : report.columnLevels) {
