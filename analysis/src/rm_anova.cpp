@@ -1,10 +1,10 @@
 #include "depthcue/analysis/rm_anova.hpp"
 
-#include "boost_call.hpp"
 #include "depthcue/analysis/distributions.hpp"
 #include "depthcue/core/error.hpp"
+#include "sphericity.hpp"
 
-#include <boost/math/distributions/chi_squared.hpp>
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -13,57 +13,6 @@ namespace depthcue::analysis {
 namespace {
 
 using Matrix = std::vector<std::vector<double>>;
-
-// k − 1 orthonormal contrasts of k levels (normalised Helmert: contrast j compares level j + 1
-// with the mean of the levels before it), as rows.
-Matrix helmert(std::size_t k) {
-  Matrix c(k - 1, std::vector<double>(k, 0.0));
-  for (std::size_t j = 1; j < k; ++j) {
-    const double norm = std::sqrt(static_cast<double>(j * (j + 1)));
-    for (std::size_t i = 0; i < j; ++i) {
-      c[j - 1][i] = 1.0 / norm;
-    }
-    c[j - 1][j] = -static_cast<double>(j) / norm;
-  }
-  return c;
-}
-
-// det of a small symmetric positive semi-definite matrix by Gaussian elimination with
-// partial pivoting (k is a handful of levels).
-double determinant(Matrix a) {
-  const std::size_t n = a.size();
-  double det = 1.0;
-  for (std::size_t col = 0; col < n; ++col) {
-    std::size_t pivot = col;
-    for (std::size_t r = col + 1; r < n; ++r) {
-      if (std::abs(a[r][col]) > std::abs(a[pivot][col])) {
-        pivot = r;
-      }
-    }
-    if (a[pivot][col] == 0.0) {
-      return 0.0;
-    }
-    if (pivot != col) {
-      std::swap(a[pivot], a[col]);
-      det = -det;
-    }
-    det *= a[col][col];
-    for (std::size_t r = col + 1; r < n; ++r) {
-      const double factor = a[r][col] / a[col][col];
-      for (std::size_t c = col; c < n; ++c) {
-        a[r][c] -= factor * a[col][c];
-      }
-    }
-  }
-  return det;
-}
-
-double chiSquaredUpper(double x, double df) {
-  return detail::boostCall(fmt::format("chi-squared: upper tail at {} with df {}", x, df), [&] {
-    return boost::math::cdf(
-        boost::math::complement(boost::math::chi_squared_distribution<double>(df), x));
-  });
-}
 
 } // namespace
 
@@ -134,7 +83,7 @@ RmAnova rmAnova(const std::vector<std::vector<double>>& y) {
     return r;
   }
   // The contrasts' scores per subject, centred, and their covariance Σ.
-  const Matrix c = helmert(k);
+  const Matrix c = detail::orthonormalHelmert(k);
   const std::size_t p = k - 1;
   Matrix scores(n, std::vector<double>(p, 0.0));
   std::vector<double> means(p, 0.0);
@@ -154,41 +103,16 @@ RmAnova rmAnova(const std::vector<std::vector<double>>& y) {
       }
     }
   }
-  double trace = 0.0, traceSquared = 0.0;
-  for (std::size_t a = 0; a < p; ++a) {
-    trace += sigma[a][a];
-    for (std::size_t b = 0; b < p; ++b) {
-      traceSquared += sigma[a][b] * sigma[b][a];
-    }
-  }
-  const auto pd = static_cast<double>(p);
-  const double gg = trace * trace / (pd * traceSquared);
-  const double residualDf = nd - 1.0;
-  const double hf = ((residualDf + 1.0) * pd * gg - 2.0) / (pd * (residualDf - pd * gg));
-  r.ggEpsilon = gg;
-  r.ggP = fUpperTailP(r.f, gg * r.df1, gg * r.df2);
-  // With two subjects the denominator vanishes (Σ has rank 1): ε_HF is then undefined, as
-  // R's NaN, rather than a negative or 0/0 number.
-  if (std::isfinite(hf) && hf > 0.0) {
-    r.hfEpsilon = hf;
-    const double hfUsed = std::min(1.0, hf);
+  const detail::Sphericity s = detail::sphericity(sigma, nd - 1.0);
+  r.ggEpsilon = s.ggEpsilon;
+  r.ggP = fUpperTailP(r.f, s.ggEpsilon * r.df1, s.ggEpsilon * r.df2);
+  if (s.hfEpsilon) {
+    r.hfEpsilon = *s.hfEpsilon;
+    const double hfUsed = std::min(1.0, *s.hfEpsilon);
     r.hfP = fUpperTailP(r.f, hfUsed * r.df1, hfUsed * r.df2);
   }
-  // Mauchly: W from Σ; its p as mauchly.test, on the residual df n − 1.
-  // A singular Σ (fewer subjects than contrasts) can round to a tiny negative determinant.
-  const double w = std::max(0.0, determinant(sigma) / std::pow(trace / pd, pd));
-  r.mauchlyW = w;
-  if (w > 0.0 && residualDf >= pd) {
-    const double rho = 1.0 - (2.0 * pd * pd + pd + 2.0) / (6.0 * pd * residualDf);
-    const double w2 = (pd + 2.0) * (pd - 1.0) * (pd - 2.0) *
-                      (2.0 * pd * pd * pd + 6.0 * pd * pd + 3.0 * pd + 2.0) /
-                      (288.0 * (residualDf * pd * rho) * (residualDf * pd * rho));
-    const double z = -residualDf * rho * std::log(w);
-    const double f = pd * (pd + 1.0) / 2.0 - 1.0;
-    const double pr1 = chiSquaredUpper(z, f);
-    const double pr2 = chiSquaredUpper(z, f + 4.0);
-    r.mauchlyP = pr1 + w2 * (pr2 - pr1);
-  }
+  r.mauchlyW = s.mauchlyW;
+  r.mauchlyP = s.mauchlyP;
   return r;
 }
 
