@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <regex>
 #include <string>
@@ -600,4 +601,103 @@ TEST_CASE("analyze --crosstab counts two columns and tests them") {
         "depthcue analyze: --crosstab 'group,': expected column names separated by commas\n");
   CHECK(errorOf({"analyze", sleep, "--crosstab", "group,nope"}) ==
         "depthcue analyze: unknown column 'nope' in " + sleep + " (columns: extra, group, ID)\n");
+}
+
+TEST_CASE("analyze --between with --within runs the mixed ANOVA of the cylinder study") {
+  // The bundled rotating-cylinder results: display between subjects, method within. afex
+  // 1.2-1, aov_car(percent_correct ~ display + Error(subject / method)): display F =
+  // 29.402072986396018, p = 0.00042053703722099708, ges = 0.69743534582110422; method F =
+  // 2.0539934448852963, p = 0.18561688557949102; display:method F = 0.56356736242884231.
+  const auto json =
+      runDepthcue({"analyze", exampleFile, "--dv", "percent_correct", "--between", "display",
+                   "--within", "method", "--subject", "subject", "--format", "json"});
+  REQUIRE(json.exitCode == 0);
+  const std::size_t display = json.out.find("{\"effect\": \"display\"");
+  const std::size_t method = json.out.find("{\"effect\": \"method\"");
+  const std::size_t both = json.out.find("{\"effect\": \"display:method\"");
+  REQUIRE(both != std::string::npos);
+  CHECK(jsonNumber(json.out, "f", display) == Approx(29.402072986396018).epsilon(1e-12));
+  CHECK(jsonNumber(json.out, "p", display) == Approx(0.00042053703722099708).epsilon(1e-10));
+  CHECK(jsonNumber(json.out, "ges", display) == Approx(0.69743534582110422).epsilon(1e-12));
+  CHECK(jsonNumber(json.out, "f", method) == Approx(2.0539934448852963).epsilon(1e-12));
+  CHECK(jsonNumber(json.out, "p", method) == Approx(0.18561688557949102).epsilon(1e-10));
+  CHECK(jsonNumber(json.out, "f", both) == Approx(0.56356736242884231).epsilon(1e-12));
+  CHECK(jsonNumber(json.out, "units") == 11);
+
+  const auto text = runDepthcue({"analyze", exampleFile, "--dv", "percent_correct", "--between",
+                                 "display", "--within", "method", "--subject", "subject"});
+  REQUIRE(text.exitCode == 0);
+  CHECK_THAT(text.out, Catch::StartsWith("Mixed ANOVA (Type III sums of squares): percent_correct "
+                                         "~ display (2 levels, between) x method (2 levels, "
+                                         "within)\n11 subjects (subject), 22 rows from 1 file\n"
+                                         "Subjects per between cell (unbalanced): light_field 5, "
+                                         "monitor_2d 6\n"));
+  CHECK_THAT(text.out, Catch::Contains("\ndisplay: F(1, 9) = 29.40, p < .001, eta^2_p = .77"));
+
+  // Two --within factors alone take the same report (repeated-measures), and refusals.
+  CHECK(errorOf({"analyze", exampleFile, "--dv", "percent_correct", "--between", "display",
+                 "--within", "method"}) ==
+        "depthcue analyze: --within needs --subject COLUMN (whose rows are one subject's)\n");
+  CHECK(errorOf({"analyze", exampleFile, "--dv", "percent_correct", "--between", "display",
+                 "--ss-type", "1"}) ==
+        "depthcue analyze: --ss-type '1': expected 2 or 3 (Type II or III sums of squares)\n");
+  CHECK(errorOf({"analyze", exampleFile, "--dv", "percent_correct", "--between", "display,"}) ==
+        "depthcue analyze: --between 'display,': expected column names separated by commas\n");
+  CHECK(errorOf({"analyze", exampleFile, "--dv", "percent_correct", "--between", "method",
+                 "--subject", "subject"}) ==
+        "depthcue analyze: --between 'method': subject 'lf01' has rows at both 'xray' and 'mip'; "
+        "a between-subject factor is constant within a subject (is it a --within factor?)\n");
+}
+
+TEST_CASE("analyze --within A,B runs the two-way repeated-measures ANOVA") {
+  TempDir dir;
+  // Four subjects, a 2 x 2 within design; afex 1.2-1 on these rows, aov_car(y ~ 1 +
+  // Error(s / (a * b))): a F = 68.104477611940297 (p = 0.0037257525789276651, ges =
+  // 0.63243243243243241), b and a:b F = 2.882352941176471 (p = 0.1881204043741872).
+  std::string csv = "s,a,b,y\n";
+  const double y[4][4] = {{1, 2, 4, 3}, {2, 2.5, 5, 6}, {0.5, 1, 3, 2.5}, {1.5, 3, 4.5, 5}};
+  for (int s = 0; s < 4; ++s) {
+    for (int c = 0; c < 4; ++c) {
+      csv += fmt::format("s{},a{},b{},{}\n", s, c / 2, c % 2, y[s][c]);
+    }
+  }
+  const std::string file = dir.write("two.csv", csv);
+  const auto r = runDepthcue(
+      {"analyze", file, "--dv", "y", "--within", "a,b", "--subject", "s", "--format", "csv"});
+  REQUIRE(r.exitCode == 0);
+  CHECK_THAT(r.out, Catch::StartsWith("effect,df1,df2,sum_sq,error_ss,f,p,ges,pes,"));
+  CHECK_THAT(r.out, Catch::Contains("\na,1,3,"));
+  CHECK_THAT(r.out, Catch::Contains("\na:b,1,3,"));
+  const auto json = runDepthcue(
+      {"analyze", file, "--dv", "y", "--within", "a,b", "--subject", "s", "--format", "json"});
+  REQUIRE(json.exitCode == 0);
+  const std::size_t a = json.out.find("{\"effect\": \"a\"");
+  const std::size_t ab = json.out.find("{\"effect\": \"a:b\"");
+  REQUIRE(ab != std::string::npos);
+  CHECK(jsonNumber(json.out, "f", a) == Approx(68.104477611940297).epsilon(1e-12));
+  CHECK(jsonNumber(json.out, "p", a) == Approx(0.0037257525789276651).epsilon(1e-10));
+  CHECK(jsonNumber(json.out, "ges", a) == Approx(0.63243243243243241).epsilon(1e-12));
+  CHECK(jsonNumber(json.out, "f", ab) == Approx(2.882352941176471).epsilon(1e-12));
+  CHECK(jsonNumber(json.out, "p", ab) == Approx(0.1881204043741872).epsilon(1e-10));
+  const auto text =
+      runDepthcue({"analyze", file, "--dv", "y", "--within", "a,b", "--subject", "s"});
+  CHECK_THAT(text.out, Catch::StartsWith("Repeated-measures ANOVA (Type III sums of squares): y ~ "
+                                         "a (2 levels, within) x b (2 levels, within)\n4 "
+                                         "subjects (s), 16 rows from 1 file\n\n"));
+}
+
+TEST_CASE("the README's worked example prints what the binary prints") {
+  std::ifstream in(std::string(DEPTHCUE_SOURCE_DIR) + "/README.md");
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t section = readme.find("## Worked example: the rotating cylinder");
+  REQUIRE(section != std::string::npos);
+  const std::string open = "```text\n";
+  const std::size_t begin = readme.find(open, section);
+  REQUIRE(begin != std::string::npos);
+  const std::size_t end = readme.find("```", begin + open.size());
+  const std::string shown = readme.substr(begin + open.size(), end - begin - open.size());
+  const auto r = runDepthcue({"analyze", exampleFile, "--dv", "percent_correct", "--between",
+                              "display", "--within", "method", "--subject", "subject"});
+  REQUIRE(r.exitCode == 0);
+  CHECK(r.out == shown);
 }

@@ -7,6 +7,7 @@
 #include "depthcue/core/quoted_text.hpp"
 #include "depthcue/experiments/adaptive_report.hpp"
 #include "depthcue/reports/crosstab.hpp"
+#include "depthcue/reports/factorial_anova.hpp"
 #include "depthcue/reports/one_way.hpp"
 #include "depthcue/reports/psychometric_fits.hpp"
 #include "depthcue/reports/rank_test.hpp"
@@ -323,6 +324,47 @@ int runRankTest(Args& args, Streams& io, reports::Format format,
   return 0;
 }
 
+// --between A,B [--within C,D --subject S] (or two or more --within factors): the factorial,
+// mixed or repeated-measures ANOVA.
+int runFactorial(Args& args, Streams& io, reports::Format format,
+                 const std::vector<results::RowFilter>& filters,
+                 const std::optional<std::string>& between,
+                 const std::optional<std::string>& within) {
+  reports::FactorialRequest request;
+  if (between) {
+    request.between = parseByList(args, *between, "--between");
+  }
+  if (within) {
+    request.within = parseByList(args, *within, "--within");
+  }
+  const auto dv = args.option("dv");
+  request.subject = args.option("subject");
+  const std::string type = args.option("ss-type").value_or("3");
+  if (type == "2" || type == "II") {
+    request.type = analysis::SumOfSquaresType::II;
+  } else if (type != "3" && type != "III") {
+    args.fail(fmt::format("--ss-type {}: expected 2 or 3 (Type II or III sums of squares)",
+                          quotedText(type)));
+  }
+  const std::vector<std::string> files = args.positionals();
+  args.finish();
+  if (!dv) {
+    args.fail("missing --dv COLUMN (the dependent variable)");
+  }
+  if (!request.within.empty() && !request.subject) {
+    args.fail("--within needs --subject COLUMN (whose rows are one subject's)");
+  }
+  if (files.empty()) {
+    args.fail("missing result FILE (one or more CSV files)");
+  }
+  request.dv = *dv;
+  io.out << withCommandPrefix([&] {
+    return reports::render(reports::factorialReport(results::poolCsvFiles(files), request, filters),
+                           format);
+  });
+  return 0;
+}
+
 int runAnalyze(Args& args, Streams& io) {
   const reports::Format format = parseFormat(args);
   const std::vector<results::RowFilter> filters = parseFilters(args);
@@ -373,7 +415,12 @@ int runAnalyze(Args& args, Streams& io) {
     });
     return 0;
   }
-  if (const auto within = args.option("within")) {
+  const auto between = args.option("between");
+  const auto withinList = args.option("within");
+  if (between || (withinList && withinList->find(',') != std::string::npos)) {
+    return runFactorial(args, io, format, filters, between, withinList);
+  }
+  if (const auto within = withinList) {
     reports::RmAnovaRequest request;
     request.within = *within;
     const auto dv = args.option("dv");
@@ -432,6 +479,9 @@ const Command& analyzeCommand() {
       "                        [--format text|json|csv|markdown]\n"
       "       depthcue analyze FILE... --dv COLUMN --within COLUMN --subject COLUMN\n"
       "                        [--where COLUMN=VALUE ...] [--format ...]\n"
+      "       depthcue analyze FILE... --dv COLUMN [--between COLUMN,...]\n"
+      "                        [--within COLUMN,... --subject COLUMN] [--ss-type 2|3]\n"
+      "                        [--where COLUMN=VALUE ...] [--format ...]\n"
       "       depthcue analyze FILE... --fit psychometric --level COLUMN --correct COLUMN\n"
       "                        [--by COLUMN] [--function gauss|logistic|weibull]\n"
       "                        [--total COLUMN] [--guess G|free] [--lapse L|free]\n"
@@ -456,7 +506,11 @@ const Command& analyzeCommand() {
       "holm), as R's TukeyHSD and pairwise.t.test. --within runs the one-way\n"
       "repeated-measures ANOVA on each --subject's mean per level (as R's aov with Error()),\n"
       "with Mauchly's test, the Greenhouse-Geisser and Huynh-Feldt corrections and\n"
-      "generalized eta^2. The --fit form fits\n"
+      "generalized eta^2. --between (any number of factors, with or without --within) and\n"
+      "two or more --within factors run the factorial, mixed or repeated-measures ANOVA with\n"
+      "every interaction, Type III (default) or II sums of squares as car::Anova and afex:\n"
+      "each subject's rows averaged per within cell, sphericity per within term, partial and\n"
+      "generalized eta^2 (partial omega^2 without within factors). The --fit form fits\n"
       "psi(x) = guess + (1 - guess - lapse) F(x) by maximum likelihood to trial rows (level,\n"
       "0/1 correct) or, with --total, to count rows (level, correct trials, trials), one fit\n"
       "per --by group; defaults: gauss, guess 0.5, lapse 0 (free: in [0, --lapse-max], 0.1\n"
