@@ -4,6 +4,7 @@
 #include "depthcue/core/error.hpp"
 
 #include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/fisher_f.hpp>
 #include <boost/math/distributions/students_t.hpp>
 #include <cmath>
@@ -21,6 +22,21 @@ void checkDf(double df, const char* what) {
 }
 
 } // namespace
+
+double chiSquaredUpperP(double x, double df) {
+  checkDf(df, "chi-squared distribution: df");
+  if (std::isnan(x) || x < 0.0) {
+    throw DomainError(fmt::format("chi-squared distribution: x must be >= 0, got {}", x));
+  }
+  if (std::isinf(x)) {
+    return 0.0;
+  }
+  return detail::boostCall(
+      fmt::format("chi-squared distribution: upper tail at {} with df {}", x, df), [&] {
+        return boost::math::cdf(
+            boost::math::complement(boost::math::chi_squared_distribution<double>(df), x));
+      });
+}
 
 double fUpperTailP(double f, double df1, double df2) {
   checkDf(df1, "F distribution: df1");

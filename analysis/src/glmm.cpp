@@ -158,9 +158,10 @@ struct Model {
     return l;
   }
 
-  // The random-effects row z of a cell: (1), or its whole fixed row.
+  // The random-effects row z of a cell: (1), its own z, or its whole fixed row.
   std::span<const double> z(const GlmmCell& cell) const {
-    return std::span<const double>(cell.x).first(d);
+    return cell.z.empty() ? std::span<const double>(cell.x).first(d)
+                          : std::span<const double>(cell.z);
   }
 
   // log ∫ exp(h(u)) du for one subject, h(u) = Σ ℓ(xβ + zᵀΛu) − uᵀu / 2 − (d/2) log 2π.
@@ -430,6 +431,12 @@ void validate(const std::vector<GlmmCell>& cells, std::size_t subjects,
       throw DomainError(
           fmt::format("{}: fixed-effects rows of {} and {} columns", kModel, p, cell.x.size()));
     }
+    if (options.randomSlopes && !cell.z.empty() &&
+        (cell.z.size() != cells.front().z.size() || cell.z.front() != 1.0)) {
+      throw DomainError(fmt::format("{}: random-effects rows of {} and {} columns, or without "
+                                    "the intercept's 1",
+                                    kModel, cells.front().z.size(), cell.z.size()));
+    }
     if (cell.x.front() != 1.0) {
       throw DomainError(fmt::format("{}: the first fixed-effects column must be the "
                                     "intercept's 1",
@@ -496,7 +503,7 @@ Model modelOf(const std::vector<GlmmCell>& cells, std::size_t subjects,
   Model model;
   model.cells = &cells;
   model.p = cells.front().x.size();
-  model.d = options.randomSlopes ? model.p : 1;
+  model.d = !options.randomSlopes ? 1 : cells.front().z.empty() ? model.p : cells.front().z.size();
   model.options = options;
   model.rule = gaussHermite(options.quadraturePoints);
   model.bySubject.assign(subjects, {});
@@ -571,9 +578,31 @@ GlmmFit fitGlmm(const std::vector<GlmmCell>& cells, std::size_t subjects,
       }
     }
   }
-  for (std::size_t c = 0, t = 0; c < model.d; ++c) {
-    for (std::size_t r = c; r < model.d; ++r, ++t) {
-      x[t] = l[r][c];
+  const auto store = [&](const Matrix& from, std::vector<double>& to) {
+    for (std::size_t c = 0, t = 0; c < model.d; ++c) {
+      for (std::size_t r = c; r < model.d; ++r, ++t) {
+        to[t] = from[r][c];
+      }
+    }
+  };
+  store(l, x);
+  // A variance the optimiser left at 1e-8 or so is 0 (its last digits are the path's, not
+  // the data's): put it there where that costs no likelihood, as lme4's bounded optimiser
+  // does.
+  Matrix snapped = l;
+  bool anySnapped = false;
+  for (std::size_t c = 0; c < model.d; ++c) {
+    if (snapped[c][c] != 0.0 && snapped[c][c] < 1e-6) {
+      snapped[c][c] = 0.0;
+      anySnapped = true;
+    }
+  }
+  if (anySnapped) {
+    std::vector<double> y = x;
+    store(snapped, y);
+    if (model.deviance(y) <= model.deviance(x) + 1e-9) {
+      x = y;
+      l = snapped;
     }
   }
   fit.theta.assign(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(nTheta));

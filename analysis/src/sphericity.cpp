@@ -1,25 +1,13 @@
 #include "sphericity.hpp"
 
-#include "boost_call.hpp"
+#include "depthcue/analysis/distributions.hpp"
 
 #include <algorithm>
-#include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
 #include <fmt/format.h>
 #include <utility>
 
 namespace depthcue::analysis::detail {
-
-namespace {
-
-double chiSquaredUpper(double x, double df) {
-  return boostCall(fmt::format("chi-squared: upper tail at {} with df {}", x, df), [&] {
-    return boost::math::cdf(
-        boost::math::complement(boost::math::chi_squared_distribution<double>(df), x));
-  });
-}
-
-} // namespace
 
 std::vector<std::vector<double>> orthonormalHelmert(std::size_t k) {
   std::vector<std::vector<double>> c(k - 1, std::vector<double>(k, 0.0));
@@ -90,8 +78,8 @@ Sphericity sphericity(const std::vector<std::vector<double>>& spread, double res
                       (288.0 * (residualDf * pd * rho) * (residualDf * pd * rho));
     const double z = -residualDf * rho * std::log(s.mauchlyW);
     const double f = pd * (pd + 1.0) / 2.0 - 1.0;
-    const double pr1 = chiSquaredUpper(z, f);
-    const double pr2 = chiSquaredUpper(z, f + 4.0);
+    const double pr1 = chiSquaredUpperP(z, f);
+    const double pr2 = chiSquaredUpperP(z, f + 4.0);
     s.mauchlyP = pr1 + w2 * (pr2 - pr1);
   }
   return s;

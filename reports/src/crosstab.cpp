@@ -3,6 +3,7 @@
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/quoted_text.hpp"
 #include "depthcue/results/csv_field.hpp"
+#include "level_cells.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -12,21 +13,6 @@
 namespace depthcue::reports {
 
 namespace {
-
-// The levels in table order: the set's byte order, or numeric order when every level is a
-// finite number (the reader's own parseNumber, so "nan" and "inf" stay text).
-std::vector<std::string> orderedLevels(const std::set<std::string>& distinct) {
-  std::vector<std::string> levels(distinct.begin(), distinct.end());
-  const bool numeric = std::all_of(levels.begin(), levels.end(), [](const std::string& l) {
-    return results::parseNumber(l).has_value();
-  });
-  if (numeric) {
-    std::stable_sort(levels.begin(), levels.end(), [](const std::string& a, const std::string& b) {
-      return *results::parseNumber(a) < *results::parseNumber(b);
-    });
-  }
-  return levels;
-}
 
 std::string chiTitle(const CrosstabReport& r) {
   return r.chiSquare.yates ? "Pearson's chi-squared test with Yates's continuity correction"
@@ -136,8 +122,8 @@ CrosstabReport crosstabReport(const results::Table& table, const CrosstabRequest
     rowLevels.emplace(a);
     columnLevels.emplace(b);
   }
-  report.rowLevels = orderedLevels(rowLevels);
-  report.columnLevels = orderedLevels(columnLevels);
+  report.rowLevels = detail::orderedLevels(rowLevels);
+  report.columnLevels = detail::orderedLevels(columnLevels);
   for (const auto& [name, levels] : {std::pair<const std::string&, const std::vector<std::string>&>{
                                          request.rows, report.rowLevels},
                                      {request.columns, report.columnLevels}}) {

@@ -3,6 +3,9 @@
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/quoted_text.hpp"
 
+#include "depthcue/results/csv_field.hpp"
+
+#include <algorithm>
 #include <fmt/format.h>
 #include <map>
 
@@ -79,6 +82,19 @@ SubjectCells subjectCells(const results::Table& table, const std::vector<results
     cells.means.push_back(std::move(means));
   }
   return cells;
+}
+
+std::vector<std::string> orderedLevels(const std::set<std::string>& distinct) {
+  std::vector<std::string> levels(distinct.begin(), distinct.end());
+  const bool numeric = std::all_of(levels.begin(), levels.end(), [](const std::string& l) {
+    return results::parseNumber(l).has_value();
+  });
+  if (numeric) {
+    std::stable_sort(levels.begin(), levels.end(), [](const std::string& a, const std::string& b) {
+      return *results::parseNumber(a) < *results::parseNumber(b);
+    });
+  }
+  return levels;
 }
 
 } // namespace depthcue::reports::detail

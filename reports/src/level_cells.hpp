@@ -7,6 +7,7 @@
 #include "depthcue/results/table.hpp"
 
 #include <cstddef>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -34,5 +35,9 @@ SubjectCells subjectCells(const results::Table& table, const std::vector<results
                           const std::string& dv, const std::string& factor,
                           const std::string& subject, const std::string& test,
                           std::size_t& missing);
+
+// The levels in R's factor order: numeric when every level is a finite number (the reader's
+// own parseNumber, so "nan" and "inf" stay text), else by bytes.
+std::vector<std::string> orderedLevels(const std::set<std::string>& distinct);
 
 } // namespace depthcue::reports::detail

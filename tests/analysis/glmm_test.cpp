@@ -190,13 +190,13 @@ TEST_CASE("a GLMM on few trials per subject equals glmer") {
 }
 
 TEST_CASE("the GLMM refuses what it cannot fit, naming why") {
-  const std::vector<GlmmCell> one = {{0, {1.0}, 3, 5}, {0, {1.0}, 2, 5}};
+  const std::vector<GlmmCell> one = {{0, {1.0}, 3, 5, {}}, {0, {1.0}, 2, 5, {}}};
   CHECK_THROWS_MATCHES(fitGlmm(one, 1, {}), DomainError,
                        Catch::Message("binomial GLMM: needs trials from at least two subjects"));
-  const std::vector<GlmmCell> bad = {{0, {1.0}, 6, 5}, {1, {1.0}, 2, 5}};
+  const std::vector<GlmmCell> bad = {{0, {1.0}, 6, 5, {}}, {1, {1.0}, 2, 5, {}}};
   CHECK_THROWS_MATCHES(fitGlmm(bad, 2, {}), DomainError,
                        Catch::Message("binomial GLMM: a cell has 6 successes in 5 trials"));
-  const std::vector<GlmmCell> fine = {{0, {1.0, 0.0}, 3, 5}, {1, {1.0, 1.0}, 2, 5}};
+  const std::vector<GlmmCell> fine = {{0, {1.0, 0.0}, 3, 5, {}}, {1, {1.0, 1.0}, 2, 5, {}}};
   CHECK_THROWS_MATCHES(fitGlmm(fine, 2, {GlmmLink::Logit, true, 3}), DomainError,
                        Catch::Message("binomial GLMM: adaptive quadrature with more than one "
                                       "point needs a single random effect (random slopes take "
@@ -204,7 +204,7 @@ TEST_CASE("the GLMM refuses what it cannot fit, naming why") {
   CHECK_THROWS_MATCHES(fitGlmm(fine, 2, {GlmmLink::Logit, false, 26}), DomainError,
                        Catch::Message("binomial GLMM: 26 quadrature points; expected 1 (Laplace) "
                                       "to 25"));
-  const std::vector<GlmmCell> collinear = {{0, {1.0, 1.0}, 3, 5}, {1, {1.0, 1.0}, 2, 5}};
+  const std::vector<GlmmCell> collinear = {{0, {1.0, 1.0}, 3, 5, {}}, {1, {1.0, 1.0}, 2, 5, {}}};
   CHECK_THROWS_MATCHES(fitGlmm(collinear, 2, {}), DomainError,
                        Catch::Message("binomial GLMM: the fixed-effects design is rank-deficient "
                                       "(a column is a combination of the others, or no trial "

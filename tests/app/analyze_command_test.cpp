@@ -701,3 +701,37 @@ TEST_CASE("the README's worked example prints what the binary prints") {
   REQUIRE(r.exitCode == 0);
   CHECK(r.out == shown);
 }
+
+TEST_CASE("analyze --glmm fits the trial-level model and refuses bad options by name") {
+  const std::string counts =
+      std::string(DEPTHCUE_SOURCE_DIR) + "/tests/reports/data/glmm_two_factor.csv";
+  // glmer on the same trials (tests/reports/data/glmm_two_factor_r.txt): log L =
+  // -1644.7809086255636, the a:b likelihood-ratio chi^2 = 10.144170594557636.
+  const auto json =
+      runDepthcue({"analyze", counts, "--glmm", "--correct", "correct", "--total", "total",
+                   "--fixed", "a,b", "--subject", "subject", "--format", "json"});
+  REQUIRE(json.exitCode == 0);
+  CHECK(jsonNumber(json.out, "loglik") == Approx(-1644.7809086255636).epsilon(1e-9));
+  CHECK(jsonNumber(json.out, "chi_squared", json.out.find("\"term\": \"a:b\", \"df\"")) ==
+        Approx(10.144170594557636).epsilon(1e-6));
+  CHECK(jsonNumber(json.out, "quadrature_points") == 10);
+  const std::vector<std::string> base = {"analyze", counts,  "--glmm",  "--correct", "correct",
+                                         "--total", "total", "--fixed", "a,b"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return errorOf(args);
+  };
+  CHECK(with({}) == "depthcue analyze: --glmm needs --subject COLUMN (whose trials share a "
+                    "random effect)\n");
+  CHECK(with({"--subject", "subject", "--link", "cloglog"}) ==
+        "depthcue analyze: --link 'cloglog': expected logit or probit\n");
+  CHECK(with({"--subject", "subject", "--nagq", "30"}) ==
+        "depthcue analyze: --nagq '30': expected a whole number of quadrature points from 1 "
+        "(Laplace) to 25\n");
+  CHECK(with({"--subject", "subject", "--random-slopes", "--nagq", "5"}) ==
+        "depthcue analyze: --nagq above 1 needs a single random effect; --random-slopes takes "
+        "the Laplace approximation (--nagq 1), as lme4\n");
+  CHECK(errorOf({"analyze", counts, "--glmm", "--correct", "correct", "--subject", "subject"}) ==
+        counts + ":2: column 'correct': '12' is not 0 or 1\n");
+}

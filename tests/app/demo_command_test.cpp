@@ -24,6 +24,8 @@ TEST_CASE("demo runs the bundled protocol on both displays and prints the ANOVA"
   CHECK(r.out.find("per condition (main trials, all subjects):") != std::string::npos);
   CHECK(r.out.find("Analysis of variance: proportion_correct ~ display_kind") != std::string::npos);
   CHECK(r.out.find("psychometric fit (gauss): correct ~ stimulus_level") != std::string::npos);
+  CHECK(r.out.find("Binomial GLMM (logit link, adaptive Gauss-Hermite quadrature, 10 points): "
+                   "correct ~ display_kind + (1 | subject)") != std::string::npos);
 }
 
 TEST_CASE("demo reports its usage errors in one line") {

@@ -8,6 +8,7 @@
 #include "depthcue/experiments/adaptive_report.hpp"
 #include "depthcue/reports/crosstab.hpp"
 #include "depthcue/reports/factorial_anova.hpp"
+#include "depthcue/reports/glmm.hpp"
 #include "depthcue/reports/one_way.hpp"
 #include "depthcue/reports/psychometric_fits.hpp"
 #include "depthcue/reports/rank_test.hpp"
@@ -15,6 +16,7 @@
 #include "depthcue/reports/t_test.hpp"
 #include "depthcue/results/pooling.hpp"
 
+#include <cmath>
 #include <fmt/format.h>
 #include <optional>
 #include <ostream>
@@ -365,11 +367,70 @@ int runFactorial(Args& args, Streams& io, reports::Format format,
   return 0;
 }
 
+// --glmm --correct COLUMN --fixed A[,B...] --subject COLUMN: the trial-level binomial GLMM.
+int runGlmm(Args& args, Streams& io, reports::Format format,
+            const std::vector<results::RowFilter>& filters) {
+  reports::GlmmRequest request;
+  const auto correct = args.option("correct");
+  const auto fixed = args.option("fixed");
+  const auto subject = args.option("subject");
+  request.total = args.option("total");
+  const std::string link = args.option("link").value_or("logit");
+  if (const auto named = reports::glmmLinkNamed(link)) {
+    request.options.link = *named;
+  } else {
+    args.fail(fmt::format("--link {}: expected logit or probit", quotedText(link)));
+  }
+  request.options.randomSlopes = args.flag("random-slopes");
+  if (const auto points = args.option("nagq")) {
+    const double n = args.toReal(*points, "--nagq");
+    if (!(n >= 1.0 && n <= 25.0 && n == std::floor(n))) {
+      args.fail(fmt::format("--nagq {}: expected a whole number of quadrature points from 1 "
+                            "(Laplace) to 25",
+                            quotedText(*points)));
+    }
+    request.options.quadraturePoints = static_cast<int>(n);
+  } else if (!request.options.randomSlopes) {
+    request.options.quadraturePoints = 10;
+  }
+  if (request.options.randomSlopes && request.options.quadraturePoints > 1) {
+    args.fail("--nagq above 1 needs a single random effect; --random-slopes takes the Laplace "
+              "approximation (--nagq 1), as lme4");
+  }
+  const std::vector<std::string> files = args.positionals();
+  args.finish();
+  if (!correct) {
+    args.fail("missing --correct COLUMN (1 for a correct answer, 0 otherwise)");
+  }
+  if (!subject) {
+    args.fail("--glmm needs --subject COLUMN (whose trials share a random effect)");
+  }
+  if (files.empty()) {
+    args.fail("missing result FILE (one or more CSV files)");
+  }
+  request.correct = *correct;
+  request.subject = *subject;
+  if (fixed) {
+    request.fixed = parseByList(args, *fixed, "--fixed");
+  }
+  if (request.options.randomSlopes && request.fixed.empty()) {
+    args.fail("--random-slopes needs --fixed factors to vary by subject");
+  }
+  io.out << withCommandPrefix([&] {
+    return reports::render(reports::glmmReport(results::poolCsvFiles(files), request, filters),
+                           format);
+  });
+  return 0;
+}
+
 int runAnalyze(Args& args, Streams& io) {
   const reports::Format format = parseFormat(args);
   const std::vector<results::RowFilter> filters = parseFilters(args);
   if (args.flag("adaptive")) {
     return runAdaptive(args, io, format, filters);
+  }
+  if (args.flag("glmm")) {
+    return runGlmm(args, io, format, filters);
   }
   if (const auto kind = args.option("t-test")) {
     return runTTest(args, io, format, filters, *kind);
@@ -482,6 +543,9 @@ const Command& analyzeCommand() {
       "       depthcue analyze FILE... --dv COLUMN [--between COLUMN,...]\n"
       "                        [--within COLUMN,... --subject COLUMN] [--ss-type 2|3]\n"
       "                        [--where COLUMN=VALUE ...] [--format ...]\n"
+      "       depthcue analyze FILE... --glmm --correct COLUMN --subject COLUMN\n"
+      "                        [--fixed COLUMN,...] [--total COLUMN] [--link logit|probit]\n"
+      "                        [--nagq N] [--random-slopes] [--where ...] [--format ...]\n"
       "       depthcue analyze FILE... --fit psychometric --level COLUMN --correct COLUMN\n"
       "                        [--by COLUMN] [--function gauss|logistic|weibull]\n"
       "                        [--total COLUMN] [--guess G|free] [--lapse L|free]\n"
@@ -510,7 +574,13 @@ const Command& analyzeCommand() {
       "two or more --within factors run the factorial, mixed or repeated-measures ANOVA with\n"
       "every interaction, Type III (default) or II sums of squares as car::Anova and afex:\n"
       "each subject's rows averaged per within cell, sphericity per within term, partial and\n"
-      "generalized eta^2 (partial omega^2 without within factors). The --fit form fits\n"
+      "generalized eta^2 (partial omega^2 without within factors). --glmm fits the binomial\n"
+      "GLMM of 0/1 --correct trials (or --total counts) on the --fixed factors (every\n"
+      "interaction, treatment coding) with a random intercept per --subject (or\n"
+      "--random-slopes on every fixed column) by maximum likelihood, as lme4's glmer:\n"
+      "adaptive Gauss-Hermite quadrature (--nagq, default 10; 1: Laplace, the only choice\n"
+      "with random slopes), Wald z per coefficient and likelihood-ratio tests per term. The\n"
+      "--fit form fits\n"
       "psi(x) = guess + (1 - guess - lapse) F(x) by maximum likelihood to trial rows (level,\n"
       "0/1 correct) or, with --total, to count rows (level, correct trials, trials), one fit\n"
       "per --by group; defaults: gauss, guess 0.5, lapse 0 (free: in [0, --lapse-max], 0.1\n"

@@ -7,6 +7,7 @@
 #include "depthcue/core/atomic_file.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/sha256.hpp"
+#include "depthcue/reports/glmm.hpp"
 #include "depthcue/reports/one_way.hpp"
 #include "depthcue/reports/psychometric_fits.hpp"
 #include "depthcue/reports/session_summary.hpp"
@@ -89,6 +90,15 @@ int runDemo(Args& args, Streams& io) {
   const reports::FitReport fits =
       reports::fitReport(pooled, fit, {{"practice", "0"}, {"display_kind", "light-field"}});
   io.out << reports::render(fits, reports::Format::Text);
+  // The honest trial-level test: every answer, nested in its subject, who saw both displays.
+  io.out << "\ntrial-level GLMM of the main trials (each subject on both displays):\n";
+  reports::GlmmRequest glmm;
+  glmm.correct = "correct";
+  glmm.fixed = {"display_kind"};
+  glmm.subject = "subject";
+  glmm.options.quadraturePoints = 10;
+  io.out << reports::render(reports::glmmReport(pooled, glmm, {{"practice", "0"}}),
+                            reports::Format::Text);
   io.out << fmt::format("\nresult files: {}/<display kind>/*.csv; pool them with "
                         "'depthcue analyze'\n",
                         out.string());

@@ -7,6 +7,10 @@ namespace depthcue::analysis {
 // df1, df2 not finite and > 0.
 double fUpperTailP(double f, double df1, double df2);
 
+// P(X > x) for X ~ chi-squared(df), from the complement; x = +inf gives 0. Throws
+// DomainError for x < 0 or NaN, or df not finite and > 0.
+double chiSquaredUpperP(double x, double df);
+
 // Quantile of Student's t with df degrees of freedom (df > 0, 0 < p < 1).
 double studentTQuantile(double p, double df);
 

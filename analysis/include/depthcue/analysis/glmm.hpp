@@ -32,10 +32,13 @@ namespace depthcue::analysis {
 enum class GlmmLink { Logit, Probit };
 
 // One cell: the trials of one subject at one row of the fixed-effects design.
+// With random slopes, z is the random-effects row (empty: z = x); a likelihood-ratio test
+// of a fixed term keeps the full model's z while it drops columns of x.
 struct GlmmCell {
   std::size_t subject = 0;
   std::vector<double> x; // the fixed-effects row, the intercept's 1 first
   double successes = 0.0, trials = 0.0;
+  std::vector<double> z;
 };
 
 struct GlmmOptions {
