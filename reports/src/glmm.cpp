@@ -275,7 +275,7 @@ GlmmReport glmmReport(const results::Table& table, const GlmmRequest& request,
   report.fit = fitOf(std::vector<bool>(terms.size(), true));
 
   // Likelihood-ratio tests: term T after the terms that do not contain it.
-  for (std::size_t t = 0; t < terms.size(); ++t) {
+  for (std::size_t t = 0; request.likelihoodRatioTests && t < terms.size(); ++t) {
     std::vector<bool> without(terms.size(), false);
     for (std::size_t o = 0; o < terms.size(); ++o) {
       without[o] = !contains(terms[o], terms[t]);

@@ -735,3 +735,20 @@ TEST_CASE("analyze --glmm fits the trial-level model and refuses bad options by 
   CHECK(errorOf({"analyze", counts, "--glmm", "--correct", "correct", "--subject", "subject"}) ==
         counts + ":2: column 'correct': '12' is not 0 or 1\n");
 }
+
+TEST_CASE("bench analyze runs the within-subject model cases on a small file") {
+  // Small and without the R peer: the benchmark's path, not its timing, is under test.
+  const auto rm = runDepthcue({"bench", "analyze", "--case", "rm-anova", "--rows", "400",
+                               "--subjects", "10", "--repeats", "1", "--no-peer"});
+  REQUIRE(rm.exitCode == 0);
+  CHECK_THAT(rm.out, Catch::Contains("file: 400 trials of 10 subjects\n"));
+  CHECK_THAT(rm.out, Catch::Contains("display x method RM ANOVA: median "));
+  CHECK_THAT(rm.out, Catch::Contains("peer: not run (--no-peer)\n"));
+  const auto glmm = runDepthcue({"bench", "analyze", "--case", "glmm", "--rows", "400",
+                                 "--subjects", "10", "--repeats", "1", "--no-peer"});
+  REQUIRE(glmm.exitCode == 0);
+  CHECK_THAT(glmm.out, Catch::Contains("10-point AGQ: median "));
+  const auto bad = runDepthcue({"bench", "analyze", "--case", "anova2"});
+  CHECK(bad.exitCode == 2);
+  CHECK(bad.err == "depthcue bench: --case anova2: expected oneway, rm-anova or glmm\n");
+}

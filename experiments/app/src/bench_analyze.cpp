@@ -1,3 +1,4 @@
+#include "bench_analyze_models.hpp"
 #include "benchmark_list.hpp"
 
 #include "depthcue/analysis/anova.hpp"
@@ -45,6 +46,23 @@ std::uintmax_t writeResults(const std::filesystem::path& path, long long rows, s
 }
 
 int runBenchAnalyze(Args& args, Streams& io) {
+  const std::string which = args.option("case").value_or("oneway");
+  if (which == "rm-anova" || which == "glmm") {
+    const long long modelRows = args.integer("rows").value_or(100'000);
+    const long long subjects = args.integer("subjects").value_or(40);
+    const long long modelRepeats = args.integer("repeats").value_or(5);
+    const bool peer = !args.flag("no-peer");
+    args.finish();
+    if (subjects < 2 || modelRows < 4 * subjects || modelRepeats < 1) {
+      args.fail("--subjects must be at least 2, --rows at least 4 per subject and --repeats at "
+                "least 1");
+    }
+    return runModelBench(io, which == "glmm" ? ModelCase::Glmm : ModelCase::RmAnova, modelRows,
+                         subjects, modelRepeats, peer);
+  }
+  if (which != "oneway") {
+    args.fail(fmt::format("--case {}: expected oneway, rm-anova or glmm", which));
+  }
   const long long rows = args.integer("rows").value_or(1'000'000);
   const long long repeats = args.integer("repeats").value_or(5);
   args.finish();
@@ -102,7 +120,11 @@ int runBenchAnalyze(Args& args, Streams& io) {
 
 const Benchmark& analyzeBenchmark() {
   static const Benchmark benchmark{
-      "analyze", "read a 1,000,000-row result CSV and run a one-way ANOVA [--rows N --repeats R]",
+      "analyze",
+      "read a 1,000,000-row result CSV and run a one-way ANOVA [--rows N --repeats R]; "
+      "--case rm-anova|glmm: a 100,000-trial within-subject file (--subjects 40) through the "
+      "display x method RM ANOVA or the GLMM, with R's afex / lme4 on the same file as the "
+      "peer where Rscript is installed [--no-peer]",
       runBenchAnalyze};
   return benchmark;
 }

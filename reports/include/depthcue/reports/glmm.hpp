@@ -25,6 +25,7 @@ struct GlmmRequest {
   std::vector<std::string> fixed;
   std::string subject;
   analysis::GlmmOptions options;
+  bool likelihoodRatioTests = true; // false: the one fit alone (benchmarks)
 };
 
 struct GlmmTermTest {
