@@ -119,9 +119,14 @@ FitReport fitReport(const Table& table, const FitRequest& request,
   } else {
     groups.push_back(results::RowGroup{"all", rows});
   }
+  if (request.compare && !request.by) {
+    throw InputError("--compare tests the --by groups against each other: give --by COLUMN");
+  }
+  std::vector<std::vector<analysis::LevelCount>> allCounts;
   for (const results::RowGroup& g : groups) {
     const std::vector<analysis::LevelCount> counts =
         groupCounts(table, request, g.rows, report.excludedMissing);
+    allCounts.push_back(counts);
     if (counts.empty()) {
       throw InputError(fmt::format("group {} has no {} left after excluding missing values",
                                    quotedText(g.level), request.total ? "row" : "trial"));
@@ -132,6 +137,21 @@ FitReport fitReport(const Table& table, const FitRequest& request,
       e.withContext(fmt::format("group {}", quotedText(g.level)));
       throw;
     }
+  }
+  if (request.compare) {
+    if (report.fits.size() < 2) {
+      throw InputError(fmt::format("--compare: --by {} has one group in the selected rows; the "
+                                   "tests compare at least two",
+                                   quotedText(*request.by)));
+    }
+    for (const GroupFit& g : report.fits) {
+      if (!g.fit.converged || !g.fit.threshold) {
+        throw DomainError(fmt::format("group {}: its own fit did not converge ({}), so "
+                                      "--compare has no separate model to test against",
+                                      quotedText(g.group), g.fit.note));
+      }
+    }
+    report.comparison = analysis::comparePsychometric(allCounts, request.options);
   }
   return report;
 }

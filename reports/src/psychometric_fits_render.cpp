@@ -79,6 +79,29 @@ std::string tables(const FitReport& r, std::string (*table)(const Rows&)) {
                        r.request.options.bootstrapSamples, r.request.options.bootstrapSeed);
     out += table(intervalRows(r));
   }
+  if (r.comparison) {
+    const analysis::PsychometricComparison& c = *r.comparison;
+    const analysis::PsychometricOptions& o = r.request.options;
+    out += fmt::format("\nLikelihood-ratio tests across the {} groups (guess {}, lapse {} "
+                       "fixed):\n",
+                       *r.request.by, human(o.guess), human(o.lapse));
+    const auto row = [](const char* model, double logLik, const analysis::LikelihoodRatioTest& t,
+                        const std::string& shared) {
+      return std::vector<std::string>{model,       human(logLik, 10), human(t.chiSquare),
+                                      human(t.df), humanP(t.p),       shared};
+    };
+    const Rows rows = {{"model", "log L", "Chisq", "Df", "Pr(>Chisq)", "shared"},
+                       {"separate", human(c.logLikSeparate, 10), "", "", "", ""},
+                       row("equal threshold", c.logLikEqualThreshold, c.equalThreshold,
+                           fmt::format("threshold {}", human(c.commonThreshold))),
+                       row("equal slope", c.logLikEqualSlope, c.equalSlope,
+                           fmt::format("sigma {}", human(c.commonSigma))),
+                       row("identical", c.logLikIdentical, c.identical, "mu and sigma")};
+    out += table(rows);
+    out +=
+        fmt::format("APA: equal thresholds: chi^2({}) = {:.2f}, {}\n", human(c.equalThreshold.df),
+                    c.equalThreshold.chiSquare, apaP(c.equalThreshold.p));
+  }
   if (const std::string text = notes(r); !text.empty()) {
     out += fmt::format("\n{}", text);
   }
@@ -149,6 +172,27 @@ Json orNull(const std::optional<std::string>& text) {
 
 } // namespace
 
+namespace {
+
+Json comparisonJson(const std::optional<analysis::PsychometricComparison>& c) {
+  if (!c) {
+    return nullptr;
+  }
+  const auto test = [](double logLik, const analysis::LikelihoodRatioTest& t) {
+    return Json{{"loglik", logLik}, {"chi_squared", t.chiSquare}, {"df", t.df}, {"p", t.p}};
+  };
+  Json threshold = test(c->logLikEqualThreshold, c->equalThreshold);
+  threshold["common_threshold"] = c->commonThreshold;
+  Json slope = test(c->logLikEqualSlope, c->equalSlope);
+  slope["common_sigma"] = c->commonSigma;
+  return Json{{"loglik_separate", c->logLikSeparate},
+              {"equal_threshold", threshold},
+              {"equal_slope", slope},
+              {"identical", test(c->logLikIdentical, c->identical)}};
+}
+
+} // namespace
+
 Json toJson(const FitReport& r) {
   const analysis::PsychometricOptions& o = r.request.options;
   Json fits = Json::array();
@@ -188,7 +232,8 @@ Json toJson(const FitReport& r) {
               {"ci_level", o.ciLevel},
               {"rows", r.source.rows},
               {"excluded_missing", r.excludedMissing},
-              {"fits", fits}};
+              {"fits", fits},
+              {"comparison", comparisonJson(r.comparison)}};
 }
 
 std::string render(const FitReport& report, Format format) {

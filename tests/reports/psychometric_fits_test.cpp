@@ -7,7 +7,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fmt/format.h>
+#include <fstream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -143,4 +145,41 @@ TEST_CASE("a group whose free asymptotes exclude the threshold reports NA and th
   CHECK_THAT(row, Catch::Matches(R"(b .* NA +NA .*)")); // threshold and slope
   CHECK_THAT(text, Catch::Contains("\nb: "));
   CHECK_THAT(text, Catch::Contains("no threshold: the fitted psi spans ("));
+}
+
+TEST_CASE(
+    "fits with --compare test equal thresholds and slopes across the --by groups, as R's glm") {
+  // The Gauss groups of tests/analysis/data/psychometric_comparison_r.txt as count rows; R's
+  // glm (probit, guess and lapse 0): separate log L -252.2611243711535, equal threshold
+  // -267.42129140526475, equal slope -261.26592166344744, identical -275.9614600977979.
+  std::ifstream in(std::string(DEPTHCUE_SOURCE_DIR) +
+                   "/tests/analysis/data/psychometric_comparison_r.txt");
+  REQUIRE(in);
+  std::string csv = "display,level,correct,total\n";
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream fields(line);
+    std::string kind, label, group, level, correct, total;
+    fields >> kind >> label >> group >> level >> correct >> total;
+    if (kind == "group" && label == "gauss") {
+      csv += fmt::format("d{},{},{},{}\n", group, level, correct, total);
+    }
+  }
+  FitRequest r = request("level", "correct", "total", "display");
+  r.options.guess = 0.0;
+  r.compare = true;
+  const FitReport report = reports::fitReport(results::parseCsv(csv, "g.csv"), r, {});
+  REQUIRE(report.comparison);
+  CHECK(report.comparison->logLikSeparate == Approx(-252.2611243711535).epsilon(1e-10));
+  CHECK(report.comparison->logLikEqualThreshold == Approx(-267.42129140526475).epsilon(1e-10));
+  CHECK(report.comparison->logLikEqualSlope == Approx(-261.26592166344744).epsilon(1e-10));
+  CHECK(report.comparison->logLikIdentical == Approx(-275.9614600977979).epsilon(1e-10));
+  const std::string text = reports::render(report, Format::Text);
+  CHECK_THAT(text, Catch::Contains("\nLikelihood-ratio tests across the display groups (guess 0, "
+                                   "lapse 0 fixed):\n"));
+  CHECK_THAT(text, Catch::Contains("\nAPA: equal thresholds: chi^2(2) = 30.32, p < .001\n"));
+  CHECK_THAT(reports::render(report, Format::Json),
+             Catch::Contains("\"comparison\": {\"loglik_separate\": -252.26112437"));
+  r.by.reset();
+  CHECK_THROWS_WITH(reports::fitReport(results::parseCsv(csv, "g.csv"), r, {}),
+                    "--compare tests the --by groups against each other: give --by COLUMN");
 }

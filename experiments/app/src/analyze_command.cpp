@@ -100,6 +100,7 @@ FitRequest parseFitRequest(Args& args) {
   request.correct = *correct;
   request.total = args.option("total");
   request.by = args.option("by");
+  request.compare = args.flag("compare");
   analysis::PsychometricOptions& o = request.options;
   const std::string function = args.option("function").value_or("gauss");
   if (const auto shape = reports::shapeNamed(function)) {
@@ -550,7 +551,8 @@ const Command& analyzeCommand() {
       "                        [--by COLUMN] [--function gauss|logistic|weibull]\n"
       "                        [--total COLUMN] [--guess G|free] [--lapse L|free]\n"
       "                        [--lapse-max L] [--bootstrap N] [--seed S]\n"
-      "                        [--threshold P] [--where COLUMN=VALUE ...] [--format ...]\n"
+      "                        [--threshold P] [--compare] [--where COLUMN=VALUE ...]\n"
+      "                        [--format ...]\n"
       "       depthcue analyze FILE... --t-test one-sample|paired|student|welch --dv COLUMN\n"
       "                        [--factor COLUMN] [--subject COLUMN] [--mu M]\n"
       "                        [--confidence C] [--where COLUMN=VALUE ...] [--format ...]\n"
@@ -584,7 +586,9 @@ const Command& analyzeCommand() {
       "psi(x) = guess + (1 - guess - lapse) F(x) by maximum likelihood to trial rows (level,\n"
       "0/1 correct) or, with --total, to count rows (level, correct trials, trials), one fit\n"
       "per --by group; defaults: gauss, guess 0.5, lapse 0 (free: in [0, --lapse-max], 0.1\n"
-      "unless given), threshold 0.75, no bootstrap, seed 1. A group whose fitted free\n"
+      "unless given), threshold 0.75, no bootstrap, seed 1. --compare adds\n"
+      "likelihood-ratio tests of equal thresholds, equal slopes and identical functions\n"
+      "across the --by groups (fixed guess and lapse). A group whose fitted free\n"
       "asymptotes exclude the threshold proportion reports it as NA. --adaptive replays\n"
       "every adaptive track (staircase, QUEST) from its rows' levels and answers, checks each\n"
       "row's adaptive_state against the replay, and prints each track's threshold and its\n"

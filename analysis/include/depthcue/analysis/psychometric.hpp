@@ -121,6 +121,34 @@ struct PsychometricFit {
 PsychometricFit fitPsychometric(std::span<const LevelCount> data,
                                 const PsychometricOptions& options);
 
+// Likelihood-ratio tests of psychometric functions across conditions (groups of counts),
+// with the guess and lapse rates fixed (as given in the options) for every group:
+//   separate:        each group its own mu and sigma (the sum of the groups' fits);
+//   equal threshold: one threshold T (at options.thresholdProportion) shared, each group its
+//                    own sigma (mu_g follows from T and sigma_g);
+//   equal slope:     one sigma shared (the spread; the Weibull's shape beta), each group its
+//                    own mu;
+//   identical:       one function for all (the fit of the pooled counts).
+// Each constrained model against the separate one: chi-squared on k − 1, k − 1 and 2 (k − 1)
+// df. The constrained maxima are found by nested Brent searches (the shared parameter
+// outside, each group's own parameter inside), from the separate fits.
+struct LikelihoodRatioTest {
+  double chiSquare = 0.0, df = 0.0, p = 1.0;
+};
+
+struct PsychometricComparison {
+  double logLikSeparate = 0.0, logLikEqualThreshold = 0.0, logLikEqualSlope = 0.0,
+         logLikIdentical = 0.0;
+  double commonThreshold = 0.0; // the equal-threshold model's T
+  double commonSigma = 0.0;     // the equal-slope model's sigma (Weibull: beta)
+  LikelihoodRatioTest equalThreshold, equalSlope, identical;
+};
+
+// Throws DomainError for fewer than two groups, a free guess or lapse, or a group whose own
+// fit fails or does not converge ("group 2: ...", 1-based), and fitPsychometric's errors.
+PsychometricComparison comparePsychometric(std::span<const std::vector<LevelCount>> groups,
+                                           const PsychometricOptions& options);
+
 // psi(x) for the given parameters (Weibull: mu = alpha, sigma = beta).
 double psychometricValue(PsychometricShape shape, double x, double mu, double sigma, double guess,
                          double lapse);

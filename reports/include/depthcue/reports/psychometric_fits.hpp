@@ -24,6 +24,9 @@ struct FitRequest {
   std::optional<std::string> total; // with it, `correct` counts the correct trials of a row
   std::optional<std::string> by;
   analysis::PsychometricOptions options;
+  // Likelihood-ratio tests of equal thresholds, equal slopes and identical functions across
+  // the --by groups (analysis::comparePsychometric); needs --by and fixed asymptotes.
+  bool compare = false;
 };
 
 struct GroupFit {
@@ -36,11 +39,13 @@ struct FitReport {
   RowSource source;
   std::size_t excludedMissing = 0; // rows with an empty or NA level, correct, total or group
   std::vector<GroupFit> fits;      // in order of first appearance
+  std::optional<analysis::PsychometricComparison> comparison;
 };
 
 // Fits every group of the selected rows. Throws InputError for unknown columns, no rows, a
 // cell that is not a 0/1 answer or a whole count (located in its file and line) or a group
-// left without trials; DomainError "group 'a': ..." when a group's data admit no fit.
+// left without trials, or --compare without --by; DomainError "group 'a': ..." when a
+// group's data admit no fit (with --compare: no converged fit).
 FitReport fitReport(const results::Table& table, const FitRequest& request,
                     const std::vector<results::RowFilter>& filters);
 
