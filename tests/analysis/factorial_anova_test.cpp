@@ -6,6 +6,7 @@
 #include "depthcue/analysis/rm_anova.hpp"
 #include "depthcue/core/error.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -270,4 +271,88 @@ TEST_CASE("factorial ANOVA refuses designs it cannot test, naming why") {
       DomainError,
       Catch::Message("factorial ANOVA: unit 2 has a value that is not finite "
                      "(nan)"));
+}
+
+namespace {
+
+// factorial_means_r.txt: "mean" and "pair" lines of emmeans on the same datasets.
+struct EmmReference {
+  std::vector<std::vector<double>> means; // per level: emmean SE df lower upper
+  std::map<std::string, std::vector<std::vector<double>>> pairs; // adjust -> estimate SE df t p
+};
+
+std::map<std::string, EmmReference> emmReferences() {
+  std::map<std::string, EmmReference> out;
+  std::ifstream in(std::filesystem::path(DEPTHCUE_SOURCE_DIR) /
+                   "tests/analysis/data/factorial_means_r.txt");
+  REQUIRE(in);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream fields(line);
+    std::string kind, label, factor, name;
+    fields >> kind >> label >> factor;
+    std::vector<double> numbers;
+    std::string adjust;
+    if (kind == "pair") {
+      fields >> adjust;
+    }
+    fields >> name;
+    for (double v = 0.0; fields >> v;) {
+      numbers.push_back(v);
+    }
+    EmmReference& ref = out[label + " " + factor];
+    if (kind == "mean") {
+      ref.means.push_back(numbers);
+    } else {
+      ref.pairs[adjust].push_back(numbers);
+    }
+  }
+  return out;
+}
+
+void checkMeans(const Dataset& set, const std::string& label, const std::string& factor,
+                const EmmReference& ref) {
+  const auto& names = set.design.withinNames;
+  const bool within = std::find(names.begin(), names.end(), factor) != names.end();
+  const auto& pool = within ? names : set.design.betweenNames;
+  const auto index =
+      static_cast<std::size_t>(std::find(pool.begin(), pool.end(), factor) - pool.begin());
+  const std::map<std::string, EmmAdjust> adjusts = {{"tukey", EmmAdjust::Tukey},
+                                                    {"holm", EmmAdjust::Holm},
+                                                    {"bonferroni", EmmAdjust::Bonferroni},
+                                                    {"BH", EmmAdjust::BenjaminiHochberg},
+                                                    {"none", EmmAdjust::None}};
+  for (const auto& [adjust, pairs] : ref.pairs) {
+    const FactorialMeans m =
+        factorialMeans(set.design, set.data, within, index, adjusts.at(adjust));
+    INFO(label << " " << factor << " " << adjust);
+    REQUIRE(m.levels.size() == ref.means.size());
+    for (std::size_t i = 0; i < m.levels.size(); ++i) {
+      CHECK(m.levels[i].mean == Approx(ref.means[i][0]).epsilon(1e-13));
+      CHECK(m.levels[i].se == Approx(ref.means[i][1]).epsilon(1e-12));
+      CHECK(m.levels[i].df == ref.means[i][2]);
+      CHECK(m.levels[i].ciLow == Approx(ref.means[i][3]).epsilon(1e-12));
+      CHECK(m.levels[i].ciHigh == Approx(ref.means[i][4]).epsilon(1e-12));
+    }
+    REQUIRE(m.pairs.size() == pairs.size());
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      CHECK(m.pairs[i].estimate == Approx(pairs[i][0]).epsilon(1e-12));
+      CHECK(m.pairs[i].se == Approx(pairs[i][1]).epsilon(1e-12));
+      CHECK(m.pairs[i].t == Approx(pairs[i][3]).epsilon(1e-12));
+      // R's ptukey loses digits in the tail (6e-5 relative at p = 1.4e-5 here; ours holds
+      // 1e-12 against 20-digit quadrature, studentized_range_test.cpp); its t tails and
+      // p.adjust keep all of theirs.
+      CHECK(m.pairs[i].pAdjusted == Approx(pairs[i][4]).epsilon(adjust == "tukey" ? 1e-4 : 1e-12));
+    }
+  }
+}
+
+} // namespace
+
+TEST_CASE("estimated marginal means and pairwise comparisons equal emmeans on afex's model") {
+  const auto sets = datasets();
+  const auto refs = emmReferences();
+  for (const char* factor : {"phase", "hour", "treatment", "gender"}) {
+    checkMeans(sets.at("obk"), "obk", factor, refs.at(std::string("obk ") + factor));
+  }
+  checkMeans(sets.at("moore"), "moore", "fcategory", refs.at("moore fcategory"));
 }

@@ -91,6 +91,40 @@ struct FactorialAnova {
 FactorialAnova factorialAnova(const FactorialDesign& design, const FactorialData& data,
                               SumOfSquaresType type);
 
+// The estimated marginal means of one factor's levels after the factorial ANOVA, and every
+// pair of them compared, as emmeans computes them on afex's multivariate model: each level's
+// mean averages the between cells with equal weights (and, for a within factor, the other
+// within cells), its SE from the residual covariance S = E / df_res of the cell values,
+//   var = (L'SL / C²) Σ_c 1 / n_c   (C between cells averaged, n_c units each),
+// t on df_res. Pairs (i, j), i < j in level order, estimate mean_i − mean_j (emmeans'
+// "i - j"); Tukey's p is the studentized range's for the factor's k levels on df_res, the
+// others as adjustP.
+enum class EmmAdjust { Tukey, Holm, Bonferroni, BenjaminiHochberg, None };
+
+struct EmmPair {
+  std::size_t first = 0, second = 0;
+  double estimate = 0.0, se = 0.0, df = 0.0, t = 0.0;
+  double p = 1.0;         // unadjusted two-sided
+  double pAdjusted = 1.0; // by the family's method
+};
+
+struct FactorialMeans {
+  bool within = false;
+  std::size_t factor = 0;
+  EmmAdjust adjust = EmmAdjust::Tukey;
+  double confidence = 0.95;
+  struct Level {
+    double mean = 0.0, se = 0.0, df = 0.0, ciLow = 0.0, ciHigh = 0.0;
+  };
+  std::vector<Level> levels;
+  std::vector<EmmPair> pairs;
+};
+
+// Throws as factorialAnova, and DomainError for a factor index out of range or a confidence
+// outside (0, 1).
+FactorialMeans factorialMeans(const FactorialDesign& design, const FactorialData& data, bool within,
+                              std::size_t factor, EmmAdjust adjust, double confidence = 0.95);
+
 // "display:method": the term's factor names joined, between factors first.
 std::string effectName(const FactorialEffect& effect, const FactorialDesign& design);
 
