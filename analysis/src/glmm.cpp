@@ -416,6 +416,53 @@ std::optional<Matrix> inverse(const Matrix& a) {
   return out;
 }
 
+// The fixed-effects columns must be linearly independent: Gram–Schmidt (modified, twice) on
+// the cells' rows, a column whose remainder is below 1e-9 of its length being a combination
+// of the columns before it (an empty interaction cell, or two factors that never vary apart).
+void checkRank(const std::vector<GlmmCell>& cells, const GlmmOptions& options) {
+  const std::size_t p = cells.front().x.size();
+  std::vector<std::vector<double>> basis;
+  for (std::size_t j = 0; j < p; ++j) {
+    std::vector<double> col(cells.size());
+    double norm = 0.0;
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      col[c] = cells[c].x[j];
+      norm += col[c] * col[c];
+    }
+    norm = std::sqrt(norm);
+    for (int pass = 0; pass < 2; ++pass) {
+      for (const auto& q : basis) {
+        double dot = 0.0;
+        for (std::size_t c = 0; c < cells.size(); ++c) {
+          dot += q[c] * col[c];
+        }
+        for (std::size_t c = 0; c < cells.size(); ++c) {
+          col[c] -= dot * q[c];
+        }
+      }
+    }
+    double rest = 0.0;
+    for (const double v : col) {
+      rest += v * v;
+    }
+    rest = std::sqrt(rest);
+    if (!(rest > 1e-9 * norm)) {
+      const std::string name = j < options.columnNames.size()
+                                   ? fmt::format("'{}'", options.columnNames[j])
+                                   : fmt::format("{}", j + 1);
+      throw DomainError(fmt::format("{}: fixed-effects column {} is a combination of the "
+                                    "columns before it (an empty cell of an interaction, or "
+                                    "factors that never vary apart): the model cannot tell "
+                                    "them apart",
+                                    kModel, name));
+    }
+    for (double& v : col) {
+      v /= rest;
+    }
+    basis.push_back(std::move(col));
+  }
+}
+
 void validate(const std::vector<GlmmCell>& cells, std::size_t subjects,
               const GlmmOptions& options) {
   if (cells.empty()) {
@@ -431,8 +478,8 @@ void validate(const std::vector<GlmmCell>& cells, std::size_t subjects,
       throw DomainError(
           fmt::format("{}: fixed-effects rows of {} and {} columns", kModel, p, cell.x.size()));
     }
-    if (options.randomSlopes && !cell.z.empty() &&
-        (cell.z.size() != cells.front().z.size() || cell.z.front() != 1.0)) {
+    if (options.randomSlopes &&
+        (cell.z.size() != cells.front().z.size() || (!cell.z.empty() && cell.z.front() != 1.0))) {
       throw DomainError(fmt::format("{}: random-effects rows of {} and {} columns, or without "
                                     "the intercept's 1",
                                     kModel, cells.front().z.size(), cell.z.size()));
@@ -541,6 +588,7 @@ GlmmFit fitGlmm(const std::vector<GlmmCell>& cells, std::size_t subjects,
       start[t] = r == c ? 1.0 : 0.0;
     }
   }
+  checkRank(cells, options);
   const std::vector<double> beta0 = glmStart(cells, model.p, options.link);
   std::copy(beta0.begin(), beta0.end(), start.begin() + static_cast<std::ptrdiff_t>(nTheta));
 
@@ -638,8 +686,9 @@ GlmmFit fitGlmm(const std::vector<GlmmCell>& cells, std::size_t subjects,
   for (std::size_t i = 0; i < n; ++i) {
     gradientSize = std::max(gradientSize, std::abs(at.gradient[i]));
   }
-  fit.converged =
-      gradientSize < 1e-3 && (coarse.converged || polished.smallStep || polished.lastStep < 1e-8);
+  // The deviance's rounding noise grows with it (huge counts), and so does this bound.
+  fit.converged = gradientSize < 1e-3 + 1e-9 * std::abs(fit.deviance) &&
+                  (coarse.converged || polished.smallStep || polished.lastStep < 1e-8);
   Matrix half(n, std::vector<double>(n));
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < n; ++j) {
@@ -647,11 +696,15 @@ GlmmFit fitGlmm(const std::vector<GlmmCell>& cells, std::size_t subjects,
     }
   }
   std::optional<Matrix> vcov;
+  std::size_t offset = nTheta;
   if (!fit.singular) {
     vcov = inverse(half);
-  }
-  std::size_t offset = nTheta;
-  if (!vcov) {
+    if (!vcov) {
+      // Not a variance at 0: the optimum is not a proper maximum (or not found).
+      fit.hessianPositiveDefinite = false;
+      fit.converged = false;
+    }
+  } else {
     // A variance at 0: θ is on its boundary, where the Hessian in θ says nothing; β alone.
     Matrix betaBlock(model.p, std::vector<double>(model.p));
     for (std::size_t i = 0; i < model.p; ++i) {
@@ -661,7 +714,7 @@ GlmmFit fitGlmm(const std::vector<GlmmCell>& cells, std::size_t subjects,
     }
     vcov = inverse(betaBlock);
     offset = 0;
-    fit.singular = true;
+    fit.hessianPositiveDefinite = vcov.has_value();
   }
   for (std::size_t j = 0; j < model.p; ++j) {
     const double se = vcov ? std::sqrt((*vcov)[offset + j][offset + j])
@@ -669,6 +722,9 @@ GlmmFit fitGlmm(const std::vector<GlmmCell>& cells, std::size_t subjects,
     fit.se.push_back(se);
     fit.z.push_back(fit.beta[j] / se);
     fit.p.push_back(std::erfc(std::abs(fit.beta[j] / se) / std::numbers::sqrt2));
+  }
+  for (std::size_t j = 0; j < model.p; ++j) {
+    fit.separation = fit.separation || std::abs(fit.beta[j]) > 10.0;
   }
   return fit;
 }

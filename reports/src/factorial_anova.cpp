@@ -105,6 +105,9 @@ FactorialReport factorialReport(const results::Table& table, const FactorialRequ
                                 const std::vector<results::RowFilter>& filters) {
   FactorialReport report;
   report.request = request;
+  if (!request.within.empty() && !request.subject) {
+    throw InputError("--within needs --subject COLUMN (whose rows are one subject's)");
+  }
   const std::size_t dvColumn = table.columnIndex(request.dv);
   std::set<std::string> named;
   const auto factorColumns = [&](const std::vector<std::string>& names, const char* option) {

@@ -6,6 +6,7 @@
 #include "depthcue/results/csv_field.hpp"
 #include "level_cells.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -264,11 +265,16 @@ GlmmReport glmmReport(const results::Table& table, const GlmmRequest& request,
     return out;
   };
   const std::size_t subjects = subjectIndex.size();
+  analysis::GlmmOptions fullOptions = request.options;
+  fullOptions.columnNames = report.columns;
   std::map<std::vector<bool>, GlmmFit> fits;
   const auto fitOf = [&](const std::vector<bool>& keep) -> const GlmmFit& {
     auto it = fits.find(keep);
     if (it == fits.end()) {
-      it = fits.emplace(keep, analysis::fitGlmm(withTerms(keep), subjects, request.options)).first;
+      const bool full = std::all_of(keep.begin(), keep.end(), [](bool k) { return k; });
+      it = fits.emplace(keep, analysis::fitGlmm(withTerms(keep), subjects,
+                                                full ? fullOptions : request.options))
+               .first;
     }
     return it->second;
   };
@@ -282,9 +288,14 @@ GlmmReport glmmReport(const results::Table& table, const GlmmRequest& request,
     }
     std::vector<bool> with = without;
     with[t] = true;
-    const double chi =
-        std::max(0.0, 2.0 * (fitOf(with).logLikelihood - fitOf(without).logLikelihood));
+    const GlmmFit& larger = fitOf(with);
+    const GlmmFit& smaller = fitOf(without);
+    const double twiceDifference = 2.0 * (larger.logLikelihood - smaller.logLikelihood);
+    const double chi = std::max(0.0, twiceDifference);
     GlmmTermTest test;
+    // A smaller model that fits better than the larger one is an optimiser's failure, not a
+    // chi-squared of 0: say so rather than clamp in silence.
+    test.trustworthy = larger.converged && smaller.converged && twiceDifference > -1e-6;
     test.term = termName(terms[t], request.fixed);
     test.df = static_cast<double>(columns[t].names.size());
     test.chiSquare = chi;
@@ -313,6 +324,7 @@ Json toJson(const GlmmReport& r) {
              {"df", t.df},
              {"chi_squared", t.chiSquare},
              {"p", t.p},
+             {"trustworthy", t.trustworthy},
              {"apa", fmt::format("chi^2({}) = {:.2f}, {}", human(t.df), t.chiSquare, apaP(t.p))}});
   }
   std::vector<std::string> randomNames = {"(Intercept)"};
@@ -346,6 +358,8 @@ Json toJson(const GlmmReport& r) {
               {"parameters", f.parameters},
               {"converged", f.converged},
               {"singular", f.singular},
+              {"hessian_positive_definite", f.hessianPositiveDefinite},
+              {"separation", f.separation},
               {"random_effects",
                Json{{"terms", randomNames}, {"covariance", f.covariance}, {"theta", f.theta}}},
               {"fixed_effects", fixed},
@@ -403,6 +417,14 @@ std::string render(const GlmmReport& r, Format format) {
     out += line("singular fit: a random-effect variance is at 0, so the SEs are conditional "
                 "on the variance parameters");
   }
+  if (!f.hessianPositiveDefinite) {
+    out += line("the Hessian at the optimum is not positive definite: no standard errors");
+  }
+  if (f.separation) {
+    out += line("a coefficient lies beyond +-10 on the link scale: a condition at floor or "
+                "ceiling (quasi-separation); its SE and Wald z mean little, the "
+                "likelihood-ratio test holds");
+  }
   out += '\n';
   out += line(fmt::format("Random effects ({}):", r.request.subject));
   const std::vector<std::string> randomNames =
@@ -439,9 +461,15 @@ std::string render(const GlmmReport& r, Format format) {
     out += line("Likelihood-ratio tests (each term after the terms that do not contain it):");
     Rows tests = {{"term", "Df", "Chisq", "Pr(>Chisq)"}};
     for (const GlmmTermTest& t : r.tests) {
-      tests.push_back({t.term, human(t.df), human(t.chiSquare), humanP(t.p)});
+      tests.push_back(
+          {t.term + (t.trustworthy ? "" : " *"), human(t.df), human(t.chiSquare), humanP(t.p)});
     }
     out += table(tests);
+    if (std::any_of(r.tests.begin(), r.tests.end(),
+                    [](const GlmmTermTest& t) { return !t.trustworthy; })) {
+      out += line("* a fit of this test did not converge, or the smaller model fit better: "
+                  "the chi-squared is not to be trusted");
+    }
     out += '\n';
     out += line("APA:");
     for (const GlmmTermTest& t : r.tests) {

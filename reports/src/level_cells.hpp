@@ -36,8 +36,9 @@ SubjectCells subjectCells(const results::Table& table, const std::vector<results
                           const std::string& subject, const std::string& test,
                           std::size_t& missing);
 
-// The levels in R's factor order: numeric when every level is a finite number (the reader's
-// own parseNumber, so "nan" and "inf" stay text), else by bytes.
+// The levels in table order: numeric when every level is a finite number (the reader's own
+// parseNumber, so "nan" and "inf" stay text), else by bytes (R's factor order in the C locale;
+// under a language locale R collates, so "Mono" and "lf" can swap).
 std::vector<std::string> orderedLevels(const std::set<std::string>& distinct);
 
 } // namespace depthcue::reports::detail

@@ -152,9 +152,9 @@ TEST_CASE("a random-intercept logit GLMM equals glmer, Laplace and adaptive quad
   const auto& cells = f.cells.at("three");
   const std::size_t n = subjectsOf(cells);
   REQUIRE(n == 24);
-  compare(cells, {GlmmLink::Logit, false, 1}, f.fits.at("three_logit_laplace"));
-  compare(cells, {GlmmLink::Logit, false, 10}, f.fits.at("three_logit_agq10"));
-  const GlmmFit agq = fitGlmm(cells, n, {GlmmLink::Logit, false, 10});
+  compare(cells, {GlmmLink::Logit, false, 1, {}}, f.fits.at("three_logit_laplace"));
+  compare(cells, {GlmmLink::Logit, false, 10, {}}, f.fits.at("three_logit_agq10"));
+  const GlmmFit agq = fitGlmm(cells, n, {GlmmLink::Logit, false, 10, {}});
   CHECK(agq.trials == 24 * 3 * 40);
   CHECK(agq.parameters == 4);
   CHECK(agq.aic == Approx(agq.deviance + 8.0));
@@ -163,22 +163,22 @@ TEST_CASE("a random-intercept logit GLMM equals glmer, Laplace and adaptive quad
   for (GlmmCell& c : null) {
     c.x.resize(1);
   }
-  const GlmmFit nullFit = fitGlmm(null, n, {GlmmLink::Logit, false, 10});
+  const GlmmFit nullFit = fitGlmm(null, n, {GlmmLink::Logit, false, 10, {}});
   CHECK(nullFit.logLikelihood == Approx(f.fits.at("three_logit_agq10_null").logLik).epsilon(1e-9));
 }
 
 TEST_CASE("a random-intercept probit GLMM equals glmer") {
   const Fixture f = fixture();
   const auto& cells = f.cells.at("three");
-  compare(cells, {GlmmLink::Probit, false, 1}, f.fits.at("three_probit_laplace"));
-  compare(cells, {GlmmLink::Probit, false, 7}, f.fits.at("three_probit_agq7"));
+  compare(cells, {GlmmLink::Probit, false, 1, {}}, f.fits.at("three_probit_laplace"));
+  compare(cells, {GlmmLink::Probit, false, 7, {}}, f.fits.at("three_probit_agq7"));
 }
 
 TEST_CASE("a random-slope GLMM equals glmer's (1 + cond | subject)") {
   const Fixture f = fixture();
   const auto& cells = f.cells.at("slope");
-  compare(cells, {GlmmLink::Logit, true, 1}, f.fits.at("slope_logit_laplace"));
-  const GlmmFit fit = fitGlmm(cells, subjectsOf(cells), {GlmmLink::Logit, true, 1});
+  compare(cells, {GlmmLink::Logit, true, 1, {}}, f.fits.at("slope_logit_laplace"));
+  const GlmmFit fit = fitGlmm(cells, subjectsOf(cells), {GlmmLink::Logit, true, 1, {}});
   REQUIRE(fit.covariance.size() == 2);
   CHECK_FALSE(fit.singular);
 }
@@ -186,7 +186,7 @@ TEST_CASE("a random-slope GLMM equals glmer's (1 + cond | subject)") {
 TEST_CASE("a GLMM on few trials per subject equals glmer") {
   const Fixture f = fixture();
   const auto& cells = f.cells.at("small");
-  compare(cells, {GlmmLink::Logit, false, 5}, f.fits.at("small_logit_agq5"));
+  compare(cells, {GlmmLink::Logit, false, 5, {}}, f.fits.at("small_logit_agq5"));
 }
 
 TEST_CASE("the GLMM refuses what it cannot fit, naming why") {
@@ -197,16 +197,43 @@ TEST_CASE("the GLMM refuses what it cannot fit, naming why") {
   CHECK_THROWS_MATCHES(fitGlmm(bad, 2, {}), DomainError,
                        Catch::Message("binomial GLMM: a cell has 6 successes in 5 trials"));
   const std::vector<GlmmCell> fine = {{0, {1.0, 0.0}, 3, 5, {}}, {1, {1.0, 1.0}, 2, 5, {}}};
-  CHECK_THROWS_MATCHES(fitGlmm(fine, 2, {GlmmLink::Logit, true, 3}), DomainError,
+  CHECK_THROWS_MATCHES(fitGlmm(fine, 2, {GlmmLink::Logit, true, 3, {}}), DomainError,
                        Catch::Message("binomial GLMM: adaptive quadrature with more than one "
                                       "point needs a single random effect (random slopes take "
                                       "the Laplace approximation, as lme4)"));
-  CHECK_THROWS_MATCHES(fitGlmm(fine, 2, {GlmmLink::Logit, false, 26}), DomainError,
+  CHECK_THROWS_MATCHES(fitGlmm(fine, 2, {GlmmLink::Logit, false, 26, {}}), DomainError,
                        Catch::Message("binomial GLMM: 26 quadrature points; expected 1 (Laplace) "
                                       "to 25"));
   const std::vector<GlmmCell> collinear = {{0, {1.0, 1.0}, 3, 5, {}}, {1, {1.0, 1.0}, 2, 5, {}}};
   CHECK_THROWS_MATCHES(fitGlmm(collinear, 2, {}), DomainError,
-                       Catch::Message("binomial GLMM: the fixed-effects design is rank-deficient "
-                                      "(a column is a combination of the others, or no trial "
-                                      "has it)"));
+                       Catch::Message("binomial GLMM: fixed-effects column 2 is a combination "
+                                      "of the columns before it (an empty cell of an "
+                                      "interaction, or factors that never vary apart): the model "
+                                      "cannot tell them apart"));
+  // Two columns that carry the same information (one display per display kind).
+  const std::vector<GlmmCell> aliased = {{0, {1.0, 1.0, 1.0}, 3, 5, {}},
+                                         {0, {1.0, 0.0, 0.0}, 2, 5, {}},
+                                         {1, {1.0, 1.0, 1.0}, 4, 5, {}},
+                                         {1, {1.0, 0.0, 0.0}, 1, 5, {}}};
+  GlmmOptions named;
+  named.columnNames = {"(Intercept)", "displayhv96", "display_kindlight-field"};
+  CHECK_THROWS_MATCHES(fitGlmm(aliased, 2, named), DomainError,
+                       Catch::Message("binomial GLMM: fixed-effects column "
+                                      "'display_kindlight-field' is a combination of the columns "
+                                      "before it (an empty cell of an interaction, or factors "
+                                      "that never vary apart): the model cannot tell them apart"));
+}
+
+TEST_CASE("a condition at ceiling is flagged as quasi-separation, not hidden") {
+  // Condition 2 is answered correctly by every subject on every trial: its coefficient runs
+  // off towards +infinity, and the fit says so.
+  std::vector<GlmmCell> cells;
+  const double correct[4] = {6, 9, 7, 5};
+  for (std::size_t s = 0; s < 4; ++s) {
+    cells.push_back({s, {1.0, 0.0}, correct[s], 12, {}});
+    cells.push_back({s, {1.0, 1.0}, 12, 12, {}});
+  }
+  const GlmmFit fit = fitGlmm(cells, 4, {GlmmLink::Logit, false, 5, {}});
+  CHECK(fit.separation);
+  CHECK(fit.beta[1] > 10.0);
 }

@@ -752,3 +752,11 @@ TEST_CASE("bench analyze runs the within-subject model cases on a small file") {
   CHECK(bad.exitCode == 2);
   CHECK(bad.err == "depthcue bench: --case anova2: expected oneway, rm-anova or glmm\n");
 }
+
+TEST_CASE("analyze --ss-type with one --within factor takes the factorial report") {
+  const auto r = runDepthcue({"analyze", exampleFile, "--dv", "percent_correct", "--within",
+                              "method", "--subject", "subject", "--ss-type", "2"});
+  REQUIRE(r.exitCode == 0);
+  CHECK_THAT(r.out, Catch::StartsWith("Repeated-measures ANOVA (Type II sums of squares): "
+                                      "percent_correct ~ method (2 levels, within)\n"));
+}

@@ -332,7 +332,8 @@ int runRankTest(Args& args, Streams& io, reports::Format format,
 int runFactorial(Args& args, Streams& io, reports::Format format,
                  const std::vector<results::RowFilter>& filters,
                  const std::optional<std::string>& between,
-                 const std::optional<std::string>& within) {
+                 const std::optional<std::string>& within,
+                 const std::optional<std::string>& ssType) {
   reports::FactorialRequest request;
   if (between) {
     request.between = parseByList(args, *between, "--between");
@@ -342,7 +343,7 @@ int runFactorial(Args& args, Streams& io, reports::Format format,
   }
   const auto dv = args.option("dv");
   request.subject = args.option("subject");
-  const std::string type = args.option("ss-type").value_or("3");
+  const std::string type = ssType.value_or("3");
   if (type == "2" || type == "II") {
     request.type = analysis::SumOfSquaresType::II;
   } else if (type != "3" && type != "III") {
@@ -479,8 +480,9 @@ int runAnalyze(Args& args, Streams& io) {
   }
   const auto between = args.option("between");
   const auto withinList = args.option("within");
-  if (between || (withinList && withinList->find(',') != std::string::npos)) {
-    return runFactorial(args, io, format, filters, between, withinList);
+  const auto ssType = args.option("ss-type");
+  if (between || ssType || (withinList && withinList->find(',') != std::string::npos)) {
+    return runFactorial(args, io, format, filters, between, withinList, ssType);
   }
   if (const auto within = withinList) {
     reports::RmAnovaRequest request;
@@ -574,7 +576,8 @@ const Command& analyzeCommand() {
       "with Mauchly's test, the Greenhouse-Geisser and Huynh-Feldt corrections and\n"
       "generalized eta^2. --between (any number of factors, with or without --within) and\n"
       "two or more --within factors run the factorial, mixed or repeated-measures ANOVA with\n"
-      "every interaction, Type III (default) or II sums of squares as car::Anova and afex:\n"
+      "every interaction, Type III (default) or II sums of squares as car::Anova and afex\n"
+      "(Mauchly's p by Anderson's series, which car and afex shorten from 3 contrasts on):\n"
       "each subject's rows averaged per within cell, sphericity per within term, partial and\n"
       "generalized eta^2 (partial omega^2 without within factors). --glmm fits the binomial\n"
       "GLMM of 0/1 --correct trials (or --total counts) on the --fixed factors (every\n"

@@ -43,8 +43,9 @@ struct GlmmCell {
 
 struct GlmmOptions {
   GlmmLink link = GlmmLink::Logit;
-  bool randomSlopes = false; // z = x instead of z = (1)
-  int quadraturePoints = 1;  // 1: Laplace; up to 25 for a random intercept
+  bool randomSlopes = false;            // z = x instead of z = (1)
+  int quadraturePoints = 1;             // 1: Laplace; up to 25 for a random intercept
+  std::vector<std::string> columnNames; // the fixed columns' names, for messages (optional)
 };
 
 struct GlmmFit {
@@ -58,13 +59,20 @@ struct GlmmFit {
   double trials = 0.0;
   bool converged = false;
   bool singular = false; // a random-effect variance at 0 (or Σ singular): SEs over β alone
+  // False where the Hessian at the optimum is not positive definite: the SEs are then NaN and
+  // converged is false.
+  bool hessianPositiveDefinite = true;
+  // A coefficient beyond ±10 on the link scale: a condition at floor or ceiling drives it
+  // towards infinity (quasi-separation), where its SE and Wald test mean little.
+  bool separation = false;
   int evaluations = 0;
 };
 
 // Throws DomainError for no cells, rows of different length or without the intercept's
 // leading 1, successes outside [0, trials], a subject index past the count, fewer than two
 // subjects, quadrature points outside 1..25 or above 1 with random slopes, or a fixed-effects
-// design that is rank-deficient (a column no trial distinguishes).
+// design that is rank-deficient (a column that is a combination of the ones before it,
+// named from options.columnNames where given).
 GlmmFit fitGlmm(const std::vector<GlmmCell>& cells, std::size_t subjects,
                 const GlmmOptions& options);
 

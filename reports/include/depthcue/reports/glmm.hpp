@@ -2,8 +2,9 @@
 
 // `depthcue analyze FILE... --glmm --correct COLUMN --fixed A[,B...] --subject COLUMN`: the
 // trial-level binomial GLMM (analysis/glmm.hpp) of 0/1 answers on factors, every
-// interaction (R's a * b), treatment-coded against each factor's first level in R's order
-// (numeric when every level is a number, else by bytes), with a random intercept per subject
+// interaction (R's a * b), treatment-coded against each factor's first level: numeric order
+// when every level is a number, else byte order (R's in the C locale; R's default locale
+// collation can differ, e.g. for "Mono" and "lf"), with a random intercept per subject
 // or random slopes on every fixed column; Wald z tests per coefficient and likelihood-ratio
 // tests per term (each term after the terms that do not contain it, Type II style).
 
@@ -31,6 +32,7 @@ struct GlmmRequest {
 struct GlmmTermTest {
   std::string term; // "display", "display:method"
   double df = 0.0, chiSquare = 0.0, p = 1.0;
+  bool trustworthy = true; // both fits converged and the larger one fits no worse
 };
 
 struct GlmmReport {
