@@ -95,6 +95,27 @@ bool sphericityApplies(const FactorialEffect& e) {
   return e.ggEpsilon.has_value();
 }
 
+std::string_view adjustName(analysis::EmmAdjust a) {
+  switch (a) {
+  case analysis::EmmAdjust::Holm:
+    return "holm";
+  case analysis::EmmAdjust::Bonferroni:
+    return "bonferroni";
+  case analysis::EmmAdjust::BenjaminiHochberg:
+    return "bh";
+  case analysis::EmmAdjust::None:
+    return "none";
+  case analysis::EmmAdjust::Tukey:
+    break;
+  }
+  return "tukey";
+}
+
+const std::vector<std::string>& meansLevels(const FactorialReport& r) {
+  const analysis::FactorialMeans& m = *r.means;
+  return m.within ? r.withinLevels[m.factor] : r.betweenLevels[m.factor];
+}
+
 std::string dfText(double df) {
   return df == std::round(df) ? human(df) : fmt::format("{:.2f}", df);
 }
@@ -261,7 +282,42 @@ FactorialReport factorialReport(const results::Table& table, const FactorialRequ
     report.withinLevels.push_back(f.levels);
   }
   report.anova = analysis::factorialAnova(report.design, data, request.type);
+  if (request.emmeans) {
+    const auto at = [&](const std::vector<std::string>& names) {
+      return static_cast<std::size_t>(std::find(names.begin(), names.end(), *request.emmeans) -
+                                      names.begin());
+    };
+    const std::size_t b = at(request.between), w = at(request.within);
+    if (b == request.between.size() && w == request.within.size()) {
+      throw InputError(fmt::format("--emmeans {}: not a --between or --within factor of the "
+                                   "design",
+                                   quotedText(*request.emmeans)));
+    }
+    const bool isWithin = w < request.within.size();
+    report.means =
+        analysis::factorialMeans(report.design, data, isWithin, isWithin ? w : b, request.adjust);
+  }
   return report;
+}
+
+std::optional<analysis::EmmAdjust> emmAdjustNamed(std::string_view name) {
+  using analysis::EmmAdjust;
+  if (name == "tukey") {
+    return EmmAdjust::Tukey;
+  }
+  if (name == "holm") {
+    return EmmAdjust::Holm;
+  }
+  if (name == "bonferroni") {
+    return EmmAdjust::Bonferroni;
+  }
+  if (name == "bh") {
+    return EmmAdjust::BenjaminiHochberg;
+  }
+  if (name == "none") {
+    return EmmAdjust::None;
+  }
+  return std::nullopt;
 }
 
 std::string apaLine(const FactorialEffect& e) {
@@ -281,6 +337,44 @@ std::string apaLine(const FactorialEffect& e) {
   }
   return line;
 }
+
+namespace {
+
+Json meansJson(const FactorialReport& r) {
+  if (!r.means) {
+    return nullptr;
+  }
+  const analysis::FactorialMeans& m = *r.means;
+  const std::vector<std::string>& names = meansLevels(r);
+  Json levels = Json::array();
+  for (std::size_t i = 0; i < m.levels.size(); ++i) {
+    const auto& l = m.levels[i];
+    levels.push_back(Json{{"level", names[i]},
+                          {"emmean", l.mean},
+                          {"se", l.se},
+                          {"df", l.df},
+                          {"ci_low", l.ciLow},
+                          {"ci_high", l.ciHigh}});
+  }
+  Json pairs = Json::array();
+  for (const analysis::EmmPair& p : m.pairs) {
+    pairs.push_back(Json{{"contrast", names[p.first] + " - " + names[p.second]},
+                         {"estimate", p.estimate},
+                         {"se", p.se},
+                         {"df", p.df},
+                         {"t", p.t},
+                         {"p", p.p},
+                         {"p_adjusted", p.pAdjusted}});
+  }
+  return Json{{"factor", *r.request.emmeans},
+              {"within", m.within},
+              {"adjust", std::string(adjustName(m.adjust))},
+              {"confidence", m.confidence},
+              {"levels", levels},
+              {"pairs", pairs}};
+}
+
+} // namespace
 
 Json toJson(const FactorialReport& r) {
   Json levels = Json::object();
@@ -338,7 +432,8 @@ Json toJson(const FactorialReport& r) {
               {"units", r.anova.units},
               {"units_per_between_cell", r.unitsPerBetweenCell},
               {"residual_df", r.anova.residualDf},
-              {"effects", effects}};
+              {"effects", effects},
+              {"emmeans", meansJson(r)}};
 }
 
 std::string render(const FactorialReport& r, Format format) {
@@ -458,6 +553,31 @@ std::string render(const FactorialReport& r, Format format) {
     if (!e.partialEta2Interval) {
       out += line("  (no partial eta^2 interval: F is beyond the noncentral F's reach)");
     }
+  }
+  if (r.means) {
+    const analysis::FactorialMeans& m = *r.means;
+    const std::vector<std::string>& names = meansLevels(r);
+    out += '\n';
+    out += line(fmt::format("Estimated marginal means of {} (between cells weighted equally; SE "
+                            "from the residual covariance, as emmeans on the multivariate "
+                            "model):",
+                            *r.request.emmeans));
+    Rows means = {{*r.request.emmeans, "emmean", "SE", "df", "95% CI low", "95% CI high"}};
+    for (std::size_t i = 0; i < m.levels.size(); ++i) {
+      const auto& l = m.levels[i];
+      means.push_back(
+          {names[i], human(l.mean), human(l.se), human(l.df), human(l.ciLow), human(l.ciHigh)});
+    }
+    out += table(means);
+    out += '\n';
+    out += line(fmt::format("Pairwise comparisons (first - second; p adjusted: {}):",
+                            adjustName(m.adjust)));
+    Rows pairs = {{"contrast", "estimate", "SE", "df", "t ratio", "p", "p adjusted"}};
+    for (const analysis::EmmPair& p : m.pairs) {
+      pairs.push_back({names[p.first] + " - " + names[p.second], human(p.estimate), human(p.se),
+                       human(p.df), human(p.t), humanP(p.p), humanP(p.pAdjusted)});
+    }
+    out += table(pairs);
   }
   out += '\n';
   out += line(excludedLine(r.excludedMissing));

@@ -760,3 +760,22 @@ TEST_CASE("analyze --ss-type with one --within factor takes the factorial report
   CHECK_THAT(r.out, Catch::StartsWith("Repeated-measures ANOVA (Type II sums of squares): "
                                       "percent_correct ~ method (2 levels, within)\n"));
 }
+
+TEST_CASE("analyze --emmeans and --adjust are checked by name") {
+  const std::vector<std::string> base = {"analyze",   exampleFile, "--dv",     "percent_correct",
+                                         "--between", "display",   "--within", "method",
+                                         "--subject", "subject"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  CHECK(errorOf(with({"--adjust", "holm"})) ==
+        "depthcue analyze: --adjust 'holm': only with --emmeans FACTOR (the pairs it adjusts)\n");
+  CHECK(errorOf(with({"--emmeans", "display", "--adjust", "sidak"})) ==
+        "depthcue analyze: --adjust 'sidak': expected tukey, holm, bonferroni, bh or none\n");
+  const auto r = runDepthcue(with({"--emmeans", "display"}));
+  REQUIRE(r.exitCode == 0);
+  // Two levels: Tukey's p is the t test's.
+  CHECK_THAT(r.out, Catch::Contains("\nlight_field - monitor_2d "));
+}

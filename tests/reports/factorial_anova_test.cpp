@@ -100,7 +100,9 @@ TEST_CASE("the mixed ANOVA report averages trials per subject and cell, as afex"
                              {"phase", "hour"},
                              "id",
                              type == 2 ? analysis::SumOfSquaresType::II
-                                       : analysis::SumOfSquaresType::III};
+                                       : analysis::SumOfSquaresType::III,
+                             {},
+                             analysis::EmmAdjust::Tukey};
     const FactorialReport r = reportOf(csv, request);
     CHECK(r.anova.units == 16);
     CHECK(r.rowsUsed == 480);
@@ -115,7 +117,8 @@ TEST_CASE("the mixed ANOVA report averages trials per subject and cell, as afex"
     }
   }
   const FactorialRequest request{
-      "value", {"treatment", "gender"}, {"phase", "hour"}, "id", analysis::SumOfSquaresType::III};
+      "value", {"treatment", "gender"},   {"phase", "hour"}, "id", analysis::SumOfSquaresType::III,
+      {},      analysis::EmmAdjust::Tukey};
   const FactorialReport r = reportOf(csv, request);
   const std::string text = reports::render(r, Format::Text);
   CHECK_THAT(text, Catch::StartsWith(
@@ -149,8 +152,13 @@ TEST_CASE("a between-subjects factorial report takes each row as an observation"
       }
     }
   }
-  const FactorialReport r =
-      reportOf(csv, {"y", {"a", "b"}, {}, std::nullopt, analysis::SumOfSquaresType::II});
+  const FactorialReport r = reportOf(csv, {"y",
+                                           {"a", "b"},
+                                           {},
+                                           std::nullopt,
+                                           analysis::SumOfSquaresType::II,
+                                           {},
+                                           analysis::EmmAdjust::Tukey});
   CHECK(r.anova.units == 9);
   CHECK_FALSE(r.aggregated);
   const std::string text = reports::render(r, Format::Text);
@@ -161,8 +169,13 @@ TEST_CASE("a between-subjects factorial report takes each row as an observation"
   CHECK_THAT(text, Catch::Contains("partial omega^2"));
   REQUIRE(r.anova.effects.size() == 3);
   // The interaction of a 2 x 2 design is one contrast, the same in Type II and III.
-  const FactorialReport three =
-      reportOf(csv, {"y", {"a", "b"}, {}, std::nullopt, analysis::SumOfSquaresType::III});
+  const FactorialReport three = reportOf(csv, {"y",
+                                               {"a", "b"},
+                                               {},
+                                               std::nullopt,
+                                               analysis::SumOfSquaresType::III,
+                                               {},
+                                               analysis::EmmAdjust::Tukey});
   CHECK(three.anova.effects[2].ss == Approx(r.anova.effects[2].ss).epsilon(1e-13));
   CHECK(three.anova.effects[0].ss != Approx(r.anova.effects[0].ss).epsilon(1e-6));
 }
@@ -171,20 +184,52 @@ TEST_CASE("the factorial report names the subject, factor and cell it cannot use
   const analysis::SumOfSquaresType III = analysis::SumOfSquaresType::III;
   const std::string base = "s,g,w,y\na,g1,w1,1\na,g1,w2,2\nb,g2,w1,3\nb,g2,w2,5\nc,g1,w1,2\n"
                            "c,g1,w2,2.5\nd,g2,w1,4\nd,g2,w2,4.5\n";
-  CHECK(errorOf(base + "e,g1,w1,3\n", {"y", {"g"}, {"w"}, "s", III}) ==
+  CHECK(errorOf(base + "e,g1,w1,3\n",
+                {"y", {"g"}, {"w"}, "s", III, {}, analysis::EmmAdjust::Tukey}) ==
         "--subject 's': subject 'e' has no value of 'y' at 'w' 'w2'; a mixed ANOVA needs every "
         "subject in every within cell (--where can leave the subject out)");
-  CHECK(errorOf(base + "a,g2,w1,3\n", {"y", {"g"}, {"w"}, "s", III}) ==
+  CHECK(errorOf(base + "a,g2,w1,3\n",
+                {"y", {"g"}, {"w"}, "s", III, {}, analysis::EmmAdjust::Tukey}) ==
         "--between 'g': subject 'a' has rows at both 'g1' and 'g2'; a between-subject factor is "
         "constant within a subject (is it a --within factor?)");
-  CHECK(errorOf(base, {"y", {"g"}, {"g"}, "s", III}) ==
+  CHECK(errorOf(base, {"y", {"g"}, {"g"}, "s", III, {}, analysis::EmmAdjust::Tukey}) ==
         "--within 'g': the column is already used as the dependent variable, the subject or "
         "another factor");
-  CHECK(errorOf("s,g,w,y\na,g1,w1,1\na,g1,w2,2\n", {"y", {}, {"w", "g"}, "s", III}) ==
+  CHECK(errorOf("s,g,w,y\na,g1,w1,1\na,g1,w2,2\n",
+                {"y", {}, {"w", "g"}, "s", III, {}, analysis::EmmAdjust::Tukey}) ==
         "--within 'g' has 1 level in the selected rows ('g1'); a factor needs at least two");
   const std::string crossed = "a,b,y\nx,u,1\nx,u,2\nx,v,3\nx,v,3.5\ny,u,4\ny,u,6\n";
-  CHECK(errorOf(crossed, {"y", {"a", "b"}, {}, std::nullopt, III}) ==
-        "the between cell 'a' 'y', 'b' 'v' has no rows in the selected rows; a between-subjects "
-        "ANOVA needs every combination of the --between levels");
-  CHECK_THAT(errorOf(base, {"y", {"g"}, {"nope"}, "s", III}), Catch::Contains("'nope'"));
+  CHECK(
+      errorOf(crossed, {"y", {"a", "b"}, {}, std::nullopt, III, {}, analysis::EmmAdjust::Tukey}) ==
+      "the between cell 'a' 'y', 'b' 'v' has no rows in the selected rows; a between-subjects "
+      "ANOVA needs every combination of the --between levels");
+  CHECK_THAT(errorOf(base, {"y", {"g"}, {"nope"}, "s", III, {}, analysis::EmmAdjust::Tukey}),
+             Catch::Contains("'nope'"));
+}
+
+TEST_CASE("the factorial report adds a factor's estimated marginal means and its pairs") {
+  const std::string csv = obkTrials();
+  FactorialRequest request{
+      "value", {"treatment", "gender"},   {"phase", "hour"}, "id", analysis::SumOfSquaresType::III,
+      {},      analysis::EmmAdjust::Tukey};
+  request.emmeans = "phase";
+  request.adjust = analysis::EmmAdjust::Holm;
+  const FactorialReport r = reportOf(csv, request);
+  REQUIRE(r.means);
+  CHECK(r.means->within);
+  // emmeans (tests/analysis/data/factorial_means_r.txt): phase p0, p1, p2 are its fup, post,
+  // pre, here in order of first appearance p2, p1, p0; Holm's fup - pre p is
+  // 0.00026655816094111001, here the pair "p2 - p0".
+  const std::string text = reports::render(r, Format::Text);
+  CHECK_THAT(text, Catch::Contains("\nEstimated marginal means of phase (between cells weighted "
+                                   "equally; SE from the residual covariance"));
+  CHECK_THAT(text, Catch::Contains("\nPairwise comparisons (first - second; p adjusted: holm):"));
+  const std::string json = reports::render(r, Format::Json);
+  const std::size_t at = json.find("\"contrast\": \"p2 - p0\"");
+  REQUIRE(at != std::string::npos);
+  const std::size_t key = json.find("\"p_adjusted\": ", at);
+  CHECK(std::stod(json.substr(key + 14)) == Approx(0.00026655816094111001).epsilon(1e-12));
+  request.emmeans = "age";
+  CHECK(errorOf(csv, request) == "--emmeans 'age': not a --between or --within factor of the "
+                                 "design");
 }

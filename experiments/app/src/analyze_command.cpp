@@ -350,6 +350,19 @@ int runFactorial(Args& args, Streams& io, reports::Format format,
     args.fail(fmt::format("--ss-type {}: expected 2 or 3 (Type II or III sums of squares)",
                           quotedText(type)));
   }
+  request.emmeans = args.option("emmeans");
+  if (const auto adjust = args.option("adjust")) {
+    if (!request.emmeans) {
+      args.fail(fmt::format("--adjust {}: only with --emmeans FACTOR (the pairs it adjusts)",
+                            quotedText(*adjust)));
+    }
+    if (const auto named = reports::emmAdjustNamed(*adjust)) {
+      request.adjust = *named;
+    } else {
+      args.fail(fmt::format("--adjust {}: expected tukey, holm, bonferroni, bh or none",
+                            quotedText(*adjust)));
+    }
+  }
   const std::vector<std::string> files = args.positionals();
   args.finish();
   if (!dv) {
@@ -545,6 +558,7 @@ const Command& analyzeCommand() {
       "                        [--where COLUMN=VALUE ...] [--format ...]\n"
       "       depthcue analyze FILE... --dv COLUMN [--between COLUMN,...]\n"
       "                        [--within COLUMN,... --subject COLUMN] [--ss-type 2|3]\n"
+      "                        [--emmeans FACTOR [--adjust tukey|holm|bonferroni|bh|none]]\n"
       "                        [--where COLUMN=VALUE ...] [--format ...]\n"
       "       depthcue analyze FILE... --glmm --correct COLUMN --subject COLUMN\n"
       "                        [--fixed COLUMN,...] [--total COLUMN] [--link logit|probit]\n"
@@ -579,7 +593,9 @@ const Command& analyzeCommand() {
       "every interaction, Type III (default) or II sums of squares as car::Anova and afex\n"
       "(Mauchly's p by Anderson's series, which car and afex shorten from 3 contrasts on):\n"
       "each subject's rows averaged per within cell, sphericity per within term, partial and\n"
-      "generalized eta^2 (partial omega^2 without within factors). --glmm fits the binomial\n"
+      "generalized eta^2 (partial omega^2 without within factors); --emmeans adds a factor's\n"
+      "estimated marginal means and every pair of levels compared, as emmeans (default\n"
+      "--adjust tukey). --glmm fits the binomial\n"
       "GLMM of 0/1 --correct trials (or --total counts) on the --fixed factors (every\n"
       "interaction, treatment coding) with a random intercept per --subject (or\n"
       "--random-slopes on every fixed column) by maximum likelihood, as lme4's glmer:\n"

@@ -23,6 +23,9 @@ struct FactorialRequest {
   std::vector<std::string> between, within;
   std::optional<std::string> subject;
   analysis::SumOfSquaresType type = analysis::SumOfSquaresType::III;
+  // --emmeans FACTOR: its estimated marginal means and every pair compared (emmeans' way).
+  std::optional<std::string> emmeans;
+  analysis::EmmAdjust adjust = analysis::EmmAdjust::Tukey;
 };
 
 struct FactorialReport {
@@ -36,9 +39,14 @@ struct FactorialReport {
   bool aggregated = false; // rows were averaged to one value per unit and cell
   analysis::FactorialDesign design;
   analysis::FactorialAnova anova;
+  std::optional<analysis::FactorialMeans> means; // with --emmeans
 };
 
-// Throws InputError for unknown columns, a factor named twice, a factor with fewer than two
+// "tukey", "holm", "bonferroni", "bh", "none".
+std::optional<analysis::EmmAdjust> emmAdjustNamed(std::string_view name);
+
+// Throws InputError for unknown columns, --emmeans naming no factor of the design, a factor
+// named twice, a factor with fewer than two
 // levels, a subject at two levels of a between factor, a subject missing a within cell, or
 // an empty between cell (each naming the subject, factor and levels), and the analysis's
 // DomainErrors.
