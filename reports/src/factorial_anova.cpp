@@ -282,6 +282,8 @@ FactorialReport factorialReport(const results::Table& table, const FactorialRequ
     report.withinLevels.push_back(f.levels);
   }
   report.anova = analysis::factorialAnova(report.design, data, request.type);
+  report.data = data;
+  report.unitNames = unitNames;
   if (request.emmeans) {
     const auto at = [&](const std::vector<std::string>& names) {
       return static_cast<std::size_t>(std::find(names.begin(), names.end(), *request.emmeans) -

@@ -132,7 +132,8 @@ FitReport fitReport(const Table& table, const FitRequest& request,
                                    quotedText(g.level), request.total ? "row" : "trial"));
     }
     try {
-      report.fits.push_back(GroupFit{g.level, analysis::fitPsychometric(counts, request.options)});
+      report.fits.push_back(
+          GroupFit{g.level, analysis::fitPsychometric(counts, request.options), counts});
     } catch (DomainError& e) {
       e.withContext(fmt::format("group {}", quotedText(g.level)));
       throw;

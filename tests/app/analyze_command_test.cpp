@@ -1,3 +1,5 @@
+#include "depthcue/renderer/image.hpp"
+#include "file_bytes.hpp"
 #include "run_command.hpp"
 #include "temp_files.hpp"
 
@@ -778,4 +780,75 @@ TEST_CASE("analyze --emmeans and --adjust are checked by name") {
   REQUIRE(r.exitCode == 0);
   // Two levels: Tukey's p is the t test's.
   CHECK_THAT(r.out, Catch::Contains("\nlight_field - monitor_2d "));
+}
+
+namespace {
+
+// Pixels of `image` within 12 of the colour "#rrggbb" in every channel.
+std::size_t pixelsNear(const depthcue::renderer::Image8& image, unsigned rgb) {
+  const int want[3] = {static_cast<int>((rgb >> 16) & 0xff), static_cast<int>((rgb >> 8) & 0xff),
+                       static_cast<int>(rgb & 0xff)};
+  std::size_t count = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      bool near = true;
+      for (int c = 0; c < 3; ++c) {
+        near = near && std::abs(static_cast<int>(image.at(x, y, c)) - want[c]) <= 12;
+      }
+      count += near ? 1 : 0;
+    }
+  }
+  return count;
+}
+
+} // namespace
+
+TEST_CASE("analyze --plot draws the condition means and each subject's line", "[needs-gui]") {
+  TempDir dir;
+  const std::string plots = (dir.path() / "plots").string();
+  const auto r =
+      runDepthcue({"analyze", exampleFile, "--dv", "percent_correct", "--between", "display",
+                   "--within", "method", "--subject", "subject", "--plot", plots});
+  REQUIRE(r.exitCode == 0);
+  CHECK_THAT(r.err, Catch::Contains("wrote " + plots + "/condition_means.png\n"));
+  CHECK_THAT(r.out, Catch::StartsWith("Mixed ANOVA"));
+  const std::string svg = depthcue::test::readBytes(plots + "/condition_means.svg");
+  CHECK_THAT(svg, Catch::Contains("percent_correct: mean by method and display (95% CI of the "
+                                  "subjects' values)"));
+  CHECK_THAT(svg, Catch::Contains("display light_field"));
+  CHECK_THAT(svg, Catch::Contains("each subject"));
+  CHECK_THAT(svg, Catch::Contains(">xray<"));
+  const auto png = depthcue::renderer::readPng(plots + "/condition_means.png");
+  CHECK(png.width == 900);
+  // The two displays' mean lines (2.5 px wide, dark) and their subjects' light lines.
+  CHECK(pixelsNear(png, 0x1f4e99) > 500);
+  CHECK(pixelsNear(png, 0xc62828) > 500);
+  CHECK(pixelsNear(png, 0xebaaaa) > 200);
+}
+
+TEST_CASE("analyze --fit psychometric --plot draws the data, the fits and the thresholds",
+          "[needs-gui]") {
+  TempDir dir;
+  std::string csv = "display,level,correct,total\n";
+  const int correct[2][5] = {{6, 12, 25, 36, 40}, {3, 6, 14, 27, 37}};
+  const int levels[5] = {10, 20, 30, 40, 60};
+  const int totals[5] = {20, 40, 40, 40, 60}; // the dots' sizes differ
+  for (int g = 0; g < 2; ++g) {
+    for (int i = 0; i < 5; ++i) {
+      csv += fmt::format("d{},{},{},{}\n", g, levels[i], correct[g][i], totals[i]);
+    }
+  }
+  const std::string file = dir.write("counts.csv", csv);
+  const std::string plots = (dir.path() / "fits").string();
+  const auto r = runDepthcue({"analyze", file, "--fit", "psychometric", "--level", "level",
+                              "--correct", "correct", "--total", "total", "--by", "display",
+                              "--guess", "0", "--plot", plots});
+  REQUIRE(r.exitCode == 0);
+  const std::string svg = depthcue::test::readBytes(plots + "/psychometric_curves.svg");
+  CHECK_THAT(svg, Catch::Contains("d0: fit"));
+  CHECK_THAT(svg, Catch::Contains("d1: threshold "));
+  CHECK_THAT(svg, Catch::Contains("proportion correct"));
+  const auto png = depthcue::renderer::readPng(plots + "/psychometric_curves.png");
+  CHECK(pixelsNear(png, 0x1f4e99) > 500);
+  CHECK(pixelsNear(png, 0xc62828) > 500);
 }

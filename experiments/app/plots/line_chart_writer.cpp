@@ -11,7 +11,10 @@
 #include <QPen>
 #include <QSvgGenerator>
 #include <QtCharts/QAreaSeries>
+#include <QtCharts/QCategoryAxis>
 #include <QtCharts/QChart>
+#include <QtCharts/QLegend>
+#include <QtCharts/QLegendMarker>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QScatterSeries>
 #include <QtCharts/QValueAxis>
@@ -60,6 +63,7 @@ QAbstractSeries* makeSeries(const app::LineSeries& s, QChart* chart) {
     series = dots;
     break;
   }
+  case app::SeriesStyle::ErrorBars: // drawn as one line per bar (makeScene)
   case app::SeriesStyle::Band: {
     auto* low = new QLineSeries(chart);
     auto* high = new QLineSeries(chart);
@@ -87,6 +91,9 @@ void styleSeries(QAbstractSeries* series, const app::LineSeries& s) {
     if (!themed) {
       pen.setColor(given);
     }
+    if (s.widthPx > 0.0) {
+      pen.setWidthF(s.widthPx);
+    }
     if (s.emphasised) {
       pen.setWidthF(2.5);
       pen.setStyle(Qt::DashLine);
@@ -111,6 +118,7 @@ void styleSeries(QAbstractSeries* series, const app::LineSeries& s) {
     }
     break;
   }
+  case app::SeriesStyle::ErrorBars:
   case app::SeriesStyle::Band: {
     auto* band = static_cast<QAreaSeries*>(series);
     QColor color = themed ? QColor(70, 130, 180) : given;
@@ -127,7 +135,22 @@ void styleSeries(QAbstractSeries* series, const app::LineSeries& s) {
 std::unique_ptr<QGraphicsScene> makeScene(const app::LineChart& spec, int widthPx, int heightPx) {
   auto* chart = new QChart();
   chart->setTitle(QString::fromStdString(spec.title));
-  auto* xAxis = new QValueAxis();
+  QAbstractAxis* xAxisBase = nullptr;
+  QValueAxis* xValues = nullptr;
+  if (spec.xLabels.empty()) {
+    xValues = new QValueAxis();
+    xAxisBase = xValues;
+  } else {
+    auto* categories = new QCategoryAxis();
+    for (std::size_t i = 0; i < spec.xLabels.size(); ++i) {
+      categories->append(QString::fromStdString(spec.xLabels[i]), static_cast<double>(i) + 1.5);
+    }
+    categories->setStartValue(0.5);
+    categories->setLabelsPosition(QCategoryAxis::AxisLabelsPositionCenter);
+    categories->setRange(0.5, static_cast<double>(spec.xLabels.size()) + 0.5);
+    xAxisBase = categories;
+  }
+  QAbstractAxis* xAxis = xAxisBase;
   auto* yAxis = new QValueAxis();
   xAxis->setTitleText(QString::fromStdString(spec.xTitle));
   yAxis->setTitleText(QString::fromStdString(spec.yTitle));
@@ -141,20 +164,70 @@ std::unique_ptr<QGraphicsScene> makeScene(const app::LineChart& spec, int widthP
       yMin = std::min(yMin, s.y[i]);
       yMax = std::max(yMax, i < s.yHigh.size() ? std::max(s.y[i], s.yHigh[i]) : s.y[i]);
     }
+    if (s.style == app::SeriesStyle::Dots && !s.sizes.empty()) {
+      // One series per point, each its own marker size (Qt 6.4's per-point configuration
+      // draws the points of a scatter series out of place when their sizes differ).
+      for (std::size_t i = 0; i < s.x.size() && i < s.y.size() && i < s.sizes.size(); ++i) {
+        app::LineSeries one = s;
+        one.x = {s.x[i]};
+        one.y = {s.y[i]};
+        one.sizes.clear();
+        auto* dot = static_cast<QScatterSeries*>(makeSeries(one, chart));
+        chart->addSeries(dot);
+        styleSeries(dot, one);
+        dot->setMarkerSize(s.sizes[i]);
+        dot->attachAxis(xAxis);
+        dot->attachAxis(yAxis);
+        if (i > 0 || !s.inLegend) {
+          chart->legend()->markers(dot).front()->setVisible(false);
+        }
+      }
+      continue;
+    }
+    if (s.style == app::SeriesStyle::ErrorBars) {
+      // One two-point line per bar, the first one named in the legend.
+      for (std::size_t i = 0; i < s.x.size() && i < s.y.size() && i < s.yHigh.size(); ++i) {
+        auto* bar = new QLineSeries();
+        bar->append(s.x[i], s.y[i]);
+        bar->append(s.x[i], s.yHigh[i]);
+        bar->setName(QString::fromStdString(s.name));
+        chart->addSeries(bar);
+        app::LineSeries look = s;
+        look.style = app::SeriesStyle::Line;
+        styleSeries(bar, look);
+        bar->attachAxis(xAxis);
+        bar->attachAxis(yAxis);
+        if (i > 0 || !s.inLegend) {
+          chart->legend()->markers(bar).front()->setVisible(false);
+        }
+      }
+      continue;
+    }
     QAbstractSeries* series = makeSeries(s, chart);
     chart->addSeries(series);
     styleSeries(series, s);
     series->attachAxis(xAxis);
     series->attachAxis(yAxis);
+    if (!s.inLegend) {
+      for (QLegendMarker* marker : chart->legend()->markers(series)) {
+        marker->setVisible(false);
+      }
+    }
   }
   if (std::isfinite(xMin)) {
-    xAxis->setRange(xMin, xMax > xMin ? xMax : xMin + 1.0);
+    if (xValues) {
+      xValues->setRange(xMin, xMax > xMin ? xMax : xMin + 1.0);
+      // Round ticks (0, 10, 20, ...) rather than the data's own ends.
+      xValues->applyNiceNumbers();
+      xValues->setLabelFormat("%.4g");
+    }
     const double pad = yMax > yMin ? 0.05 * (yMax - yMin) : 1.0;
-    yAxis->setRange(spec.yFromZero ? std::min(0.0, yMin) : yMin - pad, yMax + pad);
-    // Round ticks (0, 10, 20, ...) rather than the data's own ends.
-    xAxis->applyNiceNumbers();
-    yAxis->applyNiceNumbers();
-    xAxis->setLabelFormat("%.4g");
+    if (spec.yLow < spec.yHigh) {
+      yAxis->setRange(spec.yLow, spec.yHigh);
+    } else {
+      yAxis->setRange(spec.yFromZero ? std::min(0.0, yMin) : yMin - pad, yMax + pad);
+      yAxis->applyNiceNumbers();
+    }
     yAxis->setLabelFormat("%.4g");
   }
   chart->legend()->setAlignment(Qt::AlignRight);

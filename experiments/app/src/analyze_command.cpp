@@ -2,6 +2,7 @@
 
 #include "depthcue/analysis/comparisons.hpp"
 #include "depthcue/app/adaptive_charts.hpp"
+#include "depthcue/app/analysis_charts.hpp"
 #include "depthcue/app/front_ends.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/quoted_text.hpp"
@@ -327,6 +328,23 @@ int runRankTest(Args& args, Streams& io, reports::Format format,
   return 0;
 }
 
+// --plot DIR: where the figures go; refused where depthcue was built without Qt.
+std::optional<std::string> plotOption(Args& args) {
+  const auto dir = args.option("plot");
+  if (dir && frontEnds().writeChart == nullptr) {
+    args.fail(builtWithoutGui("--plot"));
+  }
+  return dir;
+}
+
+// Writes one figure (PNG and SVG) and says where on stderr.
+void writePlot(Streams& io, const LineChart& chart, const std::string& dir,
+               const std::string& stem) {
+  for (const auto& path : frontEnds().writeChart(chart, dir, stem, kChartWidthPx, kChartHeightPx)) {
+    io.err << fmt::format("wrote {}\n", path.string());
+  }
+}
+
 // --between A,B [--within C,D --subject S] (or two or more --within factors): the factorial,
 // mixed or repeated-measures ANOVA.
 int runFactorial(Args& args, Streams& io, reports::Format format,
@@ -351,6 +369,7 @@ int runFactorial(Args& args, Streams& io, reports::Format format,
                           quotedText(type)));
   }
   request.emmeans = args.option("emmeans");
+  const auto plotDir = plotOption(args);
   if (const auto adjust = args.option("adjust")) {
     if (!request.emmeans) {
       args.fail(fmt::format("--adjust {}: only with --emmeans FACTOR (the pairs it adjusts)",
@@ -375,10 +394,13 @@ int runFactorial(Args& args, Streams& io, reports::Format format,
     args.fail("missing result FILE (one or more CSV files)");
   }
   request.dv = *dv;
-  io.out << withCommandPrefix([&] {
-    return reports::render(reports::factorialReport(results::poolCsvFiles(files), request, filters),
-                           format);
-  });
+  const reports::FactorialReport report = withCommandPrefix(
+      [&] { return reports::factorialReport(results::poolCsvFiles(files), request, filters); });
+  if (plotDir) {
+    // Plots first, so a plotting failure leaves nothing printed as if it had worked.
+    writePlot(io, conditionMeansChart(report), *plotDir, "condition_means");
+  }
+  io.out << reports::render(report, format);
   return 0;
 }
 
@@ -458,15 +480,18 @@ int runAnalyze(Args& args, Streams& io) {
       args.fail(fmt::format("--fit {}: expected psychometric", quotedText(*fit)));
     }
     const FitRequest request = parseFitRequest(args);
+    const auto plotDir = plotOption(args);
     const std::vector<std::string> files = args.positionals();
     args.finish();
     if (files.empty()) {
       args.fail("missing result FILE (one or more CSV files)");
     }
-    io.out << withCommandPrefix([&] {
-      return reports::render(reports::fitReport(results::poolCsvFiles(files), request, filters),
-                             format);
-    });
+    const reports::FitReport report = withCommandPrefix(
+        [&] { return reports::fitReport(results::poolCsvFiles(files), request, filters); });
+    if (plotDir) {
+      writePlot(io, psychometricCurvesChart(report), *plotDir, "psychometric_curves");
+    }
+    io.out << reports::render(report, format);
     return 0;
   }
 
@@ -559,6 +584,7 @@ const Command& analyzeCommand() {
       "       depthcue analyze FILE... --dv COLUMN [--between COLUMN,...]\n"
       "                        [--within COLUMN,... --subject COLUMN] [--ss-type 2|3]\n"
       "                        [--emmeans FACTOR [--adjust tukey|holm|bonferroni|bh|none]]\n"
+      "                        [--plot DIR]\n"
       "                        [--where COLUMN=VALUE ...] [--format ...]\n"
       "       depthcue analyze FILE... --glmm --correct COLUMN --subject COLUMN\n"
       "                        [--fixed COLUMN,...] [--total COLUMN] [--link logit|probit]\n"
@@ -567,7 +593,8 @@ const Command& analyzeCommand() {
       "                        [--by COLUMN] [--function gauss|logistic|weibull]\n"
       "                        [--total COLUMN] [--guess G|free] [--lapse L|free]\n"
       "                        [--lapse-max L] [--bootstrap N] [--seed S]\n"
-      "                        [--threshold P] [--compare] [--where COLUMN=VALUE ...]\n"
+      "                        [--threshold P] [--compare] [--plot DIR]\n"
+      "                        [--where COLUMN=VALUE ...]\n"
       "                        [--format ...]\n"
       "       depthcue analyze FILE... --t-test one-sample|paired|student|welch --dv COLUMN\n"
       "                        [--factor COLUMN] [--subject COLUMN] [--mu M]\n"
@@ -595,7 +622,8 @@ const Command& analyzeCommand() {
       "each subject's rows averaged per within cell, sphericity per within term, partial and\n"
       "generalized eta^2 (partial omega^2 without within factors); --emmeans adds a factor's\n"
       "estimated marginal means and every pair of levels compared, as emmeans (default\n"
-      "--adjust tukey). --glmm fits the binomial\n"
+      "--adjust tukey); --plot DIR draws the condition means with 95% CIs and each subject's\n"
+      "line (condition_means.png/.svg). --glmm fits the binomial\n"
       "GLMM of 0/1 --correct trials (or --total counts) on the --fixed factors (every\n"
       "interaction, treatment coding) with a random intercept per --subject (or\n"
       "--random-slopes on every fixed column) by maximum likelihood, as lme4's glmer:\n"
@@ -607,7 +635,9 @@ const Command& analyzeCommand() {
       "per --by group; defaults: gauss, guess 0.5, lapse 0 (free: in [0, --lapse-max], 0.1\n"
       "unless given), threshold 0.75, no bootstrap, seed 1. --compare adds\n"
       "likelihood-ratio tests of equal thresholds, equal slopes and identical functions\n"
-      "across the --by groups (fixed guess and lapse). A group whose fitted free\n"
+      "across the --by groups (fixed guess and lapse); --plot DIR draws the data (dot area:\n"
+      "trials), the fits and the thresholds (psychometric_curves.png/.svg). A group whose\n"
+      "fitted free\n"
       "asymptotes exclude the threshold proportion reports it as NA. --adaptive replays\n"
       "every adaptive track (staircase, QUEST) from its rows' levels and answers, checks each\n"
       "row's adaptive_state against the replay, and prints each track's threshold and its\n"

@@ -38,6 +38,8 @@ struct FactorialReport {
   std::size_t rowsUsed = 0;
   bool aggregated = false; // rows were averaged to one value per unit and cell
   analysis::FactorialDesign design;
+  analysis::FactorialData data;       // the units' values, as the ANOVA took them (for plots)
+  std::vector<std::string> unitNames; // subjects (empty names without --subject)
   analysis::FactorialAnova anova;
   std::optional<analysis::FactorialMeans> means; // with --emmeans
 };

@@ -32,6 +32,7 @@ struct FitRequest {
 struct GroupFit {
   std::string group; // the --by level, or "all"
   analysis::PsychometricFit fit;
+  std::vector<analysis::LevelCount> counts; // the data fitted (for plots)
 };
 
 struct FitReport {
