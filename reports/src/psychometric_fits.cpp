@@ -3,8 +3,10 @@
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/quoted_text.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <iterator>
 #include <map>
 
 namespace depthcue::reports {
@@ -138,6 +140,71 @@ FitReport fitReport(const Table& table, const FitRequest& request,
       e.withContext(fmt::format("group {}", quotedText(g.level)));
       throw;
     }
+  }
+  if (request.perSubject) {
+    if (!request.by) {
+      throw InputError("--per-subject compares the --by groups within subjects: give --by "
+                       "COLUMN");
+    }
+    SubjectThresholds out;
+    for (const GroupFit& g : report.fits) {
+      out.groups.push_back(g.group);
+    }
+    const results::Grouping bySubject =
+        results::groupRows(table, rows, table.columnIndex(*request.perSubject));
+    analysis::PsychometricOptions plain = request.options;
+    plain.bootstrapSamples = 0;
+    for (const results::RowGroup& s : bySubject.groups) {
+      std::vector<double> thresholds;
+      std::string why;
+      for (std::size_t gi = 0; gi < groups.size() && why.empty(); ++gi) {
+        std::vector<std::size_t> both;
+        std::set_intersection(s.rows.begin(), s.rows.end(), groups[gi].rows.begin(),
+                              groups[gi].rows.end(), std::back_inserter(both));
+        std::size_t ignored = 0;
+        const auto counts = groupCounts(table, request, both, ignored);
+        if (counts.size() < 2) {
+          why = fmt::format("group {}: fewer than two levels", quotedText(groups[gi].level));
+          break;
+        }
+        try {
+          const analysis::PsychometricFit fit = analysis::fitPsychometric(counts, plain);
+          if (!fit.converged || !fit.threshold) {
+            why = fmt::format("group {}: {}", quotedText(groups[gi].level),
+                              fit.note.empty() ? "no threshold" : fit.note);
+          } else {
+            thresholds.push_back(*fit.threshold);
+          }
+        } catch (const DomainError& e) {
+          why = fmt::format("group {}: {}", quotedText(groups[gi].level), e.what());
+        }
+      }
+      if (why.empty()) {
+        out.subjects.push_back(s.level);
+        out.thresholds.push_back(std::move(thresholds));
+      } else {
+        out.excluded.push_back(fmt::format("{} ({})", quotedShortText(s.level), why));
+      }
+    }
+    if (out.subjects.size() < 2 || out.groups.size() < 2) {
+      throw InputError(fmt::format(
+          "--per-subject {}: {} subject{} with a threshold in each of the {} group{}; the "
+          "within-subject test needs at least two of each{}",
+          quotedText(*request.perSubject), out.subjects.size(), out.subjects.size() == 1 ? "" : "s",
+          out.groups.size(), out.groups.size() == 1 ? "" : "s",
+          out.excluded.empty() ? "" : fmt::format(" (left out first: {})", out.excluded.front())));
+    }
+    if (out.groups.size() == 2) {
+      std::vector<double> a, b;
+      for (const auto& t : out.thresholds) {
+        a.push_back(t[0]);
+        b.push_back(t[1]);
+      }
+      out.paired = analysis::pairedTTest(a, b);
+    } else {
+      out.rm = analysis::rmAnova(out.thresholds);
+    }
+    report.perSubject = std::move(out);
   }
   if (request.compare) {
     if (report.fits.size() < 2) {

@@ -102,6 +102,40 @@ std::string tables(const FitReport& r, std::string (*table)(const Rows&)) {
         fmt::format("APA: equal thresholds: chi^2({}) = {:.2f}, {}\n", human(c.equalThreshold.df),
                     c.equalThreshold.chiSquare, apaP(c.equalThreshold.p));
   }
+  if (r.perSubject) {
+    const SubjectThresholds& s = *r.perSubject;
+    out += fmt::format("\nThresholds per {} (one fit per subject and group, no bootstrap):\n",
+                       *r.request.perSubject);
+    Rows rows = {{*r.request.perSubject}};
+    rows.front().insert(rows.front().end(), s.groups.begin(), s.groups.end());
+    for (std::size_t i = 0; i < s.subjects.size(); ++i) {
+      std::vector<std::string> row = {s.subjects[i]};
+      for (const double t : s.thresholds[i]) {
+        row.push_back(human(t));
+      }
+      rows.push_back(std::move(row));
+    }
+    out += table(rows);
+    for (const std::string& e : s.excluded) {
+      out += fmt::format("left out: {}\n", e);
+    }
+    if (s.paired) {
+      const analysis::TTestResult& t = *s.paired;
+      out += fmt::format("Paired t-test of the thresholds ({} - {}): mean difference {}, 95% CI "
+                         "[{}, {}], t({}) = {:.2f}, {}, d = {}\n",
+                         s.groups[0], s.groups[1], human(t.estimate), human(t.ciLow),
+                         human(t.ciHigh), human(t.df), t.t, apaP(t.p), apaNumber(t.cohenD, 2));
+    } else if (s.rm) {
+      const analysis::RmAnova& a = *s.rm;
+      out +=
+          fmt::format("Repeated-measures ANOVA of the thresholds over the groups: F({}, {}) "
+                      "= {:.2f}, {}, generalized eta^2 = {}{}\n",
+                      human(a.df1), human(a.df2), a.f, apaP(a.p), apaNumber(a.generalizedEta2, 2),
+                      a.ggEpsilon ? fmt::format("; Greenhouse-Geisser epsilon {}, p = {}",
+                                                human(*a.ggEpsilon), humanP(*a.ggP))
+                                  : "");
+    }
+  }
   if (const std::string text = notes(r); !text.empty()) {
     out += fmt::format("\n{}", text);
   }
@@ -191,6 +225,40 @@ Json comparisonJson(const std::optional<analysis::PsychometricComparison>& c) {
               {"identical", test(c->logLikIdentical, c->identical)}};
 }
 
+Json perSubjectJson(const FitReport& r) {
+  if (!r.perSubject) {
+    return nullptr;
+  }
+  const SubjectThresholds& s = *r.perSubject;
+  Json subjects = Json::array();
+  for (std::size_t i = 0; i < s.subjects.size(); ++i) {
+    subjects.push_back(Json{{"subject", s.subjects[i]}, {"thresholds", s.thresholds[i]}});
+  }
+  Json test = nullptr;
+  if (s.paired) {
+    const analysis::TTestResult& t = *s.paired;
+    test = Json{{"test", "paired-t"}, {"estimate", t.estimate},
+                {"ci_low", t.ciLow},  {"ci_high", t.ciHigh},
+                {"t", t.t},           {"df", t.df},
+                {"p", t.p},           {"cohen_d", t.cohenD}};
+  } else if (s.rm) {
+    const analysis::RmAnova& a = *s.rm;
+    test = Json{{"test", "rm-anova"},
+                {"f", a.f},
+                {"df1", a.df1},
+                {"df2", a.df2},
+                {"p", a.p},
+                {"generalized_eta2", a.generalizedEta2},
+                {"gg_epsilon", reports::orNull(a.ggEpsilon)},
+                {"gg_p", reports::orNull(a.ggP)}};
+  }
+  return Json{{"column", *r.request.perSubject},
+              {"groups", s.groups},
+              {"subjects", subjects},
+              {"excluded", s.excluded},
+              {"test", test}};
+}
+
 } // namespace
 
 Json toJson(const FitReport& r) {
@@ -233,7 +301,8 @@ Json toJson(const FitReport& r) {
               {"rows", r.source.rows},
               {"excluded_missing", r.excludedMissing},
               {"fits", fits},
-              {"comparison", comparisonJson(r.comparison)}};
+              {"comparison", comparisonJson(r.comparison)},
+              {"per_subject", perSubjectJson(r)}};
 }
 
 std::string render(const FitReport& report, Format format) {

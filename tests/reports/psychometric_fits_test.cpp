@@ -183,3 +183,58 @@ TEST_CASE(
   CHECK_THROWS_WITH(reports::fitReport(results::parseCsv(csv, "g.csv"), r, {}),
                     "--compare tests the --by groups against each other: give --by COLUMN");
 }
+
+TEST_CASE("fits with --per-subject test the thresholds within subjects") {
+  // Six subjects, two displays, five levels of 40 trials; counts from a Gauss with guess 0.5
+  // whose mu is the subject's own plus 6 on the monitor, so each subject's fits converge.
+  std::string csv = "subject,display,level,correct,total\n";
+  const double offsets[6] = {18, 21, 24, 20, 26, 23};
+  const double levels[5] = {5, 15, 25, 35, 50};
+  for (int s = 0; s < 6; ++s) {
+    for (int d = 0; d < 2; ++d) {
+      for (const double x : levels) {
+        const double mu = offsets[s] + 6.0 * d + (s % 2 == 0 ? 1.5 : -1.0) * d;
+        const double psi = 0.5 + 0.5 * 0.5 * std::erfc(-(x - mu) / (9.0 * std::sqrt(2.0)));
+        csv += fmt::format("s{},{},{},{},40\n", s, d == 0 ? "lf" : "mon", x,
+                           static_cast<int>(std::lround(40.0 * psi)));
+      }
+    }
+  }
+  FitRequest r = request("level", "correct", "total", "display");
+  r.perSubject = "subject";
+  const FitReport report = reports::fitReport(results::parseCsv(csv, "s.csv"), r, {});
+  REQUIRE(report.perSubject);
+  const reports::SubjectThresholds& s = *report.perSubject;
+  REQUIRE(s.subjects.size() == 6);
+  CHECK(s.excluded.empty());
+  // Each threshold is the subject's own fit; the test is the paired t of those thresholds.
+  std::vector<double> lf, mon;
+  for (std::size_t i = 0; i < 6; ++i) {
+    for (int d = 0; d < 2; ++d) {
+      std::vector<analysis::LevelCount> counts;
+      for (const double x : levels) {
+        const double mu = offsets[i] + 6.0 * d + (i % 2 == 0 ? 1.5 : -1.0) * d;
+        const double psi = 0.5 + 0.5 * 0.5 * std::erfc(-(x - mu) / (9.0 * std::sqrt(2.0)));
+        counts.push_back({x, static_cast<std::size_t>(std::lround(40.0 * psi)), 40});
+      }
+      const double t = *analysis::fitPsychometric(counts, {}).threshold;
+      CHECK(s.thresholds[i][static_cast<std::size_t>(d)] == Approx(t).epsilon(1e-9));
+      (d == 0 ? lf : mon).push_back(t);
+    }
+  }
+  REQUIRE(s.paired);
+  const analysis::TTestResult t = analysis::pairedTTest(lf, mon);
+  CHECK(s.paired->t == Approx(t.t).epsilon(1e-9));
+  CHECK(s.paired->estimate < -4.0); // the monitor's thresholds are higher
+  const std::string text = reports::render(report, Format::Text);
+  CHECK_THAT(text, Catch::Contains("\nThresholds per subject (one fit per subject and group, no "
+                                   "bootstrap):\n"));
+  CHECK_THAT(text, Catch::Contains("\nPaired t-test of the thresholds (lf - mon): mean "
+                                   "difference "));
+  CHECK_THAT(reports::render(report, Format::Json),
+             Catch::Contains("\"per_subject\": {\"column\": \"subject\", \"groups\": [\"lf\", "
+                             "\"mon\"]"));
+  r.by.reset();
+  CHECK_THROWS_WITH(reports::fitReport(results::parseCsv(csv, "s.csv"), r, {}),
+                    "--per-subject compares the --by groups within subjects: give --by COLUMN");
+}

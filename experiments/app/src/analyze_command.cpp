@@ -102,6 +102,7 @@ FitRequest parseFitRequest(Args& args) {
   request.total = args.option("total");
   request.by = args.option("by");
   request.compare = args.flag("compare");
+  request.perSubject = args.option("per-subject");
   analysis::PsychometricOptions& o = request.options;
   const std::string function = args.option("function").value_or("gauss");
   if (const auto shape = reports::shapeNamed(function)) {
@@ -593,7 +594,8 @@ const Command& analyzeCommand() {
       "                        [--by COLUMN] [--function gauss|logistic|weibull]\n"
       "                        [--total COLUMN] [--guess G|free] [--lapse L|free]\n"
       "                        [--lapse-max L] [--bootstrap N] [--seed S]\n"
-      "                        [--threshold P] [--compare] [--plot DIR]\n"
+      "                        [--threshold P] [--compare] [--per-subject COLUMN]\n"
+      "                        [--plot DIR]\n"
       "                        [--where COLUMN=VALUE ...]\n"
       "                        [--format ...]\n"
       "       depthcue analyze FILE... --t-test one-sample|paired|student|welch --dv COLUMN\n"
@@ -636,7 +638,9 @@ const Command& analyzeCommand() {
       "unless given), threshold 0.75, no bootstrap, seed 1. --compare adds\n"
       "likelihood-ratio tests of equal thresholds, equal slopes and identical functions\n"
       "across the --by groups (fixed guess and lapse); --plot DIR draws the data (dot area:\n"
-      "trials), the fits and the thresholds (psychometric_curves.png/.svg). A group whose\n"
+      "trials), the fits and the thresholds (psychometric_curves.png/.svg); --per-subject\n"
+      "COLUMN fits each subject in each group and tests the thresholds within subjects\n"
+      "(paired t for two groups, RM ANOVA for more). A group whose\n"
       "fitted free\n"
       "asymptotes exclude the threshold proportion reports it as NA. --adaptive replays\n"
       "every adaptive track (staircase, QUEST) from its rows' levels and answers, checks each\n"

@@ -4,6 +4,8 @@
 // per --by group, to trial rows (level, 0/1 correct) or count rows (level, correct, total).
 
 #include "depthcue/analysis/psychometric.hpp"
+#include "depthcue/analysis/rm_anova.hpp"
+#include "depthcue/analysis/t_tests.hpp"
 #include "depthcue/reports/format.hpp"
 #include "depthcue/reports/json_layout.hpp"
 #include "depthcue/reports/row_source.hpp"
@@ -27,6 +29,20 @@ struct FitRequest {
   // Likelihood-ratio tests of equal thresholds, equal slopes and identical functions across
   // the --by groups (analysis::comparePsychometric); needs --by and fixed asymptotes.
   bool compare = false;
+  // --per-subject COLUMN (with --by): one fit per subject and group, then the thresholds
+  // compared across the groups within subjects: a paired t-test for two groups, the one-way
+  // repeated-measures ANOVA for more.
+  std::optional<std::string> perSubject;
+};
+
+// The per-subject thresholds and their within-subject test.
+struct SubjectThresholds {
+  std::vector<std::string> groups;   // the --by levels, in report order
+  std::vector<std::string> subjects; // those with a converged fit and a threshold in every group
+  std::vector<std::vector<double>> thresholds; // [subject][group]
+  std::vector<std::string> excluded;           // "S03 (group 'b': no trials)" and the like
+  std::optional<analysis::TTestResult> paired; // two groups
+  std::optional<analysis::RmAnova> rm;         // three or more
 };
 
 struct GroupFit {
@@ -41,6 +57,7 @@ struct FitReport {
   std::size_t excludedMissing = 0; // rows with an empty or NA level, correct, total or group
   std::vector<GroupFit> fits;      // in order of first appearance
   std::optional<analysis::PsychometricComparison> comparison;
+  std::optional<SubjectThresholds> perSubject;
 };
 
 // Fits every group of the selected rows. Throws InputError for unknown columns, no rows, a
