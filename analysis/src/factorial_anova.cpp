@@ -19,26 +19,6 @@ using Term = std::vector<std::size_t>;
 using Matrix = std::vector<std::vector<double>>;
 using Column = std::vector<double>;
 
-// Every subset of {0, …, count − 1}, the empty one first, then by size and then
-// lexicographically: the order R's terms() gives a * b * c.
-std::vector<Term> termsOf(std::size_t count) {
-  std::vector<Term> terms{Term{}};
-  for (std::size_t size = 1; size <= count; ++size) {
-    std::vector<bool> chosen(count, false);
-    std::fill(chosen.begin(), chosen.begin() + static_cast<std::ptrdiff_t>(size), true);
-    do {
-      Term t;
-      for (std::size_t i = 0; i < count; ++i) {
-        if (chosen[i]) {
-          t.push_back(i);
-        }
-      }
-      terms.push_back(t);
-    } while (std::prev_permutation(chosen.begin(), chosen.end()));
-  }
-  return terms;
-}
-
 bool contains(const Term& outer, const Term& inner) {
   return std::includes(outer.begin(), outer.end(), inner.begin(), inner.end());
 }
@@ -265,6 +245,24 @@ std::string withinTermName(const FactorialDesign& design, const Term& term) {
 
 } // namespace
 
+std::vector<std::vector<std::size_t>> factorialTerms(std::size_t count) {
+  std::vector<std::vector<std::size_t>> terms{{}};
+  for (std::size_t size = 1; size <= count; ++size) {
+    std::vector<bool> chosen(count, false);
+    std::fill(chosen.begin(), chosen.begin() + static_cast<std::ptrdiff_t>(size), true);
+    do {
+      std::vector<std::size_t> t;
+      for (std::size_t i = 0; i < count; ++i) {
+        if (chosen[i]) {
+          t.push_back(i);
+        }
+      }
+      terms.push_back(t);
+    } while (std::prev_permutation(chosen.begin(), chosen.end()));
+  }
+  return terms;
+}
+
 std::string effectName(const FactorialEffect& effect, const FactorialDesign& design) {
   std::vector<std::string> names;
   for (const std::size_t f : effect.between) {
@@ -286,7 +284,7 @@ FactorialAnova factorialAnova(const FactorialDesign& design, const FactorialData
   const std::size_t n = data.values.size();
 
   // The between model: one block of columns per term, the intercept first.
-  const std::vector<Term> betweenTerms = termsOf(design.betweenLevels.size());
+  const std::vector<Term> betweenTerms = factorialTerms(design.betweenLevels.size());
   std::vector<Matrix> blocks;
   std::size_t parameters = 0;
   for (const Term& t : betweenTerms) {
@@ -300,7 +298,7 @@ FactorialAnova factorialAnova(const FactorialDesign& design, const FactorialData
   }
 
   // Every within term's contrast scores, side by side: columns [offset[T], offset[T] + d_T).
-  const std::vector<Term> withinTerms = termsOf(design.withinLevels.size());
+  const std::vector<Term> withinTerms = factorialTerms(design.withinLevels.size());
   const double shift = data.values.front().front();
   Matrix scores;
   std::vector<std::size_t> offset, width;

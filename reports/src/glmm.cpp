@@ -1,6 +1,7 @@
 #include "depthcue/reports/glmm.hpp"
 
 #include "depthcue/analysis/distributions.hpp"
+#include "depthcue/analysis/factorial_anova.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/quoted_text.hpp"
 #include "depthcue/results/csv_field.hpp"
@@ -24,30 +25,6 @@ using Term = std::vector<std::size_t>;
 
 // z of the 95 % Wald interval.
 constexpr double kZ975 = 1.959963984540054;
-
-SourceLocation cellLocation(const results::Table& table, std::size_t row,
-                            const std::string& column) {
-  return table.sourceLocation(row, fmt::format("column {}", quotedText(column)));
-}
-
-// Every non-empty subset of the factors, by size and then lexicographically (R's a * b).
-std::vector<Term> termsOf(std::size_t count) {
-  std::vector<Term> terms;
-  for (std::size_t size = 1; size <= count; ++size) {
-    std::vector<bool> chosen(count, false);
-    std::fill(chosen.begin(), chosen.begin() + static_cast<std::ptrdiff_t>(size), true);
-    do {
-      Term t;
-      for (std::size_t i = 0; i < count; ++i) {
-        if (chosen[i]) {
-          t.push_back(i);
-        }
-      }
-      terms.push_back(t);
-    } while (std::prev_permutation(chosen.begin(), chosen.end()));
-  }
-  return terms;
-}
 
 bool contains(const Term& outer, const Term& inner) {
   return std::includes(outer.begin(), outer.end(), inner.begin(), inner.end());
@@ -153,24 +130,8 @@ GlmmReport glmmReport(const results::Table& table, const GlmmRequest& request,
       ++report.excludedMissing;
       continue;
     }
-    const std::string_view answerText = table.cell(row, correctColumn);
-    if (!counted && *answer != 0.0 && *answer != 1.0) {
-      throw InputError(fmt::format("{} is not 0 or 1", quotedText(answerText)),
-                       cellLocation(table, row, request.correct));
-    }
-    constexpr double kMaxCount = 9007199254740992.0;
-    if (counted && !(*total >= 1.0 && *total <= kMaxCount && *total == std::floor(*total))) {
-      throw InputError(fmt::format("{} is not a whole number of trials >= 1",
-                                   quotedText(table.cell(row, totalColumn))),
-                       cellLocation(table, row, *request.total));
-    }
-    if (counted && !(*answer >= 0.0 && *answer <= *total && *answer == std::floor(*answer))) {
-      throw InputError(fmt::format("{} is not a whole number of correct trials between 0 and "
-                                   "the {} trials in column {}",
-                                   quotedText(answerText), table.cell(row, totalColumn),
-                                   quotedText(*request.total)),
-                       cellLocation(table, row, request.correct));
-    }
+    detail::checkAnswer(table, row, request.correct, correctColumn, *answer, request.total,
+                        totalColumn, *total);
     Trial t{std::string(table.cell(row, subjectColumn)), {}, *answer, *total};
     for (std::size_t f = 0; f < factorColumns.size(); ++f) {
       t.levels.emplace_back(table.cell(row, factorColumns[f]));
@@ -191,7 +152,9 @@ GlmmReport glmmReport(const results::Table& table, const GlmmRequest& request,
   }
 
   // The design: the intercept, then each term's columns.
-  const std::vector<Term> terms = termsOf(request.fixed.size());
+  // Every non-empty subset of the factors (R's a * b), the intercept left out.
+  std::vector<Term> terms = analysis::factorialTerms(request.fixed.size());
+  terms.erase(terms.begin());
   std::vector<TermColumns> columns;
   report.columns = {"(Intercept)"};
   for (const Term& t : terms) {

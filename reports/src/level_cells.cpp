@@ -6,6 +6,7 @@
 #include "depthcue/results/csv_field.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 #include <map>
 
@@ -82,6 +83,39 @@ SubjectCells subjectCells(const results::Table& table, const std::vector<results
     cells.means.push_back(std::move(means));
   }
   return cells;
+}
+
+void checkAnswer(const results::Table& table, std::size_t row, const std::string& correct,
+                 std::size_t correctColumn, double answer,
+                 const std::optional<std::string>& totalName, std::size_t totalColumn,
+                 double total) {
+  const auto at = [&](const std::string& column) {
+    return table.sourceLocation(row, fmt::format("column {}", quotedText(column)));
+  };
+  const std::string_view answerText = table.cell(row, correctColumn);
+  if (!totalName) {
+    if (answer != 0.0 && answer != 1.0) {
+      throw InputError(fmt::format("{} is not 0 or 1", quotedText(answerText)), at(correct));
+    }
+    return;
+  }
+  // Counts are whole numbers below 2^53, where a double holds every integer exactly.
+  constexpr double kMaxCount = 9007199254740992.0;
+  if (!(total >= 1.0 && total <= kMaxCount && total == std::floor(total))) {
+    throw InputError(fmt::format("{} is not a whole number of trials >= 1",
+                                 quotedText(table.cell(row, totalColumn))),
+                     at(*totalName));
+  }
+  if (!(answer >= 0.0 && answer == std::floor(answer))) {
+    throw InputError(
+        fmt::format("{} is not a whole number of correct trials", quotedText(answerText)),
+        at(correct));
+  }
+  if (answer > total) {
+    throw InputError(fmt::format("{} correct trials exceed the {} trials in column {}", answerText,
+                                 table.cell(row, totalColumn), quotedText(*totalName)),
+                     at(correct));
+  }
 }
 
 std::vector<std::string> orderedLevels(const std::set<std::string>& distinct) {

@@ -7,6 +7,7 @@
 #include "depthcue/results/table.hpp"
 
 #include <cstddef>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -35,6 +36,14 @@ SubjectCells subjectCells(const results::Table& table, const std::vector<results
                           const std::string& dv, const std::string& factor,
                           const std::string& subject, const std::string& test,
                           std::size_t& missing);
+
+// One row's answer, as the fits and the GLMM read them: `answer` a 0/1 value of column
+// `correct` (no total column), or a whole count of correct trials out of `total`, a whole
+// number >= 1 of column `*totalName`. InputError located at the cell otherwise.
+void checkAnswer(const results::Table& table, std::size_t row, const std::string& correct,
+                 std::size_t correctColumn, double answer,
+                 const std::optional<std::string>& totalName, std::size_t totalColumn,
+                 double total);
 
 // The levels in table order: numeric when every level is a finite number (the reader's own
 // parseNumber, so "nan" and "inf" stay text), else by bytes (R's factor order in the C locale;

@@ -2,6 +2,7 @@
 
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/quoted_text.hpp"
+#include "level_cells.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,11 +15,6 @@ namespace depthcue::reports {
 namespace {
 
 using results::Table;
-
-// Where a cell is, for messages about it: "a.csv:4: column 'k': ...".
-SourceLocation cellLocation(const Table& table, std::size_t row, const std::string& column) {
-  return table.sourceLocation(row, fmt::format("column {}", quotedText(column)));
-}
 
 // Per-level counts of one group's rows: trial rows (level, 0/1 correct) or, with a total
 // column, count rows (level, correct trials, trials); rows with a missing cell are counted in
@@ -40,29 +36,8 @@ std::vector<analysis::LevelCount> groupCounts(const Table& table, const FitReque
       ++excludedMissing;
       continue;
     }
-    const std::string_view answerText = table.cell(row, correctColumn);
-    if (!counted && *answer != 0.0 && *answer != 1.0) {
-      throw InputError(fmt::format("{} is not 0 or 1", quotedText(answerText)),
-                       cellLocation(table, row, request.correct));
-    }
-    // Counts are whole numbers below 2^53, where a double holds every integer exactly.
-    constexpr double kMaxCount = 9007199254740992.0;
-    if (counted && !(*total >= 1.0 && *total <= kMaxCount && *total == std::floor(*total))) {
-      throw InputError(fmt::format("{} is not a whole number of trials >= 1",
-                                   quotedText(table.cell(row, totalColumn))),
-                       cellLocation(table, row, *request.total));
-    }
-    if (counted && !(*answer >= 0.0 && *answer == std::floor(*answer))) {
-      throw InputError(
-          fmt::format("{} is not a whole number of correct trials", quotedText(answerText)),
-          cellLocation(table, row, request.correct));
-    }
-    if (counted && *answer > *total) {
-      throw InputError(fmt::format("{} correct trials exceed the {} trials in column {}",
-                                   answerText, table.cell(row, totalColumn),
-                                   quotedText(*request.total)),
-                       cellLocation(table, row, request.correct));
-    }
+    detail::checkAnswer(table, row, request.correct, correctColumn, *answer, request.total,
+                        totalColumn, *total);
     analysis::LevelCount& c = counts[*level];
     c.level = *level;
     c.correct += static_cast<std::size_t>(*answer);

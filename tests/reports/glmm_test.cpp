@@ -122,8 +122,9 @@ TEST_CASE("the GLMM report refuses answers it cannot count, naming the cell") {
   request.total = "trials";
   const std::string counts = "subject,display,correct,trials\n";
   CHECK(errorOf(counts + "a,x,5,4\nb,y,2,4\n", request) ==
-        "t.csv:2: column 'correct': '5' is not a whole number of correct trials between 0 and "
-        "the 4 trials in column 'trials'");
+        "t.csv:2: column 'correct': 5 correct trials exceed the 4 trials in column 'trials'");
+  CHECK(errorOf(counts + "a,x,1.5,4\nb,y,2,4\n", request) ==
+        "t.csv:2: column 'correct': '1.5' is not a whole number of correct trials");
   CHECK(errorOf(counts + "a,x,1,0\nb,y,2,4\n", request) ==
         "t.csv:2: column 'trials': '0' is not a whole number of trials >= 1");
 }

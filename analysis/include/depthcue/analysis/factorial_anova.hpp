@@ -125,6 +125,10 @@ struct FactorialMeans {
 FactorialMeans factorialMeans(const FactorialDesign& design, const FactorialData& data, bool within,
                               std::size_t factor, EmmAdjust adjust, double confidence = 0.95);
 
+// Every subset of the factors {0, …, count − 1}, the empty one (the intercept) first, then by
+// size and lexicographically: the terms R's a * b * c has, in its order.
+std::vector<std::vector<std::size_t>> factorialTerms(std::size_t count);
+
 // "display:method": the term's factor names joined, between factors first.
 std::string effectName(const FactorialEffect& effect, const FactorialDesign& design);
 
