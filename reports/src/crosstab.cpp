@@ -92,6 +92,16 @@ std::vector<std::string> resultLines(const CrosstabReport& r) {
 }
 
 std::string sourceLine(const CrosstabReport& r) {
+  if (r.tabulated) {
+    std::size_t n = 0;
+    for (const auto& row : r.counts) {
+      for (const std::size_t x : row) {
+        n += x;
+      }
+    }
+    return fmt::format("Counts as given: a {} x {} table of {}", r.counts.size(),
+                       r.counts.front().size(), counted(n, "count"));
+  }
   std::string line = fmt::format("Counts of {} (rows) by {} (columns): {}", r.request.rows,
                                  r.request.columns, rowsFromFiles(r.source));
   if (!r.source.filters.empty()) {
@@ -100,6 +110,11 @@ std::string sourceLine(const CrosstabReport& r) {
   return line;
 }
 
+} // namespace
+
+namespace {
+// Chi-squared, Fisher and, for 2 x 2, the proportions, on report.counts.
+void runTests(CrosstabReport& report);
 } // namespace
 
 CrosstabReport crosstabReport(const results::Table& table, const CrosstabRequest& request,
@@ -142,6 +157,14 @@ CrosstabReport crosstabReport(const results::Table& table, const CrosstabRequest
     }
     report.counts.push_back(std::move(counts));
   }
+  runTests(report);
+  return report;
+}
+
+namespace {
+
+void runTests(CrosstabReport& report) {
+  const CrosstabRequest& request = report.request;
   report.chiSquare = analysis::chiSquareIndependence(report.counts, request.yates);
   try {
     report.fisher = analysis::fisherExact(report.counts);
@@ -153,6 +176,35 @@ CrosstabReport crosstabReport(const results::Table& table, const CrosstabRequest
     report.proportions = analysis::twoProportionTest(c[0][1], c[0][0] + c[0][1], c[1][1],
                                                      c[1][0] + c[1][1], request.yates);
   }
+}
+
+} // namespace
+
+CrosstabReport crosstabFromCounts(const analysis::CountTable& counts,
+                                  std::vector<std::string> rowLevels,
+                                  std::vector<std::string> columnLevels, bool yates) {
+  if (counts.size() < 2 || counts.front().size() < 2) {
+    throw DomainError("a table of counts needs at least two rows and two columns");
+  }
+  for (const auto& row : counts) {
+    if (row.size() != counts.front().size()) {
+      throw DomainError(fmt::format("the table's rows have {} and {} counts; every row needs "
+                                    "one per column",
+                                    counts.front().size(), row.size()));
+    }
+  }
+  if (rowLevels.size() != counts.size() || columnLevels.size() != counts.front().size()) {
+    throw DomainError(fmt::format("{} row and {} column names for a {} x {} table",
+                                  rowLevels.size(), columnLevels.size(), counts.size(),
+                                  counts.front().size()));
+  }
+  CrosstabReport report;
+  report.request = CrosstabRequest{"rows", "columns", yates};
+  report.tabulated = true;
+  report.rowLevels = std::move(rowLevels);
+  report.columnLevels = std::move(columnLevels);
+  report.counts = counts;
+  runTests(report);
   return report;
 }
 
@@ -235,7 +287,9 @@ std::string render(const CrosstabReport& r, Format format) {
     for (const std::string& line : resultLines(r)) {
       out += fmt::format("{}\n\n", markdownCell(line));
     }
-    out += fmt::format("{}\n", excludedLine(r.excludedMissing));
+    if (!r.tabulated) {
+      out += fmt::format("{}\n", excludedLine(r.excludedMissing));
+    }
     return out;
   }
   case Format::Text:
@@ -245,7 +299,9 @@ std::string render(const CrosstabReport& r, Format format) {
   for (const std::string& line : resultLines(r)) {
     out += line + "\n";
   }
-  out += fmt::format("\n{}\n", excludedLine(r.excludedMissing));
+  if (!r.tabulated) {
+    out += fmt::format("\n{}\n", excludedLine(r.excludedMissing));
+  }
   return out;
 }
 

@@ -189,9 +189,9 @@ TEST_CASE("stats binomial reports bad arguments in one line") {
 
 TEST_CASE("stats without a known computation reports it in one line") {
   checkError({"stats", "anova"}, "depthcue stats: unknown computation 'anova' (known: f-pvalue, "
-                                 "power, binomial, dprime, dprime-2afc)");
-  checkError({"stats"}, "depthcue stats: missing computation (f-pvalue, power, binomial, dprime "
-                        "or dprime-2afc)");
+                                 "power, binomial, crosstab, dprime, dprime-2afc)");
+  checkError({"stats"}, "depthcue stats: missing computation (f-pvalue, power, binomial, "
+                        "crosstab, dprime or dprime-2afc)");
 }
 
 TEST_CASE("stats dprime prints d' and c with their SEs and intervals") {
@@ -226,4 +226,30 @@ TEST_CASE("stats dprime-2afc is sqrt(2) z(PC)") {
   checkError({"stats", "dprime-2afc", "11", "10"},
              "depthcue stats dprime-2afc: signal detection: 11 correct of 10 trials is more than "
              "there were");
+}
+
+TEST_CASE("stats crosstab tests counts already tabulated, as analyze --crosstab") {
+  // Agresti's tea tasting in R 4.2.2: fisher.test p = 0.48571428571428527, conditional MLE
+  // odds ratio 6.408309; chisq.test (Yates) X-squared = 0.5, p = 0.47950012218695337.
+  const auto r = runDepthcue({"stats", "crosstab", "3,1/1,3", "--row-names", "milk,tea",
+                              "--column-names", "said-milk,said-tea", "--format", "json"});
+  REQUIRE(r.exitCode == 0);
+  CHECK_THAT(r.out, Catch::Contains("\"row_levels\": [\"milk\", \"tea\"]"));
+  CHECK_THAT(r.out, Catch::Contains("\"p\": 0.4857142857142"));
+  CHECK_THAT(r.out, Catch::Contains("\"statistic\": 0.5, \"df\": 1, \"p\": 0.479500122186953"));
+  const auto text = runDepthcue({"stats", "crosstab", "12,5/4,9", "--no-correction"});
+  REQUIRE(text.exitCode == 0);
+  CHECK_THAT(text.out, Catch::StartsWith("Counts as given: a 2 x 2 table of 30 counts\n\nrows \\ "
+                                         "columns  column1  column2  total\nrow1"));
+  CHECK_THAT(text.out, Catch::Contains("\nPearson's chi-squared test: X-squared = "));
+  const auto ragged = runDepthcue({"stats", "crosstab", "3,1/1"});
+  CHECK(ragged.exitCode == 2);
+  CHECK(ragged.err == "depthcue stats crosstab: the table's rows have 2 and 1 counts; every row "
+                      "needs one per column\n");
+  const auto names = runDepthcue({"stats", "crosstab", "3,1/1,3", "--row-names", "a"});
+  CHECK(names.exitCode == 2);
+  CHECK(names.err == "depthcue stats crosstab: 1 row and 2 column names for a 2 x 2 table\n");
+  const auto bad = runDepthcue({"stats", "crosstab", "3,x/1,2"});
+  CHECK(bad.exitCode == 2);
+  CHECK(bad.err == "depthcue stats: a count: 'x' is not a whole number\n");
 }

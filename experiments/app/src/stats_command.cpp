@@ -3,6 +3,7 @@
 #include "depthcue/analysis/distributions.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/quoted_text.hpp"
+#include "depthcue/reports/crosstab.hpp"
 #include "depthcue/reports/json_layout.hpp"
 #include "depthcue/reports/power.hpp"
 #include "depthcue/reports/signal_detection.hpp"
@@ -244,14 +245,83 @@ int dPrime2afc(Args& args, Streams& io) {
   return 0;
 }
 
+// "12,4/5,9": rows separated by '/', counts by ','.
+an::CountTable parseCounts(Args& args, const std::string& text) {
+  an::CountTable table;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t slash = text.find('/', start);
+    const std::string row = text.substr(start, slash == std::string::npos ? slash : slash - start);
+    std::vector<std::size_t> counts;
+    std::size_t from = 0;
+    while (true) {
+      const std::size_t comma = row.find(',', from);
+      counts.push_back(toCount(
+          args, row.substr(from, comma == std::string::npos ? comma : comma - from), "a count"));
+      if (comma == std::string::npos) {
+        break;
+      }
+      from = comma + 1;
+    }
+    table.push_back(std::move(counts));
+    if (slash == std::string::npos) {
+      return table;
+    }
+    start = slash + 1;
+  }
+}
+
+std::vector<std::string> names(Args& args, const char* option, std::size_t count,
+                               const char* fallback) {
+  std::vector<std::string> out;
+  if (const auto text = args.option(option)) {
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t comma = text->find(',', start);
+      out.push_back(text->substr(start, comma == std::string::npos ? comma : comma - start));
+      if (comma == std::string::npos) {
+        break;
+      }
+      start = comma + 1;
+    }
+    return out;
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    out.push_back(fmt::format("{}{}", fallback, i + 1));
+  }
+  return out;
+}
+
+int crosstab(Args& args, Streams& io) {
+  const reports::Format format = wantsJson(args) ? reports::Format::Json : reports::Format::Text;
+  const bool yates = !args.flag("no-correction");
+  const std::string text =
+      args.positional("COUNTS (usage: depthcue stats crosstab A,B/C,D [--row-names ...])");
+  const an::CountTable counts = parseCounts(args, text);
+  const std::vector<std::string> rowNames = names(args, "row-names", counts.size(), "row");
+  const std::vector<std::string> columnNames =
+      names(args, "column-names", counts.front().size(), "column");
+  args.finish();
+  try {
+    io.out << reports::render(reports::crosstabFromCounts(counts, rowNames, columnNames, yates),
+                              format);
+  } catch (DomainError& e) {
+    rethrow("crosstab", e);
+  }
+  return 0;
+}
+
 int runStats(Args& args, Streams& io) {
   const std::string what =
-      args.positional("computation (f-pvalue, power, binomial, dprime or dprime-2afc)");
+      args.positional("computation (f-pvalue, power, binomial, crosstab, dprime or dprime-2afc)");
   if (what == "f-pvalue") {
     return fPValue(args, io);
   }
   if (what == "power") {
     return power(args, io);
+  }
+  if (what == "crosstab") {
+    return crosstab(args, io);
   }
   if (what == "binomial") {
     return binomial(args, io);
@@ -262,16 +332,17 @@ int runStats(Args& args, Streams& io) {
   if (what == "dprime-2afc") {
     return dPrime2afc(args, io);
   }
-  args.fail(fmt::format("unknown computation '{}' (known: f-pvalue, power, binomial, dprime, "
-                        "dprime-2afc)",
-                        what));
+  args.fail(
+      fmt::format("unknown computation '{}' (known: f-pvalue, power, binomial, crosstab, dprime, "
+                  "dprime-2afc)",
+                  what));
 }
 
 } // namespace
 
 const Command& statsCommand() {
   static const Command command{
-      "stats", "p-values, power and sample size, exact binomial tests, d'",
+      "stats", "p-values, power and sample size, exact binomial and count tests, d'",
       "usage: depthcue stats f-pvalue F DF1 DF2\n"
       "       depthcue stats power (--f COHEN_F --groups K | --from-anova F,DF1,DF2)\n"
       "                            [--n N | --power P] [--alpha A]\n"
@@ -280,6 +351,8 @@ const Command& statsCommand() {
       "       depthcue stats dprime HITS MISSES FALSE_ALARMS CORRECT_REJECTIONS\n"
       "                            [--correction log-linear|none] [--confidence C]\n"
       "       depthcue stats dprime-2afc K N [--correction log-linear|none] [--confidence C]\n"
+      "       depthcue stats crosstab A,B/C,D [--row-names R1,R2] [--column-names C1,C2]\n"
+      "                            [--no-correction]\n"
       "       (each takes --format text|json: JSON holds every number at 17 digits)\n\n"
       "f-pvalue  upper-tail p of F(DF1, DF2) at F, 17 significant digits (non-integer df ok).\n"
       "power     power of a balanced one-way ANOVA with N per group (--n), or the smallest N\n"
@@ -292,6 +365,9 @@ const Command& statsCommand() {
       "          intervals (Macmillan & Creelman); the log-linear correction (the default)\n"
       "          adds 0.5 to each count and 1 to each total, so no rate is 0 or 1.\n"
       "dprime-2afc  two-alternative forced choice d' = sqrt(2) z(K/N), same options.\n"
+      "crosstab  counts already tabulated (rows split by '/', counts by ','): Pearson's\n"
+      "          chi-squared (Yates for 2 x 2 unless --no-correction), Fisher's exact test and,\n"
+      "          for 2 x 2, the two-proportion interval, as analyze --crosstab.\n"
       "Text prints power and the interval to 7 significant digits, as R does. JSON keys:\n"
       "docs/analyze-json.md.\n",
       runStats};

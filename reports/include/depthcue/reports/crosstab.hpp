@@ -34,12 +34,21 @@ struct CrosstabReport {
   std::optional<analysis::FisherExactTest> fisher;
   std::string fisherNote; // why Fisher's test was not computed (too many tables to enumerate)
   std::optional<analysis::TwoProportionTest> proportions; // 2 x 2 only
+  bool tabulated = false; // the counts were given (depthcue stats crosstab), not counted
 };
 
 // Throws InputError for unknown columns, fewer than two levels of either column, and the
 // analysis's DomainErrors (a level left without counts cannot happen: every level has a row).
 CrosstabReport crosstabReport(const results::Table& table, const CrosstabRequest& request,
                               const std::vector<results::RowFilter>& filters);
+
+// The same tests on counts already tabulated (`depthcue stats crosstab`): rows and columns
+// named by `rowLevels` and `columnLevels`. Throws DomainError for a table smaller than 2 x 2,
+// ragged rows or names that do not fit, and the analysis's DomainErrors (an empty row or
+// column, no counts).
+CrosstabReport crosstabFromCounts(const analysis::CountTable& counts,
+                                  std::vector<std::string> rowLevels,
+                                  std::vector<std::string> columnLevels, bool yates);
 
 Json toJson(const CrosstabReport& report);
 std::string render(const CrosstabReport& report, Format format);
