@@ -13,7 +13,10 @@ namespace depthcue::analysis {
 namespace {
 
 constexpr const char* kTest = "psychometric comparison";
-constexpr int kBits = 40; // Brent's precision: about 1e-12 relative in x
+// Brent's precision in bits; Boost takes at most half the mantissa (26), about 3e-8 relative
+// to |x|, so the searches on the level axis run on coordinates centred on the levels (at
+// 1e6 + x they would otherwise lose a hundredth).
+constexpr int kBits = 26;
 constexpr std::uintmax_t kIterations = 500;
 
 // argmin of f on [low, high] by Brent's method; returns the minimum's value.
@@ -101,8 +104,9 @@ PsychometricComparison comparePsychometric(std::span<const std::vector<LevelCoun
     tLow = std::min(tLow, axis(*f.threshold));
     tHigh = std::max(tHigh, axis(*f.threshold));
   }
-  const auto profileThreshold = [&](double tAxis) {
-    const double threshold = fromAxis(tAxis);
+  const double centre = 0.5 * (axis(highLevel) + axis(lowLevel));
+  const auto profileThreshold = [&](double tCentred) {
+    const double threshold = fromAxis(tCentred + centre);
     double total = 0.0;
     for (std::size_t g = 0; g < groups.size(); ++g) {
       const double logSigma = std::log(fits[g].sigma);
@@ -114,8 +118,9 @@ PsychometricComparison comparePsychometric(std::span<const std::vector<LevelCoun
     }
     return total;
   };
-  const auto [bestT, negativeT] = brent(profileThreshold, tLow - spread, tHigh + spread);
-  out.commonThreshold = fromAxis(bestT);
+  const auto [bestT, negativeT] =
+      brent(profileThreshold, tLow - spread - centre, tHigh + spread - centre);
+  out.commonThreshold = fromAxis(bestT + centre);
   out.logLikEqualThreshold = -negativeT;
 
   // Equal slope: log sigma outside, each mu_g (on the level axis) inside.
@@ -128,9 +133,10 @@ PsychometricComparison comparePsychometric(std::span<const std::vector<LevelCoun
     const double sigma = std::exp(logSigma);
     double total = 0.0;
     for (std::size_t g = 0; g < groups.size(); ++g) {
-      const auto negative = [&](double muAxis) { return -logLik(g, fromAxis(muAxis), sigma); };
-      total +=
-          brent(negative, axis(lowLevel) - 2.0 * spread, axis(highLevel) + 2.0 * spread).second;
+      const auto negative = [&](double muCentred) {
+        return -logLik(g, fromAxis(muCentred + centre), sigma);
+      };
+      total += brent(negative, -2.5 * spread, 2.5 * spread).second;
     }
     return total;
   };

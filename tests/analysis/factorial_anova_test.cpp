@@ -356,3 +356,23 @@ TEST_CASE("estimated marginal means and pairwise comparisons equal emmeans on af
   }
   checkMeans(sets.at("moore"), "moore", "fcategory", refs.at("moore fcategory"));
 }
+
+TEST_CASE("estimated marginal means keep their digits under a 1e12 offset") {
+  // obk's values are small integers, so 1e12 + value is exact; the means move by 1e12 (to the
+  // ulp there, 1.2e-4) and the SEs and t do not move at all.
+  Dataset obk = datasets().at("obk");
+  const FactorialMeans plain = factorialMeans(obk.design, obk.data, true, 0, EmmAdjust::Tukey);
+  for (auto& unit : obk.data.values) {
+    for (double& v : unit) {
+      v += 1e12;
+    }
+  }
+  const FactorialMeans offset = factorialMeans(obk.design, obk.data, true, 0, EmmAdjust::Tukey);
+  for (std::size_t i = 0; i < plain.levels.size(); ++i) {
+    CHECK(offset.levels[i].mean - 1e12 == Approx(plain.levels[i].mean).margin(2.5e-4));
+    CHECK(offset.levels[i].se == Approx(plain.levels[i].se).epsilon(1e-12));
+  }
+  for (std::size_t i = 0; i < plain.pairs.size(); ++i) {
+    CHECK(offset.pairs[i].t == Approx(plain.pairs[i].t).epsilon(1e-12));
+  }
+}

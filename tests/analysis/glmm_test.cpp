@@ -237,3 +237,9 @@ TEST_CASE("a condition at ceiling is flagged as quasi-separation, not hidden") {
   CHECK(fit.separation);
   CHECK(fit.beta[1] > 10.0);
 }
+
+TEST_CASE("a GLMM on cells of 3 to 200000 trials equals glmer") {
+  // Stress: five orders of magnitude between cells, rates near 0.08 and 0.99.
+  const Fixture f = fixture();
+  compare(f.cells.at("big"), {GlmmLink::Logit, false, 10, {}}, f.fits.at("big_logit_agq10"));
+}

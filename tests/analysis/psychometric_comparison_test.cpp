@@ -103,3 +103,22 @@ TEST_CASE("psychometric comparison refuses free asymptotes and a single group") 
                     Catch::StartsWith("psychometric comparison: group 1: its own fit did not "
                                       "converge"));
 }
+
+TEST_CASE("psychometric comparison keeps its digits with levels offset by 1e6") {
+  // Levels 1e6 + 5 ... 1e6 + 60 are exact; the likelihoods cannot change and the common
+  // threshold moves by 1e6.
+  Case c = cases().at("gauss");
+  PsychometricOptions o;
+  o.guess = 0.0;
+  const PsychometricComparison plain = comparePsychometric(c.groups, o);
+  for (auto& group : c.groups) {
+    for (LevelCount& count : group) {
+      count.level += 1e6;
+    }
+  }
+  const PsychometricComparison shifted = comparePsychometric(c.groups, o);
+  CHECK(shifted.logLikEqualThreshold == Approx(plain.logLikEqualThreshold).epsilon(1e-9));
+  CHECK(shifted.logLikEqualSlope == Approx(plain.logLikEqualSlope).epsilon(1e-9));
+  CHECK(shifted.logLikIdentical == Approx(plain.logLikIdentical).epsilon(1e-9));
+  CHECK(shifted.commonThreshold - 1e6 == Approx(plain.commonThreshold).epsilon(1e-6));
+}

@@ -65,3 +65,29 @@ emit("slope_logit_laplace", d2, correct ~ cond + (1 + cond | subject), binomial(
 d3 <- simulate(11, 12, 8, c(0.0, 0.8), 0.05)
 cells("small", d3)
 emit("small_logit_agq5", d3, correct ~ cond + (1 | subject), binomial("logit"), 5)
+# Stress: cells from 3 to 200000 trials (unbalanced by five orders of magnitude) and rates
+# near 0 and 1. Fitted to the counts, cbind(k, n - k): glmer's deviance function is then
+# relative to the saturated model, whose Bernoulli log-likelihood (sum of k log(k/n) +
+# (n - k) log(1 - k/n)) is added back to give the 0/1 trials' log L that depthcue reports.
+set.seed(13)
+big <- data.frame(subject = factor(rep(sprintf("s%d", 1:8), each = 2)),
+                  cond = factor(rep(c("c1", "c2"), 8)),
+                  n = c(3, 200000, 50, 120000, 7, 90000, 1000, 5, 20000, 11, 400, 60000, 9, 30, 150000, 4))
+u <- rnorm(8, sd = 0.5)
+big$k <- rbinom(16, big$n, plogis(c(-2.5, 3.1)[as.integer(big$cond)] + u[as.integer(big$subject)]))
+for (i in seq_len(nrow(big))) {
+  cat("cell big", as.integer(big$subject[i]) - 1, 1, as.integer(big$cond[i] == "c2"), big$k[i], big$n[i], "\n")
+}
+# (glmer's penalized IRLS cannot reach tolPwrss = 1e-13 on these counts; 1e-10 it can.)
+mb <- glmer(cbind(k, n - k) ~ cond + (1 | subject), data = big, family = binomial, nAGQ = 10,
+            control = glmerControl(optimizer = "bobyqa", tolPwrss = 1e-10))
+tb <- glmer(cbind(k, n - k) ~ cond + (1 | subject), data = big, family = binomial, nAGQ = 10,
+            devFunOnly = TRUE, control = glmerControl(tolPwrss = 1e-10))
+xb <- c(getME(mb, "theta"), fixef(mb))
+xlogx <- function(a, b) ifelse(a == 0, 0, a * log(a / b))
+saturated <- sum(xlogx(big$k, big$n) + xlogx(big$n - big$k, big$n))
+Hb <- numDeriv::hessian(tb, xb)
+cat("fit big_logit_agq10 loglik", g(-tb(xb) / 2 + saturated), "beta", g(fixef(mb)),
+    "se", g(sqrt(diag(as.matrix(vcov(mb))))), "theta", g(getME(mb, "theta")), "singular",
+    isSingular(mb), "tight_loglik", g(-tb(xb) / 2 + saturated), "se_exact",
+    g(sqrt(diag(solve(Hb / 2)))[-1]), "\n")
