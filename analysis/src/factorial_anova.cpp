@@ -300,6 +300,18 @@ FactorialAnova factorialAnova(const FactorialDesign& design, const FactorialData
   // Every within term's contrast scores, side by side: columns [offset[T], offset[T] + d_T).
   const std::vector<Term> withinTerms = factorialTerms(design.withinLevels.size());
   const double shift = data.values.front().front();
+  // Scores in units of the largest deviation, so data spanning 1e155 cannot overflow the
+  // squares: F, p and the effect sizes are ratios and do not see the scale; the reported
+  // sums of squares are scaled back (and may then be infinite, honestly).
+  double scale = 0.0;
+  for (const auto& unit : data.values) {
+    for (const double v : unit) {
+      scale = std::max(scale, std::abs(v - shift));
+    }
+  }
+  if (!(scale > 0.0) || !std::isfinite(scale)) {
+    scale = 1.0;
+  }
   Matrix scores;
   std::vector<std::size_t> offset, width;
   for (const Term& t : withinTerms) {
@@ -310,7 +322,7 @@ FactorialAnova factorialAnova(const FactorialDesign& design, const FactorialData
       Column col(n, 0.0);
       for (std::size_t u = 0; u < n; ++u) {
         for (std::size_t c = 0; c < cells; ++c) {
-          col[u] += (data.values[u][c] - shift) * p[c][a];
+          col[u] += (data.values[u][c] - shift) / scale * p[c][a];
         }
       }
       scores.push_back(std::move(col));
@@ -389,7 +401,8 @@ FactorialAnova factorialAnova(const FactorialDesign& design, const FactorialData
     }
     ssStrata += ssError[t];
   }
-  out.ssBetweenError = ssError[0];
+  const double scale2 = scale * scale;
+  out.ssBetweenError = ssError[0] * scale2;
 
   for (std::size_t t = 0; t < withinTerms.size(); ++t) {
     std::optional<detail::Sphericity> sphericity;
@@ -409,21 +422,21 @@ FactorialAnova factorialAnova(const FactorialDesign& design, const FactorialData
       const auto d = static_cast<double>(width[t]);
       e.df1 = static_cast<double>(blocks[b].size()) * d;
       e.df2 = out.residualDf * d;
-      e.ss = ss[t][b];
-      e.ssError = ssError[t];
-      e.f = (e.ss / e.df1) / (e.ssError / e.df2);
+      e.ss = ss[t][b] * scale2;
+      e.ssError = ssError[t] * scale2;
+      e.f = (ss[t][b] / e.df1) / (ssError[t] / e.df2);
       e.p = fUpperTailP(e.f, e.df1, e.df2);
-      e.partialEta2 = e.ss / (e.ss + e.ssError);
-      e.generalizedEta2 = e.ss / (e.ss + ssStrata);
+      e.partialEta2 = ss[t][b] / (ss[t][b] + ssError[t]);
+      e.generalizedEta2 = ss[t][b] / (ss[t][b] + ssStrata);
       try {
         e.partialEta2Interval = etaSquaredInterval(e.f, e.df1, e.df2);
       } catch (const DomainError&) {
         // An F beyond the noncentral F's reach keeps its test; the report says why no CI.
       }
       if (design.withinLevels.empty()) {
-        const double msError = e.ssError / e.df2;
+        const double msError = ssError[t] / e.df2;
         e.partialOmega2 =
-            (e.ss - e.df1 * msError) / (e.ss + (static_cast<double>(n) - e.df1) * msError);
+            (ss[t][b] - e.df1 * msError) / (ss[t][b] + (static_cast<double>(n) - e.df1) * msError);
       }
       if (sphericity) {
         e.ggEpsilon = sphericity->ggEpsilon;

@@ -376,3 +376,21 @@ TEST_CASE("estimated marginal means keep their digits under a 1e12 offset") {
     CHECK(offset.pairs[i].t == Approx(plain.pairs[i].t).epsilon(1e-12));
   }
 }
+
+TEST_CASE("the factorial ANOVA takes data spanning 1e155 without overflow") {
+  // Moore's conformity scores times 1e150: the squares would pass 1e308; F, p and the effect
+  // sizes are ratios and do not change, the sums of squares scale by 1e300.
+  Dataset moore = datasets().at("moore");
+  const FactorialAnova plain = factorialAnova(moore.design, moore.data, SumOfSquaresType::III);
+  for (auto& unit : moore.data.values) {
+    for (double& v : unit) {
+      v *= 1e150;
+    }
+  }
+  const FactorialAnova huge = factorialAnova(moore.design, moore.data, SumOfSquaresType::III);
+  for (std::size_t i = 0; i < plain.effects.size(); ++i) {
+    CHECK(huge.effects[i].f == Approx(plain.effects[i].f).epsilon(1e-12));
+    CHECK(huge.effects[i].partialEta2 == Approx(plain.effects[i].partialEta2).epsilon(1e-12));
+    CHECK(huge.effects[i].ss / 1e300 == Approx(plain.effects[i].ss).epsilon(1e-12));
+  }
+}
