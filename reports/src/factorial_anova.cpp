@@ -444,18 +444,86 @@ std::string render(const FactorialReport& r, Format format) {
     return jsonText(toJson(r), {"effects"});
   }
   if (format == Format::Csv) {
-    std::string out = results::csvRecord(
-        std::vector<std::string>{"effect", "df1", "df2", "sum_sq", "error_ss", "f", "p", "ges",
-                                 "pes", "pes_ci_low", "pes_ci_high", "partial_omega2", "mauchly_w",
-                                 "mauchly_p", "gg_epsilon", "gg_p", "hf_epsilon", "hf_p"});
+    std::string out = results::csvRecord(std::vector<std::string>{"section",
+                                                                  "effect",
+                                                                  "df1",
+                                                                  "df2",
+                                                                  "sum_sq",
+                                                                  "error_ss",
+                                                                  "f",
+                                                                  "p",
+                                                                  "ges",
+                                                                  "pes",
+                                                                  "pes_ci_low",
+                                                                  "pes_ci_high",
+                                                                  "partial_omega2",
+                                                                  "mauchly_w",
+                                                                  "mauchly_p",
+                                                                  "gg_epsilon",
+                                                                  "gg_p",
+                                                                  "hf_epsilon",
+                                                                  "hf_p",
+                                                                  "estimate",
+                                                                  "se",
+                                                                  "ci_low",
+                                                                  "ci_high",
+                                                                  "t",
+                                                                  "p_adjusted"});
     for (const FactorialEffect& e : a.effects) {
       const auto& ci = e.partialEta2Interval;
-      out += results::csvRecord(std::vector<std::string>{
-          analysis::effectName(e, r.design), exactCsv(e.df1), exactCsv(e.df2), exactCsv(e.ss),
-          exactCsv(e.ssError), exactCsv(e.f), exactCsv(e.p), exactCsv(e.generalizedEta2),
-          exactCsv(e.partialEta2), ci ? exactCsv(ci->low) : "", ci ? exactCsv(ci->high) : "",
-          exactCsv(e.partialOmega2), exactCsv(e.mauchlyW), exactCsv(e.mauchlyP),
-          exactCsv(e.ggEpsilon), exactCsv(e.ggP), exactCsv(e.hfEpsilon), exactCsv(e.hfP)});
+      out += results::csvRecord(std::vector<std::string>{"effect",
+                                                         analysis::effectName(e, r.design),
+                                                         exactCsv(e.df1),
+                                                         exactCsv(e.df2),
+                                                         exactCsv(e.ss),
+                                                         exactCsv(e.ssError),
+                                                         exactCsv(e.f),
+                                                         exactCsv(e.p),
+                                                         exactCsv(e.generalizedEta2),
+                                                         exactCsv(e.partialEta2),
+                                                         ci ? exactCsv(ci->low) : "",
+                                                         ci ? exactCsv(ci->high) : "",
+                                                         exactCsv(e.partialOmega2),
+                                                         exactCsv(e.mauchlyW),
+                                                         exactCsv(e.mauchlyP),
+                                                         exactCsv(e.ggEpsilon),
+                                                         exactCsv(e.ggP),
+                                                         exactCsv(e.hfEpsilon),
+                                                         exactCsv(e.hfP),
+                                                         "",
+                                                         "",
+                                                         "",
+                                                         "",
+                                                         "",
+                                                         ""});
+    }
+    if (r.means) {
+      // emmean rows: effect = the level, df2 = df; pair rows: effect = "a - b", p unadjusted.
+      const std::vector<std::string>& names = meansLevels(r);
+      for (std::size_t i = 0; i < r.means->levels.size(); ++i) {
+        const auto& l = r.means->levels[i];
+        std::vector<std::string> row(25);
+        row[0] = "emmean";
+        row[1] = names[i];
+        row[3] = exactCsv(l.df);
+        row[19] = exactCsv(l.mean);
+        row[20] = exactCsv(l.se);
+        row[21] = exactCsv(l.ciLow);
+        row[22] = exactCsv(l.ciHigh);
+        out += results::csvRecord(row);
+      }
+      for (const analysis::EmmPair& p : r.means->pairs) {
+        std::vector<std::string> row(25);
+        row[0] = "pair";
+        row[1] = names[p.first] + " - " + names[p.second];
+        row[3] = exactCsv(p.df);
+        row[7] = exactCsv(p.p);
+        row[19] = exactCsv(p.estimate);
+        row[20] = exactCsv(p.se);
+        row[23] = exactCsv(p.t);
+        row[24] = exactCsv(p.pAdjusted);
+        out += results::csvRecord(row);
+      }
     }
     return out;
   }

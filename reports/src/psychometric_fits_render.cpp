@@ -164,7 +164,27 @@ std::string csv(const FitReport& r) {
                                            "deviance_df",
                                            "deviance_p_chisq",
                                            "deviance_p_bootstrap"};
-  std::string out = results::csvRecord(header);
+  // With --compare or --per-subject, eight columns more and rows of their own (the plain
+  // table is unchanged without them).
+  const bool extended = r.comparison.has_value() || r.perSubject.has_value();
+  std::vector<std::string> fullHeader = header;
+  if (extended) {
+    for (const char* name : {"section", "subject", "model", "statistic", "test_df", "test_df2",
+                             "test_p", "estimate"}) {
+      fullHeader.push_back(name);
+    }
+  }
+  std::string out = results::csvRecord(fullHeader);
+  // A row of the extra sections: the group, threshold and loglik cells where given.
+  const auto extra = [&](const std::string& group, const std::string& threshold,
+                         const std::string& loglik, std::vector<std::string> tail) {
+    std::vector<std::string> fields(header.size());
+    fields[0] = group;
+    fields[6] = threshold;
+    fields[8] = loglik;
+    fields.insert(fields.end(), tail.begin(), tail.end());
+    return results::csvRecord(fields);
+  };
   auto low = [](const std::optional<Interval>& i) { return i ? exactCsv(i->low) : std::string(); };
   auto high = [](const std::optional<Interval>& i) {
     return i ? exactCsv(i->high) : std::string();
@@ -191,7 +211,43 @@ std::string csv(const FitReport& r) {
                                              exactCsv(p.devianceDf),
                                              exactCsv(p.devianceChiSquareP),
                                              exactCsv(p.devianceBootstrapP)};
-    out += results::csvRecord(fields);
+    std::vector<std::string> row = fields;
+    if (extended) {
+      row.insert(row.end(), {"fit", "", "", "", "", "", "", ""});
+    }
+    out += results::csvRecord(row);
+  }
+  if (const auto& c = r.comparison) {
+    out += extra("", "", exactCsv(c->logLikSeparate),
+                 {"comparison", "", "separate", "", "", "", "", ""});
+    const auto test = [&](const char* model, double logLik, const analysis::LikelihoodRatioTest& t,
+                          double estimate) {
+      out += extra("", "", exactCsv(logLik),
+                   {"comparison", "", model, exactCsv(t.chiSquare), exactCsv(t.df), "",
+                    exactCsv(t.p), exactCsv(estimate)});
+    };
+    test("equal_threshold", c->logLikEqualThreshold, c->equalThreshold, c->commonThreshold);
+    test("equal_slope", c->logLikEqualSlope, c->equalSlope, c->commonSigma);
+    out += extra("", "", exactCsv(c->logLikIdentical),
+                 {"comparison", "", "identical", exactCsv(c->identical.chiSquare),
+                  exactCsv(c->identical.df), "", exactCsv(c->identical.p), ""});
+  }
+  if (const auto& s = r.perSubject) {
+    for (std::size_t i = 0; i < s->subjects.size(); ++i) {
+      for (std::size_t g = 0; g < s->groups.size(); ++g) {
+        out += extra(s->groups[g], exactCsv(s->thresholds[i][g]), "",
+                     {"subject_threshold", s->subjects[i], "", "", "", "", "", ""});
+      }
+    }
+    if (const auto& t = s->paired) {
+      out += extra("", "", "",
+                   {"within_subject_test", "", "paired-t", exactCsv(t->t), exactCsv(t->df), "",
+                    exactCsv(t->p), exactCsv(t->estimate)});
+    } else if (const auto& a = s->rm) {
+      out += extra("", "", "",
+                   {"within_subject_test", "", "rm-anova", exactCsv(a->f), exactCsv(a->df1),
+                    exactCsv(a->df2), exactCsv(a->p), ""});
+    }
   }
   return out;
 }

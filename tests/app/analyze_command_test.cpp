@@ -667,9 +667,9 @@ TEST_CASE("analyze --within A,B runs the two-way repeated-measures ANOVA") {
   const auto r = runDepthcue(
       {"analyze", file, "--dv", "y", "--within", "a,b", "--subject", "s", "--format", "csv"});
   REQUIRE(r.exitCode == 0);
-  CHECK_THAT(r.out, Catch::StartsWith("effect,df1,df2,sum_sq,error_ss,f,p,ges,pes,"));
-  CHECK_THAT(r.out, Catch::Contains("\na,1,3,"));
-  CHECK_THAT(r.out, Catch::Contains("\na:b,1,3,"));
+  CHECK_THAT(r.out, Catch::StartsWith("section,effect,df1,df2,sum_sq,error_ss,f,p,ges,pes,"));
+  CHECK_THAT(r.out, Catch::Contains("\neffect,a,1,3,"));
+  CHECK_THAT(r.out, Catch::Contains("\neffect,a:b,1,3,"));
   const auto json = runDepthcue(
       {"analyze", file, "--dv", "y", "--within", "a,b", "--subject", "s", "--format", "json"});
   REQUIRE(json.exitCode == 0);

@@ -138,7 +138,7 @@ TEST_CASE("the mixed ANOVA report averages trials per subject and cell, as afex"
                                    "\"hour\"], \"df1\": 16, \"df2\": 80"));
   const std::string csvOut = reports::render(r, Format::Csv);
   CHECK(std::count(csvOut.begin(), csvOut.end(), '\n') == 16); // header + 15 effects
-  CHECK_THAT(csvOut, Catch::StartsWith("effect,df1,df2,sum_sq,error_ss,f,p,ges,pes,"));
+  CHECK_THAT(csvOut, Catch::StartsWith("section,effect,df1,df2,sum_sq,error_ss,f,p,ges,pes,"));
   CHECK_THAT(reports::render(r, Format::Markdown), Catch::Contains("| Effect | Df |"));
 }
 
@@ -229,6 +229,15 @@ TEST_CASE("the factorial report adds a factor's estimated marginal means and its
   REQUIRE(at != std::string::npos);
   const std::size_t key = json.find("\"p_adjusted\": ", at);
   CHECK(std::stod(json.substr(key + 14)) == Approx(0.00026655816094111001).epsilon(1e-12));
+  // The CSV holds the same rows: three emmean and three pair rows after the effects.
+  const std::string csvOut = reports::render(r, Format::Csv);
+  CHECK(std::count(csvOut.begin(), csvOut.end(), '\n') == 1 + 15 + 3 + 3);
+  const std::size_t pair = csvOut.find("\npair,p2 - p0,,10,,,,");
+  REQUIRE(pair != std::string::npos);
+  const std::string pairRow = csvOut.substr(pair + 1, csvOut.find('\n', pair + 1) - pair - 1);
+  CHECK(std::stod(pairRow.substr(pairRow.rfind(',') + 1)) ==
+        Approx(0.00026655816094111001).epsilon(1e-12));
+  CHECK_THAT(csvOut, Catch::Contains("\nemmean,p0,,10,"));
   request.emmeans = "age";
   CHECK(errorOf(csv, request) == "--emmeans 'age': not a --between or --within factor of the "
                                  "design");

@@ -4,6 +4,7 @@
 #include "depthcue/reports/psychometric_fits.hpp"
 #include "depthcue/results/csv_reader.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fmt/format.h>
@@ -179,6 +180,12 @@ TEST_CASE(
   CHECK_THAT(text, Catch::Contains("\nAPA: equal thresholds: chi^2(2) = 30.32, p < .001\n"));
   CHECK_THAT(reports::render(report, Format::Json),
              Catch::Contains("\"comparison\": {\"loglik_separate\": -252.26112437"));
+  // The CSV gains the section columns and a row per model.
+  const std::string csvOut = reports::render(report, Format::Csv);
+  CHECK_THAT(csvOut, Catch::Contains(",deviance_p_bootstrap,section,subject,model,statistic,"
+                                     "test_df,test_df2,test_p,estimate\n"));
+  CHECK_THAT(csvOut, Catch::Contains(",comparison,,equal_threshold,30.32"));
+  CHECK_THAT(csvOut, Catch::Contains(",comparison,,identical,"));
   r.by.reset();
   CHECK_THROWS_WITH(reports::fitReport(results::parseCsv(csv, "g.csv"), r, {}),
                     "--compare tests the --by groups against each other: give --by COLUMN");
@@ -234,6 +241,10 @@ TEST_CASE("fits with --per-subject test the thresholds within subjects") {
   CHECK_THAT(reports::render(report, Format::Json),
              Catch::Contains("\"per_subject\": {\"column\": \"subject\", \"groups\": [\"lf\", "
                              "\"mon\"]"));
+  const std::string csvOut = reports::render(report, Format::Csv);
+  CHECK(std::count(csvOut.begin(), csvOut.end(), '\n') == 1 + 2 + 12 + 1);
+  CHECK_THAT(csvOut, Catch::Contains(",subject_threshold,s0,,,,,,\n"));
+  CHECK_THAT(csvOut, Catch::Contains(",within_subject_test,,paired-t,"));
   r.by.reset();
   CHECK_THROWS_WITH(reports::fitReport(results::parseCsv(csv, "s.csv"), r, {}),
                     "--per-subject compares the --by groups within subjects: give --by COLUMN");
