@@ -1,11 +1,11 @@
 #include "depthcue/analysis/categorical.hpp"
 
 #include "boost_call.hpp"
+#include "depthcue/analysis/distributions.hpp"
 #include "depthcue/core/error.hpp"
 #include "shifted_sums.hpp"
 
 #include <algorithm>
-#include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/normal.hpp>
 #include <boost/math/tools/roots.hpp>
 #include <cmath>
@@ -60,13 +60,6 @@ Margins checkedMargins(const CountTable& counts, std::string_view test) {
     }
   }
   return m;
-}
-
-double chiSquaredUpper(double x, double df) {
-  return detail::boostCall(fmt::format("chi-squared: upper tail at {} with df = {}", x, df), [&] {
-    return boost::math::cdf(
-        boost::math::complement(boost::math::chi_squared_distribution<double>(df), x));
-  });
 }
 
 double logFactorial(double n) {
@@ -201,7 +194,7 @@ ChiSquareTest chiSquareIndependence(const CountTable& counts, bool yates) {
     }
   }
   out.statistic = sum.value();
-  out.p = chiSquaredUpper(out.statistic, out.df);
+  out.p = chiSquaredUpperP(out.statistic, out.df);
   return out;
 }
 
@@ -457,7 +450,7 @@ TwoProportionTest twoProportionTest(std::size_t k1, std::size_t n1, std::size_t 
     }
   }
   out.statistic = sum.value();
-  out.p = chiSquaredUpper(out.statistic, 1.0);
+  out.p = chiSquaredUpperP(out.statistic, 1.0);
   const double z =
       boost::math::quantile(boost::math::normal_distribution<double>(), 0.5 + confidence / 2.0);
   const double width =

@@ -1,6 +1,7 @@
 #include "depthcue/analysis/psychometric.hpp"
 
 #include "boost_call.hpp"
+#include "depthcue/analysis/distributions.hpp"
 #include "depthcue/analysis/numerics.hpp"
 #include "depthcue/analysis/optimize.hpp"
 #include "depthcue/core/error.hpp"
@@ -8,7 +9,6 @@
 
 #include <algorithm>
 #include <array>
-#include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/special_functions/erf.hpp>
 #include <cmath>
 #include <fmt/format.h>
@@ -678,13 +678,7 @@ PsychometricFit fitPsychometric(std::span<const LevelCount> data,
       2.0 + (options.guessFree ? 1.0 : 0.0) + (options.lapseFree ? 1.0 : 0.0);
   fit.devianceDf = static_cast<double>(problem.rows.size()) - freeParameters;
   if (fit.devianceDf >= 1.0) {
-    fit.devianceChiSquareP = detail::boostCall(
-        fmt::format("psychometric fit: chi-squared p of the deviance {} with df = {}", fit.deviance,
-                    fit.devianceDf),
-        [&] {
-          return boost::math::cdf(boost::math::complement(
-              boost::math::chi_squared_distribution<double>(fit.devianceDf), fit.deviance));
-        });
+    fit.devianceChiSquareP = chiSquaredUpperP(std::max(0.0, fit.deviance), fit.devianceDf);
   }
   fit.trials = trials;
   fit.converged = core.converged;

@@ -5,7 +5,6 @@
 #include "depthcue/core/error.hpp"
 
 #include <algorithm>
-#include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/normal.hpp>
 #include <cmath>
 #include <fmt/format.h>
@@ -89,13 +88,6 @@ double exactP(const std::vector<double>& counts, double x, double offset, double
     }
   }
   return std::min(1.0, 2.0 * tail / total);
-}
-
-double chiSquaredUpper(double x, double df) {
-  return detail::boostCall(fmt::format("chi-squared: upper tail at {} with df {}", x, df), [&] {
-    return boost::math::cdf(
-        boost::math::complement(boost::math::chi_squared_distribution<double>(df), x));
-  });
 }
 
 } // namespace
@@ -247,7 +239,7 @@ RankTest kruskalWallis(const std::vector<std::vector<double>>& groups) {
   // tail needs x >= 0 (R: p = 1).
   r.statistic = std::max(0.0, (12.0 / (n * (n + 1.0)) * sum - 3.0 * (n + 1.0)) / correction);
   r.df = static_cast<double>(groups.size() - 1);
-  r.p = chiSquaredUpper(r.statistic, r.df);
+  r.p = chiSquaredUpperP(r.statistic, r.df);
   return r;
 }
 
@@ -290,7 +282,7 @@ RankTest friedman(const std::vector<std::vector<double>>& blocks) {
   r.ties = ties > 0.0;
   r.statistic = std::max(0.0, 12.0 * squares / denominator);
   r.df = kk - 1.0;
-  r.p = chiSquaredUpper(r.statistic, r.df);
+  r.p = chiSquaredUpperP(r.statistic, r.df);
   return r;
 }
 
