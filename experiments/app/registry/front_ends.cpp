@@ -11,7 +11,8 @@ namespace depthcue::app {
 
 const FrontEnds& frontEnds() {
 #if DEPTHCUE_WITH_GUI
-  static const FrontEnds ends{makeSubjectWindowFrontEnd, plots::writeLineChart, closeQtApplication};
+  static const FrontEnds ends{makeSubjectWindowFrontEnd, plots::writeLineChart, readPhotoWithQt,
+                              closeQtApplication};
 #else
   static const FrontEnds ends{};
 #endif

@@ -1,4 +1,6 @@
 #include "command_list.hpp"
+#include "command_prefix.hpp"
+#include "focus_stack_command.hpp"
 
 #include "depthcue/analysis/comparisons.hpp"
 #include "depthcue/app/adaptive_charts.hpp"
@@ -159,19 +161,10 @@ FitRequest parseFitRequest(Args& args) {
   return request;
 }
 
-// The one rule for analyze's messages: an error located in an input file ("a.csv:4: ...",
-// "a.csv: cannot open: ...") is printed as it is; every other gets the command's prefix,
-// "depthcue analyze: ", like usage errors.
+// analyze's messages: located errors as they are, the others prefixed "depthcue analyze: ".
 template <typename Work>
 auto withCommandPrefix(Work&& work) -> decltype(work()) {
-  try {
-    return work();
-  } catch (Error& e) {
-    if (!e.location() || e.location()->file.empty()) {
-      e.withContext("depthcue analyze");
-    }
-    throw;
-  }
+  return app::withCommandPrefix("depthcue analyze", std::forward<Work>(work));
 }
 
 constexpr int kChartWidthPx = 900;
@@ -462,6 +455,9 @@ int runGlmm(Args& args, Streams& io, reports::Format format,
 }
 
 int runAnalyze(Args& args, Streams& io) {
+  if (args.leadingWord("focus-stack")) {
+    return runAnalyzeFocusStack(args, io);
+  }
   const reports::Format format = parseFormat(args);
   const std::vector<results::RowFilter> filters = parseFilters(args);
   if (args.flag("adaptive")) {
@@ -571,95 +567,98 @@ int runAnalyze(Args& args, Streams& io) {
 
 } // namespace
 
+constexpr const char* kAnalyzeUsage =
+    "usage: depthcue analyze FILE... --dv COLUMN --factor COLUMN [--where COLUMN=VALUE ...]\n"
+    "                        [--test anova|welch|levene|brown-forsythe|all]\n"
+    "                        [--post-hoc tukey|games-howell|pooled-t|welch-t]\n"
+    "                        [--adjust holm|bonferroni|bh|none]\n"
+    "                        [--format text|json|csv|markdown]\n"
+    "       depthcue analyze FILE... --dv COLUMN --within COLUMN --subject COLUMN\n"
+    "                        [--where COLUMN=VALUE ...] [--format ...]\n"
+    "       depthcue analyze FILE... --dv COLUMN [--between COLUMN,...]\n"
+    "                        [--within COLUMN,... --subject COLUMN] [--ss-type 2|3]\n"
+    "                        [--emmeans FACTOR [--adjust tukey|holm|bonferroni|bh|none]]\n"
+    "                        [--plot DIR]\n"
+    "                        [--where COLUMN=VALUE ...] [--format ...]\n"
+    "       depthcue analyze FILE... --glmm --correct COLUMN --subject COLUMN\n"
+    "                        [--fixed COLUMN,...] [--total COLUMN] [--link logit|probit]\n"
+    "                        [--nagq N] [--random-slopes] [--where ...] [--format ...]\n"
+    "       depthcue analyze FILE... --fit psychometric --level COLUMN --correct COLUMN\n"
+    "                        [--by COLUMN] [--function gauss|logistic|weibull]\n"
+    "                        [--total COLUMN] [--guess G|free] [--lapse L|free]\n"
+    "                        [--lapse-max L] [--bootstrap N] [--seed S]\n"
+    "                        [--threshold P] [--compare] [--per-subject COLUMN]\n"
+    "                        [--plot DIR]\n"
+    "                        [--where COLUMN=VALUE ...]\n"
+    "                        [--format ...]\n"
+    "       depthcue analyze FILE... --t-test one-sample|paired|student|welch --dv COLUMN\n"
+    "                        [--factor COLUMN] [--subject COLUMN] [--mu M]\n"
+    "                        [--confidence C] [--where COLUMN=VALUE ...] [--format ...]\n"
+    "       depthcue analyze FILE... --rank-test rank-sum|signed-rank|kruskal-wallis|friedman\n"
+    "                        --dv COLUMN --factor COLUMN [--subject COLUMN] [--where ...]\n"
+    "                        [--format ...]\n"
+    "       depthcue analyze FILE... --crosstab ROWS,COLUMNS [--no-correction]\n"
+    "                        [--where COLUMN=VALUE ...] [--format ...]\n"
+    "       depthcue analyze FILE... --adaptive [--by COLUMN,...] [--protocol FILE ...]\n"
+    "                        [--plot DIR] [--where COLUMN=VALUE ...] [--format ...]\n\n"
+    "Pools the rows of every FILE (their headers must hold the same columns) and keeps those\n"
+    "matching every --where. The first form groups the --dv values by the --factor column\n"
+    "and prints group descriptives and the one-way ANOVA table; --test adds Welch's ANOVA,\n"
+    "Levene's or the Brown-Forsythe test (all: every one); --post-hoc adds the estimated\n"
+    "marginal means and every pair of levels compared: Tukey HSD or Games-Howell with\n"
+    "simultaneous intervals, or t-tests (pooled SD or Welch) with --adjust'ed p (default\n"
+    "holm), as R's TukeyHSD and pairwise.t.test. --within runs the one-way\n"
+    "repeated-measures ANOVA on each --subject's mean per level (as R's aov with Error()),\n"
+    "with Mauchly's test, the Greenhouse-Geisser and Huynh-Feldt corrections and\n"
+    "generalized eta^2. --between (any number of factors, with or without --within) and\n"
+    "two or more --within factors run the factorial, mixed or repeated-measures ANOVA with\n"
+    "every interaction, Type III (default) or II sums of squares as car::Anova and afex\n"
+    "(Mauchly's p by Anderson's series, which car and afex shorten from 3 contrasts on):\n"
+    "each subject's rows averaged per within cell, sphericity per within term, partial and\n"
+    "generalized eta^2 (partial omega^2 without within factors); --emmeans adds a factor's\n"
+    "estimated marginal means and every pair of levels compared, as emmeans (default\n"
+    "--adjust tukey); --plot DIR draws the condition means with 95% CIs and each subject's\n"
+    "line (condition_means.png/.svg). --glmm fits the binomial\n"
+    "GLMM of 0/1 --correct trials (or --total counts) on the --fixed factors (every\n"
+    "interaction, treatment coding) with a random intercept per --subject (or\n"
+    "--random-slopes on every fixed column) by maximum likelihood, as lme4's glmer:\n"
+    "adaptive Gauss-Hermite quadrature (--nagq, default 10; 1: Laplace, the only choice\n"
+    "with random slopes), Wald z per coefficient and likelihood-ratio tests per term. The\n"
+    "--fit form fits\n"
+    "psi(x) = guess + (1 - guess - lapse) F(x) by maximum likelihood to trial rows (level,\n"
+    "0/1 correct) or, with --total, to count rows (level, correct trials, trials), one fit\n"
+    "per --by group; defaults: gauss, guess 0.5, lapse 0 (free: in [0, --lapse-max], 0.1\n"
+    "unless given), threshold 0.75, no bootstrap, seed 1. --compare adds\n"
+    "likelihood-ratio tests of equal thresholds, equal slopes and identical functions\n"
+    "across the --by groups (fixed guess and lapse); --plot DIR draws the data (dot area:\n"
+    "trials), the fits and the thresholds (psychometric_curves.png/.svg); --per-subject\n"
+    "COLUMN fits each subject in each group and tests the thresholds within subjects\n"
+    "(paired t for two groups, RM ANOVA for more). A group whose\n"
+    "fitted free\n"
+    "asymptotes exclude the threshold proportion reports it as NA. --adaptive replays\n"
+    "every adaptive track (staircase, QUEST) from its rows' levels and answers, checks each\n"
+    "row's adaptive_state against the replay, and prints each track's threshold and its\n"
+    "uncertainty, then the thresholds' mean, SD and 95% CI per --by group and track; the\n"
+    "protocols are found by SHA-256 among the --protocol files or at the path the file's\n"
+    "sidecar records; --plot writes each track's levels (and QUEST posterior) as PNG and\n"
+    "SVG into DIR. --t-test tests --dv against --mu (one-sample, default 0), or between the\n"
+    "two levels of --factor (student, welch; first level minus second), or within\n"
+    "--subject (paired: each subject's trials at a level averaged first), with Cohen's d,\n"
+    "Hedges' g and their noncentral-t intervals and an APA line. --rank-test runs R's\n"
+    "wilcox.test (exact below 50 values without ties), kruskal.test or friedman.test\n"
+    "(signed-rank and friedman within --subject). --crosstab counts the rows by the\n"
+    "levels of two columns and runs R's chisq.test (Yates's correction for 2 x 2 unless\n"
+    "--no-correction) and fisher.test, and for 2 x 2 prop.test's interval of the\n"
+    "difference in the proportion of the last column level. Empty cells and NA are\n"
+    "missing: excluded and counted, never read as 0. Messages about a place in a FILE start\n"
+    "with it; the others with 'depthcue analyze:'. JSON keys: docs/analyze-json.md.\n";
+
 const Command& analyzeCommand() {
+  static const std::string usage = std::string(kAnalyzeUsage) + "\n" + kAnalyzeFocusStackUsage;
   static const Command command{
       "analyze",
       "pool result CSV files: ANOVAs, comparisons, t, rank and count tests, fits, thresholds",
-      "usage: depthcue analyze FILE... --dv COLUMN --factor COLUMN [--where COLUMN=VALUE ...]\n"
-      "                        [--test anova|welch|levene|brown-forsythe|all]\n"
-      "                        [--post-hoc tukey|games-howell|pooled-t|welch-t]\n"
-      "                        [--adjust holm|bonferroni|bh|none]\n"
-      "                        [--format text|json|csv|markdown]\n"
-      "       depthcue analyze FILE... --dv COLUMN --within COLUMN --subject COLUMN\n"
-      "                        [--where COLUMN=VALUE ...] [--format ...]\n"
-      "       depthcue analyze FILE... --dv COLUMN [--between COLUMN,...]\n"
-      "                        [--within COLUMN,... --subject COLUMN] [--ss-type 2|3]\n"
-      "                        [--emmeans FACTOR [--adjust tukey|holm|bonferroni|bh|none]]\n"
-      "                        [--plot DIR]\n"
-      "                        [--where COLUMN=VALUE ...] [--format ...]\n"
-      "       depthcue analyze FILE... --glmm --correct COLUMN --subject COLUMN\n"
-      "                        [--fixed COLUMN,...] [--total COLUMN] [--link logit|probit]\n"
-      "                        [--nagq N] [--random-slopes] [--where ...] [--format ...]\n"
-      "       depthcue analyze FILE... --fit psychometric --level COLUMN --correct COLUMN\n"
-      "                        [--by COLUMN] [--function gauss|logistic|weibull]\n"
-      "                        [--total COLUMN] [--guess G|free] [--lapse L|free]\n"
-      "                        [--lapse-max L] [--bootstrap N] [--seed S]\n"
-      "                        [--threshold P] [--compare] [--per-subject COLUMN]\n"
-      "                        [--plot DIR]\n"
-      "                        [--where COLUMN=VALUE ...]\n"
-      "                        [--format ...]\n"
-      "       depthcue analyze FILE... --t-test one-sample|paired|student|welch --dv COLUMN\n"
-      "                        [--factor COLUMN] [--subject COLUMN] [--mu M]\n"
-      "                        [--confidence C] [--where COLUMN=VALUE ...] [--format ...]\n"
-      "       depthcue analyze FILE... --rank-test rank-sum|signed-rank|kruskal-wallis|friedman\n"
-      "                        --dv COLUMN --factor COLUMN [--subject COLUMN] [--where ...]\n"
-      "                        [--format ...]\n"
-      "       depthcue analyze FILE... --crosstab ROWS,COLUMNS [--no-correction]\n"
-      "                        [--where COLUMN=VALUE ...] [--format ...]\n"
-      "       depthcue analyze FILE... --adaptive [--by COLUMN,...] [--protocol FILE ...]\n"
-      "                        [--plot DIR] [--where COLUMN=VALUE ...] [--format ...]\n\n"
-      "Pools the rows of every FILE (their headers must hold the same columns) and keeps those\n"
-      "matching every --where. The first form groups the --dv values by the --factor column\n"
-      "and prints group descriptives and the one-way ANOVA table; --test adds Welch's ANOVA,\n"
-      "Levene's or the Brown-Forsythe test (all: every one); --post-hoc adds the estimated\n"
-      "marginal means and every pair of levels compared: Tukey HSD or Games-Howell with\n"
-      "simultaneous intervals, or t-tests (pooled SD or Welch) with --adjust'ed p (default\n"
-      "holm), as R's TukeyHSD and pairwise.t.test. --within runs the one-way\n"
-      "repeated-measures ANOVA on each --subject's mean per level (as R's aov with Error()),\n"
-      "with Mauchly's test, the Greenhouse-Geisser and Huynh-Feldt corrections and\n"
-      "generalized eta^2. --between (any number of factors, with or without --within) and\n"
-      "two or more --within factors run the factorial, mixed or repeated-measures ANOVA with\n"
-      "every interaction, Type III (default) or II sums of squares as car::Anova and afex\n"
-      "(Mauchly's p by Anderson's series, which car and afex shorten from 3 contrasts on):\n"
-      "each subject's rows averaged per within cell, sphericity per within term, partial and\n"
-      "generalized eta^2 (partial omega^2 without within factors); --emmeans adds a factor's\n"
-      "estimated marginal means and every pair of levels compared, as emmeans (default\n"
-      "--adjust tukey); --plot DIR draws the condition means with 95% CIs and each subject's\n"
-      "line (condition_means.png/.svg). --glmm fits the binomial\n"
-      "GLMM of 0/1 --correct trials (or --total counts) on the --fixed factors (every\n"
-      "interaction, treatment coding) with a random intercept per --subject (or\n"
-      "--random-slopes on every fixed column) by maximum likelihood, as lme4's glmer:\n"
-      "adaptive Gauss-Hermite quadrature (--nagq, default 10; 1: Laplace, the only choice\n"
-      "with random slopes), Wald z per coefficient and likelihood-ratio tests per term. The\n"
-      "--fit form fits\n"
-      "psi(x) = guess + (1 - guess - lapse) F(x) by maximum likelihood to trial rows (level,\n"
-      "0/1 correct) or, with --total, to count rows (level, correct trials, trials), one fit\n"
-      "per --by group; defaults: gauss, guess 0.5, lapse 0 (free: in [0, --lapse-max], 0.1\n"
-      "unless given), threshold 0.75, no bootstrap, seed 1. --compare adds\n"
-      "likelihood-ratio tests of equal thresholds, equal slopes and identical functions\n"
-      "across the --by groups (fixed guess and lapse); --plot DIR draws the data (dot area:\n"
-      "trials), the fits and the thresholds (psychometric_curves.png/.svg); --per-subject\n"
-      "COLUMN fits each subject in each group and tests the thresholds within subjects\n"
-      "(paired t for two groups, RM ANOVA for more). A group whose\n"
-      "fitted free\n"
-      "asymptotes exclude the threshold proportion reports it as NA. --adaptive replays\n"
-      "every adaptive track (staircase, QUEST) from its rows' levels and answers, checks each\n"
-      "row's adaptive_state against the replay, and prints each track's threshold and its\n"
-      "uncertainty, then the thresholds' mean, SD and 95% CI per --by group and track; the\n"
-      "protocols are found by SHA-256 among the --protocol files or at the path the file's\n"
-      "sidecar records; --plot writes each track's levels (and QUEST posterior) as PNG and\n"
-      "SVG into DIR. --t-test tests --dv against --mu (one-sample, default 0), or between the\n"
-      "two levels of --factor (student, welch; first level minus second), or within\n"
-      "--subject (paired: each subject's trials at a level averaged first), with Cohen's d,\n"
-      "Hedges' g and their noncentral-t intervals and an APA line. --rank-test runs R's\n"
-      "wilcox.test (exact below 50 values without ties), kruskal.test or friedman.test\n"
-      "(signed-rank and friedman within --subject). --crosstab counts the rows by the\n"
-      "levels of two columns and runs R's chisq.test (Yates's correction for 2 x 2 unless\n"
-      "--no-correction) and fisher.test, and for 2 x 2 prop.test's interval of the\n"
-      "difference in the proportion of the last column level. Empty cells and NA are\n"
-      "missing: excluded and counted, never read as 0. Messages about a place in a FILE start\n"
-      "with it; the others with 'depthcue analyze:'. JSON keys: docs/analyze-json.md.\n",
-      runAnalyze};
+      usage, runAnalyze};
   return command;
 }
 

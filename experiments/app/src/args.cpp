@@ -85,6 +85,14 @@ std::optional<long long> Args::integer(std::string_view name) {
   return toInteger(*text, fmt::format("--{}", name));
 }
 
+bool Args::leadingWord(std::string_view word) {
+  if (tokens_.empty() || tokens_.front() != word) {
+    return false;
+  }
+  tokens_.erase(tokens_.begin());
+  return true;
+}
+
 std::string Args::positional(std::string_view what) {
   for (auto it = tokens_.begin(); it != tokens_.end(); ++it) {
     if (*it == "--") {

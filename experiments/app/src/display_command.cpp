@@ -13,6 +13,7 @@
 #include "depthcue/renderer/monitor_viewing.hpp"
 #include "depthcue/renderer/scene_rendering.hpp"
 #include "display_rendering.hpp"
+#include "focus_stack_command.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
@@ -302,7 +303,8 @@ int runAnalytics(Args& args, Streams& io) {
 
 int runDisplay(Args& args, Streams& io) {
   const std::string sub =
-      args.positional("subcommand (info, project, analytics, simulate or distortion-test)");
+      args.positional("subcommand (info, project, analytics, simulate, distortion-test, "
+                      "photograph or focus-stack)");
   if (sub == "info") {
     return runInfo(args, io);
   }
@@ -318,8 +320,15 @@ int runDisplay(Args& args, Streams& io) {
   if (sub == "distortion-test") {
     return runDisplayDistortionTest(args, io);
   }
-  args.fail(fmt::format(
-      "unknown subcommand '{}' (known: info, project, analytics, simulate, distortion-test)", sub));
+  if (sub == "photograph") {
+    return runDisplayPhotograph(args, io);
+  }
+  if (sub == "focus-stack") {
+    return runDisplayFocusStack(args, io);
+  }
+  args.fail(fmt::format("unknown subcommand '{}' (known: info, project, analytics, simulate, "
+                        "distortion-test, photograph, focus-stack)",
+                        sub));
 }
 
 } // namespace
@@ -330,7 +339,11 @@ constexpr const char* kDisplayUsage =
     "       depthcue display analytics FILE [--point-size-mm S] [--json] [--plot DIR]\n"
     "                                       [--box X0,Y0,Z0,X1,Y1,Z1]\n"
     "       depthcue display simulate FILE --scene SCENE.json --eye X,Y,Z --out FILE.png\n"
-    "       depthcue display distortion-test FILE --viewer Y,Z --out DIR\n\n"
+    "       depthcue display distortion-test FILE --viewer Y,Z --out DIR\n"
+    "       depthcue display photograph FILE --scene SCENE.json --aperture-mm A --focus-mm F\n"
+    "                                    --out FILE.png\n"
+    "       depthcue display focus-stack PROTOCOL.xml --aperture-mm A --focus-mm F1,F2,...\n"
+    "                                     --out DIR\n\n"
     "info       summary of a display file (protocols/displays/*.xml) and derived quantities\n"
     "project    light field only: where projector I draws point (X,Y,Z) mm, as JSON with 17\n"
     "           significant digits: x_s_mm, y_s_mm (screen), ndc_x, ndc_y (normalised\n"
@@ -347,11 +360,15 @@ constexpr const char* kDisplayUsage =
     "                     would project part of it outside their rectangle (or cannot project\n"
     "                     it at all), as 'projectors out of range: N (ids ...)' or 'none'\n"
     "simulate   light field only: what an eye at (X,Y,Z) mm sees of a scene (below)\n"
-    "distortion-test  light field only: the study's two-cube distortion test (below)\n";
+    "distortion-test  light field only: the study's two-cube distortion test (below)\n"
+    "photograph a thin-lens camera's photo of a scene on any display (below)\n"
+    "focus-stack photos of a focus-squares protocol at a series of focus settings, with\n"
+    "           their session CSV for 'depthcue analyze focus-stack' (below)\n";
 
 const Command& displayCommand() {
   static const std::string usage = std::string(kDisplayUsage) + "\n" + kDisplaySimulateUsage +
-                                   "\n" + kDisplayDistortionTestUsage;
+                                   "\n" + kDisplayDistortionTestUsage + "\n" +
+                                   kDisplayPhotographUsage + "\n" + kDisplayFocusStackUsage;
   static const Command command{"display",
                                "inspect a display: summary, projection, analytics, simulated views",
                                usage, runDisplay};

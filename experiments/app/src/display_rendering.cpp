@@ -55,15 +55,6 @@ const protocols::LightFieldDisplay& requireLightField(const protocols::DisplayDe
   return *d.lightField();
 }
 
-glm::dvec3 vec3Option(Args& args, std::string_view name, std::string_view shape) {
-  const auto text = args.option(name);
-  if (!text) {
-    args.fail(fmt::format("--{} is required", name));
-  }
-  const auto v = args.toNumberList(*text, 3, fmt::format("--{}", name), shape);
-  return {v[0], v[1], v[2]};
-}
-
 fs::path requireOutDir(Args& args) {
   const auto out = args.option("out");
   if (!out) {
@@ -123,6 +114,23 @@ int runRenderScene(Args& args, Streams& io) {
 }
 
 } // namespace
+
+std::optional<glm::dvec3> optionalVec3(Args& args, std::string_view name, std::string_view shape) {
+  const auto text = args.option(name);
+  if (!text) {
+    return std::nullopt;
+  }
+  const auto v = args.toNumberList(*text, 3, fmt::format("--{}", name), shape);
+  return glm::dvec3{v[0], v[1], v[2]};
+}
+
+glm::dvec3 vec3Option(Args& args, std::string_view name, std::string_view shape) {
+  const auto value = optionalVec3(args, name, shape);
+  if (!value) {
+    args.fail(fmt::format("--{} is required", name));
+  }
+  return *value;
+}
 
 std::string outOfRangeLine(const std::vector<renderer::ProjectorRange>& outOfRange) {
   if (outOfRange.empty()) {

@@ -6,12 +6,20 @@
 #include "depthcue/app/command.hpp"
 #include "depthcue/renderer/display_analytics.hpp"
 
+#include <glm/vec3.hpp>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace depthcue::app {
 
 int runDisplaySimulate(Args& args, Streams& io);
+
+// The option --NAME as three numbers (`shape` names them in the error), required.
+glm::dvec3 vec3Option(Args& args, std::string_view name, std::string_view shape);
+// The same, or nullopt when --NAME is not given.
+std::optional<glm::dvec3> optionalVec3(Args& args, std::string_view name, std::string_view shape);
 int runDisplayDistortionTest(Args& args, Streams& io);
 
 // "projectors out of range: 3 (ids 0, 1, 95)" or "projectors out of range: none"; as JSON:

@@ -206,6 +206,7 @@ int runFocusSquares(Args& args, Streams& io) {
   params.collectionXMm = triple(args, "focus-squares", "collections-x-mm", params.collectionXMm);
   params.collectionYMm = args.number("collection-y-mm").value_or(params.collectionYMm);
   params.lineWidthMm = args.number("line-width-mm").value_or(params.lineWidthMm);
+  params.markerSizeMm = args.number("marker-mm").value_or(params.markerSizeMm);
   args.finish();
   const Scene scene = withContext("focus-squares", [&] { return makeFocusSquares(params); });
   io.out << sceneJson(scene);
@@ -252,14 +253,17 @@ const Command& stimulusCommand() {
       "           [--lines LMIN-LMAX] [--min-distance R] [--attempts K]\n"
       "           [--scene-out SCENE.json]\n"
       "       depthcue stimulus focus-squares [--depths-mm A,B,C] [--sizes-mm A,B,C]\n"
-      "           [--collections-x-mm A,B,C] [--collection-y-mm Y] [--line-width-mm W]\n\n"
+      "           [--collections-x-mm A,B,C] [--collection-y-mm Y] [--line-width-mm W]\n"
+      "           [--marker-mm M]\n\n"
       "perlin prints Perlin's improved noise at (X, Y, Z) with 17 significant digits.\n"
       "cylinder writes the rotating-cylinder volume: NRRD, or RAW + .inf (8-bit only);\n"
       "  radius and height are fractions of the grid's edge (defaults 0.4, 0.8, size 128).\n"
       "rectangles prints the depth-discrimination pair as JSON.\n"
       "branches writes the branch structure as JSON (defaults: 20 branches, lines 1-5,\n"
       "  min distance 0.05 of the unit cube, 100 attempts per vertex).\n"
-      "focus-squares prints the focus-squares scene as JSON.\n"
+      "focus-squares prints the focus-squares scene as JSON; --marker-mm M adds four filled\n"
+      "  M mm corner markers on the screen plane (default 0: none), which 'depthcue analyze\n"
+      "  focus-stack' locates photos by.\n"
       "Every stimulus prints its scene digest; the same arguments give the same bytes.\n"
       "--scene-out writes the whole scene as JSON for 'depthcue render-scene' (focus-squares\n"
       "  prints it as its output).\n",

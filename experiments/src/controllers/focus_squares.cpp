@@ -48,6 +48,12 @@ public:
                         .defaultValue = "1",
                         .unit = "mm",
                         .description = "line width of the squares"},
+                       {.name = "markerSizeMm",
+                        .realRange = NumberRange::atLeast(0.0),
+                        .defaultValue = "20",
+                        .unit = "mm",
+                        .description = "edge of the four corner markers on the screen plane "
+                                       "that analyze focus-stack locates photos by (0: none)"},
                    }) {}
 
 private:
@@ -77,6 +83,7 @@ private:
     copy3(detail::specList(spec, "collectionXMm"), params.collectionXMm);
     params.collectionYMm = detail::specReal(spec, "collectionYMm");
     params.lineWidthMm = detail::specReal(spec, "lineWidthMm");
+    params.markerSizeMm = detail::specReal(spec, "markerSizeMm");
     PreparedTrial trial;
     trial.scene = stimuli::makeFocusSquares(params);
     return trial;

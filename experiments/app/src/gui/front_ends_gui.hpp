@@ -12,6 +12,8 @@
 namespace depthcue::app {
 
 std::unique_ptr<HumanSessionFrontEnd> makeSubjectWindowFrontEnd();
+// A photo through QImageReader, as grey (Qt's 16-bit greyscale conversion) in [0, 1].
+analysis::GreyImage readPhotoWithQt(const std::filesystem::path& path);
 
 const Command& consoleCommand();
 const Command& screensCommand();

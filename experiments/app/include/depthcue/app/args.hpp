@@ -30,6 +30,9 @@ public:
   std::string positional(std::string_view what);
   // All remaining positional arguments (call after the options have been read).
   std::vector<std::string> positionals();
+  // True, and the word consumed, when the first argument is `word` (a subcommand word such
+  // as analyze's "focus-stack"); false otherwise.
+  bool leadingWord(std::string_view word);
   bool empty() const { return tokens_.empty(); }
 
   // Throws for any token not consumed.

@@ -5,6 +5,7 @@
 // DEPTHCUE_BUILD_GUI is OFF. The executable's registry (registry/front_ends.cpp) fills them
 // in from depthcue::app_gui and depthcue::plots, or leaves them empty.
 
+#include "depthcue/analysis/focus_stack.hpp"
 #include "depthcue/app/command.hpp"
 #include "depthcue/app/line_chart.hpp"
 #include "depthcue/experiments/controller.hpp"
@@ -37,10 +38,15 @@ using ChartWriter = std::vector<std::filesystem::path> (*)(const LineChart& char
                                                            const std::string& stem, int widthPx,
                                                            int heightPx);
 
+// Reads a photo (JPEG, TIFF, PNG) as grey values in [0, 1] (Qt's image reader); throws IoError
+// or InputError naming the file.
+using PhotoReader = analysis::GreyImage (*)(const std::filesystem::path& path);
+
 struct FrontEnds {
   // Null when this depthcue was built without its GUI.
   std::unique_ptr<HumanSessionFrontEnd> (*humanSession)() = nullptr;
   ChartWriter writeChart = nullptr;
+  PhotoReader readPhoto = nullptr;
   // Tears down what the window system parts set up (Qt's application object) while the
   // process is still whole; main() calls it last.
   void (*closeWindowSystem)() = nullptr;
