@@ -144,8 +144,9 @@ TEST_CASE("display analytics and info report bad input in one line") {
   CHECK_THAT(r.err, Catch::Contains("root element is <xs:schema>, expected <depthcue-display>"));
   r = runDepthcue({"display", "frobnicate", kDisplays + "holovizio-96.xml"});
   CHECK(r.err == "depthcue display: unknown subcommand 'frobnicate' (known: info, project, "
-                 "analytics, simulate, distortion-test, photograph, focus-stack)\n");
+                 "analytics, simulate, distortion-test, photograph, focus-stack, "
+                 "accommodation)\n");
   r = runDepthcue({"display"});
   CHECK(r.err == "depthcue display: missing subcommand (info, project, analytics, simulate, "
-                 "distortion-test, photograph or focus-stack)\n");
+                 "distortion-test, photograph, focus-stack or accommodation)\n");
 }

@@ -41,6 +41,17 @@ nlohmann::json analyzeJson(const fs::path& dir, std::vector<std::string> extra =
   return nlohmann::json::parse(runDepthcueOk(args).out);
 }
 
+std::vector<std::string> splitLines(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    out.push_back(text.substr(start, end - start));
+    start = end == std::string::npos ? text.size() : end + 1;
+  }
+  return out;
+}
+
 // The line of `text` that holds `part` (empty when none does).
 std::string lineWith(const std::string& text, const std::string& part) {
   const std::size_t at = text.find(part);
@@ -225,4 +236,42 @@ TEST_CASE("display photograph and focus-stack refuse what a camera cannot do") {
   checkOneLineError({"display", "photograph", kHoloVizio, "--scene", "s.json", "--aperture-mm",
                      "20", "--out", out + ".png"},
                     "depthcue display: --focus-mm F is required (the focus distance)");
+}
+
+TEST_CASE("display accommodation finds no cue on a 2D monitor and one on the HoloVizio model",
+          "[gl]") {
+  const TempDir dir("focus-accommodation");
+  depthcue::test::writeBytes(dir.path() / "half.xml", kHalfMonitorXml);
+  const auto monitor = runDepthcueOk(
+      {"display", "accommodation", (dir.path() / "half.xml").string(), "--apertures-mm", "10,40",
+       "--depths-mm", "40", "--repeats", "2", "--max-samples", "16"});
+  CHECK(monitor.out.find("squares at +-40 mm: smallest aperture with a measurable cue: none up "
+                         "to the widest aperture") != std::string::npos);
+  const auto lightField =
+      runDepthcueOk({"display", "accommodation", kHoloVizio, "--apertures-mm", "60,8",
+                     "--depths-mm", "60", "--repeats", "2", "--max-samples", "32", "--width", "500",
+                     "--height", "400", "--format", "csv"});
+  // depth, aperture, samples, repeat, slope, ci_low, ci_high, significant, measurable: the 8 mm
+  // rows first.
+  const auto rows = splitLines(lightField.out);
+  REQUIRE(rows.size() == 5);
+  CHECK(rows[0] ==
+        "depth_mm,aperture_mm,samples,repeat,slope,ci_low,ci_high,significant,measurable");
+  CHECK(rows[1].rfind("60,8,16,1,", 0) == 0);
+  CHECK(rows[1].ends_with(",0"));
+  CHECK(rows[3].rfind("60,60,32,1,", 0) == 0);
+  CHECK(rows[3].ends_with(",1"));
+}
+
+TEST_CASE("display accommodation refuses a grid it cannot photograph") {
+  checkOneLineError({"display", "accommodation", kHoloVizio, "--repeats", "1"},
+                    "depthcue display: --repeats 1: must be between 2 and 1000");
+  checkOneLineError({"display", "accommodation", kHoloVizio, "--measure", "entropy"},
+                    "depthcue display: --measure 'entropy': expected tenengrad, "
+                    "laplacian_variance or normalised_brenner");
+  checkOneLineError({"display", "accommodation", kHoloVizio, "--depths-mm", "30,700"},
+                    "depthcue display: --depths-mm 700: the nearest focus setting, -50 mm, must "
+                    "be in front of the camera; the camera is 1000 mm from the screen");
+  checkOneLineError({"display", "accommodation", kHoloVizio, "--apertures-mm", "4,0"},
+                    "depthcue display: --apertures-mm: '0' is not a number of mm > 0");
 }

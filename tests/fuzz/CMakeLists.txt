@@ -1,8 +1,8 @@
 # libFuzzer harnesses, one per reader of outside input (issue 18): protocol (parse, controller,
-# trial plan), display, results CSV, scene JSON, volume header, adaptive state. They build
-# only in a tree of their own configured by Clang with -DDEPTHCUE_FUZZ=ON (scripts/run-tests.sh
-# does so when clang++ is installed), where every library is instrumented for libFuzzer,
-# AddressSanitizer and UndefinedBehaviorSanitizer.
+# trial plan), display, results CSV, scene JSON, volume header, adaptive state, a photo's EXIF.
+# They build only in a tree of their own configured by Clang with -DDEPTHCUE_FUZZ=ON
+# (scripts/run-tests.sh does so when clang++ is installed), where every library is
+# instrumented for libFuzzer, AddressSanitizer and UndefinedBehaviorSanitizer.
 #
 # Each ctest `fuzz:<target>` first replays the seed corpora (tests/fuzz/corpus/<target> and the
 # bundled files of its kind) and then mutates them for DEPTHCUE_FUZZ_SECONDS, in a scratch
@@ -27,12 +27,16 @@ set(fuzz_volume_header_libs depthcue::stimuli)
 set(fuzz_volume_header_seeds "")
 set(fuzz_adaptive_state_libs depthcue::experiments)
 set(fuzz_adaptive_state_seeds "")
+set(fuzz_photo_exif_libs depthcue::app)
+set(fuzz_photo_exif_seeds "")
 
 add_custom_target(depthcue_fuzz)
-foreach(name protocol display csv scene_json volume_header adaptive_state)
+foreach(name protocol display csv scene_json volume_header adaptive_state photo_exif)
   set(exe depthcue_fuzz_${name})
   add_executable(${exe} fuzz_${name}.cpp)
   target_link_libraries(${exe} PRIVATE ${fuzz_${name}_libs})
+  # The photo reader is private to the command line (experiments/app/src).
+  target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/experiments/app/src)
   target_compile_definitions(${exe} PRIVATE
     DEPTHCUE_BUNDLED_PROTOCOLS="${fuzz_protocols}" DEPTHCUE_BUNDLED_DISPLAYS="${fuzz_displays}"
     DEPTHCUE_FUZZ_PROTOCOL="${CMAKE_CURRENT_SOURCE_DIR}/adaptive_state_protocol.xml")

@@ -2,6 +2,7 @@
 
 #include "command_list.hpp"
 
+#include "accommodation_command.hpp"
 #include "depthcue/app/front_ends.hpp"
 #include "depthcue/app/line_chart.hpp"
 #include "depthcue/core/error.hpp"
@@ -304,7 +305,7 @@ int runAnalytics(Args& args, Streams& io) {
 int runDisplay(Args& args, Streams& io) {
   const std::string sub =
       args.positional("subcommand (info, project, analytics, simulate, distortion-test, "
-                      "photograph or focus-stack)");
+                      "photograph, focus-stack or accommodation)");
   if (sub == "info") {
     return runInfo(args, io);
   }
@@ -326,8 +327,11 @@ int runDisplay(Args& args, Streams& io) {
   if (sub == "focus-stack") {
     return runDisplayFocusStack(args, io);
   }
+  if (sub == "accommodation") {
+    return runDisplayAccommodation(args, io);
+  }
   args.fail(fmt::format("unknown subcommand '{}' (known: info, project, analytics, simulate, "
-                        "distortion-test, photograph, focus-stack)",
+                        "distortion-test, photograph, focus-stack, accommodation)",
                         sub));
 }
 
@@ -343,7 +347,8 @@ constexpr const char* kDisplayUsage =
     "       depthcue display photograph FILE --scene SCENE.json --aperture-mm A --focus-mm F\n"
     "                                    --out FILE.png\n"
     "       depthcue display focus-stack PROTOCOL.xml --aperture-mm A --focus-mm F1,F2,...\n"
-    "                                     --out DIR\n\n"
+    "                                     --out DIR\n"
+    "       depthcue display accommodation FILE [--apertures-mm ...] [--depths-mm ...]\n\n"
     "info       summary of a display file (protocols/displays/*.xml) and derived quantities\n"
     "project    light field only: where projector I draws point (X,Y,Z) mm, as JSON with 17\n"
     "           significant digits: x_s_mm, y_s_mm (screen), ndc_x, ndc_y (normalised\n"
@@ -363,12 +368,15 @@ constexpr const char* kDisplayUsage =
     "distortion-test  light field only: the study's two-cube distortion test (below)\n"
     "photograph a thin-lens camera's photo of a scene on any display (below)\n"
     "focus-stack photos of a focus-squares protocol at a series of focus settings, with\n"
-    "           their session CSV for 'depthcue analyze focus-stack' (below)\n";
+    "           their session CSV for 'depthcue analyze focus-stack' (below)\n"
+    "accommodation  the smallest camera aperture and depth at which a display's accommodation\n"
+    "           cue is measurable in photographs with sensor noise (below)\n";
 
 const Command& displayCommand() {
   static const std::string usage = std::string(kDisplayUsage) + "\n" + kDisplaySimulateUsage +
                                    "\n" + kDisplayDistortionTestUsage + "\n" +
-                                   kDisplayPhotographUsage + "\n" + kDisplayFocusStackUsage;
+                                   kDisplayPhotographUsage + "\n" + kDisplayFocusStackUsage + "\n" +
+                                   kDisplayAccommodationUsage;
   static const Command command{"display",
                                "inspect a display: summary, projection, analytics, simulated views",
                                usage, runDisplay};

@@ -2,6 +2,7 @@
 
 #include "command_prefix.hpp"
 #include "display_rendering.hpp"
+#include "focus_layout.hpp"
 #include "photo_files.hpp"
 
 #include "depthcue/analysis/focus_stack.hpp"
@@ -25,6 +26,8 @@
 #include "depthcue/stimuli/digest.hpp"
 #include "depthcue/stimuli/scene_json.hpp"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -84,17 +87,9 @@ namespace {
 
 constexpr int kChartWidthPx = 900;
 constexpr int kChartHeightPx = 600;
-
-// Where a camera stands by default: where the display expects its viewer.
-glm::dvec3 designViewerOf(const protocols::DisplayDescription& display) {
-  if (const auto* lightField = display.lightField()) {
-    return {0.0, lightField->viewer.yMm, lightField->viewer.zMm};
-  }
-  if (const auto* monitor = display.monitor2d()) {
-    return {0.0, 0.0, monitor->viewingDistanceMm};
-  }
-  return {0.0, 0.0, display.stereoMonitor()->monitor.viewingDistanceMm};
-}
+// Colour-blind-safe (Okabe and Ito 2008): blue, vermilion, bluish green, orange, purple.
+const std::array<std::string, 5> kSeriesColours{"#0072b2", "#d55e00", "#009e73", "#e69f00",
+                                                "#cc79a7"};
 
 // "600,650,700" -> numbers; every one must be > 0.
 std::vector<double> focusList(Args& args, const std::string& text) {
@@ -162,87 +157,8 @@ void checkFocus(const Args& args, const glm::dvec3& centre, double focusMm) {
   }
 }
 
-// The photograph as a camera writes it: RGB, opaque, optional sensor noise, 8 bits.
-renderer::Image8 exposed(const renderer::ImageF& rgba, double noiseSd, std::uint64_t seed) {
-  renderer::ImageF image = rgba;
-  Random rng(seed);
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      for (int c = 0; c < 3; ++c) {
-        if (noiseSd > 0.0) {
-          image.at(x, y, c) += static_cast<float>(noiseSd * rng.normal());
-        }
-      }
-      image.at(x, y, 3) = 1.0f;
-    }
-  }
-  return renderer::toImage8(image);
-}
-
 std::string focusLabel(double focusMm) {
   return fmt::format("{:g}mm", focusMm);
-}
-
-// The focus-squares scene of a protocol: its first trial (every trial shows the same scene).
-stimuli::Scene focusSquaresScene(const protocols::Protocol& protocol) {
-  if (protocol.controller() != "focus-squares") {
-    throw InputError(fmt::format("experiment is {}; a focus stack needs focus-squares",
-                                 quotedText(protocol.controller())),
-                     protocol.experimentSourceLocation());
-  }
-  const auto controller = experiments::configuredController(protocol);
-  const experiments::TrialPlan plan = experiments::planTrials(protocol, 1);
-  return experiments::regenerateTrial(*controller, plan, plan.trials.front(), std::nullopt)
-      .prepared.scene;
-}
-
-// The squares (closed four-point polylines at one depth) and the four filled markers on the
-// screen plane of a scene.
-struct SquareLayout {
-  std::vector<std::array<glm::dvec3, 4>> squares;
-  std::array<glm::dvec3, 4> markers; // top-left, top-right, bottom-right, bottom-left
-};
-
-SquareLayout squareLayoutOf(const stimuli::Scene& scene, const std::string& source) {
-  SquareLayout layout;
-  for (const auto& line : scene.polylines) {
-    if (line.closed && line.pointsMm.size() == 4 && line.pointsMm[0].z == line.pointsMm[1].z &&
-        line.pointsMm[0].z == line.pointsMm[2].z && line.pointsMm[0].z == line.pointsMm[3].z) {
-      layout.squares.push_back(
-          {line.pointsMm[0], line.pointsMm[1], line.pointsMm[2], line.pointsMm[3]});
-    }
-  }
-  std::vector<glm::dvec3> markers;
-  for (const auto& r : scene.rectangles) {
-    if (r.filled && r.centreMm.z == 0.0) {
-      markers.push_back(r.centreMm);
-    }
-  }
-  if (layout.squares.empty()) {
-    throw InputError(fmt::format("{}: the scene has no squares (closed four-corner lines at one "
-                                 "depth) to measure",
-                                 source));
-  }
-  if (markers.size() != 4) {
-    throw InputError(fmt::format("{}: the scene has {} filled markers on the screen plane; a focus "
-                                 "stack needs 4 (focus-squares parameter markerSizeMm > 0)",
-                                 source, markers.size()));
-  }
-  // The same corner rule as analysis::findMarkers, in screen coordinates (y up).
-  const auto pick = [&](auto key) {
-    std::size_t best = 0;
-    for (std::size_t i = 1; i < 4; ++i) {
-      if (key(markers[i]) > key(markers[best])) {
-        best = i;
-      }
-    }
-    return markers[best];
-  };
-  layout.markers = {pick([](const glm::dvec3& p) { return -p.x + p.y; }),
-                    pick([](const glm::dvec3& p) { return p.x + p.y; }),
-                    pick([](const glm::dvec3& p) { return p.x - p.y; }),
-                    pick([](const glm::dvec3& p) { return -p.x - p.y; })};
-  return layout;
 }
 
 } // namespace
@@ -435,12 +351,23 @@ LineChart sharpnessChart(const reports::FocusStackReport& report,
   chart.yTitle = "sharpness / its maximum";
   chart.yLow = 0.0;
   chart.yHigh = 1.05;
+  // One colour per depth, so the squares that share a depth read as one family of curves.
+  std::vector<double> depths;
+  for (const auto& outline : report.squares) {
+    if (std::find(depths.begin(), depths.end(), outline.depthMm) == depths.end()) {
+      depths.push_back(outline.depthMm);
+    }
+  }
+  std::sort(depths.begin(), depths.end());
   for (const auto& s : measure.squares) {
     const auto& outline = report.squares[s.square];
     LineSeries line;
     line.name = fmt::format("{} (z {:g} mm)", outline.label, outline.depthMm);
     line.x = report.analysis.focusMm;
     line.y = s.normalisedCurve;
+    const auto depthIndex = static_cast<std::size_t>(
+        std::find(depths.begin(), depths.end(), outline.depthMm) - depths.begin());
+    line.color = kSeriesColours[depthIndex % kSeriesColours.size()];
     chart.series.push_back(std::move(line));
   }
   return chart;
@@ -458,14 +385,18 @@ LineChart peakChart(const reports::FocusStackReport& report) {
     minDepth = std::min(minDepth, s.depthMm);
     maxDepth = std::max(maxDepth, s.depthMm);
   }
-  for (const auto& measure : report.analysis.measures) {
+  for (std::size_t m = 0; m < report.analysis.measures.size(); ++m) {
+    const auto& measure = report.analysis.measures[m];
     const std::string name(analysis::sharpnessMeasureName(measure.measure));
+    const std::string colour = kSeriesColours[m % kSeriesColours.size()];
     LineSeries dots;
     dots.name = name;
     dots.style = SeriesStyle::Dots;
+    dots.color = colour;
     LineSeries bars;
     bars.name = name + " interval";
     bars.style = SeriesStyle::ErrorBars;
+    bars.color = colour;
     bars.inLegend = false;
     for (const auto& s : measure.squares) {
       dots.x.push_back(report.squares[s.square].depthMm);
@@ -484,6 +415,7 @@ LineChart peakChart(const reports::FocusStackReport& report) {
       const auto& f = *measure.peakOnDepth;
       LineSeries fit;
       fit.name = fmt::format("{} fit, slope {:.3g}", name, f.slope);
+      fit.color = colour;
       fit.x = {minDepth, maxDepth};
       fit.y = {f.intercept + f.slope * minDepth, f.intercept + f.slope * maxDepth};
       chart.series.push_back(std::move(fit));
@@ -632,19 +564,7 @@ int analyzeFocusStackFiles(Streams& io, const FocusStackRequest& request) {
     input.photoNames.push_back(photo.path.string());
     report.photos.push_back({photo.path.string(), photo.focusMm, photo.focusSource});
   }
-  for (std::size_t s = 0; s < layout.squares.size(); ++s) {
-    analysis::SquareOutline outline;
-    for (std::size_t k = 0; k < 4; ++k) {
-      const glm::dvec3& p = layout.squares[s][k];
-      outline.cornersMm[k] = analysis::projectToScreenPlane({p.x, p.y, p.z}, report.cameraMm);
-    }
-    outline.depthMm = layout.squares[s][0].z;
-    outline.label = fmt::format("sq{}", s + 1);
-    input.squares.push_back(outline);
-  }
-  for (std::size_t k = 0; k < 4; ++k) {
-    input.markerCentresMm[k] = {layout.markers[k].x, layout.markers[k].y};
-  }
+  placeLayout(layout, camera, input);
   report.squares = input.squares;
   report.analysis = analysis::analyzeFocusStack(input, options);
   if (plotDir) {

@@ -40,8 +40,4 @@ SessionPhotos sessionPhotos(const std::string& session, const std::filesystem::p
 // Qt's image reader where depthcue has its GUI (else an error saying so).
 analysis::GreyImage readPhotoGrey(const std::filesystem::path& path);
 
-// The EXIF SubjectDistance (tag 0x9206, metres) of a JPEG or TIFF file, in mm; nullopt when
-// the file has no EXIF block, no such tag, or a distance of 0 or "infinity".
-std::optional<double> exifSubjectDistanceMm(const std::filesystem::path& path);
-
 } // namespace depthcue::app

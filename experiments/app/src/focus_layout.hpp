@@ -1,0 +1,45 @@
+#pragma once
+
+// What the focus-stack commands share: the focus-squares scene and where its squares and
+// markers lie, where a camera stands by default, and how a simulated photo is exposed.
+
+#include "depthcue/analysis/focus_stack.hpp"
+#include "depthcue/protocols/display_description.hpp"
+#include "depthcue/protocols/protocol.hpp"
+#include "depthcue/renderer/image.hpp"
+#include "depthcue/stimuli/scene.hpp"
+
+#include <array>
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <string>
+#include <vector>
+
+namespace depthcue::app {
+
+glm::dvec3 designViewerOf(const protocols::DisplayDescription& display);
+
+renderer::Image8 exposed(const renderer::ImageF& rgba, double noiseSd, std::uint64_t seed);
+
+// Throws InputError at the protocol's <experiment> when it is not focus-squares.
+stimuli::Scene focusSquaresScene(const protocols::Protocol& protocol);
+
+// The squares (closed four-point polylines at one depth) and the four filled markers on the
+// screen plane of a scene.
+struct SquareLayout {
+  std::vector<std::array<glm::dvec3, 4>> squares;
+  std::array<glm::dvec3, 4> markers; // top-left, top-right, bottom-right, bottom-left
+};
+
+// Throws InputError "SOURCE: ..." when the scene has no squares or not four markers.
+SquareLayout squareLayoutOf(const stimuli::Scene& scene, const std::string& source);
+
+// The squares as `cameraMm` sees them on the screen plane (labelled sq1, sq2, ...) and the
+// markers' centres, into `input`.
+void placeLayout(const SquareLayout& layout, const glm::dvec3& cameraMm,
+                 analysis::FocusStackInput& input);
+
+// A photo's grey values in [0, 1]: the luma of RGB (Rec. 709 weights), or the one channel.
+analysis::GreyImage greyOf(const renderer::Image8& image);
+
+} // namespace depthcue::app
