@@ -33,6 +33,8 @@ function(depthcue_add_module_tests module target)
   # The command-line tests run the real `depthcue` executable.
   if(module STREQUAL "app")
     add_dependencies(${exe} depthcue)
+    # ... and a few of its private readers directly (focus_distance.hpp: EXIF bytes).
+    target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/experiments/app/src)
   endif()
   # One label per test: catch_discover_tests flattens a list value into the property pairs
   # (a second label would be read as a property name); the "module: " prefix names the module.

@@ -324,6 +324,9 @@ std::vector<TileSums> photoTileSums(const GreyImage& photo, const Homography& to
   for (int y = 2; y < h - 2; ++y) {
     for (int x = 2; x < w - 2; ++x) {
       const PlanePoint mm = toScreenMm.map({x + 0.5, y + 0.5});
+      if (!std::isfinite(mm.x) || !std::isfinite(mm.y)) {
+        continue; // beyond the photo's horizon of the screen plane
+      }
       std::optional<std::size_t> tile;
       bool ambiguous = false;
       for (const auto& band : bands) {
@@ -384,6 +387,24 @@ void checkInput(const FocusStackInput& input, const FocusStackOptions& options) 
   }
   if (options.bootstrapSamples == 1) {
     throw DomainError("focus stack: a bootstrap needs at least 2 samples (or 0 for none)");
+  }
+  if (anyThreeCollinear(input.markerCentresMm)) {
+    throw DomainError("focus stack: three of the markers' screen positions lie on one line");
+  }
+  for (std::size_t i = 0; i < input.photos.size(); ++i) {
+    const GreyImage& photo = input.photos[i];
+    if (photo.width < 5 || photo.height < 5 ||
+        photo.pixels.size() != static_cast<std::size_t>(photo.width) * photo.height) {
+      throw DomainError(fmt::format("focus stack: {} is {}x{} with {} values; a photo needs at "
+                                    "least 5x5 and one value per pixel",
+                                    photoName(input, i), photo.width, photo.height,
+                                    photo.pixels.size()));
+    }
+    if (!std::all_of(photo.pixels.begin(), photo.pixels.end(),
+                     [](float v) { return std::isfinite(v); })) {
+      throw DomainError(
+          fmt::format("focus stack: {} has a pixel that is not a number", photoName(input, i)));
+    }
   }
   for (std::size_t i = 0; i < input.focusMm.size(); ++i) {
     if (!std::isfinite(input.focusMm[i])) {
@@ -460,6 +481,13 @@ MarkerSearch findMarkers(const GreyImage& photo) {
   }
   std::partial_sort(blobs.begin(), blobs.begin() + 4, blobs.end(),
                     [](const Blob& a, const Blob& b) { return a.area > b.area; });
+  // The four markers are alike; a lamp or a reflection among them is not.
+  if (blobs[0].area > 4 * blobs[3].area) {
+    search.problem = fmt::format("the four largest marker-like blobs differ in size ({} and {} "
+                                 "pixels)",
+                                 blobs[0].area, blobs[3].area);
+    return search;
+  }
   std::array<PlanePoint, 4> c{blobs[0].centre, blobs[1].centre, blobs[2].centre, blobs[3].centre};
   const auto pick = [&](auto key, bool largest) {
     std::size_t best = 0;
@@ -477,7 +505,9 @@ MarkerSearch findMarkers(const GreyImage& photo) {
   for (std::size_t i = 0; i < 4; ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (order[i] == order[j]) {
-        return search; // not four corners of a quadrilateral
+        search.problem = "the four markers do not form the corners of a quadrilateral (is the "
+                         "camera turned by more than 45 degrees?)";
+        return search;
       }
     }
   }
@@ -562,9 +592,11 @@ FocusStackAnalysis analyzeFocusStack(const FocusStackInput& input,
   for (const std::size_t i : analysis.photoOrder) {
     const MarkerSearch search = findMarkers(input.photos[i]);
     if (!search.centresPx) {
-      throw InputError(fmt::format("{}: found {} of the 4 corner markers (filled squares the "
-                                   "scene draws on the screen plane)",
-                                   photoName(input, i), search.found));
+      throw InputError(search.problem.empty()
+                           ? fmt::format("{}: found {} of the 4 corner markers (filled squares "
+                                         "the scene draws on the screen plane)",
+                                         photoName(input, i), search.found)
+                           : fmt::format("{}: {}", photoName(input, i), search.problem));
     }
     analysis.markersPx[i] = *search.centresPx;
     const auto toScreen = homographyFromPoints(*search.centresPx, input.markerCentresMm);
@@ -575,11 +607,38 @@ FocusStackAnalysis analyzeFocusStack(const FocusStackInput& input,
     sums.push_back(photoTileSums(input.photos[i], *toScreen, bands, tileCount, options.bandMm));
   }
 
+  // A square's tiles that hold pixels in every photo: a tile off one photo's edge, or
+  // shared with another square's band, would make that photo's measure incomparable.
   const auto squareTiles = [&](std::size_t s) {
     std::vector<std::size_t> tiles;
+    std::size_t emptyIn = photos; // a photo in which every tile of the square is empty
+    for (std::size_t p = 0; p < photos && emptyIn == photos; ++p) {
+      bool any = false;
+      for (std::size_t k = 0; k < 4; ++k) {
+        for (std::size_t t = 0; t < bands[s].edgeTiles[k]; ++t) {
+          any = any || sums[p][bands[s].firstTile[k] + t].n > 0.0;
+        }
+      }
+      if (!any) {
+        emptyIn = p;
+      }
+    }
+    if (emptyIn < photos) {
+      throw InputError(fmt::format("{}: {} has no measuring region in this photo (off its "
+                                   "edge, or its edges shorter than twice the band)",
+                                   photoName(input, analysis.photoOrder[emptyIn]),
+                                   input.squares[s].label));
+    }
     for (std::size_t k = 0; k < 4; ++k) {
       for (std::size_t t = 0; t < bands[s].edgeTiles[k]; ++t) {
-        tiles.push_back(bands[s].firstTile[k] + t);
+        const std::size_t tile = bands[s].firstTile[k] + t;
+        bool everywhere = true;
+        for (std::size_t p = 0; p < photos; ++p) {
+          everywhere = everywhere && sums[p][tile].n > 0.0;
+        }
+        if (everywhere) {
+          tiles.push_back(tile);
+        }
       }
     }
     return tiles;
@@ -639,11 +698,15 @@ FocusStackAnalysis analyzeFocusStack(const FocusStackInput& input,
       const auto top = static_cast<std::size_t>(std::max_element(curve[m].begin(), curve[m].end()) -
                                                 curve[m].begin());
       const double maximum = curve[m][top];
-      if (tiles.empty() || !(maximum > 0.0)) {
-        throw InputError(fmt::format(
-            "focus stack: {} has no measurable region in any photo (edges shorter than twice "
-            "the band, off every photo, or without structure)",
-            input.squares[s].label));
+      if (tiles.empty()) {
+        throw InputError(fmt::format("focus stack: {} has no tile that lies in every photo",
+                                     input.squares[s].label));
+      }
+      if (!(maximum > 0.0)) {
+        throw InputError(fmt::format("focus stack: {} shows no structure in any photo (its {} "
+                                     "is 0 throughout)",
+                                     input.squares[s].label,
+                                     sharpnessMeasureName(kSharpnessMeasures[m])));
       }
       for (const double v : curve[m]) {
         focus.normalisedCurve.push_back(v / maximum);
@@ -674,14 +737,25 @@ FocusStackAnalysis analyzeFocusStack(const FocusStackInput& input,
   std::sort(distinct.begin(), distinct.end());
   distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
   for (auto& measure : analysis.measures) {
-    if (distinct.size() < 2 || depths.size() < 3) {
+    if (distinct.size() < 2) {
       continue;
     }
-    std::vector<double> peaks;
-    for (const auto& square : measure.squares) {
-      peaks.push_back(square.peakFocusMm);
+    // A peak at the first or last photo is censored (the true one may lie beyond the
+    // stack): it stays out of the line, and the count says so.
+    std::vector<double> x, peaks;
+    for (std::size_t q = 0; q < measure.squares.size(); ++q) {
+      if (measure.squares[q].peakAtStackEnd) {
+        ++measure.peaksAtStackEnd;
+        continue;
+      }
+      x.push_back(depths[q]);
+      peaks.push_back(measure.squares[q].peakFocusMm);
     }
-    measure.peakOnDepth = linearRegression(depths, peaks, options.confidence);
+    std::vector<double> spread = x;
+    std::sort(spread.begin(), spread.end());
+    if (x.size() >= 3 && spread.front() < spread.back()) {
+      measure.peakOnDepth = linearRegression(x, peaks, options.confidence);
+    }
   }
   return analysis;
 }

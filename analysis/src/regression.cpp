@@ -56,7 +56,8 @@ LinearFit linearRegression(std::span<const double> x, std::span<const double> y,
   fit.df = static_cast<double>(n - 2);
   fit.residualSd = std::sqrt(sse / fit.df);
   fit.slopeSe = fit.residualSd / std::sqrt(sxx);
-  fit.rSquared = syy > 0.0 ? 1.0 - sse / syy : 1.0;
+  // Every y the same: no variance to explain (R's summary.lm gives NaN with a warning).
+  fit.rSquared = syy > 0.0 ? 1.0 - sse / syy : std::numeric_limits<double>::quiet_NaN();
   const double tCritical = studentTQuantile(0.5 + 0.5 * confidence, fit.df);
   fit.slopeCiLow = fit.slope - tCritical * fit.slopeSe;
   fit.slopeCiHigh = fit.slope + tCritical * fit.slopeSe;

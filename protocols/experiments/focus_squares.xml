@@ -6,6 +6,10 @@
   images for each setting and records the camera focus setting the experimenter enters.
   The levels of "focusSetting" label the photographs (near the front square, on the screen,
   at the back square).
+  For `depthcue analyze focus-stack`: frame all four corner markers (filled squares on the
+  screen plane, markerSizeMm) in every photo, name the photo of trial N trial_NNN*.jpg (or
+  .png, .tif), and enter the focus distance with its unit ("0.6 m", "60 cm", "600 mm");
+  a JPEG's EXIF SubjectDistance is used instead where the camera wrote one.
 -->
 <depthcue-protocol version="1" name="Focus squares">
   <experiment controller="focus-squares">
@@ -14,6 +18,7 @@
     <parameter name="collectionXMm" value="-150 0 150"/>
     <parameter name="collectionYMm" value="0"/>
     <parameter name="lineWidthMm" value="1"/>
+    <parameter name="markerSizeMm" value="20"/>
   </experiment>
   <display file="../displays/holovizio-96.xml"/>
   <conditions>

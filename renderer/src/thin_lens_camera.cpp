@@ -25,6 +25,9 @@ void addBilinear(const ImageF& image, double u, double v, double weight, double*
   // Coordinates to a billionth of a pixel: the aperture centre's ray lands on its own pixel
   // centre up to rounding, and must read that pixel alone (a one-sample photograph is the
   // pinhole view, bit for bit).
+  if (!(std::abs(u) < 1e8) || !(std::abs(v) < 1e8)) {
+    return; // far off the screen (a focal plane near the lens), or not a number
+  }
   const double x = std::round(u * 1e9) / 1e9 - 0.5;
   const double y = std::round(v * 1e9) / 1e9 - 0.5;
   const double fx = std::floor(x);
@@ -77,6 +80,84 @@ std::vector<glm::dvec3> apertureSamples(const glm::dvec3& centreMm, double apert
   return points;
 }
 
+namespace {
+
+void checkCamera(const glm::dvec3& centreMm, std::span<const glm::dvec3> eyesMm,
+                 std::span<const double> focusMm) {
+  for (const double focus : focusMm) {
+    if (!(centreMm.z > 0.0) || !(focus > 0.0) || !(focus <= 100.0 * centreMm.z)) {
+      throw DomainError(fmt::format("photograph: camera at z = {} mm with focus {} mm; both must "
+                                    "be > 0, the focus at most 100 times the camera's distance",
+                                    centreMm.z, focus));
+    }
+    const double focalPlaneZ = centreMm.z - focus;
+    for (const auto& q : eyesMm) {
+      if (!(q.z > focalPlaneZ) || !(q.z > 0.0)) {
+        throw DomainError(fmt::format("photograph: an aperture point at z = {} mm is not in front "
+                                      "of both the screen and the focal plane (z = {} mm)",
+                                      q.z, focalPlaneZ));
+      }
+    }
+  }
+}
+
+// Adds `weight` times what the view from `q` shows along each pixel's ray through the focal
+// plane into `photo` (the views' grid).
+void addView(const ImageF& view, const protocols::ScreenRectMm& screen, const glm::dvec3& q,
+             const glm::dvec3& centreMm, double focusMm, double weight, ImageF& photo) {
+  const double mmPerColumn = screen.widthMm() / view.width;
+  const double mmPerRow = screen.heightMm() / view.height;
+  for (int row = 0; row < view.height; ++row) {
+    for (int column = 0; column < view.width; ++column) {
+      const glm::dvec3 s0{screen.leftMm + (column + 0.5) * mmPerColumn,
+                          screen.topMm - (row + 0.5) * mmPerRow, 0.0};
+      // P: the point of the focal plane on the line from the aperture centre through s0.
+      const glm::dvec3 p = centreMm + (s0 - centreMm) * (focusMm / centreMm.z);
+      const glm::dvec3 s = q + (p - q) * (q.z / (q.z - p.z));
+      double rgba[4] = {0.0, 0.0, 0.0, 0.0};
+      addBilinear(view, (s.x - screen.leftMm) / mmPerColumn, (screen.topMm - s.y) / mmPerRow,
+                  weight, rgba);
+      for (int c = 0; c < 4; ++c) {
+        float& out = photo.at(column, row, c);
+        out = static_cast<float>(out + rgba[c]);
+      }
+    }
+  }
+}
+
+class FlatSource final : public ScreenViewSource {
+public:
+  FlatSource(protocols::ScreenRectMm screen, ImageF image)
+      : screen_(screen), image_(std::move(image)) {}
+  const protocols::ScreenRectMm& screen() const override { return screen_; }
+  ImageF viewFrom(const glm::dvec3&) const override { return image_; }
+
+private:
+  protocols::ScreenRectMm screen_;
+  ImageF image_;
+};
+
+class LightFieldSource final : public ScreenViewSource {
+public:
+  LightFieldSource(const protocols::LightFieldDisplay& display, std::vector<Image8> views,
+                   const SimulatorOptions& grid)
+      : display_(display), views_(std::move(views)),
+        grid_(grid), screen_{-0.5 * display.screenWidthMm, 0.5 * display.screenWidthMm,
+                             -0.5 * display.screenHeightMm, 0.5 * display.screenHeightMm} {}
+  const protocols::ScreenRectMm& screen() const override { return screen_; }
+  ImageF viewFrom(const glm::dvec3& eyeMm) const override {
+    return simulateLightFieldView(display_, views_, eyeMm, grid_);
+  }
+
+private:
+  protocols::LightFieldDisplay display_;
+  std::vector<Image8> views_;
+  SimulatorOptions grid_;
+  protocols::ScreenRectMm screen_;
+};
+
+} // namespace
+
 ImageF shiftAndAddPhotograph(const ScreenViews& views, const glm::dvec3& centreMm, double focusMm) {
   if (views.images.empty() || views.images.size() != views.eyesMm.size()) {
     throw DomainError(fmt::format("photograph: {} images for {} aperture points",
@@ -89,75 +170,56 @@ ImageF shiftAndAddPhotograph(const ScreenViews& views, const glm::dvec3& centreM
       throw DomainError("photograph: the eye images differ in size or are not RGBA");
     }
   }
-  if (!(centreMm.z > 0.0) || !(focusMm > 0.0)) {
-    throw DomainError(fmt::format("photograph: camera at z = {} mm with focus {} mm; both must be "
-                                  "> 0",
-                                  centreMm.z, focusMm));
-  }
-  const double focalPlaneZ = centreMm.z - focusMm;
-  for (const auto& q : views.eyesMm) {
-    if (!(q.z > focalPlaneZ) || !(q.z > 0.0)) {
-      throw DomainError(fmt::format("photograph: an aperture point at z = {} mm is not in front of "
-                                    "both the screen and the focal plane (z = {} mm)",
-                                    q.z, focalPlaneZ));
-    }
-  }
-  const protocols::ScreenRectMm& screen = views.screen;
-  const double mmPerColumn = screen.widthMm() / w;
-  const double mmPerRow = screen.heightMm() / h;
-  const double sampleWeight = 1.0 / static_cast<double>(views.images.size());
+  checkCamera(centreMm, views.eyesMm, std::span<const double>(&focusMm, 1));
+  const double weight = 1.0 / static_cast<double>(views.images.size());
   ImageF photo(w, h, 4);
-  for (int row = 0; row < h; ++row) {
-    for (int column = 0; column < w; ++column) {
-      const glm::dvec3 s0{screen.leftMm + (column + 0.5) * mmPerColumn,
-                          screen.topMm - (row + 0.5) * mmPerRow, 0.0};
-      // P: the point of the focal plane on the line from the aperture centre through s0.
-      const glm::dvec3 p = centreMm + (s0 - centreMm) * (focusMm / centreMm.z);
-      double rgba[4] = {0.0, 0.0, 0.0, 0.0};
-      for (std::size_t k = 0; k < views.images.size(); ++k) {
-        const glm::dvec3& q = views.eyesMm[k];
-        const glm::dvec3 s = q + (p - q) * (q.z / (q.z - p.z));
-        addBilinear(views.images[k], (s.x - screen.leftMm) / mmPerColumn,
-                    (screen.topMm - s.y) / mmPerRow, sampleWeight, rgba);
-      }
-      for (int c = 0; c < 4; ++c) {
-        photo.at(column, row, c) = static_cast<float>(rgba[c]);
-      }
-    }
+  for (std::size_t k = 0; k < views.images.size(); ++k) {
+    addView(views.images[k], views.screen, views.eyesMm[k], centreMm, focusMm, weight, photo);
   }
   return photo;
 }
 
-ScreenViews renderScreenViews(const protocols::DisplayDescription& display,
-                              const stimuli::Scene& scene, std::span<const glm::dvec3> eyesMm,
-                              const SimulatorOptions& lightFieldGrid) {
-  ScreenViews out;
-  out.eyesMm.assign(eyesMm.begin(), eyesMm.end());
+std::vector<ImageF> shiftAndAddPhotographs(const ScreenViewSource& source,
+                                           std::span<const glm::dvec3> eyesMm,
+                                           const glm::dvec3& centreMm,
+                                           std::span<const double> focusMm) {
+  if (eyesMm.empty()) {
+    throw DomainError("photograph: no aperture points");
+  }
+  checkCamera(centreMm, eyesMm, focusMm);
+  const double weight = 1.0 / static_cast<double>(eyesMm.size());
+  std::vector<ImageF> photos;
+  for (const glm::dvec3& eye : eyesMm) {
+    const ImageF view = source.viewFrom(eye);
+    if (photos.empty()) {
+      photos.assign(focusMm.size(), ImageF(view.width, view.height, 4));
+    }
+    for (std::size_t f = 0; f < focusMm.size(); ++f) {
+      addView(view, source.screen(), eye, centreMm, focusMm[f], weight, photos[f]);
+    }
+  }
+  return photos;
+}
+
+std::unique_ptr<ScreenViewSource> screenViewSource(const protocols::DisplayDescription& display,
+                                                   const stimuli::Scene& scene,
+                                                   const SimulatorOptions& lightFieldGrid) {
   if (const auto* lightField = display.lightField()) {
-    out.screen = {-0.5 * lightField->screenWidthMm, 0.5 * lightField->screenWidthMm,
-                  -0.5 * lightField->screenHeightMm, 0.5 * lightField->screenHeightMm};
-    const LightFieldFrame frame = renderLightField(*lightField, scene);
-    for (const auto& eye : eyesMm) {
-      out.images.push_back(simulateLightFieldView(*lightField, frame.views, eye, lightFieldGrid));
-    }
-    return out;
+    return std::make_unique<LightFieldSource>(
+        *lightField, renderLightField(*lightField, scene).views, lightFieldGrid);
   }
-  ImageF flat;
   if (const auto* monitor = display.monitor2d()) {
-    out.screen = monitorScreenRect(*monitor);
-    flat = toFloat(renderMonitor(*monitor, scene));
-  } else {
-    const auto* stereo = display.stereoMonitor();
-    out.screen = monitorScreenRect(stereo->monitor);
-    const StereoFrame frame = renderStereo(*stereo, scene);
-    flat = toFloat(frame.left);
-    const ImageF right = toFloat(frame.right);
-    for (std::size_t i = 0; i < flat.pixels.size(); ++i) {
-      flat.pixels[i] = 0.5f * (flat.pixels[i] + right.pixels[i]);
-    }
+    return std::make_unique<FlatSource>(monitorScreenRect(*monitor),
+                                        toFloat(renderMonitor(*monitor, scene)));
   }
-  out.images.assign(eyesMm.size(), flat);
-  return out;
+  const auto* stereo = display.stereoMonitor();
+  const StereoFrame frame = renderStereo(*stereo, scene);
+  ImageF mean = toFloat(frame.left);
+  const ImageF right = toFloat(frame.right);
+  for (std::size_t i = 0; i < mean.pixels.size(); ++i) {
+    mean.pixels[i] = 0.5f * (mean.pixels[i] + right.pixels[i]);
+  }
+  return std::make_unique<FlatSource>(monitorScreenRect(stereo->monitor), std::move(mean));
 }
 
 ImageF lumaOf(const ImageF& rgba) {

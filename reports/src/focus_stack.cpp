@@ -20,13 +20,17 @@ std::optional<double> finiteOrNone(double x) {
 
 // "slope -0.92 [-1.10, -0.74], t(7) = -12.3, p = 3.2e-06" or the reason there is none.
 std::string slopeLine(const MeasureFocus& measure) {
+  const std::string leftOut = measure.peaksAtStackEnd == 0
+                                  ? std::string()
+                                  : fmt::format(" ({} at the stack's end left out)",
+                                                counted(measure.peaksAtStackEnd, "peak"));
   if (!measure.peakOnDepth) {
-    return "no regression (fewer than 3 squares or a single depth)";
+    return "no regression (fewer than 3 peaks inside the stack, or a single depth)" + leftOut;
   }
   const analysis::LinearFit& f = *measure.peakOnDepth;
-  return fmt::format("slope {} [{}, {}] mm/mm, t({}) = {}, p = {}, R^2 = {}", human(f.slope, 4),
+  return fmt::format("slope {} [{}, {}] mm/mm, t({}) = {}, p = {}, R^2 = {}{}", human(f.slope, 4),
                      human(f.slopeCiLow, 4), human(f.slopeCiHigh, 4), human(f.df), human(f.t, 4),
-                     humanP(f.p), human(f.rSquared, 3));
+                     humanP(f.p), human(finiteOrNone(f.rSquared), 3), leftOut);
 }
 
 Rows squareRows(const FocusStackReport& r, const MeasureFocus& measure) {
@@ -132,11 +136,12 @@ Json toJson(const FocusStackReport& r) {
                {"df", f.df},
                {"p", f.p},
                {"intercept", f.intercept},
-               {"r_squared", f.rSquared}};
+               {"r_squared", orNull(finiteOrNone(f.rSquared))}};
     }
     measures.push_back({{"measure", analysis::sharpnessMeasureName(measure.measure)},
                         {"squares", squares},
-                        {"peak_on_depth", slope}});
+                        {"peak_on_depth", slope},
+                        {"peaks_at_stack_end", measure.peaksAtStackEnd}});
   }
   return Json{{"analysis", "focus-stack"},
               {"session", r.session},

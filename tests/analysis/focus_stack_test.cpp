@@ -40,8 +40,11 @@ double segmentDistance(PlanePoint p, PlanePoint a, PlanePoint b) {
   return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
 }
 
+// `blurMm` per square for its vertical edges, `horizontalBlurMm` (when given) for its
+// horizontal ones: a display with horizontal parallax only blurs the two differently.
 GreyImage photo(const SyntheticLayout& layout, const Homography& photoToScreen, int w, int h,
-                const std::vector<double>& blurMm) {
+                const std::vector<double>& blurMm,
+                const std::vector<double>& horizontalBlurMm = {}) {
   GreyImage image{w, h, std::vector<float>(static_cast<std::size_t>(w) * h, 0.05f)};
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
@@ -55,13 +58,17 @@ GreyImage photo(const SyntheticLayout& layout, const Homography& photoToScreen, 
       }
       for (std::size_t s = 0; s < layout.squares.size(); ++s) {
         const auto& c = layout.squares[s].cornersMm;
-        double d = 1e9;
+        double line = 0.0;
         for (std::size_t k = 0; k < 4; ++k) {
-          d = std::min(d, segmentDistance(p, c[k], c[(k + 1) % 4]));
+          const double d = segmentDistance(p, c[k], c[(k + 1) % 4]);
+          const bool horizontal = k % 2 == 0; // bottom, right, top, left
+          const double blur =
+              horizontal && !horizontalBlurMm.empty() ? horizontalBlurMm[s] : blurMm[s];
+          // A 1 mm line blurred by a Gaussian of sd blur (sd 0.3 mm at best focus).
+          const double sd = std::hypot(0.3, blur);
+          line = std::max(line, 0.8 * (0.4 / sd) * std::exp(-0.5 * d * d / (sd * sd)));
         }
-        // A 1 mm line blurred by a Gaussian of sd blurMm (sd 0.3 mm at best focus).
-        const double sd = std::hypot(0.3, blurMm[s]);
-        v += 0.8 * (0.4 / sd) * std::exp(-0.5 * d * d / (sd * sd));
+        v += line;
       }
       image.pixels[static_cast<std::size_t>(y) * w + x] = static_cast<float>(std::min(v, 1.0));
     }
@@ -208,20 +215,28 @@ TEST_CASE("a synthetic focus stack gives each square's focus and the slope on de
       CHECK(*std::max_element(sq.normalisedCurve.begin(), sq.normalisedCurve.end()) == 1.0);
     }
     REQUIRE(measure.peakOnDepth);
+    CHECK(measure.peaksAtStackEnd == 0);
     CHECK_THAT(measure.peakOnDepth->slope, WithinAbs(-1.0, 0.01));
     CHECK(measure.peakOnDepth->p < 0.05);
   }
 
-  SECTION("vertical edges alone measure half the band") {
-    FocusStackOptions vertical = options;
-    vertical.edges = EdgeSelection::Vertical;
-    const FocusStackAnalysis v = analyzeFocusStack(input, vertical);
-    CHECK(v.measures[0].squares[1].tiles * 2 == analysis.measures[0].squares[1].tiles);
-  }
-  SECTION("the same seed gives the same intervals") {
+  SECTION("the same seed gives the same intervals, another seed others") {
     const FocusStackAnalysis again = analyzeFocusStack(input, options);
     CHECK(again.measures[1].squares[2].ciLowMm == analysis.measures[1].squares[2].ciLowMm);
     CHECK(again.measures[1].squares[2].ciHighMm == analysis.measures[1].squares[2].ciHighMm);
+    FocusStackOptions reseeded = options;
+    reseeded.bootstrapSeed = 7;
+    const FocusStackAnalysis other = analyzeFocusStack(input, reseeded);
+    bool differs = false;
+    for (std::size_t q = 0; q < 3; ++q) {
+      const SquareFocus& a = analysis.measures[0].squares[q];
+      const SquareFocus& b = other.measures[0].squares[q];
+      differs = differs || a.ciLowMm != b.ciLowMm || a.ciHighMm != b.ciHighMm;
+      // Both intervals are tight around the truth: no replicate fell onto the stack's end.
+      CHECK(b.ciLowMm > 1000.0 - layout.squares[q].depthMm - 10.0);
+      CHECK(b.ciHighMm < 1000.0 - layout.squares[q].depthMm + 10.0);
+    }
+    CHECK(differs);
   }
   SECTION("a photo without its markers is named") {
     FocusStackInput broken = input;
@@ -243,4 +258,67 @@ TEST_CASE("a synthetic focus stack gives each square's focus and the slope on de
     CHECK_THROWS_WITH(analyzeFocusStack(shortStack, options),
                       "focus stack: needs at least 3 photos to locate a peak, has 2");
   }
+}
+
+TEST_CASE("with horizontal parallax only the vertical edges focus at depth, the horizontal at "
+          "the screen") {
+  // The vertical edges of square s are sharpest at 1000 - depth, its horizontal edges at the
+  // screen (1000 mm) whatever the depth, as on the light field display.
+  SyntheticLayout layout;
+  layout.squares = {square(-70, 0, 50, -50, "back"), square(0, 0, 50, 0, "screen"),
+                    square(70, 0, 50, 50, "front")};
+  const auto toScreen = homographyFromPoints(
+      {PlanePoint{30, 20}, PlanePoint{620, 20}, PlanePoint{620, 340}, PlanePoint{30, 340}},
+      layout.markersMm);
+  FocusStackInput input;
+  input.markerCentresMm = layout.markersMm;
+  input.squares = layout.squares;
+  for (const double f : {920.0, 940.0, 960.0, 980.0, 1000.0, 1020.0, 1040.0, 1060.0, 1080.0}) {
+    std::vector<double> vertical, horizontal;
+    for (const auto& q : layout.squares) {
+      vertical.push_back(30.0 * std::abs(f - (1000.0 - q.depthMm)) / f);
+      horizontal.push_back(30.0 * std::abs(f - 1000.0) / f);
+    }
+    input.photos.push_back(photo(layout, *toScreen, 650, 360, vertical, horizontal));
+    input.focusMm.push_back(f);
+  }
+  FocusStackOptions options;
+  options.bootstrapSamples = 0;
+  options.edges = EdgeSelection::Vertical;
+  const FocusStackAnalysis v = analyzeFocusStack(input, options);
+  options.edges = EdgeSelection::Horizontal;
+  const FocusStackAnalysis h = analyzeFocusStack(input, options);
+  for (std::size_t m = 0; m < 3; ++m) {
+    INFO(sharpnessMeasureName(kSharpnessMeasures[m]));
+    CHECK_THAT(v.measures[m].peakOnDepth->slope, WithinAbs(-1.0, 0.02));
+    CHECK_THAT(h.measures[m].peakOnDepth->slope, WithinAbs(0.0, 0.02));
+    CHECK(v.measures[m].squares[0].tiles == h.measures[m].squares[0].tiles);
+    CHECK(std::isnan(v.measures[m].squares[0].ciLowMm)); // no bootstrap asked for
+  }
+}
+
+TEST_CASE("a square off one photo's edge is named with that photo") {
+  SyntheticLayout layout;
+  layout.squares = {square(-70, 0, 50, -50, "back"), square(0, 0, 50, 0, "screen"),
+                    square(70, 0, 50, 50, "front")};
+  FocusStackInput input;
+  input.markerCentresMm = layout.markersMm;
+  input.squares = layout.squares;
+  input.squares[2].cornersMm = {PlanePoint{400, -10}, PlanePoint{450, -10}, PlanePoint{450, 40},
+                                PlanePoint{400, 40}}; // far right of every photo
+  const auto toScreen = homographyFromPoints(
+      {PlanePoint{30, 20}, PlanePoint{620, 20}, PlanePoint{620, 340}, PlanePoint{30, 340}},
+      layout.markersMm);
+  for (const double f : {960.0, 1000.0, 1040.0}) {
+    input.photos.push_back(photo(layout, *toScreen, 650, 360, {0.0, 0.0, 0.0}));
+    input.focusMm.push_back(f);
+    input.photoNames.push_back("shot at " + std::to_string(static_cast<int>(f)));
+  }
+  CHECK_THROWS_WITH(analyzeFocusStack(input),
+                    "shot at 960: front has no measuring region in this photo (off its edge, or "
+                    "its edges shorter than twice the band)");
+  FocusStackInput flatMarkers = input;
+  flatMarkers.markerCentresMm = {};
+  CHECK_THROWS_WITH(analyzeFocusStack(flatMarkers),
+                    "focus stack: three of the markers' screen positions lie on one line");
 }

@@ -236,6 +236,24 @@ TEST_CASE("display photograph and focus-stack refuse what a camera cannot do") {
   checkOneLineError({"display", "photograph", kHoloVizio, "--scene", "s.json", "--aperture-mm",
                      "20", "--out", out + ".png"},
                     "depthcue display: --focus-mm F is required (the focus distance)");
+  checkOneLineError({"display", "focus-stack", kFocusProtocol, "--aperture-mm", "20", "--focus-mm",
+                     "900,950,900", "--out", out},
+                    "depthcue display: --focus-mm: 900 mm is given twice");
+  checkOneLineError({"display", "photograph", kHoloVizio, "--scene", "s.json", "--aperture-mm",
+                     "20", "--focus-mm", "200000", "--out", out + ".png"},
+                    "depthcue display: --focus-mm 200000: must be > 0 and at most 100 times the "
+                    "camera's distance (100000 mm)");
+  // An --out that already holds a stack is refused before anything is rendered or written.
+  fs::create_directories(out);
+  depthcue::test::writeBytes(out + "/focus_stack.csv", "kept\n");
+  const auto again =
+      depthcue::test::runDepthcue({"display", "focus-stack", kFocusProtocol, "--aperture-mm", "20",
+                                   "--focus-mm", "900,950,1000", "--out", out});
+  CHECK(again.exitCode == 2);
+  CHECK(again.err == out + "/focus_stack.csv: already exists; a focus stack is never overwritten "
+                           "(choose another --out)\n");
+  CHECK(depthcue::test::readBytes(out + "/focus_stack.csv") == "kept\n");
+  CHECK_FALSE(fs::exists(out + "/photos"));
 }
 
 TEST_CASE("display accommodation finds no cue on a 2D monitor and one on the HoloVizio model",

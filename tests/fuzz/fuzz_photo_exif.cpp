@@ -2,7 +2,7 @@
 // bytes as a JPEG and as a TIFF.
 #include "fuzz_support.hpp"
 
-#include "exif_focus.hpp"
+#include "focus_distance.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace depthcue;

@@ -66,13 +66,14 @@ TEST_CASE("analyze focus-stack reads JPEG photos and takes their EXIF focus dist
       {"display", "focus-stack",
        std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/experiments/focus_squares.xml", "--display",
        (dir.path() / "half.xml").string(), "--aperture-mm", "25", "--samples", "8", "--focus-mm",
-       "540,570,600,630,660", "--out", stack.string()});
+       "520,560,600,620,660,700", "--out", stack.string()});
   REQUIRE(made.exitCode == 0);
   // The JPEGs' EXIF says the focus, in metres; the session's own response is left as it is.
   const fs::path jpegs = dir.path() / "jpegs";
   fs::create_directories(jpegs);
-  const std::uint32_t centimetres[5] = {54, 57, 60, 63, 66};
-  for (int i = 0; i < 5; ++i) {
+  // Uneven settings: 600 mm is neither the middle one nor the mean.
+  const std::uint32_t centimetres[6] = {52, 56, 60, 62, 66, 70};
+  for (int i = 0; i < 6; ++i) {
     const std::string name =
         "trial_00" + std::to_string(i) + "_" + std::to_string(centimetres[i] * 10) + "mm";
     QImage image(QString::fromStdString((stack / "photos" / (name + ".png")).string()));
@@ -92,12 +93,45 @@ TEST_CASE("analyze focus-stack reads JPEG photos and takes their EXIF focus dist
        "--display", (dir.path() / "half.xml").string(), "--bootstrap", "0", "--format", "json"});
   REQUIRE(analysed.exitCode == 0);
   const auto report = nlohmann::json::parse(analysed.out);
-  REQUIRE(report["photos"].size() == 5);
-  for (int i = 0; i < 5; ++i) {
+  REQUIRE(report["photos"].size() == 6);
+  for (int i = 0; i < 6; ++i) {
     CHECK(report["photos"][i]["focus_from"] == "exif");
     CHECK(report["photos"][i]["focus_mm"].get<double>() == Approx(centimetres[i] * 10.0));
   }
   for (const auto& square : report["measures"][1]["squares"]) {
     CHECK(std::abs(square["peak_focus_mm"].get<double>() - 600.0) < 6.0);
+  }
+}
+
+TEST_CASE("analyze focus-stack reads TIFF photos", "[gl]") {
+  const depthcue::test::TempDir dir("focus-tiff");
+  depthcue::test::writeBytes(dir.path() / "half.xml",
+                             R"(<depthcue-display version="1" kind="monitor-2d" name="half">
+  <screen widthMm="531.36" heightMm="298.89" widthPx="960" heightPx="540" refreshHz="60"/>
+  <viewing distanceMm="600" projection="perspective"/>
+</depthcue-display>)");
+  const fs::path stack = dir.path() / "stack";
+  REQUIRE(depthcue::test::runDepthcue(
+              {"display", "focus-stack",
+               std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/experiments/focus_squares.xml",
+               "--display", (dir.path() / "half.xml").string(), "--aperture-mm", "25", "--samples",
+               "8", "--focus-mm", "560,600,620,680", "--out", stack.string()})
+              .exitCode == 0);
+  const fs::path tiffs = dir.path() / "tiffs";
+  fs::create_directories(tiffs);
+  for (const auto& entry : fs::directory_iterator(stack / "photos")) {
+    const QImage image(QString::fromStdString(entry.path().string()));
+    REQUIRE(image.save(QString::fromStdString((tiffs / entry.path().stem()).string() + ".tif"),
+                       "TIFF"));
+  }
+  const auto analysed = depthcue::test::runDepthcue(
+      {"analyze", "focus-stack", (stack / "focus_stack.csv").string(), "--photos", tiffs.string(),
+       "--display", (dir.path() / "half.xml").string(), "--bootstrap", "0", "--format", "json"});
+  REQUIRE(analysed.exitCode == 0);
+  const auto report = nlohmann::json::parse(analysed.out);
+  CHECK(report["photos"][1]["file"].get<std::string>().ends_with("trial_001_600mm.tif"));
+  CHECK(report["photos"][1]["focus_from"] == "session");
+  for (const auto& square : report["measures"][1]["squares"]) {
+    CHECK(square["peak_focus_mm"].get<double>() == Approx(600.0).margin(8.0));
   }
 }

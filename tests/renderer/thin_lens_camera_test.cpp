@@ -223,9 +223,43 @@ TEST_CASE("a photograph refuses a focus or views it cannot use") {
   const auto eyes = apertureSamples(centre, 10.0, 2);
   const ScreenViews views = pointViews({0.0, 0.0, 0.0}, eyes, false);
   CHECK_THROWS_WITH(shiftAndAddPhotograph(views, centre, 0.0),
-                    "photograph: camera at z = 1000 mm with focus 0 mm; both must be > 0");
+                    "photograph: camera at z = 1000 mm with focus 0 mm; both must be > 0, the "
+                    "focus at most 100 times the camera's distance");
+  CHECK_THROWS_WITH(shiftAndAddPhotograph(views, centre, 1.5e5),
+                    "photograph: camera at z = 1000 mm with focus 150000 mm; both must be > 0, "
+                    "the focus at most 100 times the camera's distance");
+  // A focal plane a micrometre from the lens sends every off-centre ray far off the screen:
+  // those samples add nothing (and no out-of-range conversion happens on the way).
+  const ImageF near = shiftAndAddPhotograph(views, centre, 1e-3);
+  CHECK(*std::max_element(near.pixels.begin(), near.pixels.end()) <= 1.0f);
   ScreenViews short_ = views;
   short_.images.pop_back();
   CHECK_THROWS_WITH(shiftAndAddPhotograph(short_, centre, 900.0),
                     "photograph: 1 images for 2 aperture points");
+}
+
+TEST_CASE("a focus stack built one eye at a time equals the photographs taken one by one") {
+  const glm::dvec3 centre{0.0, 0.0, kCameraZMm};
+  const auto eyes = apertureSamples(centre, 20.0, 12);
+  const ScreenViews views = pointViews({4.0, -3.0, 35.0}, eyes, false);
+  struct Stored final : ScreenViewSource {
+    const ScreenViews* views = nullptr;
+    const protocols::ScreenRectMm& screen() const override { return views->screen; }
+    ImageF viewFrom(const glm::dvec3& eye) const override {
+      for (std::size_t k = 0; k < views->eyesMm.size(); ++k) {
+        if (views->eyesMm[k] == eye) {
+          return views->images[k];
+        }
+      }
+      FAIL("an eye that is not stored");
+      return {};
+    }
+  } source;
+  source.views = &views;
+  const std::vector<double> focus{930.0, 965.0, 1000.0};
+  const std::vector<ImageF> stack = shiftAndAddPhotographs(source, eyes, centre, focus);
+  REQUIRE(stack.size() == 3);
+  for (std::size_t f = 0; f < focus.size(); ++f) {
+    CHECK(stack[f].pixels == shiftAndAddPhotograph(views, centre, focus[f]).pixels);
+  }
 }

@@ -37,7 +37,7 @@ const char* const kDisplayAccommodationUsage =
     "focus-squares scene with its squares at -D, 0 and +D (20 mm markers), photographed through\n"
     "display FILE by the thin-lens camera of 'display photograph' at each aperture A (default\n"
     "4, 8, 16, 25, 40, 60, 90 mm; K = (A / 3.5 mm)^2 aperture samples, at least 16 and at most\n"
-    "--max-samples, default 96) at 13 focus settings from Z - 1.5 D to Z + 1.5 D. Each stack is\n"
+    "--max-samples, default 256) at 13 focus settings from Z - 1.5 D to Z + 1.5 D. Each stack is\n"
     "exposed R times (default 5) with Gaussian sensor noise of S (default 0.01 of full scale)\n"
     "and 8-bit quantisation, and measured as 'analyze focus-stack' does (default: vertical\n"
     "edges, Tenengrad). Per depth and aperture: the slope of peak focus on depth over the\n"
@@ -79,13 +79,6 @@ struct StudyCell {
 // 1 mm over 50 mm of depth. Half the slope of a display that reconstructs depth exactly is
 // the line between "the squares come into focus at their depths" and "they barely move".
 constexpr double kHalfwaySlope = -0.5;
-
-// Aperture samples about 3.5 mm apart: at 25 mm, 18 samples (6 mm apart) moved the peaks of
-// the HoloVizio model by up to 60 mm where 48 and 96 agreed within 1 mm.
-int samplesFor(double apertureMm, int maxSamples) {
-  const double k = std::ceil((apertureMm / 3.5) * (apertureMm / 3.5));
-  return static_cast<int>(std::clamp(k, 16.0, static_cast<double>(maxSamples)));
-}
 
 LineChart slopeChart(const std::vector<StudyCell>& cells, std::string_view measure,
                      std::string_view edges) {
@@ -156,7 +149,7 @@ int runDisplayAccommodation(Args& args, Streams& io) {
   const long long seed = args.integer("seed").value_or(1);
   const std::string edges = args.option("edges").value_or("vertical");
   const std::string measureName = args.option("measure").value_or("tenengrad");
-  const long long maxSamples = args.integer("max-samples").value_or(96);
+  const long long maxSamples = args.integer("max-samples").value_or(kDefaultMaxSamples);
   renderer::SimulatorOptions grid;
   grid.widthPx = static_cast<int>(args.integer("width").value_or(grid.widthPx));
   grid.heightPx = static_cast<int>(args.integer("height").value_or(grid.heightPx));
@@ -217,6 +210,16 @@ int runDisplayAccommodation(Args& args, Streams& io) {
     }
   }
 
+  // Every depth's layout is checked before anything is rendered: one bad depth must not
+  // discard the grid's other cells at the end.
+  for (const double d : depths) {
+    stimuli::FocusSquaresParams params;
+    params.depthsMm = {-d, 0.0, d};
+    params.markerSizeMm = 20.0;
+    analysis::FocusStackInput input;
+    placeLayout(squareLayoutOf(stimuli::makeFocusSquares(params), "the focus-squares scene"),
+                camera, input);
+  }
   renderer::GlContext context;
   std::vector<StudyCell> cells;
   for (std::size_t di = 0; di < depths.size(); ++di) {
@@ -225,6 +228,7 @@ int runDisplayAccommodation(Args& args, Streams& io) {
     params.markerSizeMm = 20.0;
     const stimuli::Scene scene = stimuli::makeFocusSquares(params);
     const SquareLayout layout = squareLayoutOf(scene, "the focus-squares scene");
+    const auto source = renderer::screenViewSource(display, scene, grid);
     std::vector<double> focus;
     for (int k = 0; k <= 12; ++k) {
       focus.push_back(camera.z - 1.5 * depths[di] + 0.25 * depths[di] * k);
@@ -233,13 +237,10 @@ int runDisplayAccommodation(Args& args, Streams& io) {
       StudyCell cell;
       cell.depthMm = depths[di];
       cell.apertureMm = apertures[ai];
-      cell.samples = samplesFor(apertures[ai], static_cast<int>(maxSamples));
+      cell.samples = apertureSamplesFor(apertures[ai], static_cast<int>(maxSamples));
       const auto eyes = renderer::apertureSamples(camera, apertures[ai], cell.samples);
-      const renderer::ScreenViews views = renderer::renderScreenViews(display, scene, eyes, grid);
-      std::vector<renderer::ImageF> photos;
-      for (const double f : focus) {
-        photos.push_back(renderer::shiftAndAddPhotograph(views, camera, f));
-      }
+      const std::vector<renderer::ImageF> photos =
+          renderer::shiftAndAddPhotographs(*source, eyes, camera, focus);
       for (long long r = 0; r < repeats; ++r) {
         analysis::FocusStackInput input;
         placeLayout(layout, camera, input);
@@ -291,17 +292,20 @@ int runDisplayAccommodation(Args& args, Streams& io) {
         "accommodation cue of {}: camera at ({:g}, {:g}, {:g}) mm, {} edges, {}, sensor noise "
         "sd {:g}, {} repeats, 13 focus settings over +-1.5 depth\n\n",
         display.name(), camera.x, camera.y, camera.z, edges, measureName, noiseSd, repeats);
-    reports::Rows rows{{"depth_mm", "aperture_mm", "samples", "slope_mean", "slope_sd",
-                        "ci_high_max", "significant", "measurable"}};
+    reports::Rows rows{{"depth_mm", "aperture_mm", "samples", "spacing_mm", "slope_mean",
+                        "slope_sd", "ci_high_max", "significant", "measurable"}};
     for (const auto& c : cells) {
       double ciHighMax = -1e300;
       for (const auto& fit : c.repeats) {
         ciHighMax = std::max(ciHighMax, fit.slopeCiHigh);
       }
+      // The mean distance between aperture samples: the disc's area shared out.
+      const double spacing = c.apertureMm * std::sqrt(M_PI / 4.0 / c.samples);
       rows.push_back({reports::human(c.depthMm), reports::human(c.apertureMm),
-                      std::to_string(c.samples), reports::human(c.meanSlope, 3),
-                      reports::human(c.sdSlope, 2), reports::human(ciHighMax, 3),
-                      c.significant ? "yes" : "no", c.measurable ? "yes" : "no"});
+                      std::to_string(c.samples), reports::human(spacing, 2),
+                      reports::human(c.meanSlope, 3), reports::human(c.sdSlope, 2),
+                      reports::human(ciHighMax, 3), c.significant ? "yes" : "no",
+                      c.measurable ? "yes" : "no"});
     }
     io.out << reports::textTable(rows) << "\n";
     for (const double d : depths) {

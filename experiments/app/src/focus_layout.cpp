@@ -7,6 +7,8 @@
 #include "depthcue/experiments/session_setup.hpp"
 #include "depthcue/experiments/trial_plan.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 
 namespace depthcue::app {
@@ -65,6 +67,7 @@ SquareLayout squareLayoutOf(const stimuli::Scene& scene, const std::string& sour
   for (const auto& r : scene.rectangles) {
     if (r.filled && r.centreMm.z == 0.0) {
       markers.push_back(r.centreMm);
+      layout.markerHalfMm = std::max(layout.markerHalfMm, 0.5 * std::hypot(r.widthMm, r.heightMm));
     }
   }
   if (layout.squares.empty()) {
@@ -94,8 +97,21 @@ SquareLayout squareLayoutOf(const stimuli::Scene& scene, const std::string& sour
   return layout;
 }
 
+int apertureSamplesFor(double apertureMm, int maxSamples) {
+  const double k = std::ceil((apertureMm / 3.5) * (apertureMm / 3.5));
+  return static_cast<int>(std::clamp(k, 16.0, static_cast<double>(std::max(16, maxSamples))));
+}
+
 void placeLayout(const SquareLayout& layout, const glm::dvec3& cameraMm,
                  analysis::FocusStackInput& input) {
+  constexpr double kClearanceMm = 5.0;
+  for (std::size_t s = 0; s < layout.squares.size(); ++s) {
+    if (!(cameraMm.z > layout.squares[s][0].z)) {
+      throw InputError(fmt::format("the camera at z = {:g} mm is not in front of square {} at "
+                                   "z = {:g} mm",
+                                   cameraMm.z, s + 1, layout.squares[s][0].z));
+    }
+  }
   for (std::size_t s = 0; s < layout.squares.size(); ++s) {
     analysis::SquareOutline outline;
     for (std::size_t k = 0; k < 4; ++k) {
@@ -105,6 +121,24 @@ void placeLayout(const SquareLayout& layout, const glm::dvec3& cameraMm,
     }
     outline.depthMm = layout.squares[s][0].z;
     outline.label = fmt::format("sq{}", s + 1);
+    for (const auto& m : layout.markers) {
+      double nearest = 1e300;
+      for (std::size_t k = 0; k < 4; ++k) {
+        const analysis::PlanePoint a = outline.cornersMm[k];
+        const analysis::PlanePoint b = outline.cornersMm[(k + 1) % 4];
+        const double dx = b.x - a.x, dy = b.y - a.y;
+        const double t =
+            std::clamp(((m.x - a.x) * dx + (m.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+        nearest = std::min(nearest, std::hypot(m.x - (a.x + t * dx), m.y - (a.y + t * dy)));
+      }
+      if (nearest < layout.markerHalfMm + kClearanceMm) {
+        throw InputError(fmt::format("square {} at z = {:g} mm, seen from the camera, comes "
+                                     "within {:.1f} mm of the marker at ({:g}, {:g}) mm; move the "
+                                     "camera back or the squares nearer the screen",
+                                     s + 1, outline.depthMm, nearest - layout.markerHalfMm, m.x,
+                                     m.y));
+      }
+    }
     input.squares.push_back(outline);
   }
   for (std::size_t k = 0; k < 4; ++k) {

@@ -19,6 +19,12 @@ namespace depthcue::app {
 
 glm::dvec3 designViewerOf(const protocols::DisplayDescription& display);
 
+// Aperture samples about 3.5 mm apart: K = (A / 3.5 mm)², at least 16, at most `maxSamples`.
+// At 25 mm, 18 samples (6 mm apart) moved the HoloVizio model's peaks by up to 60 mm where 48
+// and 96 agreed within 1 mm.
+int apertureSamplesFor(double apertureMm, int maxSamples);
+inline constexpr int kDefaultMaxSamples = 256;
+
 renderer::Image8 exposed(const renderer::ImageF& rgba, double noiseSd, std::uint64_t seed);
 
 // Throws InputError at the protocol's <experiment> when it is not focus-squares.
@@ -29,13 +35,16 @@ stimuli::Scene focusSquaresScene(const protocols::Protocol& protocol);
 struct SquareLayout {
   std::vector<std::array<glm::dvec3, 4>> squares;
   std::array<glm::dvec3, 4> markers; // top-left, top-right, bottom-right, bottom-left
+  double markerHalfMm = 0.0;         // half the markers' diagonal: the farthest a marker reaches
 };
 
 // Throws InputError "SOURCE: ..." when the scene has no squares or not four markers.
 SquareLayout squareLayoutOf(const stimuli::Scene& scene, const std::string& source);
 
 // The squares as `cameraMm` sees them on the screen plane (labelled sq1, sq2, ...) and the
-// markers' centres, into `input`.
+// markers' centres, into `input`. InputError when the camera is not in front of every square,
+// or a projected square comes within 5 mm of a marker (the measuring band and the marker would
+// meet).
 void placeLayout(const SquareLayout& layout, const glm::dvec3& cameraMm,
                  analysis::FocusStackInput& input);
 

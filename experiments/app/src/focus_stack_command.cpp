@@ -66,7 +66,8 @@ const char* const kDisplayFocusStackUsage =
 const char* const kAnalyzeFocusStackUsage =
     "usage: depthcue analyze focus-stack SESSION.csv --photos DIR [--protocol FILE]\n"
     "                        [--display FILE] [--scene SCENE.json] [--camera X,Y,Z]\n"
-    "                        [--band-mm B] [--tile-mm T] [--peak-fit gaussian|parabola]\n"
+    "                        [--edges all|vertical|horizontal] [--band-mm B] [--tile-mm T]\n"
+    "                        [--peak-fit gaussian|parabola]\n"
     "                        [--bootstrap N] [--seed S] [--confidence C] [--plot DIR]\n"
     "                        [--format text|json|csv|markdown]\n\n"
     "Does the display give an accommodation cue? For each row of a focus-squares session, the\n"
@@ -81,7 +82,10 @@ const char* const kAnalyzeFocusStackUsage =
     "on the square's depth: slope near -1 where the display reconstructs depth, 0 for a flat\n"
     "image. The scene comes from --scene, or from the session's protocol (--protocol, or the\n"
     "path its sidecar records). --plot DIR draws the sharpness curves and peak focus against\n"
-    "depth (PNG and SVG).\n";
+    "depth (PNG and SVG). --edges vertical measures only the squares' vertical edges: a light\n"
+    "field with horizontal parallax only puts horizontal edges at the screen for every eye\n"
+    "height, so they peak at the screen whatever the depth. A photo's EXIF SubjectDistance\n"
+    "wins over the row's value (a note on stderr where they differ by more than 2%).\n";
 
 namespace {
 
@@ -112,7 +116,7 @@ std::vector<double> focusList(Args& args, const std::string& text) {
 struct CameraOptions {
   std::optional<glm::dvec3> centreMm;
   double apertureMm = 0.0;
-  int samples = 16;
+  int samples = 0; // set from the aperture (apertureSamplesFor) unless --samples gives it
   renderer::SimulatorOptions grid;
 };
 
@@ -124,7 +128,8 @@ CameraOptions cameraOptions(Args& args) {
     args.fail("--aperture-mm A is required (the lens's aperture diameter)");
   }
   camera.apertureMm = *aperture;
-  camera.samples = static_cast<int>(args.integer("samples").value_or(16));
+  camera.samples = static_cast<int>(
+      args.integer("samples").value_or(apertureSamplesFor(*aperture, kDefaultMaxSamples)));
   if (auto w = args.integer("width")) {
     camera.grid.widthPx = static_cast<int>(*w);
   }
@@ -141,9 +146,9 @@ void checkCamera(const Args& args, const CameraOptions& camera) {
   if (camera.samples < 1 || camera.samples > 4096) {
     args.fail(fmt::format("--samples {}: must be between 1 and 4096", camera.samples));
   }
-  if (camera.grid.widthPx < 16 || camera.grid.widthPx > 8192 || camera.grid.heightPx < 16 ||
-      camera.grid.heightPx > 8192) {
-    args.fail("--width and --height must be between 16 and 8192 pixels");
+  if (camera.grid.widthPx < 16 || camera.grid.widthPx > 4096 || camera.grid.heightPx < 16 ||
+      camera.grid.heightPx > 4096) {
+    args.fail("--width and --height must be between 16 and 4096 pixels");
   }
   if (camera.centreMm && !(camera.centreMm->z > 0.0)) {
     args.fail(fmt::format("--camera: z = {} mm is not in front of the screen (z > 0)",
@@ -152,8 +157,10 @@ void checkCamera(const Args& args, const CameraOptions& camera) {
 }
 
 void checkFocus(const Args& args, const glm::dvec3& centre, double focusMm) {
-  if (!(focusMm < centre.z + 1e9) || !(focusMm > 0.0)) {
-    args.fail(fmt::format("--focus-mm {}: must be > 0", focusMm));
+  if (!(focusMm > 0.0) || !(focusMm <= 100.0 * centre.z)) {
+    args.fail(fmt::format("--focus-mm {:g}: must be > 0 and at most 100 times the camera's "
+                          "distance ({:g} mm)",
+                          focusMm, 100.0 * centre.z));
   }
 }
 
@@ -186,9 +193,10 @@ int runDisplayPhotograph(Args& args, Streams& io) {
   const stimuli::LoadedScene loaded = stimuli::readSceneJson(*scenePath);
   const auto eyes = renderer::apertureSamples(centre, camera.apertureMm, camera.samples);
   renderer::GlContext context;
-  const renderer::ScreenViews views =
-      renderer::renderScreenViews(display, loaded.scene, eyes, camera.grid);
-  renderer::writePng(*out, exposed(renderer::shiftAndAddPhotograph(views, centre, *focus), 0.0, 1));
+  const auto source = renderer::screenViewSource(display, loaded.scene, camera.grid);
+  const std::vector<renderer::ImageF> photo =
+      renderer::shiftAndAddPhotographs(*source, eyes, centre, std::span<const double>(&*focus, 1));
+  renderer::writePng(*out, exposed(photo.front(), 0.0, 1));
   io.out << fmt::format("wrote {} (camera at {}, {}, {} mm, aperture {} mm, focus {} mm, {} "
                         "samples)\n",
                         *out, centre.x, centre.y, centre.z, camera.apertureMm, *focus,
@@ -232,8 +240,44 @@ int runDisplayFocusStack(Args& args, Streams& io) {
     checkFocus(args, centre, f);
   }
 
+  for (std::size_t i = 0; i < focus.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (focus[i] == focus[j]) {
+        args.fail(fmt::format("--focus-mm: {:g} mm is given twice", focus[i]));
+      }
+    }
+  }
+  // Refused before anything is rendered or written: a stack is never mixed with another.
   const fs::path out(*outText);
   const fs::path photos = out / "photos";
+  const fs::path csv = out / "focus_stack.csv";
+  for (const fs::path& existing : {csv, results::sidecarPath(csv)}) {
+    if (fs::exists(existing)) {
+      throw IoError(fmt::format("{}: already exists; a focus stack is never overwritten (choose "
+                                "another --out)",
+                                existing.string()));
+    }
+  }
+  if (fs::exists(photos) && !fs::is_empty(photos)) {
+    throw IoError(fmt::format("{}: already holds files; a focus stack is never mixed with "
+                              "another (choose another --out)",
+                              photos.string()));
+  }
+
+  // Every photo is made before the session file exists, so a failure leaves nothing behind.
+  renderer::GlContext context;
+  const auto started = std::chrono::steady_clock::now();
+  const auto eyes = renderer::apertureSamples(centre, camera.apertureMm, camera.samples);
+  const auto source = renderer::screenViewSource(display, scene, camera.grid);
+  const std::vector<renderer::ImageF> shots =
+      renderer::shiftAndAddPhotographs(*source, eyes, centre, focus);
+  // The stack is rendered in one pass over the aperture: each row gets an equal share.
+  const double renderMsPerPhoto =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+          .count() /
+      static_cast<double>(focus.size());
+  const std::string digest = stimuli::digestHex(stimuli::sceneDigest(scene));
+
   std::error_code ec;
   fs::create_directories(photos, ec);
   if (ec) {
@@ -244,17 +288,7 @@ int runDisplayFocusStack(Args& args, Streams& io) {
     factorNames.push_back(factor.name);
   }
   const std::vector<std::string> header = results::resultHeader(factorNames);
-  const fs::path csv = out / "focus_stack.csv";
   results::SessionWriter writer = results::SessionWriter::create(csv, header);
-
-  renderer::GlContext context;
-  const auto started = std::chrono::steady_clock::now();
-  const auto eyes = renderer::apertureSamples(centre, camera.apertureMm, camera.samples);
-  const renderer::ScreenViews views =
-      renderer::renderScreenViews(display, scene, eyes, camera.grid);
-  const double renderMs =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-  const std::string digest = stimuli::digestHex(stimuli::sceneDigest(scene));
 
   results::Provenance provenance;
   provenance.session = "focus_stack";
@@ -281,35 +315,39 @@ int runDisplayFocusStack(Args& args, Streams& io) {
   provenance.trialsPlanned = focus.size();
   results::writeProvenance(results::sidecarPath(csv), provenance);
 
-  for (std::size_t i = 0; i < focus.size(); ++i) {
-    const auto shotStarted = std::chrono::steady_clock::now();
-    const renderer::ImageF photo = renderer::shiftAndAddPhotograph(views, centre, focus[i]);
-    const fs::path png = photos / fmt::format("trial_{:03d}_{}.png", i, focusLabel(focus[i]));
-    renderer::writePng(
-        png, exposed(photo, noiseSd, deriveStreamSeed(static_cast<std::uint64_t>(seed), i)));
-    results::TrialRecord record;
-    record.session = provenance.session;
-    record.subject = provenance.subject;
-    record.protocol = fs::path(protocolFile).filename().string();
-    record.protocolSha256 = protocol.sha256();
-    record.display = display.name();
-    record.displayKind = provenance.displayKind;
-    record.experiment = "focus-squares";
-    record.block = 1;
-    record.trial = i;
-    record.trialSeed = std::to_string(deriveTrialSeed(protocol.seed(), i));
-    record.stimulusDigest = digest;
-    for (const auto& name : factorNames) {
-      record.conditions.emplace_back(name, fmt::format("{:g} mm", focus[i]));
+  try {
+    for (std::size_t i = 0; i < focus.size(); ++i) {
+      const fs::path png = photos / fmt::format("trial_{:03d}_{}.png", i, focusLabel(focus[i]));
+      renderer::writePng(
+          png, exposed(shots[i], noiseSd, deriveStreamSeed(static_cast<std::uint64_t>(seed), i)));
+      results::TrialRecord record;
+      record.session = provenance.session;
+      record.subject = provenance.subject;
+      record.protocol = fs::path(protocolFile).filename().string();
+      record.protocolSha256 = protocol.sha256();
+      record.display = display.name();
+      record.displayKind = provenance.displayKind;
+      record.experiment = "focus-squares";
+      record.block = 1;
+      record.trial = i;
+      record.trialSeed = std::to_string(deriveTrialSeed(protocol.seed(), i));
+      record.stimulusDigest = digest;
+      for (const auto& name : factorNames) {
+        record.conditions.emplace_back(name, fmt::format("{:g} mm", focus[i]));
+      }
+      record.response = fmt::format("{:g} mm", focus[i]);
+      record.renderMs = renderMsPerPhoto;
+      record.startedUtc = results::utcNow();
+      writer.append(record);
+      io.out << fmt::format("wrote {} (focus {:g} mm)\n", png.string(), focus[i]);
+      provenance.trialsCompleted = i + 1;
     }
-    record.response = fmt::format("{:g} mm", focus[i]);
-    record.renderMs =
-        (i == 0 ? renderMs : 0.0) +
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - shotStarted)
-            .count();
-    record.startedUtc = results::utcNow();
-    writer.append(record);
-    io.out << fmt::format("wrote {} (focus {:g} mm)\n", png.string(), focus[i]);
+  } catch (...) {
+    // The rows written stay (each was synced); the sidecar says the stack is incomplete.
+    provenance.status = "aborted";
+    provenance.endedUtc = results::utcNow();
+    results::writeProvenance(results::sidecarPath(csv), provenance);
+    throw;
   }
   provenance.trialsCompleted = focus.size();
   provenance.status = "complete";
@@ -518,6 +556,9 @@ int analyzeFocusStackFiles(Streams& io, const FocusStackRequest& request) {
   const analysis::FocusStackOptions& options = request.options;
   const std::optional<std::string>& plotDir = request.plotDir;
   const SessionPhotos rows = sessionPhotos(session, request.photoDir);
+  for (const std::string& note : rows.notes) {
+    io.err << note << "\n";
+  }
   // The scene: given, or regenerated from the session's protocol.
   std::optional<protocols::Protocol> protocol;
   std::string protocolPath = protocolOption.value_or("");

@@ -1,6 +1,6 @@
 #include "photo_files.hpp"
 
-#include "exif_focus.hpp"
+#include "focus_distance.hpp"
 #include "focus_layout.hpp"
 
 #include "depthcue/app/front_ends.hpp"
@@ -33,28 +33,6 @@ bool isPhotoExtension(const std::string& extension) {
 
 } // namespace
 
-std::optional<double> parseFocusDistanceMm(std::string_view text) {
-  std::string t(text);
-  t.erase(std::remove_if(t.begin(), t.end(), [](unsigned char c) { return std::isspace(c); }),
-          t.end());
-  t = lowered(t);
-  double scale = 1.0;
-  const auto strip = [&](std::string_view suffix, double factor) {
-    if (t.size() > suffix.size() && t.ends_with(suffix)) {
-      t.resize(t.size() - suffix.size());
-      scale = factor;
-      return true;
-    }
-    return false;
-  };
-  (void)(strip("mm", 1.0) || strip("cm", 10.0) || strip("m", 1000.0));
-  const auto value = Args::parseDouble(t);
-  if (!value || !(*value > 0.0) || !std::isfinite(*value * scale)) {
-    return std::nullopt;
-  }
-  return *value * scale;
-}
-
 SessionPhotos sessionPhotos(const std::string& session, const fs::path& dir) {
   const results::SessionFileContents contents = results::readSessionFile(session);
   results::requireColumns(session, contents.header,
@@ -78,6 +56,11 @@ SessionPhotos sessionPhotos(const std::string& session, const fs::path& dir) {
   for (std::size_t r = 0; r < records.size(); ++r) {
     const results::TrialRecord& record = records[r];
     const int line = static_cast<int>(r + 2);
+    if (record.protocolSha256 != out.protocolSha256) {
+      throw InputError(fmt::format("{}, but row 1's is {}: one session, one protocol",
+                                   record.protocolSha256, out.protocolSha256),
+                       SourceLocation{session, line, 0, "column 'protocol_sha256'"});
+    }
     if (record.experiment != "focus-squares") {
       throw InputError(fmt::format("{}; a focus stack is a focus-squares session",
                                    quotedText(record.experiment)),
@@ -99,21 +82,28 @@ SessionPhotos sessionPhotos(const std::string& session, const fs::path& dir) {
     }
     SessionPhoto photo;
     photo.path = matches.front();
+    std::string text = record.response;
+    std::string column = "response";
+    if (text.empty()) {
+      for (const auto& [factor, level] : record.conditions) {
+        if (factor == "focusSetting") {
+          text = level;
+          column = "focusSetting";
+        }
+      }
+    }
+    const auto entered = parseFocusDistanceMm(text);
     if (const auto exif = exifSubjectDistanceMm(photo.path)) {
       photo.focusMm = *exif;
       photo.focusSource = "exif";
-    } else {
-      std::string text = record.response;
-      std::string column = "response";
-      if (text.empty()) {
-        for (const auto& [factor, level] : record.conditions) {
-          if (factor == "focusSetting") {
-            text = level;
-            column = "focusSetting";
-          }
-        }
+      if (entered && std::abs(*entered - *exif) > 0.02 * *exif) {
+        out.notes.push_back(fmt::format("{}:{}: trial {}: {} says {:g} mm, the session {:g} mm; "
+                                        "using the photo's EXIF distance",
+                                        session, line, record.trial, photo.path.filename().string(),
+                                        *exif, *entered));
       }
-      const auto mm = parseFocusDistanceMm(text);
+    } else {
+      const auto& mm = entered;
       if (!mm) {
         throw InputError(fmt::format("{} is not a focus distance (a number in mm, or with mm, cm "
                                      "or m), and {} has no EXIF SubjectDistance",

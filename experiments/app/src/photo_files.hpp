@@ -13,10 +13,6 @@
 
 namespace depthcue::app {
 
-// "600", "600 mm", "60 cm", "0.6 m" (spaces optional) -> 600; nullopt for anything else or a
-// distance <= 0.
-std::optional<double> parseFocusDistanceMm(std::string_view text);
-
 struct SessionPhoto {
   std::filesystem::path path;
   double focusMm = 0.0;
@@ -24,8 +20,11 @@ struct SessionPhoto {
 };
 
 struct SessionPhotos {
-  std::string protocolSha256; // of the first row
+  std::string protocolSha256; // every row's (they must agree)
   std::vector<SessionPhoto> photos;
+  // Where a photo's EXIF distance and the row's differ by more than 2 %: the EXIF one is
+  // used, and the note says so.
+  std::vector<std::string> notes;
 };
 
 // Every row of the focus-squares session `session` and its photo in `dir`: the one file
@@ -33,7 +32,7 @@ struct SessionPhotos {
 // in .png, .jpg, .jpeg, .tif or .tiff (any case). The focus distance is the photo's EXIF
 // SubjectDistance where a JPEG or TIFF has one, else the row's response (or, when that is
 // empty, its focusSetting level). InputError "SESSION:LINE: ..." for a row of another
-// experiment, a focus that is not a distance, no or several photos.
+// experiment or protocol, a focus that is not a distance, no or several photos.
 SessionPhotos sessionPhotos(const std::string& session, const std::filesystem::path& dir);
 
 // The photo as grey values in [0, 1]: PNG through libpng (luma of RGB), JPEG and TIFF through

@@ -18,6 +18,8 @@
 //       Tenengrad                  mean(Gx² + Gy²), Gx, Gy the 3×3 Sobel responses
 //       normalised Brenner         mean((I(x+2,y) − I(x,y))² + (I(x,y+2) − I(x,y))²) / mean(I)²
 //     (Brenner is divided by the squared mean grey level so exposure changes cancel.)
+// The bands include the dark background around each line, so every measure sees the line's
+// profile; a bright scene element other than the squares (a marker) never enters a band.
 // Then per square and measure: the curve over the stack normalised to its maximum, the focus
 // of peak sharpness from a parabola (or Gaussian: a parabola in log sharpness) through the
 // highest point and its two neighbours, a percentile bootstrap interval of that peak from
@@ -67,6 +69,7 @@ std::optional<Homography> homographyFromPoints(const std::array<PlanePoint, 4>& 
 struct MarkerSearch {
   std::optional<std::array<PlanePoint, 4>> centresPx;
   std::size_t found = 0;
+  std::string problem = {}; // when four were found but they cannot be the markers
 };
 MarkerSearch findMarkers(const GreyImage& photo);
 
@@ -124,7 +127,10 @@ struct SquareFocus {
 struct MeasureFocus {
   SharpnessMeasure measure = SharpnessMeasure::LaplacianVariance;
   std::vector<SquareFocus> squares;
-  std::optional<LinearFit> peakOnDepth; // nullopt: < 3 squares or 1 depth
+  // Over the squares whose peak lies inside the stack; nullopt when fewer than 3 do or they
+  // share one depth.
+  std::optional<LinearFit> peakOnDepth;
+  std::size_t peaksAtStackEnd = 0; // squares left out of the line (censored peaks)
 };
 
 struct FocusStackAnalysis {
@@ -135,8 +141,9 @@ struct FocusStackAnalysis {
 };
 
 // Throws InputError naming the photo when its markers are not found or a square's region
-// holds no pixels; DomainError for inconsistent input (sizes, fewer than three photos,
-// repeated focus settings, options out of range).
+// holds no pixels in it; DomainError for inconsistent input (sizes, fewer than three photos,
+// repeated focus settings, photos without one finite value per pixel, markers on a line,
+// options out of range). A tile counts only where it holds pixels in every photo.
 FocusStackAnalysis analyzeFocusStack(const FocusStackInput& input,
                                      const FocusStackOptions& options = {});
 

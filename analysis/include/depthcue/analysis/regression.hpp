@@ -18,7 +18,7 @@ struct LinearFit {
   double df = 0.0; // n − 2
   double p = 1.0;  // two-sided, H0: slope = 0
   double residualSd = 0.0;
-  double rSquared = 0.0;
+  double rSquared = 0.0; // NaN when every y is the same
 };
 
 // Throws DomainError for unequal lengths, fewer than three points, non-finite values, x

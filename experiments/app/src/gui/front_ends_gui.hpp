@@ -12,7 +12,7 @@
 namespace depthcue::app {
 
 std::unique_ptr<HumanSessionFrontEnd> makeSubjectWindowFrontEnd();
-// A photo through QImageReader, as grey (Qt's 16-bit greyscale conversion) in [0, 1].
+// A photo through QImageReader, as grey in [0, 1] (Rec. 709 luma of 16-bit RGB).
 analysis::GreyImage readPhotoWithQt(const std::filesystem::path& path);
 
 const Command& consoleCommand();

@@ -21,6 +21,7 @@
 #include "depthcue/stimuli/scene.hpp"
 
 #include <glm/vec3.hpp>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -44,18 +45,36 @@ std::vector<glm::dvec3> apertureSamples(const glm::dvec3& centreMm, double apert
 // The photograph of a camera centred on `centreMm` (the aperture centre) focused at
 // `focusMm` (> 0): the shift-and-add average above, on the views' pixel grid, RGBA. Screen
 // points outside the views' rectangle are black (the display's surround). Throws DomainError
-// when views are empty, their sizes differ, or the focal plane is not in front of every
-// sample point.
+// when views are empty, their sizes differ, the focus is not in (0, 100 times the camera's
+// distance], or the focal plane is not in front of every sample point.
 ImageF shiftAndAddPhotograph(const ScreenViews& views, const glm::dvec3& centreMm, double focusMm);
 
-// What each eye point sees of `scene` on `display`. A light field: its projector views
-// through the viewer simulator at `lightFieldGrid`'s size. A 2D monitor: its image on its
-// screen rectangle at its resolution, the same from every point (a flat picture). A stereo
-// monitor: the mean of its two eye images, which is what a camera without the glasses
-// records. Needs a current GlContext.
-ScreenViews renderScreenViews(const protocols::DisplayDescription& display,
-                              const stimuli::Scene& scene, std::span<const glm::dvec3> eyesMm,
-                              const SimulatorOptions& lightFieldGrid);
+// What the camera photographs: the screen seen from any eye point, RGBA on one pixel grid
+// spanning screen() (row 0 at the top edge).
+class ScreenViewSource {
+public:
+  virtual ~ScreenViewSource() = default;
+  virtual const protocols::ScreenRectMm& screen() const = 0;
+  virtual ImageF viewFrom(const glm::dvec3& eyeMm) const = 0;
+};
+
+// `scene` on `display`, rendered once here (needs a current GlContext; viewFrom does not).
+// A light field: its projector views through the viewer simulator at `lightFieldGrid`'s size.
+// A 2D monitor: its image on its screen rectangle at its resolution, the same from every
+// point (a flat picture). A stereo monitor: the mean of its two eye images, which is what a
+// camera without the glasses records. The 8-bit images are read as linear values, as the
+// viewer simulator reads the projector views.
+std::unique_ptr<ScreenViewSource> screenViewSource(const protocols::DisplayDescription& display,
+                                                   const stimuli::Scene& scene,
+                                                   const SimulatorOptions& lightFieldGrid);
+
+// The photographs at every focus setting of one camera, built one eye image at a time (the
+// memory of the photos and one view, whatever the number of samples): photo k is what
+// shiftAndAddPhotograph gives for focusMm[k]. Throws DomainError as it does.
+std::vector<ImageF> shiftAndAddPhotographs(const ScreenViewSource& source,
+                                           std::span<const glm::dvec3> eyesMm,
+                                           const glm::dvec3& centreMm,
+                                           std::span<const double> focusMm);
 
 // Luma (Rec. 709 weights on the linear values) of an RGBA image, as one channel.
 ImageF lumaOf(const ImageF& rgba);

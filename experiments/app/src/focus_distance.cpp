@@ -1,7 +1,10 @@
-#include "exif_focus.hpp"
+#include "focus_distance.hpp"
+
+#include "depthcue/app/args.hpp"
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <string>
@@ -32,7 +35,7 @@ public:
   }
 
   std::optional<std::uint16_t> u16(std::size_t at) const {
-    if (at + 2 > size_) {
+    if (at > size_ || size_ - at < 2) { // no wrap-around whatever the offset
       return std::nullopt;
     }
     return little_ ? static_cast<std::uint16_t>(data_[at] | (data_[at + 1] << 8))
@@ -91,7 +94,7 @@ public:
       return std::nullopt;
     }
     const auto numerator = u32(*valueAt);
-    const auto denominator = u32(*valueAt + 4);
+    const auto denominator = u32(std::size_t{*valueAt} + 4);
     // 0/x: unknown; 0xFFFFFFFF/x: infinity (EXIF 2.3, SubjectDistance).
     if (!numerator || !denominator || *denominator == 0 || *numerator == 0 ||
         *numerator == 0xFFFFFFFFu) {
@@ -128,8 +131,14 @@ std::string lowerExtension(const fs::path& path) {
 std::optional<double> exifSubjectDistanceMm(const fs::path& path) {
   const std::string extension = lowerExtension(path);
   if (extension == ".tif" || extension == ".tiff") {
-    // A TIFF's IFDs may lie anywhere in it; photos are read whole anyway.
-    const std::vector<std::uint8_t> bytes = fileBytes(path, std::size_t{1} << 28);
+    // A TIFF's IFDs may lie anywhere in it: read it whole (up to 256 MiB), sized by the file.
+    std::error_code ec;
+    const auto size = fs::file_size(path, ec);
+    if (ec) {
+      return std::nullopt;
+    }
+    const std::vector<std::uint8_t> bytes =
+        fileBytes(path, std::min<std::uintmax_t>(size, std::uintmax_t{1} << 28));
     const auto metres = TiffBlock(bytes.data(), bytes.size()).subjectDistanceM();
     return metres ? std::optional<double>(*metres * 1000.0) : std::nullopt;
   }
@@ -143,6 +152,10 @@ std::optional<double> exifSubjectDistanceMm(const fs::path& path) {
   }
   std::size_t at = 2;
   while (at + 4 <= bytes.size() && bytes[at] == 0xFF) {
+    if (bytes[at + 1] == 0xFF) { // fill bytes may pad a marker (JPEG B.1.1.2)
+      ++at;
+      continue;
+    }
     const std::uint8_t marker = bytes[at + 1];
     const std::size_t length = (std::size_t{bytes[at + 2]} << 8) | bytes[at + 3];
     if (marker == 0xDA || length < 2) { // start of scan: no EXIF after it
@@ -159,6 +172,29 @@ std::optional<double> exifSubjectDistanceMm(const fs::path& path) {
     at = body + bodySize;
   }
   return std::nullopt;
+}
+
+std::optional<double> parseFocusDistanceMm(std::string_view text) {
+  std::string t(text);
+  t.erase(std::remove_if(t.begin(), t.end(), [](unsigned char c) { return std::isspace(c); }),
+          t.end());
+  std::transform(t.begin(), t.end(), t.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  double scale = 1.0;
+  const auto strip = [&](std::string_view suffix, double factor) {
+    if (t.size() > suffix.size() && t.ends_with(suffix)) {
+      t.resize(t.size() - suffix.size());
+      scale = factor;
+      return true;
+    }
+    return false;
+  };
+  (void)(strip("mm", 1.0) || strip("cm", 10.0) || strip("m", 1000.0));
+  const auto value = Args::parseDouble(t);
+  if (!value || !(*value > 0.0) || !std::isfinite(*value * scale)) {
+    return std::nullopt;
+  }
+  return *value * scale;
 }
 
 } // namespace depthcue::app
