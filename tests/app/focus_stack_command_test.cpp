@@ -290,6 +290,11 @@ TEST_CASE("display accommodation refuses a grid it cannot photograph") {
   checkOneLineError({"display", "accommodation", kHoloVizio, "--depths-mm", "30,700"},
                     "depthcue display: --depths-mm 700: the nearest focus setting, -50 mm, must "
                     "be in front of the camera; the camera is 1000 mm from the screen");
+  checkOneLineError({"display", "accommodation", kSource + "/protocols/displays/monitor-2d.xml",
+                     "--depths-mm", "30,120"},
+                    "depthcue display: --depths-mm 120: square 3 at z = 120 mm, seen from the "
+                    "camera, comes within 4.6 mm of the marker at (-225, 75) mm; move the camera "
+                    "back or the squares nearer the screen");
   checkOneLineError({"display", "accommodation", kHoloVizio, "--apertures-mm", "4,0"},
                     "depthcue display: --apertures-mm: '0' is not a number of mm > 0");
 }

@@ -98,7 +98,7 @@ LineChart slopeChart(const std::vector<StudyCell>& cells, std::string_view measu
   const std::array<std::string, 5> colours{"#0072b2", "#d55e00", "#009e73", "#e69f00", "#cc79a7"};
   for (std::size_t d = 0; d < depths.size(); ++d) {
     LineSeries line;
-    line.name = fmt::format("squares at +-{:g} mm", depths[d]);
+    line.name = fmt::format("squares at z = ±{:g} mm", depths[d]);
     line.color = colours[d % colours.size()];
     LineSeries bars;
     bars.name = line.name + " (+-2 SD)";
@@ -120,12 +120,14 @@ LineChart slopeChart(const std::vector<StudyCell>& cells, std::string_view measu
   LineSeries ideal;
   ideal.name = "a display that reconstructs depth exactly (-1)";
   ideal.emphasised = true;
+  ideal.color = "#000000";
   ideal.x = {0.0, widest};
   ideal.y = {-1.0, -1.0};
   chart.series.push_back(std::move(ideal));
   LineSeries flat;
   flat.name = "a flat picture (0)";
   flat.emphasised = true;
+  flat.color = "#999999";
   flat.x = {0.0, widest};
   flat.y = {0.0, 0.0};
   chart.series.push_back(std::move(flat));
@@ -217,8 +219,12 @@ int runDisplayAccommodation(Args& args, Streams& io) {
     params.depthsMm = {-d, 0.0, d};
     params.markerSizeMm = 20.0;
     analysis::FocusStackInput input;
-    placeLayout(squareLayoutOf(stimuli::makeFocusSquares(params), "the focus-squares scene"),
-                camera, input);
+    try {
+      placeLayout(squareLayoutOf(stimuli::makeFocusSquares(params), "the focus-squares scene"),
+                  camera, input);
+    } catch (const InputError& e) {
+      args.fail(fmt::format("--depths-mm {:g}: {}", d, e.what()));
+    }
   }
   renderer::GlContext context;
   std::vector<StudyCell> cells;
