@@ -52,26 +52,33 @@ std::string exifSegment(std::uint32_t numerator, std::uint32_t denominator) {
          static_cast<char>(length & 0xFF) + body;
 }
 
-} // namespace
-
-TEST_CASE("analyze focus-stack reads JPEG photos and takes their EXIF focus distance", "[gl]") {
-  const depthcue::test::TempDir dir("focus-jpeg");
-  depthcue::test::writeBytes(dir.path() / "half.xml",
+// A focus stack of the focus squares on the 24-inch monitor at half its resolution (its
+// viewer, and so the camera, at 600 mm), written to DIR/stack; the display file is DIR/half.xml.
+fs::path simulatedStack(const fs::path& dir, const std::string& focusMm) {
+  depthcue::test::writeBytes(dir / "half.xml",
                              R"(<depthcue-display version="1" kind="monitor-2d" name="half">
   <screen widthMm="531.36" heightMm="298.89" widthPx="960" heightPx="540" refreshHz="60"/>
   <viewing distanceMm="600" projection="perspective"/>
 </depthcue-display>)");
-  const fs::path stack = dir.path() / "stack";
+  const fs::path stack = dir / "stack";
   const auto made = depthcue::test::runDepthcue(
       {"display", "focus-stack",
        std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/experiments/focus_squares.xml", "--display",
-       (dir.path() / "half.xml").string(), "--aperture-mm", "25", "--samples", "8", "--focus-mm",
-       "520,560,600,620,660,700", "--out", stack.string()});
+       (dir / "half.xml").string(), "--aperture-mm", "25", "--samples", "8", "--focus-mm", focusMm,
+       "--out", stack.string()});
   REQUIRE(made.exitCode == 0);
+  return stack;
+}
+
+} // namespace
+
+TEST_CASE("analyze focus-stack reads JPEG photos and takes their EXIF focus distance", "[gl]") {
+  const depthcue::test::TempDir dir("focus-jpeg");
+  // Uneven settings: 600 mm is neither the middle one nor the mean.
+  const fs::path stack = simulatedStack(dir.path(), "520,560,600,620,660,700");
   // The JPEGs' EXIF says the focus, in metres; the session's own response is left as it is.
   const fs::path jpegs = dir.path() / "jpegs";
   fs::create_directories(jpegs);
-  // Uneven settings: 600 mm is neither the middle one nor the mean.
   const std::uint32_t centimetres[6] = {52, 56, 60, 62, 66, 70};
   for (int i = 0; i < 6; ++i) {
     const std::string name =
@@ -105,18 +112,7 @@ TEST_CASE("analyze focus-stack reads JPEG photos and takes their EXIF focus dist
 
 TEST_CASE("analyze focus-stack reads TIFF photos", "[gl]") {
   const depthcue::test::TempDir dir("focus-tiff");
-  depthcue::test::writeBytes(dir.path() / "half.xml",
-                             R"(<depthcue-display version="1" kind="monitor-2d" name="half">
-  <screen widthMm="531.36" heightMm="298.89" widthPx="960" heightPx="540" refreshHz="60"/>
-  <viewing distanceMm="600" projection="perspective"/>
-</depthcue-display>)");
-  const fs::path stack = dir.path() / "stack";
-  REQUIRE(depthcue::test::runDepthcue(
-              {"display", "focus-stack",
-               std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/experiments/focus_squares.xml",
-               "--display", (dir.path() / "half.xml").string(), "--aperture-mm", "25", "--samples",
-               "8", "--focus-mm", "560,600,620,680", "--out", stack.string()})
-              .exitCode == 0);
+  const fs::path stack = simulatedStack(dir.path(), "560,600,620,680");
   const fs::path tiffs = dir.path() / "tiffs";
   fs::create_directories(tiffs);
   for (const auto& entry : fs::directory_iterator(stack / "photos")) {

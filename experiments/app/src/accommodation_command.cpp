@@ -48,22 +48,6 @@ const char* const kDisplayAccommodationUsage =
 
 namespace {
 
-std::vector<double> positiveList(Args& args, std::string_view option, const std::string& text) {
-  std::vector<double> values;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    const std::string item = text.substr(start, comma - start);
-    const auto value = Args::parseDouble(item);
-    if (!value || !(*value > 0.0) || !std::isfinite(*value)) {
-      args.fail(fmt::format("--{}: {} is not a number of mm > 0", option, quotedText(item)));
-    }
-    values.push_back(*value);
-    start = comma + 1;
-  }
-  return values;
-}
-
 struct StudyCell {
   double depthMm = 0.0;
   double apertureMm = 0.0;
@@ -95,11 +79,10 @@ LineChart slopeChart(const std::vector<StudyCell>& cells, std::string_view measu
     }
     widest = std::max(widest, c.apertureMm);
   }
-  const std::array<std::string, 5> colours{"#0072b2", "#d55e00", "#009e73", "#e69f00", "#cc79a7"};
   for (std::size_t d = 0; d < depths.size(); ++d) {
     LineSeries line;
     line.name = fmt::format("squares at z = ±{:g} mm", depths[d]);
-    line.color = colours[d % colours.size()];
+    line.color = kSeriesColours[d % kSeriesColours.size()];
     LineSeries bars;
     bars.name = line.name + " (+-2 SD)";
     bars.style = SeriesStyle::ErrorBars;
@@ -141,11 +124,12 @@ int runDisplayAccommodation(Args& args, Streams& io) {
   const std::optional<glm::dvec3> cameraOption =
       optionalVec3(args, "camera", "X,Y,Z (numbers in mm)");
   // Increasing, so the first measurable aperture is the smallest.
-  std::vector<double> apertures = positiveList(
-      args, "apertures-mm", args.option("apertures-mm").value_or("4,8,16,25,40,60,90"));
+  std::vector<double> apertures = positiveNumberList(
+      args, "apertures-mm", args.option("apertures-mm").value_or("4,8,16,25,40,60,90"),
+      "a number of mm > 0");
   std::sort(apertures.begin(), apertures.end());
-  const std::vector<double> depths =
-      positiveList(args, "depths-mm", args.option("depths-mm").value_or("30,60,120"));
+  const std::vector<double> depths = positiveNumberList(
+      args, "depths-mm", args.option("depths-mm").value_or("30,60,120"), "a number of mm > 0");
   const long long repeats = args.integer("repeats").value_or(5);
   const double noiseSd = args.number("noise-sd").value_or(0.01);
   const long long seed = args.integer("seed").value_or(1);

@@ -3,6 +3,7 @@
 #include "command_list.hpp"
 
 #include "depthcue/core/error.hpp"
+#include "depthcue/core/quoted_text.hpp"
 #include "depthcue/protocols/display_description.hpp"
 #include "depthcue/renderer/display_analytics.hpp"
 #include "depthcue/renderer/display_renderer.hpp"
@@ -15,6 +16,7 @@
 #include "depthcue/stimuli/digest.hpp"
 #include "depthcue/stimuli/scene_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
@@ -122,6 +124,23 @@ std::optional<glm::dvec3> optionalVec3(Args& args, std::string_view name, std::s
   }
   const auto v = args.toNumberList(*text, 3, fmt::format("--{}", name), shape);
   return glm::dvec3{v[0], v[1], v[2]};
+}
+
+std::vector<double> positiveNumberList(Args& args, std::string_view name, const std::string& text,
+                                       std::string_view what) {
+  std::vector<double> values;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, comma - start);
+    const auto value = Args::parseDouble(item);
+    if (!value || !(*value > 0.0) || !std::isfinite(*value)) {
+      args.fail(fmt::format("--{}: {} is not {}", name, quotedText(item), what));
+    }
+    values.push_back(*value);
+    start = comma + 1;
+  }
+  return values;
 }
 
 glm::dvec3 vec3Option(Args& args, std::string_view name, std::string_view shape) {

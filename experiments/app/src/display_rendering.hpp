@@ -18,6 +18,10 @@ int runDisplaySimulate(Args& args, Streams& io);
 
 // The option --NAME as three numbers (`shape` names them in the error), required.
 glm::dvec3 vec3Option(Args& args, std::string_view name, std::string_view shape);
+// "600,650,700" -> numbers, every one finite and > 0; else "--NAME: 'x' is not WHAT".
+std::vector<double> positiveNumberList(Args& args, std::string_view name, const std::string& text,
+                                       std::string_view what);
+
 // The same, or nullopt when --NAME is not given.
 std::optional<glm::dvec3> optionalVec3(Args& args, std::string_view name, std::string_view shape);
 int runDisplayDistortionTest(Args& args, Streams& io);

@@ -25,6 +25,11 @@ glm::dvec3 designViewerOf(const protocols::DisplayDescription& display);
 int apertureSamplesFor(double apertureMm, int maxSamples);
 inline constexpr int kDefaultMaxSamples = 256;
 
+// The charts' colours, colour-blind safe (Okabe and Ito 2008): blue, vermilion, bluish green,
+// orange, reddish purple.
+inline const std::array<std::string, 5> kSeriesColours{"#0072b2", "#d55e00", "#009e73", "#e69f00",
+                                                       "#cc79a7"};
+
 renderer::Image8 exposed(const renderer::ImageF& rgba, double noiseSd, std::uint64_t seed);
 
 // Throws InputError at the protocol's <experiment> when it is not focus-squares.

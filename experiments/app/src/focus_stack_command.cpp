@@ -91,27 +91,6 @@ namespace {
 
 constexpr int kChartWidthPx = 900;
 constexpr int kChartHeightPx = 600;
-// Colour-blind-safe (Okabe and Ito 2008): blue, vermilion, bluish green, orange, purple.
-const std::array<std::string, 5> kSeriesColours{"#0072b2", "#d55e00", "#009e73", "#e69f00",
-                                                "#cc79a7"};
-
-// "600,650,700" -> numbers; every one must be > 0.
-std::vector<double> focusList(Args& args, const std::string& text) {
-  std::vector<double> values;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    const std::string item = text.substr(start, comma - start);
-    const auto value = Args::parseDouble(item);
-    if (!value || !(*value > 0.0) || !std::isfinite(*value)) {
-      args.fail(fmt::format("--focus-mm: {} is not a focus distance (a number of mm > 0)",
-                            quotedText(item)));
-    }
-    values.push_back(*value);
-    start = comma + 1;
-  }
-  return values;
-}
 
 struct CameraOptions {
   std::optional<glm::dvec3> centreMm;
@@ -212,7 +191,8 @@ int runDisplayFocusStack(Args& args, Streams& io) {
   if (!focusText) {
     args.fail("--focus-mm F1,F2,... is required (the focus settings)");
   }
-  const std::vector<double> focus = focusList(args, *focusText);
+  const std::vector<double> focus =
+      positiveNumberList(args, "focus-mm", *focusText, "a focus distance (a number of mm > 0)");
   const double noiseSd = args.number("noise-sd").value_or(0.0);
   const auto seed = args.integer("seed").value_or(1);
   const auto outText = args.option("out");
