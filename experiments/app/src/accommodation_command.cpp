@@ -133,7 +133,7 @@ int runDisplayAccommodation(Args& args, Streams& io) {
   const long long repeats = args.integer("repeats").value_or(5);
   const double noiseSd = args.number("noise-sd").value_or(0.01);
   const long long seed = args.integer("seed").value_or(1);
-  const std::string edges = args.option("edges").value_or("vertical");
+  const analysis::EdgeSelection edges = edgesOption(args, analysis::EdgeSelection::Vertical);
   const std::string measureName = args.option("measure").value_or("tenengrad");
   const long long maxSamples = args.integer("max-samples").value_or(kDefaultMaxSamples);
   renderer::SimulatorOptions grid;
@@ -153,13 +153,7 @@ int runDisplayAccommodation(Args& args, Streams& io) {
   }
   analysis::FocusStackOptions options;
   options.bootstrapSamples = 0; // the repeats are the uncertainty here
-  if (edges == "vertical") {
-    options.edges = analysis::EdgeSelection::Vertical;
-  } else if (edges == "horizontal") {
-    options.edges = analysis::EdgeSelection::Horizontal;
-  } else if (edges != "all") {
-    args.fail(fmt::format("--edges {}: expected all, vertical or horizontal", quotedText(edges)));
-  }
+  options.edges = edges;
   std::size_t measureIndex = analysis::kSharpnessMeasures.size();
   for (std::size_t m = 0; m < analysis::kSharpnessMeasures.size(); ++m) {
     if (analysis::sharpnessMeasureName(analysis::kSharpnessMeasures[m]) == measureName) {
@@ -281,7 +275,8 @@ int runDisplayAccommodation(Args& args, Streams& io) {
     io.out << fmt::format(
         "accommodation cue of {}: camera at ({:g}, {:g}, {:g}) mm, {} edges, {}, sensor noise "
         "sd {:g}, {} repeats, 13 focus settings over +-1.5 depth\n\n",
-        display.name(), camera.x, camera.y, camera.z, edges, measureName, noiseSd, repeats);
+        display.name(), camera.x, camera.y, camera.z, analysis::edgeSelectionName(edges),
+        measureName, noiseSd, repeats);
     reports::Rows rows{{"depth_mm", "aperture_mm", "samples", "spacing_mm", "slope_mean",
                         "slope_sd", "ci_high_max", "significant", "measurable"}};
     for (const auto& c : cells) {
@@ -311,8 +306,9 @@ int runDisplayAccommodation(Args& args, Streams& io) {
     }
   }
   if (plotDir) {
-    for (const auto& path : frontEnds().writeChart(slopeChart(cells, measureName, edges), *plotDir,
-                                                   "accommodation_slope", 900, 600)) {
+    for (const auto& path :
+         frontEnds().writeChart(slopeChart(cells, measureName, analysis::edgeSelectionName(edges)),
+                                *plotDir, "accommodation_slope", 900, 600)) {
       io.err << fmt::format("wrote {}\n", path.string());
     }
   }

@@ -97,6 +97,20 @@ SquareLayout squareLayoutOf(const stimuli::Scene& scene, const std::string& sour
   return layout;
 }
 
+analysis::EdgeSelection edgesOption(Args& args, analysis::EdgeSelection fallback) {
+  const auto text = args.option("edges");
+  if (!text) {
+    return fallback;
+  }
+  for (const auto edges : {analysis::EdgeSelection::All, analysis::EdgeSelection::Vertical,
+                           analysis::EdgeSelection::Horizontal}) {
+    if (*text == analysis::edgeSelectionName(edges)) {
+      return edges;
+    }
+  }
+  args.fail(fmt::format("--edges {}: expected all, vertical or horizontal", quotedText(*text)));
+}
+
 int apertureSamplesFor(double apertureMm, int maxSamples) {
   const double k = std::ceil((apertureMm / 3.5) * (apertureMm / 3.5));
   return static_cast<int>(std::clamp(k, 16.0, static_cast<double>(std::max(16, maxSamples))));

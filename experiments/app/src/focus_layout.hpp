@@ -4,6 +4,7 @@
 // markers lie, where a camera stands by default, and how a simulated photo is exposed.
 
 #include "depthcue/analysis/focus_stack.hpp"
+#include "depthcue/app/args.hpp"
 #include "depthcue/protocols/display_description.hpp"
 #include "depthcue/protocols/protocol.hpp"
 #include "depthcue/renderer/image.hpp"
@@ -18,6 +19,9 @@
 namespace depthcue::app {
 
 glm::dvec3 designViewerOf(const protocols::DisplayDescription& display);
+
+// --edges all|vertical|horizontal, `fallback` when not given.
+analysis::EdgeSelection edgesOption(Args& args, analysis::EdgeSelection fallback);
 
 // Aperture samples about 3.5 mm apart: K = (A / 3.5 mm)², at least 16, at most `maxSamples`.
 // At 25 mm, 18 samples (6 mm apart) moved the HoloVizio model's peaks by up to 60 mm where 48

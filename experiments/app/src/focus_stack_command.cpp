@@ -483,14 +483,7 @@ int runAnalyzeFocusStack(Args& args, Streams& io) {
   options.bandMm = args.number("band-mm").value_or(options.bandMm);
   options.tileMm = args.number("tile-mm").value_or(options.tileMm);
   options.peakFit = peakFitOption(args);
-  const std::string edges = args.option("edges").value_or("all");
-  if (edges == "vertical") {
-    options.edges = analysis::EdgeSelection::Vertical;
-  } else if (edges == "horizontal") {
-    options.edges = analysis::EdgeSelection::Horizontal;
-  } else if (edges != "all") {
-    args.fail(fmt::format("--edges {}: expected all, vertical or horizontal", quotedText(edges)));
-  }
+  options.edges = edgesOption(args, analysis::EdgeSelection::All);
   const auto bootstrap = args.integer("bootstrap").value_or(1000);
   const auto seed = args.integer("seed").value_or(1);
   options.confidence = args.number("confidence").value_or(options.confidence);
