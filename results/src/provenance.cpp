@@ -165,6 +165,18 @@ std::optional<KeptProvenance> readKeptProvenance(const fs::path& path) {
         throw bad();
       }
       kept.protocolPath = *s;
+    } else if (strip("display_file")) {
+      auto s = unescape(v);
+      if (!s) {
+        throw bad();
+      }
+      kept.displayPath = *s;
+    } else if (strip("status")) {
+      auto s = unescape(v);
+      if (!s) {
+        throw bad();
+      }
+      kept.status = *s;
     } else if (strip("display_sha256")) {
       auto s = unescape(v);
       if (!s) {

@@ -89,7 +89,8 @@ TEST_CASE("on a 2D monitor every square of a simulated focus stack peaks at the 
   CHECK(table.cell(3, table.columnIndex("response")) == "630 mm");
   CHECK(table.cell(0, table.columnIndex("experiment")) == "focus-squares");
 
-  const auto report = analyzeJson(out, {"--display", (dir.path() / "half.xml").string()});
+  // The display (and so the camera at its 600 mm viewer) comes from the session's sidecar.
+  const auto report = analyzeJson(out);
   CHECK(report["camera_mm"] == nlohmann::json::array({0.0, 0.0, 600.0}));
   for (const auto& m : report["measures"]) {
     INFO(m["measure"]);
@@ -195,6 +196,15 @@ TEST_CASE("analyze focus-stack names what is wrong with a session, its photos or
                     "depthcue analyze: " + c +
                         ": its sidecar names no protocol; pass --protocol FILE or --scene "
                         "SCENE.json");
+  // A session that did not complete is analysed with a note (here its protocol is gone too).
+  depthcue::test::writeBytes(dir.path() / "s.json",
+                             "{\n  \"protocol\": \"gone.xml\",\n  \"status\": \"aborted\"\n}\n");
+  const auto aborted = depthcue::test::runDepthcue({"analyze", "focus-stack", c, "--photos", p});
+  CHECK(aborted.exitCode == 2);
+  CHECK(aborted.err.rfind(c + ": its sidecar says the session is 'aborted'; analysing the 1 row "
+                              "it holds\n",
+                          0) == 0);
+  fs::remove(dir.path() / "s.json");
   // A scene drawn without markers cannot locate a photo.
   const auto scene = runDepthcueOk({"stimulus", "focus-squares"});
   depthcue::test::writeBytes(dir.path() / "scene.json", scene.out);

@@ -81,11 +81,13 @@ const char* const kAnalyzeFocusStackUsage =
     "tiles of T mm (default 8; N = 1000 samples, seed 1); then the regression of peak focus\n"
     "on the square's depth: slope near -1 where the display reconstructs depth, 0 for a flat\n"
     "image. The scene comes from --scene, or from the session's protocol (--protocol, or the\n"
-    "path its sidecar records). --plot DIR draws the sharpness curves and peak focus against\n"
-    "depth (PNG and SVG). --edges vertical measures only the squares' vertical edges: a light\n"
-    "field with horizontal parallax only puts horizontal edges at the screen for every eye\n"
-    "height, so they peak at the screen whatever the depth. A photo's EXIF SubjectDistance\n"
-    "wins over the row's value (a note on stderr where they differ by more than 2%).\n";
+    "path its sidecar records) on its display (--display, or the sidecar's). --plot DIR draws\n"
+    "the sharpness curves and peak focus against depth (PNG and SVG). --edges vertical\n"
+    "measures only the squares' vertical edges: a light field with horizontal parallax only\n"
+    "puts horizontal edges at the screen for every eye height, so they peak at the screen\n"
+    "whatever the depth. A photo's EXIF SubjectDistance wins over the row's value (a note on\n"
+    "stderr where they differ by more than 2%). A session whose sidecar is not 'complete' is\n"
+    "analysed with a note saying so.\n";
 
 namespace {
 
@@ -535,8 +537,13 @@ int analyzeFocusStackFiles(Streams& io, const FocusStackRequest& request) {
   // The scene: given, or regenerated from the session's protocol.
   std::optional<protocols::Protocol> protocol;
   std::string protocolPath = protocolOption.value_or("");
+  const auto kept = results::readKeptProvenance(results::sidecarPath(session));
+  if (kept && !kept->status.empty() && kept->status != "complete") {
+    io.err << fmt::format("{}: its sidecar says the session is {}; analysing the {} it holds\n",
+                          session, quotedText(kept->status),
+                          reports::counted(rows.photos.size(), "row"));
+  }
   if (protocolPath.empty() && !scenePath) {
-    const auto kept = results::readKeptProvenance(results::sidecarPath(session));
     if (!kept || kept->protocolPath.empty()) {
       throw InputError(fmt::format("{}: its sidecar names no protocol; pass --protocol FILE or "
                                    "--scene SCENE.json",
@@ -544,8 +551,13 @@ int analyzeFocusStackFiles(Streams& io, const FocusStackRequest& request) {
     }
     protocolPath = kept->protocolPath;
   }
+  // The display the session ran on (its sidecar's), unless --display says otherwise.
+  std::optional<std::string> sessionDisplay = displayFile;
+  if (!sessionDisplay && kept && !kept->displayPath.empty()) {
+    sessionDisplay = kept->displayPath;
+  }
   if (!protocolPath.empty()) {
-    protocol.emplace(experiments::loadProtocolOn(protocolPath, displayFile));
+    protocol.emplace(experiments::loadProtocolOn(protocolPath, sessionDisplay));
     if (protocol->sha256() != rows.protocolSha256) {
       throw InputError(fmt::format("written by a protocol with SHA-256 {}; {}'s is {} (pass the "
                                    "protocol file the session ran)",
@@ -561,8 +573,8 @@ int analyzeFocusStackFiles(Streams& io, const FocusStackRequest& request) {
     camera = *cameraOption;
   } else if (protocol) {
     camera = designViewerOf(protocol->display());
-  } else if (displayFile) {
-    camera = designViewerOf(protocols::loadDisplay(*displayFile));
+  } else if (sessionDisplay) {
+    camera = designViewerOf(protocols::loadDisplay(*sessionDisplay));
   } else {
     throw InputError("--camera X,Y,Z is required with --scene and no --display or protocol");
   }

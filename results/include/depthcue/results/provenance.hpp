@@ -76,6 +76,8 @@ struct KeptProvenance {
   std::optional<double> refreshHz;
   std::size_t refreshHzLine = 0;
   std::string protocolPath; // the protocol as the session was given it ("" when absent)
+  std::string displayPath;  // the display file it ran on ("" when absent)
+  std::string status;       // "running", "complete", "aborted" ("" when absent)
 };
 std::optional<KeptProvenance> readKeptProvenance(const std::filesystem::path& path);
 
