@@ -321,10 +321,13 @@ std::vector<TileSums> photoTileSums(const GreyImage& photo, const Homography& to
   std::vector<TileSums> sums(tileCount);
   const int w = photo.width;
   const int h = photo.height;
+  // The markers lie on the photo, so its centre is on the screen plane's near side.
+  const double side = toScreenMm.weight({0.5 * w, 0.5 * h});
   for (int y = 2; y < h - 2; ++y) {
     for (int x = 2; x < w - 2; ++x) {
       const PlanePoint mm = toScreenMm.map({x + 0.5, y + 0.5});
-      if (!std::isfinite(mm.x) || !std::isfinite(mm.y)) {
+      if (!(toScreenMm.weight({x + 0.5, y + 0.5}) * side > 0.0) || !std::isfinite(mm.x) ||
+          !std::isfinite(mm.y)) {
         continue; // beyond the photo's horizon of the screen plane
       }
       std::optional<std::size_t> tile;

@@ -220,7 +220,7 @@ TEST_CASE("display photograph and focus-stack refuse what a camera cannot do") {
   const std::string out = (dir.path() / "o").string();
   checkOneLineError({"display", "focus-stack", kFocusProtocol, "--aperture-mm", "20", "--focus-mm",
                      "900,1000", "--out", out},
-                    "depthcue display: --focus-mm: 2 setting(s); a focus stack needs at least 3");
+                    "depthcue display: --focus-mm: 2 setting(s); a focus stack needs 3 to 100");
   checkOneLineError({"display", "focus-stack", kFocusProtocol, "--aperture-mm", "20", "--focus-mm",
                      "900,x,1000", "--out", out},
                     "depthcue display: --focus-mm: 'x' is not a focus distance (a number of mm "

@@ -203,9 +203,8 @@ int runDisplayFocusStack(Args& args, Streams& io) {
   }
   args.finish();
   checkCamera(args, camera);
-  if (focus.size() < 3) {
-    args.fail(
-        fmt::format("--focus-mm: {} setting(s); a focus stack needs at least 3", focus.size()));
+  if (focus.size() < 3 || focus.size() > 100) {
+    args.fail(fmt::format("--focus-mm: {} setting(s); a focus stack needs 3 to 100", focus.size()));
   }
   if (!(noiseSd >= 0.0) || !std::isfinite(noiseSd)) {
     args.fail(fmt::format("--noise-sd {}: must be >= 0", noiseSd));

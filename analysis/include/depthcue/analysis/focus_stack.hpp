@@ -57,6 +57,9 @@ struct PlanePoint {
 struct Homography {
   std::array<double, 9> h{1, 0, 0, 0, 1, 0, 0, 0, 1};
   PlanePoint map(PlanePoint p) const;
+  // The projective weight of p: points whose weight has the other sign than the photo's own
+  // lie beyond the horizon of the plane and map to mirrored positions.
+  double weight(PlanePoint p) const { return h[6] * p.x + h[7] * p.y + h[8]; }
 };
 
 // The homography taking from[i] to to[i]; nullopt when three of either set are collinear.
