@@ -222,15 +222,4 @@ std::unique_ptr<ScreenViewSource> screenViewSource(const protocols::DisplayDescr
   return std::make_unique<FlatSource>(monitorScreenRect(stereo->monitor), std::move(mean));
 }
 
-ImageF lumaOf(const ImageF& rgba) {
-  ImageF out(rgba.width, rgba.height, 1);
-  for (int y = 0; y < rgba.height; ++y) {
-    for (int x = 0; x < rgba.width; ++x) {
-      out.at(x, y, 0) = static_cast<float>(0.2126 * rgba.at(x, y, 0) + 0.7152 * rgba.at(x, y, 1) +
-                                           0.0722 * rgba.at(x, y, 2));
-    }
-  }
-  return out;
-}
-
 } // namespace depthcue::renderer

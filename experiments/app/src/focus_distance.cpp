@@ -1,6 +1,7 @@
 #include "focus_distance.hpp"
 
 #include "depthcue/app/args.hpp"
+#include "depthcue/core/text.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -119,17 +120,10 @@ std::vector<std::uint8_t> fileBytes(const fs::path& path, std::size_t limit) {
   return bytes;
 }
 
-std::string lowerExtension(const fs::path& path) {
-  std::string e = path.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return e;
-}
-
 } // namespace
 
 std::optional<double> exifSubjectDistanceMm(const fs::path& path) {
-  const std::string extension = lowerExtension(path);
+  const std::string extension = asciiLowercase(path.extension().string());
   if (extension == ".tif" || extension == ".tiff") {
     // A TIFF's IFDs may lie anywhere in it: read it whole (up to 256 MiB), sized by the file.
     std::error_code ec;
@@ -178,8 +172,7 @@ std::optional<double> parseFocusDistanceMm(std::string_view text) {
   std::string t(text);
   t.erase(std::remove_if(t.begin(), t.end(), [](unsigned char c) { return std::isspace(c); }),
           t.end());
-  std::transform(t.begin(), t.end(), t.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  t = asciiLowercase(t);
   double scale = 1.0;
   const auto strip = [&](std::string_view suffix, double factor) {
     if (t.size() > suffix.size() && t.ends_with(suffix)) {

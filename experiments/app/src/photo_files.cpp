@@ -6,6 +6,7 @@
 #include "depthcue/app/front_ends.hpp"
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/quoted_text.hpp"
+#include "depthcue/core/text.hpp"
 #include "depthcue/renderer/image.hpp"
 #include "depthcue/results/session_writer.hpp"
 #include "depthcue/results/trial_record.hpp"
@@ -20,14 +21,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string lowered(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
 bool isPhotoExtension(const std::string& extension) {
-  const std::string e = lowered(extension);
+  const std::string e = asciiLowercase(extension);
   return e == ".png" || e == ".jpg" || e == ".jpeg" || e == ".tif" || e == ".tiff";
 }
 
@@ -119,7 +114,7 @@ SessionPhotos sessionPhotos(const std::string& session, const fs::path& dir) {
 }
 
 analysis::GreyImage readPhotoGrey(const fs::path& path) {
-  const std::string extension = lowered(path.extension().string());
+  const std::string extension = asciiLowercase(path.extension().string());
   if (extension != ".png") {
     if (frontEnds().readPhoto == nullptr) {
       throw InputError(

@@ -76,7 +76,4 @@ std::vector<ImageF> shiftAndAddPhotographs(const ScreenViewSource& source,
                                            const glm::dvec3& centreMm,
                                            std::span<const double> focusMm);
 
-// Luma (Rec. 709 weights on the linear values) of an RGBA image, as one channel.
-ImageF lumaOf(const ImageF& rgba);
-
 } // namespace depthcue::renderer
