@@ -12,10 +12,17 @@ HeadlessPresenter::HeadlessPresenter(const protocols::DisplayDescription& displa
 
 void HeadlessPresenter::setTrial(const PreparedTrial& trial) {
   presenter_.setTrial(trial);
+  // Geometry scenes do not change during an exposure (display_presenter.hpp): their frames
+  // are drawn once and shown again, the same pixels at a fraction of the cost.
+  still_ = trial.scene.volumes.empty();
+  drawn_ = false;
 }
 
 Flip HeadlessPresenter::present(double exposureTimeS) {
-  last_ = presenter_.render(exposureTimeS);
+  if (!(still_ && drawn_)) {
+    last_ = presenter_.render(exposureTimeS);
+    drawn_ = true;
+  }
   return Flip{exposureTimeS}; // the virtual clock: exactly on time
 }
 
@@ -55,28 +62,40 @@ SessionResult runSession(const protocols::Protocol& protocol, const Controller& 
       const RegeneratedTrial& shown = *step.trial;
       // The evidence of an experiment without answers is its images: the first frame's.
       const std::optional<std::string> imagesName = controller.evidenceImagesName(shown.spec);
-      struct FirstFrameSaver final : Presenter {
+      // Between the exposure and the presenter: saves the first frame's images where the
+      // experiment's evidence is images, and shows each exposure frame to an observer that
+      // answers from pixels (not the black frame after it: that is another trial's setTrial).
+      struct ExposureTap final : Presenter {
         HeadlessPresenter& inner;
         const protocols::DisplayDescription& display;
+        const PreparedTrial& exposed;
+        Observer& observer;
         std::optional<fs::path> folder;
-        FirstFrameSaver(HeadlessPresenter& p, const protocols::DisplayDescription& d,
-                        std::optional<fs::path> f)
-            : inner(p), display(d), folder(std::move(f)) {}
-        void setTrial(const PreparedTrial& trial) override { inner.setTrial(trial); }
+        bool exposing = false;
+        ExposureTap(HeadlessPresenter& p, const protocols::DisplayDescription& d,
+                    const PreparedTrial& e, Observer& o, std::optional<fs::path> f)
+            : inner(p), display(d), exposed(e), observer(o), folder(std::move(f)) {}
+        void setTrial(const PreparedTrial& trial) override {
+          exposing = &trial == &exposed;
+          inner.setTrial(trial);
+        }
         Flip present(double t) override {
           const Flip flip = inner.present(t);
           if (folder) {
             renderer::writeFrameImages(display, inner.lastFrame(), *folder);
             folder.reset();
           }
+          if (exposing && observer.watchesFrames()) {
+            observer.seeFrame(inner.lastFrame(), t);
+          }
           return flip;
         }
         bool measuresFlips() const override { return inner.measuresFlips(); }
-      } saving(presenter, protocol.display(),
-               imagesName ? std::optional<fs::path>(imagesDir / sanitisedFileName(*imagesName))
-                          : std::nullopt);
+      } tap(presenter, protocol.display(), shown.prepared, observer,
+            imagesName ? std::optional<fs::path>(imagesDir / sanitisedFileName(*imagesName))
+                       : std::nullopt);
       const Presentation presentation =
-          presentExposure(saving, shown.prepared, plan.exposure.frames, plan.exposure.refreshHz,
+          presentExposure(tap, shown.prepared, plan.exposure.frames, plan.exposure.refreshHz,
                           protocol.exposure().after);
       const bool black = protocol.exposure().after == protocols::AfterExposure::Black;
       const ObserverQuestion question{shown.spec,

@@ -682,6 +682,15 @@ std::vector<std::vector<std::string>> Protocol::conditions() const {
   return all;
 }
 
+ImageObserverDefinition Protocol::imageObserver() const {
+  if (data_.imageObserver) {
+    return *data_.imageObserver;
+  }
+  ImageObserverDefinition defaults;
+  defaults.seed = data_.seed;
+  return defaults;
+}
+
 const ModelObserverDefinition* Protocol::modelObserver(DisplayKind kind) const {
   for (const ModelObserverDefinition& m : data_.modelObservers) {
     if (m.display == kind) {
@@ -701,13 +710,30 @@ Protocol Protocol::withDisplay(DisplayDescription display, std::string displaySh
   return Protocol(std::move(copy));
 }
 
+ImageObserverDefinition parseImageObserver(const XmlElement& e) {
+  e.expectAttributes(
+      {"seed", "disparityNoiseArcsec", "speedWeberFraction", "eyeSeparationMm", "headSpeedMmPerS"});
+  e.expectChildren({});
+  ImageObserverDefinition m;
+  m.location = e.location().text();
+  m.seed = parseSeedValue(e, "seed");
+  m.disparityNoiseArcsec =
+      e.optionalNumber("disparityNoiseArcsec", NumberRange::atLeast(0.0)).value_or(30.0);
+  m.speedWeberFraction =
+      e.optionalNumber("speedWeberFraction", NumberRange::atLeast(0.0)).value_or(0.07);
+  m.eyeSeparationMm = e.optionalNumber("eyeSeparationMm", NumberRange::positive()).value_or(65.0);
+  m.headSpeedMmPerS = e.optionalNumber("headSpeedMmPerS", NumberRange::any()).value_or(0.0);
+  return m;
+}
+
 Protocol parseProtocol(std::string xml, std::string sourceName,
                        const std::filesystem::path& baseDirectory) {
   const XmlDocument document = XmlDocument::parse(std::move(xml), std::move(sourceName));
   const XmlElement root = document.versionedRoot("depthcue-protocol", kProtocolFormatVersion);
   root.expectAttributes({"version", "name"});
   root.expectChildren({"experiment", "display", "conditions", "design", "adaptive", "practice",
-                       "screens", "exposure", "responses", "seed", "model-observer"});
+                       "screens", "exposure", "responses", "seed", "model-observer",
+                       "image-observer"});
   Protocol::Data d;
   d.name = root.requiredString("name");
   d.sourceName = document.sourceName();
@@ -830,6 +856,9 @@ Protocol parseProtocol(std::string xml, std::string sourceName,
       }
     }
     d.modelObservers.push_back(std::move(model));
+  }
+  if (const auto image = root.optionalChild("image-observer")) {
+    d.imageObserver = parseImageObserver(*image);
   }
   return Protocol(std::move(d));
 }

@@ -158,7 +158,7 @@ const std::vector<BadInput>& protocolTable() {
        },
        "p.xml:17:1: element <n>: unknown inside <depthcue-protocol> (known: experiment, display, "
        "conditions, design, adaptive, practice, screens, exposure, responses, seed, "
-       "model-observer)"},
+       "model-observer, image-observer)"},
       {"a root nested a million deep and never closed",
        [](const auto& dir) {
          return validate(dir, "<depthcue-protocol version=\"1\" name=\"t\">" +

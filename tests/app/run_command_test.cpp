@@ -240,7 +240,7 @@ TEST_CASE("run reports every usage and input error in one line") {
         "depthcue run: --out and --resume exclude each other (a resumed session stays in its "
         "file)");
   check({"run", p, "--subject", "S1", "--observer", "gui"},
-        "depthcue run: --observer 'gui': unknown observer (known: model, human)");
+        "depthcue run: --observer 'gui': unknown observer (known: model, image, human)");
   check({"run", p, "--subject", "S1", "--focus-settings", "a,b"},
         "depthcue run: --focus-settings: experiment 'depth-discrimination' asks for answers; "
         "focus settings belong to focus-squares");
@@ -431,4 +431,55 @@ TEST_CASE("a session killed at 20 seeded random moments and resumed after each e
   // test would no longer kill 20 times.
   CHECK(kills == 20);
   CHECK_FALSE(fs::exists(dir.path() / "killed" / "kill_S04-2.csv"));
+}
+
+TEST_CASE("run --observer image answers from the stereo monitor's images into the CSV", "[gl]") {
+  const SmallMonitorDir dir("run-image-observer");
+  const fs::path protocol =
+      depthcue::test::ProtocolXml{}
+          .display(std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/displays/monitor-2d.xml")
+          .levels("depthMm", {"60"})
+          .design("2", "sequential")
+          .set("exposure", "durationMs", "50")
+          .modelObservers({})
+          .writeTo(dir.path() / "p.xml");
+  const fs::path out = dir.path() / "out";
+  auto args = runArgs(protocol, "S1", out);
+  for (const char* extra : {"--observer", "image", "--display"}) {
+    args.emplace_back(extra);
+  }
+  args.push_back(std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/displays/stereo-monitor.xml");
+  runDepthcueOk(args);
+  const auto contents = depthcue::results::readSessionFile(out / "p_S1.csv");
+  REQUIRE(contents.rows.size() == 2);
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(
+        std::find(contents.header.begin(), contents.header.end(), name) - contents.header.begin());
+  };
+  for (const auto& row : contents.rows) {
+    // 60 mm behind the screen is far above a stereoacuity-limited observer's threshold.
+    CHECK(row[column("response")] == row[column("expected")]);
+    CHECK(row[column("reaction_time_ms")].empty()); // it measures no time
+  }
+  std::ifstream sidecar(out / "p_S1.json");
+  const std::string json((std::istreambuf_iterator<char>(sidecar)), {});
+  CHECK_THAT(json, Catch::Contains("image observer (stereo-monitor, seed 42, subject S1; "
+                                   "disparity noise 30 arcsec"));
+}
+
+TEST_CASE("run --observer image refuses what it cannot answer, in one line") {
+  const std::string focus =
+      std::string(DEPTHCUE_SOURCE_DIR) + "/protocols/experiments/focus_squares.xml";
+  CHECK(depthcue::test::checkOneLineError(
+            {"run", focus, "--subject", "S1", "--observer", "image"},
+            "--observer image answers rotating-cylinder and depth-discrimination, not "
+            "'focus-squares'")
+            .out.empty());
+  const SmallMonitorDir dir("run-image-errors");
+  const std::string depth = writeStaircaseProtocol(dir.path() / "p.xml").string();
+  CHECK(depthcue::test::checkOneLineError(
+            {"run", depth, "--subject", "S1", "--observer", "image", "--focus-settings", "a"},
+            "depthcue run: --focus-settings: the image observer answers from pixels; focus "
+            "settings belong to focus-squares")
+            .out.empty());
 }

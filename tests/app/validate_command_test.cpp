@@ -36,9 +36,9 @@ validateXml(const std::string& controller,
 } // namespace
 
 TEST_CASE("validate accepts every bundled protocol") {
-  for (const char* name :
-       {"rotating_cylinder.xml", "focus_squares.xml", "depth_discrimination.xml",
-        "depth_discrimination_staircase.xml", "branch_counting.xml", "demo.xml"}) {
+  for (const char* name : {"rotating_cylinder.xml", "focus_squares.xml", "depth_discrimination.xml",
+                           "depth_discrimination_staircase.xml", "depth_discrimination_fine.xml",
+                           "branch_counting.xml", "demo.xml"}) {
     INFO(name);
     const auto r = runDepthcue({"validate", kExperiments + name});
     CHECK(r.err == "");

@@ -22,7 +22,7 @@ TEST_CASE("Every bundled protocol loads and validates") {
       ++count;
     }
   }
-  CHECK(count == 6);
+  CHECK(count == 7);
 }
 
 TEST_CASE("The bundled rotating cylinder protocol follows the study's design") {

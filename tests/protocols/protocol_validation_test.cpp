@@ -121,7 +121,7 @@ TEST_CASE("Protocol rule: unknown elements and attributes are rejected") {
   CHECK(errorWith("<seed value=\"42\"/>", "<seed value=\"42\"/><sede/>") ==
         "p.xml:12:21: element <sede>: unknown inside <depthcue-protocol> (known: experiment, "
         "display, conditions, design, adaptive, practice, screens, exposure, responses, seed, "
-        "model-observer)");
+        "model-observer, image-observer)");
   CHECK(errorWith(R"(<design repetitions="4")", R"(<design repetition="4")") ==
         "p.xml:9:11: element <design> attribute 'repetition': unknown (known: repetitions, order, "
         "blocks, blockBy, shuffleWithinBlocks)");
@@ -478,4 +478,44 @@ TEST_CASE("a plan's size is bounded where the protocol asks for it, without wrap
   CHECK(errorWith(kDesign, adaptive(full) + "\n  <practice trials=\"1\" level=\"50\"/>") ==
         "p.xml:10:13: element <practice> attribute 'trials': 1 practice trials make the session "
         "100001 trials, more than the 100000 a session may have");
+}
+
+TEST_CASE("Protocol rule: the image observer's parameters") {
+  const std::string end = "</depthcue-protocol>";
+  SECTION("without the element: the defaults and the protocol's seed") {
+    const ImageObserverDefinition m = parseProtocol(kValid, "p.xml", kDisplays).imageObserver();
+    CHECK(m.seed == 42);
+    CHECK(m.disparityNoiseArcsec == 30.0);
+    CHECK(m.speedWeberFraction == 0.07);
+    CHECK(m.eyeSeparationMm == 65.0);
+    CHECK(m.headSpeedMmPerS == 0.0);
+    CHECK(m.location.empty());
+  }
+  SECTION("every attribute read") {
+    const ImageObserverDefinition m =
+        parsedWith(end,
+                   R"(<image-observer seed="7" disparityNoiseArcsec="20" )"
+                   R"(speedWeberFraction="0.1" eyeSeparationMm="60" headSpeedMmPerS="-150"/>)" +
+                       end)
+            .imageObserver();
+    CHECK(m.seed == 7);
+    CHECK(m.disparityNoiseArcsec == 20.0);
+    CHECK(m.speedWeberFraction == 0.1);
+    CHECK(m.eyeSeparationMm == 60.0);
+    CHECK(m.headSpeedMmPerS == -150.0);
+    CHECK(m.location == "p.xml:17:1");
+  }
+  SECTION("bad values are located") {
+    CHECK(errorWith(end, R"(<image-observer seed="7" disparityNoiseArcsec="-1"/>)" + end) ==
+          "p.xml:17:26: element <image-observer> attribute 'disparityNoiseArcsec': -1 is out of "
+          "range (must be >= 0)");
+    CHECK(errorWith(end, R"(<image-observer seed="7" eyeSeparationMm="0"/>)" + end) ==
+          "p.xml:17:26: element <image-observer> attribute 'eyeSeparationMm': 0 is out of range "
+          "(must be > 0)");
+    CHECK(errorWith(end, R"(<image-observer seed="7" noise="3"/>)" + end) ==
+          "p.xml:17:26: element <image-observer> attribute 'noise': unknown (known: seed, "
+          "disparityNoiseArcsec, speedWeberFraction, eyeSeparationMm, headSpeedMmPerS)");
+    CHECK(errorWith(end, R"(<image-observer/>)" + end) ==
+          "p.xml:17:1: element <image-observer> attribute 'seed': required");
+  }
 }

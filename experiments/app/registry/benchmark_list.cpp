@@ -12,6 +12,7 @@ std::span<const Benchmark> benchmarks() {
   static const std::vector<Benchmark> list = {
     analyzeBenchmark(),
     displayBenchmark(),
+    observersBenchmark(),
 #if DEPTHCUE_WITH_GUI
     presentationBenchmark(), // frame pacing of a real window
 #endif

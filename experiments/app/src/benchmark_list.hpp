@@ -20,6 +20,7 @@ std::span<const Benchmark> benchmarks();
 // Each benchmark's definition, one per src/bench_<name>.cpp.
 const Benchmark& analyzeBenchmark();
 const Benchmark& displayBenchmark();
+const Benchmark& observersBenchmark();
 const Benchmark& raycastBenchmark();
 const Benchmark& stimuliBenchmark();
 const Benchmark& tableBenchmark();

@@ -111,7 +111,8 @@ int runRun(Args& args, Streams& io) {
 const Command& runCommand() {
   static const Command command{
       "run", "run one subject's session (a model observer headless, or a person) into a CSV",
-      "usage: depthcue run PROTOCOL.xml --subject ID [--display FILE] [--observer model|human]\n"
+      "usage: depthcue run PROTOCOL.xml --subject ID [--display FILE]\n"
+      "                    [--observer model|image|human]\n"
       "                    [--out DIR] [--resume FILE] [--focus-settings A,B,...]\n"
       "                    [--screen NAME|INDEX] [--windowed]\n"
       "                    [--light-field-view framelets|pilot] [--eye X,Y,Z]\n\n"
@@ -126,6 +127,10 @@ const Command& runCommand() {
       "and the adaptive procedures' state restored. focus-squares records the focus setting of\n"
       "each trial from --focus-settings (one per trial, in order) or its focusSetting factor,\n"
       "and saves each trial's images next to the CSV. Columns: docs/results-format.md.\n\n"
+      "--observer image answers rotating-cylinder and depth-discrimination from the pixels\n"
+      "each of its eyes receives (the light field through the viewer simulator, the stereo\n"
+      "monitor's two images, the 2D monitor's one), with the protocol's <image-observer>\n"
+      "noise; no reaction time. How it decides: docs/image-observers.md.\n\n"
       "--observer human opens the subject window full screen on --screen (see 'depthcue\n"
       "screens'; default the primary screen): screens wait for the protocol's continue key,\n"
       "answers come from its <responses> keys (or a typed number and Enter), Escape pauses\n"

@@ -5,6 +5,7 @@
 #include "depthcue/core/error.hpp"
 #include "depthcue/core/quoted_text.hpp"
 #include "depthcue/core/sha256.hpp"
+#include "depthcue/experiments/image_observer.hpp"
 #include "depthcue/experiments/model_observer.hpp"
 
 #include <fmt/format.h>
@@ -16,9 +17,16 @@ std::unique_ptr<experiments::Observer> makeObserver(const Args& args, const std:
                                                     const experiments::Controller& controller,
                                                     const std::string& subjectId,
                                                     std::vector<std::string> focusSettings) {
-  if (name != "model") {
-    args.fail(
-        fmt::format("--observer {}: unknown observer (known: model, human)", quotedText(name)));
+  if (name != "model" && name != "image") {
+    args.fail(fmt::format("--observer {}: unknown observer (known: model, image, human)",
+                          quotedText(name)));
+  }
+  if (name == "image") {
+    if (!focusSettings.empty()) {
+      args.fail("--focus-settings: the image observer answers from pixels; focus settings "
+                "belong to focus-squares");
+    }
+    return std::make_unique<experiments::ImageObserver>(protocol, subjectId);
   }
   if (!controller.asksForAnswer()) {
     return std::make_unique<experiments::ListedSettingsObserver>(std::move(focusSettings));

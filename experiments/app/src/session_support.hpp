@@ -21,7 +21,8 @@ using experiments::configuredController;
 using experiments::loadProtocolOn;
 
 // "model" gives the protocol's model observer for the display; experiments without answers
-// take the experimenter's entries (`focusSettings`, else the focusSetting factor).
+// take the experimenter's entries (`focusSettings`, else the focusSetting factor). "image"
+// gives the image-computable observer (experiments/image_observer.hpp).
 std::unique_ptr<experiments::Observer> makeObserver(const Args& args, const std::string& name,
                                                     const protocols::Protocol& protocol,
                                                     const experiments::Controller& controller,

@@ -26,6 +26,7 @@
 // resampling the square's tiles with replacement (the same tiles in every photo of one
 // replicate), and, over squares, the least-squares line of peak focus on depth.
 
+#include "depthcue/analysis/grey_image.hpp"
 #include "depthcue/analysis/regression.hpp"
 
 #include <array>
@@ -38,15 +39,6 @@
 #include <vector>
 
 namespace depthcue::analysis {
-
-// A grey image: row 0 at the top, x to the right, one value per pixel (any linear scale).
-struct GreyImage {
-  int width = 0;
-  int height = 0;
-  std::vector<float> pixels;
-
-  float at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
-};
 
 struct PlanePoint {
   double x = 0.0;

@@ -6,6 +6,7 @@
 
 #include "depthcue/experiments/controller.hpp"
 #include "depthcue/protocols/protocol.hpp"
+#include "depthcue/renderer/frame_images.hpp"
 
 #include <optional>
 #include <string>
@@ -37,6 +38,12 @@ public:
   virtual std::string description() const = 0;
   // An instruction, break or end screen; returns when the subject continues.
   virtual void showScreen(ScreenKind kind, std::string_view text) = 0;
+  // Observers that answer from the pixels (the image observer) see every exposure frame the
+  // headless session presents, in order, with its time from the exposure's start, before
+  // answer() is asked; the black frame after the exposure is not one of them. The rest
+  // ignore frames.
+  virtual bool watchesFrames() const { return false; }
+  virtual void seeFrame(const renderer::PresentedFrame& /*frame*/, double /*exposureTimeS*/) {}
   // The answer after the exposure; nullopt aborts the session (the trial is not recorded).
   virtual std::optional<Answer> answer(const ObserverQuestion& question) = 0;
 };

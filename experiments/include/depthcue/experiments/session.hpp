@@ -51,7 +51,8 @@ struct SessionOptions {
 };
 
 // The EGL presenter on a virtual clock: frame t flips at exactly the exposure's start + t.
-// Keeps the last frame it presented for images and tests.
+// Keeps the last frame it presented for images and tests. A trial without a volume is drawn
+// once and its frame shown for the whole exposure (its scene is static).
 class HeadlessPresenter final : public Presenter {
 public:
   explicit HeadlessPresenter(const protocols::DisplayDescription& display);
@@ -63,6 +64,8 @@ public:
 private:
   DisplayPresenter presenter_;
   PresentedFrame last_;
+  bool still_ = false; // the trial's scene has no volume: every frame is the same
+  bool drawn_ = false; // last_ holds this trial's frame
 };
 
 // Runs (or resumes) a session. `controller` must be configured with `protocol`. Throws

@@ -266,6 +266,23 @@ struct ModelObserverDefinition {
   std::string location;
 };
 
+// <image-observer seed=".." disparityNoiseArcsec=".." speedWeberFraction=".."
+//                 eyeSeparationMm=".." headSpeedMmPerS=".."/>: the image-computable
+// observer's few parameters (experiments/image_observer.hpp), the same on every display; all
+// optional. Without the element `--observer image` takes these defaults and the protocol's
+// seed.
+struct ImageObserverDefinition {
+  std::uint64_t seed = 0;
+  // The noise of each disparity (and parallax) measurement, from human stereoacuity.
+  double disparityNoiseArcsec = 30.0;
+  // The noise of comparing two speeds, as a fraction of their mean.
+  double speedWeberFraction = 0.07;
+  double eyeSeparationMm = 65.0; // light field: the simulated eyes (a stereo monitor's
+                                 // images come from its own eye separation)
+  double headSpeedMmPerS = 0.0;  // light field: sideways head motion during the exposure
+  std::string location;          // "" when the protocol has no element
+};
+
 // Overrides applied to the named display file (each optional; one that does not apply to the
 // display's kind is an error at its attribute).
 struct DisplayOverrides {
@@ -302,6 +319,7 @@ public:
     ResponseMapping responses;
     std::uint64_t seed = 0; // <seed value=".."/>, 0 .. 2^64 − 1
     std::vector<ModelObserverDefinition> modelObservers;
+    std::optional<ImageObserverDefinition> imageObserver;
   };
 
   explicit Protocol(Data data) : data_(std::move(data)) {}
@@ -340,6 +358,8 @@ public:
   const std::vector<ModelObserverDefinition>& modelObservers() const {
     return data_.modelObservers;
   }
+  // <image-observer>, or its defaults with the protocol's seed when there is none.
+  ImageObserverDefinition imageObserver() const;
   // The model observer for a display kind; null when the protocol has none for it.
   const ModelObserverDefinition* modelObserver(DisplayKind kind) const;
 
