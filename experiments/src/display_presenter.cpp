@@ -121,7 +121,8 @@ PresentedFrame DisplayPresenter::render(double timeS) {
     }
     return frame;
   }
-  // Geometry scenes are static: every frame of the exposure is drawn, and they are equal.
+  // Geometry scenes are static: every frame of the exposure is the same (the headless
+  // presenter draws one a trial; the subject window draws each, its orbit may turn).
   if (s.display.lightField() != nullptr) {
     frame.lightField = s.geometryLightField->render();
   } else if (const auto* monitor = s.display.monitor2d()) {

@@ -4,11 +4,14 @@
 #include "depthcue/core/error.hpp"
 #include "depthcue/experiments/model_observer.hpp"
 #include "depthcue/experiments/trial_plan.hpp"
+#include "depthcue/renderer/light_field_simulator.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 
 namespace depthcue::experiments {
@@ -25,39 +28,7 @@ constexpr double kBlockDeg = 1.5;
 // their shifts are left out.
 constexpr double kMinimumPeak = 0.2;
 
-// Rec. 709 luma of an 8-bit RGB(A) image, 0 … 1.
-analysis::GreyImage greyOf(const renderer::Image8& image) {
-  analysis::GreyImage grey{
-      image.width, image.height,
-      std::vector<float>(static_cast<std::size_t>(image.width) * image.height)};
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      const double luma =
-          image.channels >= 3
-              ? 0.2126 * image.at(x, y, 0) + 0.7152 * image.at(x, y, 1) + 0.0722 * image.at(x, y, 2)
-              : static_cast<double>(image.at(x, y, 0));
-      grey.pixels[static_cast<std::size_t>(y) * image.width + x] = static_cast<float>(luma / 255.0);
-    }
-  }
-  return grey;
-}
-
-analysis::GreyImage greyOf(const renderer::ImageF& image) {
-  analysis::GreyImage grey{
-      image.width, image.height,
-      std::vector<float>(static_cast<std::size_t>(image.width) * image.height)};
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      const double luma =
-          image.channels >= 3
-              ? 0.2126 * image.at(x, y, 0) + 0.7152 * image.at(x, y, 1) + 0.0722 * image.at(x, y, 2)
-              : static_cast<double>(image.at(x, y, 0));
-      grey.pixels[static_cast<std::size_t>(y) * image.width + x] = static_cast<float>(luma);
-    }
-  }
-  return grey;
-}
-
+// The nearest power of two to `px` in log2, clamped to 8 … 1024.
 int powerOfTwoNear(double px) {
   const double exponent = std::round(std::log2(std::max(px, 8.0)));
   return 1 << static_cast<int>(std::clamp(exponent, 3.0, 10.0));
@@ -101,12 +72,17 @@ struct WeightedMean {
   double value() const { return weight > 0.0 ? sum / weight : 0.0; }
 };
 
-// A difference of two speeds with comparison noise, in units of that noise's SD (0 when both
-// speeds are 0: nothing to compare).
-double noisyComparison(double difference, double speedA, double speedB, double weber,
-                       Random& random) {
-  const double sd = weber * 0.5 * (std::abs(speedA) + std::abs(speedB)) * std::numbers::sqrt2;
+// The difference a − b of two groups' mean speeds with comparison noise, in units of that
+// noise's SD. A group without blocks leaves nothing to compare: 0 (the noise is drawn all the
+// same, so the draws keep their order). Without noise (Weber fraction 0) a difference counts
+// as ±1.
+double noisyComparison(const WeightedMean& a, const WeightedMean& b, double weber, Random& random) {
+  const double difference = a.value() - b.value();
+  const double sd = weber * 0.5 * (std::abs(a.value()) + std::abs(b.value())) * std::numbers::sqrt2;
   const double noisy = difference + sd * random.normal();
+  if (!(a.weight > 0.0) || !(b.weight > 0.0)) {
+    return 0.0;
+  }
   if (sd > 0.0) {
     return noisy / sd;
   }
@@ -159,16 +135,17 @@ EyeImages eyeImagesOf(const protocols::DisplayDescription& display,
 
 ImageObserver::ImageObserver(const protocols::Protocol& protocol, std::string subjectId)
     : display_(protocol.display()), definition_(protocol.imageObserver()),
-      experiment_(protocol.controller()), subjectId_(std::move(subjectId)),
-      exposureS_(protocol.exposure().durationMs / 1000.0) {
+      experiment_(protocol.controller()), subjectId_(std::move(subjectId)) {
   if (experiment_ != "rotating-cylinder" && experiment_ != "depth-discrimination") {
     throw InputError(fmt::format("--observer image answers rotating-cylinder and "
                                  "depth-discrimination, not '{}'",
                                  experiment_));
   }
   observerSeed_ = deriveStreamSeed(definition_.seed, fnv1a64(subjectId_));
-  framesPerExposure_ =
-      exposureFrames(protocol.exposure().durationMs, displayFrameRateHz(display_)).frames;
+  const double rateHz = displayFrameRateHz(display_);
+  framesPerExposure_ = exposureFrames(protocol.exposure().durationMs, rateHz).frames;
+  // Half-way between the first and the last frame shown.
+  midExposureS_ = 0.5 * (framesPerExposure_ - 1) / rateHz;
 }
 
 std::string ImageObserver::description() const {
@@ -181,8 +158,8 @@ std::string ImageObserver::description() const {
 
 glm::dvec3 ImageObserver::eyeCentreMm(double exposureTimeS) const {
   if (const auto* lightField = display_.lightField()) {
-    return {definition_.headSpeedMmPerS * (exposureTimeS - 0.5 * exposureS_),
-            lightField->viewer.yMm, lightField->viewer.zMm};
+    return {definition_.headSpeedMmPerS * (exposureTimeS - midExposureS_), lightField->viewer.yMm,
+            lightField->viewer.zMm};
   }
   return {0.0, 0.0, 0.0}; // monitors: their images do not depend on where the eyes are
 }
@@ -205,28 +182,28 @@ void ImageObserver::seeFrame(const renderer::PresentedFrame& frame, double expos
     const EyeImages& before = *previous_;
     const double dtS = exposureTimeS - previousTimeS_;
     const double arcsecPerPx = before.pixelPitchMm / before.viewingDistanceMm * kArcsecPerRad;
-    const int width = powerOfTwoNear(kBlockDeg / kArcsecPerRad * 3600.0 * before.viewingDistanceMm /
-                                     before.pixelPitchMm);
-    const int height = width / 2;
-    const int maxShift = width * 3 / 8;
-    const Bounds lit = litBounds({&before.left, &before.right, &eyes.left, &eyes.right}, maxShift);
+    const int widthPx = powerOfTwoNear(kBlockDeg * std::numbers::pi / 180.0 *
+                                       before.viewingDistanceMm / before.pixelPitchMm);
+    const int heightPx = widthPx / 2;
+    const int maxShiftPx = widthPx * 3 / 8;
+    const Bounds lit =
+        litBounds({&before.left, &before.right, &eyes.left, &eyes.right}, maxShiftPx);
     // One image in both eyes (the 2D monitor): the right eye's shifts are the left eye's and
     // the disparity is exactly zero, which is what correlating the copies would return.
     const bool sameImage =
         before.left.pixels == before.right.pixels && eyes.left.pixels == eyes.right.pixels;
-    for (int y0 = lit.y0; y0 + height <= lit.y1; y0 += height) {
-      for (int x0 = lit.x0; x0 + width <= lit.x1; x0 += width / 2) {
-        const analysis::PixelBlock block{x0, y0, width, height};
+    for (int y0 = lit.y0; y0 + heightPx <= lit.y1; y0 += heightPx) {
+      for (int x0 = lit.x0; x0 + widthPx <= lit.x1; x0 += widthPx / 2) {
+        const analysis::PixelBlock block{x0, y0, widthPx, heightPx};
         const auto left =
-            analysis::horizontalPhaseCorrelation(before.left, eyes.left, block, maxShift);
+            analysis::horizontalPhaseCorrelation(before.left, eyes.left, block, maxShiftPx);
         const auto right =
             sameImage
                 ? left
-                : analysis::horizontalPhaseCorrelation(before.right, eyes.right, block, maxShift);
-        const auto disparity =
-            sameImage
-                ? analysis::HorizontalShift{0.0, 1.0, left.textured}
-                : analysis::horizontalPhaseCorrelation(before.left, before.right, block, maxShift);
+                : analysis::horizontalPhaseCorrelation(before.right, eyes.right, block, maxShiftPx);
+        const auto disparity = sameImage ? analysis::HorizontalShift{0.0, 1.0, left.textured}
+                                         : analysis::horizontalPhaseCorrelation(
+                                               before.left, before.right, block, maxShiftPx);
         if (!left.textured || !right.textured || !disparity.textured ||
             std::min({left.peak, right.peak, disparity.peak}) < kMinimumPeak) {
           continue;
@@ -262,9 +239,8 @@ ImageEvidence ImageObserver::cylinderEvidence(Random& random) {
   e.disparityCue = nearVelocity.value() - farVelocity.value();
   e.speedCue = rightSpeed.value() - leftSpeed.value();
   const double w = definition_.speedWeberFraction;
-  e.decision =
-      noisyComparison(e.disparityCue, nearVelocity.value(), farVelocity.value(), w, random) +
-      noisyComparison(e.speedCue, rightSpeed.value(), leftSpeed.value(), w, random);
+  e.decision = noisyComparison(nearVelocity, farVelocity, w, random) +
+               noisyComparison(rightSpeed, leftSpeed, w, random);
   return e;
 }
 

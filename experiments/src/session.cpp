@@ -3,6 +3,8 @@
 #include "depthcue/renderer/frame_images.hpp"
 #include "depthcue/renderer/gl_context.hpp"
 
+#include <chrono>
+
 namespace depthcue::experiments {
 
 namespace fs = std::filesystem;
@@ -64,7 +66,8 @@ SessionResult runSession(const protocols::Protocol& protocol, const Controller& 
       const std::optional<std::string> imagesName = controller.evidenceImagesName(shown.spec);
       // Between the exposure and the presenter: saves the first frame's images where the
       // experiment's evidence is images, and shows each exposure frame to an observer that
-      // answers from pixels (not the black frame after it: that is another trial's setTrial).
+      // answers from pixels (not the black frame after it: that one comes after an empty
+      // trial's setTrial). The observer's time is taken out of the exposure's render time.
       struct ExposureTap final : Presenter {
         HeadlessPresenter& inner;
         const protocols::DisplayDescription& display;
@@ -72,6 +75,7 @@ SessionResult runSession(const protocols::Protocol& protocol, const Controller& 
         Observer& observer;
         std::optional<fs::path> folder;
         bool exposing = false;
+        double observerMs = 0.0;
         ExposureTap(HeadlessPresenter& p, const protocols::DisplayDescription& d,
                     const PreparedTrial& e, Observer& o, std::optional<fs::path> f)
             : inner(p), display(d), exposed(e), observer(o), folder(std::move(f)) {}
@@ -86,7 +90,11 @@ SessionResult runSession(const protocols::Protocol& protocol, const Controller& 
             folder.reset();
           }
           if (exposing && observer.watchesFrames()) {
+            const auto start = std::chrono::steady_clock::now();
             observer.seeFrame(inner.lastFrame(), t);
+            observerMs +=
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                    .count();
           }
           return flip;
         }
@@ -94,9 +102,10 @@ SessionResult runSession(const protocols::Protocol& protocol, const Controller& 
       } tap(presenter, protocol.display(), shown.prepared, observer,
             imagesName ? std::optional<fs::path>(imagesDir / sanitisedFileName(*imagesName))
                        : std::nullopt);
-      const Presentation presentation =
+      Presentation presentation =
           presentExposure(tap, shown.prepared, plan.exposure.frames, plan.exposure.refreshHz,
                           protocol.exposure().after);
+      presentation.renderMs -= tap.observerMs;
       const bool black = protocol.exposure().after == protocols::AfterExposure::Black;
       const ObserverQuestion question{shown.spec,
                                       shown.prepared,

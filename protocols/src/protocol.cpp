@@ -560,6 +560,22 @@ ModelObserverDefinition parseModelObserver(const XmlElement& e) {
   return m;
 }
 
+ImageObserverDefinition parseImageObserver(const XmlElement& e) {
+  e.expectAttributes(
+      {"seed", "disparityNoiseArcsec", "speedWeberFraction", "eyeSeparationMm", "headSpeedMmPerS"});
+  e.expectChildren({});
+  ImageObserverDefinition m;
+  m.location = e.location().text();
+  m.seed = parseSeedValue(e, "seed");
+  m.disparityNoiseArcsec =
+      e.optionalNumber("disparityNoiseArcsec", NumberRange::atLeast(0.0)).value_or(30.0);
+  m.speedWeberFraction =
+      e.optionalNumber("speedWeberFraction", NumberRange::atLeast(0.0)).value_or(0.07);
+  m.eyeSeparationMm = e.optionalNumber("eyeSeparationMm", NumberRange::positive()).value_or(65.0);
+  m.headSpeedMmPerS = e.optionalNumber("headSpeedMmPerS", NumberRange::any()).value_or(0.0);
+  return m;
+}
+
 // The exposure must round to at least one frame at the display's frame rate; checked when
 // the protocol is read and again for `--display FILE` (Protocol::withDisplay).
 void checkExposureOnDisplay(double durationMs, const DisplayDescription& display,
@@ -708,22 +724,6 @@ Protocol Protocol::withDisplay(DisplayDescription display, std::string displaySh
   copy.displayOverrides = {};
   copy.display = std::move(display);
   return Protocol(std::move(copy));
-}
-
-ImageObserverDefinition parseImageObserver(const XmlElement& e) {
-  e.expectAttributes(
-      {"seed", "disparityNoiseArcsec", "speedWeberFraction", "eyeSeparationMm", "headSpeedMmPerS"});
-  e.expectChildren({});
-  ImageObserverDefinition m;
-  m.location = e.location().text();
-  m.seed = parseSeedValue(e, "seed");
-  m.disparityNoiseArcsec =
-      e.optionalNumber("disparityNoiseArcsec", NumberRange::atLeast(0.0)).value_or(30.0);
-  m.speedWeberFraction =
-      e.optionalNumber("speedWeberFraction", NumberRange::atLeast(0.0)).value_or(0.07);
-  m.eyeSeparationMm = e.optionalNumber("eyeSeparationMm", NumberRange::positive()).value_or(65.0);
-  m.headSpeedMmPerS = e.optionalNumber("headSpeedMmPerS", NumberRange::any()).value_or(0.0);
-  return m;
 }
 
 Protocol parseProtocol(std::string xml, std::string sourceName,

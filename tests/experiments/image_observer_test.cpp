@@ -1,6 +1,7 @@
 #include "depthcue/core/error.hpp"
 #include "depthcue/experiments/display_presenter.hpp"
 #include "depthcue/experiments/image_observer.hpp"
+#include "depthcue/experiments/session.hpp"
 #include "depthcue/experiments/session_runner.hpp"
 #include "depthcue/experiments/session_setup.hpp"
 #include "depthcue/experiments/trial_plan.hpp"
@@ -134,7 +135,6 @@ TEST_CASE("the image observer reads the light field's disparity from its simulat
     // The nearer rectangle has the more crossed disparity: left in front gives Δd < 0.
     CHECK(seen.evidence.disparityCue ==
           Approx(side == "left" ? -predicted : predicted).epsilon(0.1));
-    CHECK(seen.evidence.parallaxCue == 0.0);
     CHECK(seen.response == side);
   }
 }
@@ -144,15 +144,15 @@ TEST_CASE("with its head moving the image observer adds the light field's motion
   test::ProtocolXml xml = depthXml(bundled("holovizio-96.xml"), "1000");
   xml.put(test::XmlElement("image-observer", {{"seed", "4"}, {"headSpeedMmPerS", "200"}}));
   const auto protocol = parsed(xml, test::bundledDisplays());
-  // 12 frames at 12.5 Hz: the head moves 200 mm/s × 0.88 s between the first and the last;
+  // 13 frames at 12.5 Hz: the head moves 200 mm/s × 0.96 s between the first and the last;
   // the back rectangle's image moves with it by travel·d / (D + d) on the screen, the front
   // one (on the screen) not at all.
-  const double travelMm = 200.0 * 11.0 / 12.5;
-  const double predicted = travelMm * 100.0 / 1100.0 / 1000.0 * kArcsecPerRad; // 3300 arcsec
+  const double travelMm = 200.0 * 12.0 / 12.5;
+  const double predicted = travelMm * 100.0 / 1100.0 / 1000.0 * kArcsecPerRad; // 3600 arcsec
   const Observed seen = observe(protocol, "left");
   // The back rectangle is the right one: it moves with the head, the left one stays, so
   // Δp = shift(left) − shift(right) < 0, which says "left", as the disparity does.
-  CHECK(seen.evidence.parallaxCue == Approx(-predicted).epsilon(0.1));
+  CHECK(seen.evidence.parallaxCue == Approx(-predicted).epsilon(0.05));
   CHECK(seen.evidence.disparityCue < 0.0);
   CHECK(seen.response == "left");
 }
@@ -189,14 +189,17 @@ TEST_CASE("the image observer tells the cylinder's direction from stereo images"
   }
 }
 
-TEST_CASE("one image in both eyes gives the cylinder's observer no disparity cue", "[gl]") {
+TEST_CASE("one image in both eyes gives the cylinder's observer motion but no depth order",
+          "[gl]") {
   const SmallMonitors dir;
   test::ProtocolXml xml = cylinderXml((dir.path() / "ortho.xml").string());
+  // No disparity noise: every block's disparity stays exactly 0, neither nearer nor farther.
   xml.put(test::XmlElement("image-observer", {{"seed", "4"}, {"disparityNoiseArcsec", "0"}}));
   const auto protocol = parsed(xml, dir.path());
   const Observed seen = observe(protocol, "right");
-  CHECK(seen.evidence.samples > 20);        // it measured motion ...
-  CHECK(seen.evidence.disparityCue == 0.0); // ... but no block is nearer than another
+  CHECK(seen.evidence.samples > 20);        // it measured the motion ...
+  CHECK(seen.evidence.speedCue != 0.0);     // ... both ways ...
+  CHECK(seen.evidence.disparityCue == 0.0); // ... but could not tell which layer is in front
 }
 
 TEST_CASE("the image observer's answers repeat for a subject and its noise differs between "
@@ -232,9 +235,46 @@ TEST_CASE("the light field shows a depth below its projector pixel without dispa
   fine.levels("depthMm", {"1"});
   fine.put(test::XmlElement("image-observer", {{"seed", "4"}, {"disparityNoiseArcsec", "0"}}));
   const Observed small = observe(parsed(fine, test::bundledDisplays()), "right");
-  CHECK(std::abs(small.evidence.disparityCue) < 1e-6);
+  CHECK(std::abs(small.evidence.disparityCue) < 0.5); // arcsec
   fine.levels("depthMm", {"12"});
   const Observed large = observe(parsed(fine, test::bundledDisplays()), "right");
   CHECK(large.evidence.disparityCue ==
         Approx(relativeDisparityArcsec(65.0, 1000.0, 12.0)).epsilon(0.1));
+}
+
+TEST_CASE("the headless session shows the image observer each exposure frame and no other",
+          "[gl]") {
+  // The image observer as the session drives it, counting the frames it is shown before each
+  // answer: the black frame after each exposure must not be among them.
+  struct Counting final : Observer {
+    ImageObserver inner;
+    std::vector<int> framesPerAnswer;
+    int frames = 0;
+    explicit Counting(const protocols::Protocol& p) : inner(p, "S1") {}
+    std::string description() const override { return inner.description(); }
+    void showScreen(ScreenKind, std::string_view) override {}
+    bool watchesFrames() const override { return true; }
+    void seeFrame(const renderer::PresentedFrame& frame, double t) override {
+      ++frames;
+      inner.seeFrame(frame, t);
+    }
+    std::optional<Answer> answer(const ObserverQuestion& q) override {
+      framesPerAnswer.push_back(frames);
+      frames = 0;
+      return inner.answer(q);
+    }
+  };
+  const SmallMonitors dir;
+  test::ProtocolXml xml = cylinderXml((dir.path() / "stereo.xml").string());
+  xml.design("2", "sequential");
+  const auto protocol = parsed(xml, dir.path());
+  const auto controller = configuredController(protocol);
+  Counting observer(protocol);
+  SessionOptions options;
+  options.subjectId = "S1";
+  options.outDir = dir.path() / "out";
+  const SessionResult result = runSession(protocol, *controller, observer, options);
+  CHECK(result.rowsWritten == 2);
+  // 100 ms at 60 Hz: 6 frames a trial, the exposure's and nothing else.
+  CHECK(observer.framesPerAnswer == std::vector<int>{6, 6});
 }

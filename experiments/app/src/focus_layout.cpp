@@ -160,21 +160,4 @@ void placeLayout(const SquareLayout& layout, const glm::dvec3& cameraMm,
   }
 }
 
-analysis::GreyImage greyOf(const renderer::Image8& image) {
-  analysis::GreyImage grey{image.width, image.height, {}};
-  grey.pixels.resize(static_cast<std::size_t>(image.width) * image.height);
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      double v = 0.0;
-      if (image.channels >= 3) {
-        v = 0.2126 * image.at(x, y, 0) + 0.7152 * image.at(x, y, 1) + 0.0722 * image.at(x, y, 2);
-      } else {
-        v = image.at(x, y, 0);
-      }
-      grey.pixels[static_cast<std::size_t>(y) * image.width + x] = static_cast<float>(v / 255.0);
-    }
-  }
-  return grey;
-}
-
 } // namespace depthcue::app

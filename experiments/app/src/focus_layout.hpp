@@ -5,6 +5,7 @@
 
 #include "depthcue/analysis/focus_stack.hpp"
 #include "depthcue/app/args.hpp"
+#include "depthcue/experiments/grey_of.hpp"
 #include "depthcue/protocols/display_description.hpp"
 #include "depthcue/protocols/protocol.hpp"
 #include "depthcue/renderer/image.hpp"
@@ -58,6 +59,6 @@ void placeLayout(const SquareLayout& layout, const glm::dvec3& cameraMm,
                  analysis::FocusStackInput& input);
 
 // A photo's grey values in [0, 1]: the luma of RGB (Rec. 709 weights), or the one channel.
-analysis::GreyImage greyOf(const renderer::Image8& image);
+using experiments::greyOf;
 
 } // namespace depthcue::app

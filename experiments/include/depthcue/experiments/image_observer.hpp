@@ -8,15 +8,16 @@
 // What its eyes see, per exposure frame (eyeImagesOf): on the light field, the viewer
 // simulator's image of the screen for each eye (1 mm per pixel), the eyes eyeSeparationMm
 // apart about the design viewer, the head moving sideways at headSpeedMmPerS and passing the
-// design viewer at the middle of the exposure; on the stereo monitor, its left and right
-// images (each eye's image through ideal glasses, without crosstalk; the display's own eye
+// design viewer half-way between the first and the last frame; on the stereo monitor, its left and
+// right images (each eye's image through ideal glasses, without crosstalk; the display's own eye
 // separation made them); on the 2D monitor, its one image in both eyes.
 // Shifts are measured in pixels (analysis/image_shift.hpp) and turned into visual angles
 // with the screen's pixel pitch and the viewing distance (small-angle: pitch / distance).
 //
 // Rotating cylinder. Every pair of consecutive frames gives, per block of about 1.5° (the
 // power of two nearest to it in pixels wide, half that high; blocks overlap by half their
-// width, rows of blocks do not overlap, over the lit part of the images), the block's
+// width, rows of blocks do not overlap, over the lit part of the images; weighted by their
+// smallest correlation peak, left out below 0.2: docs/image-observers.md), the block's
 // horizontal motion (each eye's frame-to-frame shift, averaged over the eyes, as a velocity)
 // and its disparity (right eye against left in the earlier frame; negative = crossed = in
 // front of the screen). Phase correlation returns the shift of the layer that dominates a
@@ -28,11 +29,11 @@
 //   speed cue      sRight − sLeft: the mean speed of right-moving blocks minus that of
 //                  left-moving ones (perspective makes the near surface faster).
 // Each difference of two speeds gets comparison noise N(0, (w·mean of the two)²·2), w the
-// speed Weber fraction, and is divided by that noise's SD; the decision is the sign of the
-// sum of the two: positive answers "right" (the near side moves right). Without binocular
-// disparity (2D monitor) the blocks' disparities are zero, the split is the noise's alone and
-// the disparity cue carries nothing; in orthographic projection the two layers' speeds are
-// equal and the speed cue carries nothing either.
+// speed Weber fraction, and is divided by that noise's SD (a cue with no block in one of its
+// groups counts 0); the decision is the sign of the sum of the two: positive answers "right" (the
+// near side moves right). Without binocular disparity (2D monitor) the blocks' disparities are
+// zero, the split is the noise's alone and the disparity cue carries nothing; in orthographic
+// projection the two layers' speeds are equal and the speed cue carries nothing either.
 //
 // Depth discrimination. The first and the last exposure frame are read (the scene is static
 // and the head moves at constant speed, so frames between add nothing): in each eye image the
@@ -56,8 +57,9 @@
 
 #include "depthcue/analysis/grey_image.hpp"
 #include "depthcue/core/random.hpp"
+#include "depthcue/experiments/grey_of.hpp"
 #include "depthcue/experiments/observer.hpp"
-#include "depthcue/renderer/light_field_simulator.hpp"
+#include "depthcue/renderer/frame_images.hpp"
 
 #include <glm/vec3.hpp>
 
@@ -119,7 +121,7 @@ private:
   protocols::ImageObserverDefinition definition_;
   std::string experiment_;
   std::string subjectId_;
-  double exposureS_ = 0.0;
+  double midExposureS_ = 0.0; // the head passes the design viewer here
   std::uint64_t observerSeed_ = 0;
   // This trial's frames: the cylinder keeps the previous one's eye images and the block
   // measurements; depth discrimination keeps the first and the last frame's eye images.

@@ -268,9 +268,9 @@ struct ModelObserverDefinition {
 
 // <image-observer seed=".." disparityNoiseArcsec=".." speedWeberFraction=".."
 //                 eyeSeparationMm=".." headSpeedMmPerS=".."/>: the image-computable
-// observer's few parameters (experiments/image_observer.hpp), the same on every display; all
-// optional. Without the element `--observer image` takes these defaults and the protocol's
-// seed.
+// observer's few parameters (experiments/image_observer.hpp), the same on every display; the
+// seed is required, the rest optional. Without the element `--observer image` takes these
+// defaults and the protocol's seed.
 struct ImageObserverDefinition {
   std::uint64_t seed = 0;
   // The noise of each disparity (and parallax) measurement, from human stereoacuity.
