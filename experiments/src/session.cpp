@@ -28,6 +28,17 @@ Flip HeadlessPresenter::present(double exposureTimeS) {
   return Flip{exposureTimeS}; // the virtual clock: exactly on time
 }
 
+ObserverQuestion exposureQuestion(const RegeneratedTrial& shown,
+                                  const protocols::Protocol& protocol, const TrialPlan& plan) {
+  return ObserverQuestion{shown.spec,
+                          shown.prepared,
+                          protocol.responses(),
+                          protocol.display().kind(),
+                          plan.exposure.frames,
+                          plan.exposure.shownMs,
+                          protocol.exposure().after};
+}
+
 SessionResult runSession(const protocols::Protocol& protocol, const Controller& controller,
                          Observer& observer, const SessionOptions& options) {
   // GL before any file: a machine without GL must not leave an empty session file behind.

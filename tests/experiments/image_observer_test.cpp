@@ -102,13 +102,7 @@ Observed observe(const protocols::Protocol& protocol, const std::string& side,
       const double t = f / plan.exposure.refreshHz;
       observer.seeFrame(presenter.render(t), t);
     }
-    const ObserverQuestion question{shown.spec,
-                                    shown.prepared,
-                                    protocol.responses(),
-                                    protocol.display().kind(),
-                                    plan.exposure.frames,
-                                    plan.exposure.shownMs,
-                                    protocol.exposure().after};
+    const ObserverQuestion question = exposureQuestion(shown, protocol, plan);
     const auto answer = observer.answer(question);
     REQUIRE(answer);
     return {observer.lastEvidence(), shown.prepared.expected, answer->response};

@@ -104,13 +104,8 @@ int runObserversBench(Args& args, Streams& io) {
         observer.seeFrame(presenter.lastFrame(), t);
         observing += msSince(start);
       }
-      const experiments::ObserverQuestion question{shown.spec,
-                                                   shown.prepared,
-                                                   protocol.responses(),
-                                                   protocol.display().kind(),
-                                                   plan.exposure.frames,
-                                                   plan.exposure.shownMs,
-                                                   protocol.exposure().after};
+      const experiments::ObserverQuestion question =
+          experiments::exposureQuestion(shown, protocol, plan);
       start = Clock::now();
       const auto answer = observer.answer(question);
       observing += msSince(start);

@@ -68,6 +68,11 @@ private:
   bool drawn_ = false; // last_ holds this trial's frame
 };
 
+// The question a headless session asks after showing `shown` for the plan's whole exposure
+// (for drivers that present trials themselves: benchmarks, tests).
+ObserverQuestion exposureQuestion(const RegeneratedTrial& shown,
+                                  const protocols::Protocol& protocol, const TrialPlan& plan);
+
 // Runs (or resumes) a session. `controller` must be configured with `protocol`. Throws
 // InputError for a resume file that belongs to another subject, protocol or display, or whose
 // rows disagree with the plan (trial seeds); IoError for files; GlUnavailableError without GL.
