@@ -27,8 +27,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Two interleaved staircases of 30 trials each, 15 frames per exposure: long enough to be
-// killed in the middle, short enough for a test.
+// Two interleaved staircases of 30 trials each, 15 frames per exposure (geometry: drawn once
+// and shown 15 times): long enough to be killed in the middle, short enough for a test.
 fs::path writeStaircaseProtocol(const fs::path& file, int maxTrials = 30) {
   using namespace depthcue::test;
   const std::string n = std::to_string(maxTrials);
@@ -388,7 +388,7 @@ TEST_CASE("a session killed in the middle of an exposure loses at most that tria
 }
 
 // Twenty kills at moments drawn from a seeded stream (the same on every machine): after 0 to 3
-// new trial lines and 0 to 4 ms more (a headless trial takes about 3 ms here), so they land
+// new trial lines and 0 to 4 ms more (a headless trial takes about 1 ms here), so they land
 // during start-up, the lock and resume checks, an exposure, or the write of a row. The first run is
 // killed after its first trial line (its file then exists); each later kill lands in a --resume.
 // After every kill the rows on disk are the uninterrupted run's first rows; the last resume
@@ -397,10 +397,12 @@ TEST_CASE("a session killed at 20 seeded random moments and resumed after each e
           "uninterrupted rows",
           "[gl]") {
   const SmallMonitorDir dir("run-kill-random");
-  const fs::path protocol = writeStaircaseProtocol(dir.path() / "kill.xml", 60);
+  // 500 trials: a trial without a volume is drawn once and shown for its exposure, so trials
+  // are short, and the session must outlast the twenty moments.
+  const fs::path protocol = writeStaircaseProtocol(dir.path() / "kill.xml", 250);
   runDepthcueOk(runArgs(protocol, "S04", dir.path() / "whole"));
   const auto referenceRows = timelessRows(dir.path() / "whole" / "kill_S04.csv");
-  REQUIRE(referenceRows.size() == 120);
+  REQUIRE(referenceRows.size() == 500);
 
   const fs::path killed = dir.path() / "killed" / "kill_S04.csv";
   const std::vector<std::string> resume = {"run", protocol.string(), "--subject",
