@@ -190,8 +190,7 @@ void ImageObserver::seeFrame(const renderer::PresentedFrame& frame, double expos
         litBounds({&before.left, &before.right, &eyes.left, &eyes.right}, maxShiftPx);
     // One image in both eyes (the 2D monitor): the right eye's shifts are the left eye's and
     // the disparity is exactly zero, which is what correlating the copies would return.
-    const bool sameImage =
-        before.left.pixels == before.right.pixels && eyes.left.pixels == eyes.right.pixels;
+    const bool sameImage = display_.monitor2d() != nullptr; // eyeImagesOf gives it both eyes
     for (int y0 = lit.y0; y0 + heightPx <= lit.y1; y0 += heightPx) {
       for (int x0 = lit.x0; x0 + widthPx <= lit.x1; x0 += widthPx / 2) {
         const analysis::PixelBlock block{x0, y0, widthPx, heightPx};

@@ -24,12 +24,6 @@ double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
 struct Case {
   const char* name;     // for --case
   const char* protocol; // under protocols/experiments
@@ -85,7 +79,7 @@ int runObserversBench(Args& args, Streams& io) {
     const experiments::TrialPlan plan = experiments::planTrials(protocol, 1);
     experiments::HeadlessPresenter presenter(protocol.display());
     experiments::ImageObserver observer(protocol, "S1");
-    std::vector<double> renderMs, observerMs;
+    Timing renderTiming, observerTiming; // filled trial by trial: render and observe interleave
     int correct = 0;
     const int count = std::min<int>(trials, static_cast<int>(plan.trials.size()));
     for (int i = 0; i < count; ++i) {
@@ -110,11 +104,11 @@ int runObserversBench(Args& args, Streams& io) {
       const auto answer = observer.answer(question);
       observing += msSince(start);
       correct += answer && answer->response == shown.prepared.expected ? 1 : 0;
-      renderMs.push_back(rendering);
-      observerMs.push_back(observing);
+      renderTiming.runsMs.push_back(rendering);
+      observerTiming.runsMs.push_back(observing);
     }
-    const double r = median(renderMs);
-    const double o = median(observerMs);
+    const double r = renderTiming.medianMs();
+    const double o = observerTiming.medianMs();
     io.out << fmt::format("{:<24} {:<28} {:>6} {:>12.1f} {:>12.1f} {:>8.2f} {:>5}/{:<3} {:>9.1f} "
                           "min\n",
                           c.name, c.display, plan.exposure.frames, r, o, o / r, correct, count,
